@@ -101,3 +101,5 @@ install(DIRECTORY include/arches DESTINATION include)
 
 # ---- interactive viewer (only if GLFW, OpenGL and Dear ImGui are found; after the tests: it adds one) ----
 add_subdirectory(apps/viewer)
+# ---- the MPI launcher (only if an MPI library is found; adds one test) ----
+add_subdirectory(apps/arches_mpi)

@@ -6,6 +6,8 @@ PACKAGES=(cmake g++ make libbox2d-dev libeigen3-dev libcli11-dev nlohmann-json3-
           libbenchmark-dev python3 python3-numpy python3-matplotlib)
 # The viewer (apps/viewer) and its headless screenshot test: GLFW, Dear ImGui (+stb), OpenGL, Xvfb.
 PACKAGES+=(pkg-config libglfw3-dev libimgui-dev libstb-dev libgl-dev libglx-mesa0 libgl1-mesa-dri xvfb xauth)
+# The MPI launcher (apps/arches_mpi) and its `mpirun -n 2` test: Open MPI.
+PACKAGES+=(libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -3,15 +3,11 @@
 // the analysis from the saved configurations exactly as `arches analyze` does
 // (docs/scale_out.md).
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "arches/analysis_report.h"
-#include "arches/run_analysis.h"
+#include "arches/merged_analysis.h"
 #include "arches/run_merge.h"
 #include "commands.h"
 
@@ -34,16 +30,7 @@ void add_merge_command(CLI::App& app) {
     cmd->callback([a]() {
         if (!a->no_analysis) validate(a->analysis);
         merge_runs(a->inputs, a->out, [&](const std::string& stage) {
-            if (a->no_analysis) return;
-            std::ifstream in(stage + "/scenario.resolved.json");
-            const nlohmann::json sc = nlohmann::json::parse(in, nullptr, false);
-            const nlohmann::json::json_pointer key("/output/configurations");
-            if (sc.is_object() && sc.contains(key) && sc[key] == false) {
-                std::fprintf(stderr, "arches merge: warning: output.configurations is false, so the analysis cannot "
-                                     "be recomputed; no analysis.json written\n");
-                return;
-            }
-            write_analysis(stage, analyze_run_directory(stage, a->analysis));
+            if (!a->no_analysis) write_merged_analysis(stage, a->analysis, "arches merge");
         });
         if (!a->quiet)
             std::fprintf(stderr, "arches merge: %zu directories merged into %s\n", a->inputs.size(), a->out.c_str());

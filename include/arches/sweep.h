@@ -30,7 +30,19 @@ struct RunOptions {
     /// Creates the analysis hook of point k (may return nullptr). Called once per
     /// point, from that point's worker thread.
     std::function<std::unique_ptr<RecordedTapObserver>(int point)> observer_factory;
+    /// Dynamic assignment instead of `shard` (apps/arches_mpi): when set, the
+    /// workers run the points that next_point(k) hands out (it returns false when
+    /// none is left; calls are serialised by the sweep) and every point never
+    /// handed out is recorded as "other shard", so the directory merges like a
+    /// shard's. Refused for start = "previous".
+    std::function<bool(size_t& point)> next_point;
+    /// With next_point: what summary.json records as "shard" (e.g. "mpi rank 1 of
+    /// 2") and what a resume of the directory must give again.
+    std::string assignment;
 };
+
+/// The directory of sweep point k inside a run directory ("point_007").
+std::string point_directory_name(size_t point);
 
 /// The run failed in a way the user must see (bad --out, fault, mismatch).
 class RunError : public std::runtime_error {

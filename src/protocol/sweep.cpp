@@ -58,26 +58,33 @@ public:
     }
 
     void run() {
-        if (sc_.start == StartMode::Previous && !opt_.shard.whole())
-            throw RunError("--shard " + opt_.shard.str() + ": the scenario key /protocol/start is \"previous\" (each "
+        if (sc_.start == StartMode::Previous && (!opt_.shard.whole() || opt_.next_point))
+            throw RunError("--shard " + shard_label() + ": the scenario key /protocol/start is \"previous\" (each "
                            "point starts from the pile of the point before), so the sweep cannot be split; use "
                            "start = \"fresh\" or run it whole");
         prepare_directory();
         start_ = Clock::now();
         std::vector<size_t> mine;  // this shard's points, in sweep order
         for (size_t k = 0; k < sc_.gammas.size(); ++k) {
-            if (opt_.shard.contains(k)) mine.push_back(k);
-            else points_[k].status = "other shard";
+            if (opt_.shard.contains(k) && !opt_.next_point) mine.push_back(k);
+            else points_[k].status = "other shard";  // until next_point hands it out
         }
         write_summary("running");
         const size_t n = mine.size();
         if (sc_.start == StartMode::Previous) {
             for (size_t i = 0; i < n && !stop_; ++i) run_point_guarded(mine[i]);
         } else {
-            const int jobs = std::max(1, std::min<int>(opt_.jobs, static_cast<int>(n)));
+            const int jobs = std::max(1, opt_.next_point ? opt_.jobs : std::min<int>(opt_.jobs, static_cast<int>(n)));
             std::atomic<size_t> next{0};
+            auto take = [&](size_t& k) {
+                if (opt_.next_point) return take_next_point(k);
+                const size_t i = next++;
+                if (i >= n) return false;
+                k = mine[i];
+                return true;
+            };
             auto worker = [&] {
-                for (size_t i; !stop_ && (i = next++) < n;) run_point_guarded(mine[i]);
+                for (size_t k = 0; !stop_ && take(k);) run_point_guarded(k);
             };
             std::vector<std::thread> pool;
             for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
@@ -93,6 +100,30 @@ public:
     }
 
 private:
+    // The label recorded as "shard" in summary.json: i/n, or the dynamic assignment's.
+    std::string shard_label() const { return opt_.next_point ? opt_.assignment : opt_.shard.str(); }
+
+    // One point from RunOptions::next_point (serialised). A throwing source, or a
+    // point outside the sweep or handed out twice, stops the run like a failed point.
+    bool take_next_point(size_t& k) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        std::string error;
+        try {
+            if (!opt_.next_point(k)) return false;
+            if (k >= points_.size() || points_[k].status != "other shard")
+                error = "point " + std::to_string(k) + " was handed out, but it is not a free point of this sweep";
+        } catch (const std::exception& e) {
+            error = std::string("cannot get the next point: ") + e.what();
+        }
+        if (!error.empty()) {
+            if (failure_.empty()) failure_ = error;
+            stop_ = true;
+            return false;
+        }
+        points_[k].status = "pending";
+        return true;
+    }
+
     void prepare_directory() {
         std::error_code ec;
         const bool exists = fs::exists(dir_, ec);
@@ -129,9 +160,9 @@ private:
         const json s = json::parse(in, nullptr, false);
         const std::string was = s.is_object() && s.contains("shard") && s["shard"].is_string()
                                     ? s["shard"].get<std::string>() : "0/1";
-        if (was != opt_.shard.str())
+        if (was != shard_label())
             throw RunError(dir_.string() + ": this run was started with --shard " + was + ", not --shard " +
-                           opt_.shard.str() + "; resume it with the same --shard");
+                           shard_label() + "; resume it with the same --shard");
     }
 
     void run_point_guarded(size_t k) {
@@ -296,7 +327,7 @@ private:
         const double elapsed = std::chrono::duration<double>(now - start_).count();
         int64_t total = 0, done = 0;
         for (size_t p = 0; p < points_.size(); ++p) {
-            if (!opt_.shard.contains(p)) continue;
+            if (points_[p].status == "other shard") continue;
             total += sc_.point.taps_discard + sc_.point.taps_record + (sc_.start == StartMode::Fresh || p == 0 ? 1 : 0);
             done += points_[p].taps_done;
         }
@@ -335,7 +366,7 @@ private:
                   {"status", status},
                   {"start", sc_.start == StartMode::Fresh ? "fresh" : "previous"},
                   {"jobs", opt_.jobs},
-                  {"shard", opt_.shard.str()},
+                  {"shard", shard_label()},
                   {"session_wall_seconds", std::chrono::duration<double>(Clock::now() - start_).count()},
                   {"points", pts}};
         if (!failure_.empty()) s["message"] = failure_;
@@ -357,6 +388,8 @@ private:
 };
 
 }  // namespace
+
+std::string point_directory_name(size_t point) { return point_dir_name(point); }
 
 void run_sweep(const Scenario& scenario, const RunOptions& options) {
     Sweep sweep(scenario, options);
