@@ -21,6 +21,7 @@
 #include "arches/chronology.h"
 #include "arches/configuration.h"
 #include "arches/contact_law.h"
+#include "arches/pile_memory.h"
 
 namespace arches {
 
@@ -38,6 +39,13 @@ struct PileDef {
     /// Maximum steps-per-contact below which dt is rejected: a contact must last at
     /// least this many steps for the integration to resolve it [-].
     double min_steps_per_contact = 10.0;
+    /// Every this many steps the engine re-sorts the grains in memory by position
+    /// (rows of one diameter, bottom to top, then left to right), so that
+    /// neighbours sit close in memory; 0 never re-sorts [steps]. Grain indices seen
+    /// through the API never change. It changes the order in which contact forces
+    /// are summed (so the last bits of a trajectory), not the model
+    /// (docs/performance.md: 2.7x faster per particle at N = 8192).
+    int64_t reorder_interval = 10000;
 };
 
 /// Throws InvalidParameter naming the first bad field of `def`.
@@ -81,6 +89,9 @@ struct PileState {
     struct AnchorBox { float lo_x, lo_z, hi_x, hi_z; };
     std::vector<AnchorBox> anchors;                    ///< tight AABB at the last broadphase insertion
     std::vector<ContactState> contacts;                ///< touching contacts with history
+    /// Internal storage order (PileDef::reorder_interval): slot k holds grain
+    /// storage_order[k]. Empty means the identity (states saved before it existed).
+    std::vector<int32_t> storage_order;
 };
 
 class Pile {
@@ -137,6 +148,8 @@ public:
     int32_t candidate_pair_count() const;
     /// Broadphase re-insertions since creation (diagnostics).
     int64_t broadphase_moves() const;
+    /// Allocated bytes of the pile's containers, by group (include/arches/pile_memory.h).
+    PileMemory memory_usage() const;
 
 private:
     struct Impl;
