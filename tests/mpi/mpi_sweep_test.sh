@@ -11,11 +11,12 @@ rm -rf "$WORK"
 mkdir -p "$WORK"
 cd "$WORK"
 
-# Open MPI on a CI box or in a container, as root, without a network: shared
-# memory between the ranks only (btl self,vader) and no cross-memory attach
-# (ptrace is often forbidden in containers); more ranks than cores is fine.
+# Open MPI on a CI box or in a container, as root, without a network: ranks
+# started locally (plm isolated: no ssh), shared memory between them only (btl
+# self,vader), no cross-memory attach (ptrace is often forbidden in containers),
+# more ranks than cores allowed and no pinning (other tests run alongside).
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
-flags=(--oversubscribe --bind-to none --mca btl self,vader)
+flags=(--oversubscribe --bind-to none --mca plm isolated --mca btl self,vader)
 if [ "$(id -u)" -eq 0 ]; then flags+=(--allow-run-as-root); fi
 mpi_run() { "$MPIEXEC" "${flags[@]}" -n 2 "$MPI_APP" run "$@"; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -108,6 +109,23 @@ fi
 grep -q "arches_mpi: error: rank [01]: point [012] (Gamma = [358]): .*tap 0, step" <<<"$out" || fail "no point error: $out"
 grep -q "the sweep failed on [12] of 2 ranks" <<<"$out" || fail "no summary of the failure: $out"
 [ ! -e soft ] || fail "soft/ merged although points failed"
+
+# 8. An interruption (Ctrl-C to mpirun once a rank has written its first
+# checkpoint) and `--resume`: the sweep continues from the checkpoints and the
+# merged directory is again byte for byte the single-process run's.
+longer=(--set protocol.taps_record=4 --set output.checkpoint_interval=0.1)
+"$CLI" run tiny.json --out whole4 --jobs 1 --quiet "${longer[@]}"
+"$MPIEXEC" "${flags[@]}" -n 2 "$MPI_APP" run tiny.json --out cut --quiet "${longer[@]}" &
+mpirun_pid=$!
+for _ in $(seq 400); do
+  compgen -G "cut.ranks/rank_*/point_*/checkpoint.bin" > /dev/null && break
+  sleep 0.025
+done
+kill -INT "$mpirun_pid"
+wait "$mpirun_pid" && fail "the interrupted run exited 0"
+[ ! -e cut ] || fail "the run finished before it was interrupted; the resume check would be vacuous"
+mpi_run tiny.json --out cut --resume --quiet "${longer[@]}" || fail "--resume after the interruption exited with $?"
+same_tree whole4 cut || { diff -rq -x summary.json -x checkpoint.bin whole4 cut >&2; fail "resumed != whole"; }
 
 cd / && rm -rf "$WORK"
 echo "mpi_sweep_test: all checks passed"
