@@ -86,6 +86,8 @@ def run(args):
     cmd = [args.arches, "run", args.scenario, "--out", run_dir, "--jobs", "1", "--quiet"]
     for s in args.set or []:
         cmd += ["--set", s]
+    if args.no_analysis:
+        cmd.append("--no-analysis")
     with open(os.path.join(args.out, "command.txt"), "w") as f:
         f.write(f"nice -n {args.nice} " + " ".join(cmd) + "\n")
     stderr = open(os.path.join(args.out, "arches.stderr"), "w")
@@ -94,6 +96,7 @@ def run(args):
     samples_path = os.path.join(args.out, "samples.csv")
     rusage = None
     status = None
+    stopped = False
     with open(samples_path, "w", newline="") as out:
         w = csv.writer(out)
         w.writerow(["wall_s", "taps_done", "rss_kB", "hwm_kB", "cpu_s", "load1"])
@@ -101,6 +104,9 @@ def run(args):
             pid, status, rusage = os.wait4(proc.pid, os.WNOHANG)
             if pid == proc.pid:
                 break
+            if args.max_wall and time.monotonic() - t0 > args.max_wall and not stopped:
+                proc.terminate()  # a partial run: cost.json is then computed from the samples
+                stopped = True
             rss, hwm = read_status_kB(proc.pid)
             cpu = read_cpu_seconds(proc.pid)
             if rss is not None:
@@ -155,8 +161,8 @@ def summarize(out_dir):
     # CPU and wall time: the last sample (or the process's rusage at exit) covers deposition + taps done
     # + output; the share of the taps is their share of the integration steps (the deposition is 2.5e5
     # steps at N = 512, ~1.5 taps' worth, and is not a tap).
-    if end is not None:
-        cpu_s, wall_s, complete = end["cpu_s"], end["wall_s"], end["exit_code"] == 0
+    if end is not None and end["exit_code"] == 0:
+        cpu_s, wall_s, complete = end["cpu_s"], end["wall_s"], True
     else:
         # partial run (still running or killed): count up to the first sample that saw the last tap count,
         # so at most one sampling period of the next tap is in the times
@@ -214,7 +220,10 @@ def main():
     p.add_argument("--out", help="new directory for the samples and the run (e.g. /work/perfruns/mem-n512)")
     p.add_argument("--interval", type=float, default=5.0, help="sampling period [s]")
     p.add_argument("--nice", type=int, default=5)
+    p.add_argument("--max-wall", type=float, default=0.0,
+                   help="stop the run (SIGTERM) after this many wall seconds; 0 = no limit")
     p.add_argument("--set", action="append", help="passed to arches run --set (repeatable)")
+    p.add_argument("--no-analysis", action="store_true", help="pass --no-analysis (engine and outputs only)")
     p.add_argument("--summarize", metavar="OUT", help="only recompute OUT/cost.json from OUT's files")
     args = p.parse_args()
     if args.summarize:
