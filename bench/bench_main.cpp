@@ -91,6 +91,7 @@ struct Options {
     double tap_relax = 2.0;
     bool tap = true;
     uint64_t seed = 1;
+    int64_t reorder_interval = arches::PileDef{}.reorder_interval;
     std::string lammps_inputs = std::string(ARCHES_SOURCE_DIR) + "/bench/lammps";
     std::string work_dir = default_work_dir();
 };
@@ -120,6 +121,7 @@ int run(const Options& o, const std::string& command_line) {
                          {"load_average_at_start", load_average()}};
     report["steps"] = o.steps;
     report["repeats"] = o.repeats;
+    report["reorder_interval"] = o.reorder_interval;
     report["lammps"] = lammps ? nlohmann::json(lammps->executable) : nlohmann::json(nullptr);
     report["sizes"] = nlohmann::json::array();
 
@@ -136,6 +138,7 @@ int run(const Options& o, const std::string& command_line) {
         sys.grain_count = n;
         sys.box_width = L;
         sys.seed = o.seed;
+        sys.reorder_interval = o.reorder_interval;
         const SettledPile pile = build_settled_pile(sys);
         std::printf("  ours: %s after t = %.2f (%lld steps, %.1f s wall); contacts %d (walls %d), rattlers %d\n",
                     pile.at_rest ? "settled" : "NOT settled (max time hit)", pile.settle_time,
@@ -242,6 +245,10 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_flag("!--no-tap", o.tap, "skip the tap timing");
     app.add_option("--seed", o.seed, "deposition seed of our pile")->capture_default_str();
+    app.add_option("--reorder-interval", o.reorder_interval,
+                   "PileDef::reorder_interval of our pile [steps]; 0 keeps the deposition's order (A/B)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--lammps-inputs", o.lammps_inputs, "directory with gen_data.py, model.in, deposit.in, static.in")
         ->capture_default_str();
     app.add_option("--work-dir", o.work_dir, "scratch directory (LAMMPS logs, cached restarts)")->capture_default_str();

@@ -38,6 +38,7 @@ Timing timed_steps(Pile& pile, int64_t steps) {
 SettledPile build_settled_pile(const SystemDef& system) {
     SettledPile out;
     out.def.box_width = system.box_width;
+    out.def.reorder_interval = system.reorder_interval;
     Pile pile(out.def);
     DepositionDef dep;
     dep.grain_count = system.grain_count;

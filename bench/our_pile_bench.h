@@ -12,6 +12,7 @@ struct SystemDef {
     int32_t grain_count = 512;   ///< N [-]
     double box_width = 12.39;    ///< L [d]
     uint64_t seed = 1;           ///< deposition seed
+    int64_t reorder_interval = PileDef{}.reorder_interval;  ///< PileDef::reorder_interval [steps]; 0 for the A/B
 };
 
 /// The paper's width for N: L = 12.39 d at N = 512, growing as sqrt(N) so the column height stays the same.

@@ -18,7 +18,8 @@
 
 namespace arches {
 
-constexpr uint32_t kCheckpointVersion = 1;
+// 2: PileState::storage_order appended (the engine re-sorts grains in memory).
+constexpr uint32_t kCheckpointVersion = 2;
 
 struct PointCheckpoint {
     std::string scenario_hash;

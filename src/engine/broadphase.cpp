@@ -50,6 +50,13 @@ void Broadphase::move(int32_t i, const FloatBox& anchor) {
     ++moves_;
 }
 
+void Broadphase::clear() {
+    for (const int32_t id : proxy_) tree_.DestroyProxy(id);
+    proxy_.clear();
+    anchor_.clear();
+    fat_.clear();
+}
+
 void Broadphase::AddPair(void* user_a, void* user_b) {
     int32_t a = grain_of(user_a), b = grain_of(user_b);
     if (a == b) return;

@@ -42,6 +42,8 @@ public:
     void add(const FloatBox& anchor);
     /// Re-inserts grain i with a new anchor (tight box).
     void move(int32_t i, const FloatBox& anchor);
+    /// Removes every proxy (the next add() is index 0 again); the move count stays.
+    void clear();
     /// Collects the new pairs of every proxy added or moved since the last call,
     /// sorted by (i, j) without duplicates, into `out`.
     void new_pairs(std::vector<uint64_t>& out);

@@ -57,6 +57,8 @@ int32_t Pile::add_grain(const GrainInit& g) {
     s.wall_touching.push_back(0);
     s.broadphase.add(detail::tight_box(g.x, g.z, R));
     s.stay.emplace_back();
+    s.id_of.push_back(s.n() - 1);
+    s.slot_of.push_back(s.n() - 1);
     s.refresh_stay(s.n() - 1);
     s.broadphase_dirty = true;
     return s.n() - 1;
@@ -87,22 +89,25 @@ double Pile::time() const { return impl_->time(); }
 
 GrainState Pile::grain(int32_t i) const {
     const Impl& s = *impl_;
-    const Impl::GrainDyn& d = s.g[i];
-    return {d.x, d.z, s.th[i], d.vx, d.vz, d.om};
+    const int32_t k = s.slot_of[i];
+    const Impl::GrainDyn& d = s.g[k];
+    return {d.x, d.z, s.th[k], d.vx, d.vz, d.om};
 }
 
 void Pile::net_force(int32_t i, double& fx, double& fz, double& torque) const {
-    fx = impl_->g[i].fx;
-    fz = impl_->g[i].fz;
-    torque = impl_->g[i].tq;
+    const Impl::GrainDyn& d = impl_->g[impl_->slot_of[i]];
+    fx = d.fx;
+    fz = d.fz;
+    torque = d.tq;
 }
 
 int32_t Pile::contact_count(int32_t i) const {
     const Impl& s = *impl_;
+    const int32_t slot = s.slot_of[i];
     int32_t c = 0;
     for (const Pair& p : s.pairs)
-        if (p.touching && (p.i == i || p.j == i)) ++c;
-    for (int k = 0; k < kWallsPerGrain; ++k) c += (s.wall_touching[i] >> k) & 1u;
+        if (p.touching && (p.i == slot || p.j == slot)) ++c;
+    for (int k = 0; k < kWallsPerGrain; ++k) c += (s.wall_touching[slot] >> k) & 1u;
     return c;
 }
 

@@ -89,6 +89,10 @@ struct Pile::Impl {
     std::vector<Pair> scratch_pairs;
     std::vector<PairFormation> formation;    // parallel to pairs
     std::vector<PairFormation> scratch_formation;
+    // Grains are stored in slots; every per-grain vector above and the pair list
+    // are indexed by slot, the API by grain index (see reorder()).
+    std::vector<int32_t> id_of;    // slot -> grain index
+    std::vector<int32_t> slot_of;  // grain index -> slot
     bool broadphase_dirty = false;
     ContactObserver* observer = nullptr;
 
@@ -103,24 +107,126 @@ struct Pile::Impl {
 
     int32_t n() const { return static_cast<int32_t>(g.size()); }
 
-    // One field of every grain, as the public state and the hash see it.
+    // One field of every grain in grain-index order, as the public state and the hash see it.
     std::vector<double> column(double GrainDyn::*field) const {
         std::vector<double> out;
         out.reserve(g.size());
-        for (const GrainDyn& d : g) out.push_back(d.*field);
+        for (const int32_t k : slot_of) out.push_back(g[k].*field);
+        return out;
+    }
+    std::vector<double> theta_column() const {
+        std::vector<double> out;
+        out.reserve(th.size());
+        for (const int32_t k : slot_of) out.push_back(th[k]);
         return out;
     }
     double time() const { return static_cast<double>(step) * dt; }
 
-    void notify(ContactEvent::Kind kind, uint64_t order, int32_t i, int32_t j) {
-        if (observer) observer->on_contact_event({kind, step, order, i, j});
+    // Slots i, j (j may be a wall id) as grain indices, the lower one first.
+    void public_pair(int32_t& i, int32_t& j) const {
+        i = id_of[i];
+        if (j >= 0) {
+            j = id_of[j];
+            if (j < i) std::swap(i, j);
+        }
     }
 
-    [[noreturn]] void fault(const std::string& what, int32_t i) const {
+    void notify(ContactEvent::Kind kind, uint64_t order, int32_t i, int32_t j) {
+        if (!observer) return;
+        public_pair(i, j);
+        observer->on_contact_event({kind, step, order, i, j});
+    }
+
+    // `slot` is a storage slot; the message names the grain index.
+    [[noreturn]] void fault(const std::string& what, int32_t slot) const {
         std::ostringstream os;
-        os << "simulation blew up at step " << step << " (t = " << time() << "): " << what << " at grain " << i;
-        if (i >= 0 && i < n()) os << " (x = " << g[i].x << ", z = " << g[i].z << ")";
+        os << "simulation blew up at step " << step << " (t = " << time() << "): " << what;
+        if (slot >= 0 && slot < n())
+            os << " at grain " << id_of[slot] << " (x = " << g[slot].x << ", z = " << g[slot].z << ")";
         throw SimulationFault(os.str());
+    }
+
+    // Spatial re-sort (PileDef::reorder_interval). A pile deposited at random has
+    // its neighbours at random indices, so at N = 8192 nearly every pair reads a
+    // cold cache line. Sorting the slots by (row, column) of one-diameter cells
+    // puts a grain's neighbours within a few rows' worth of slots. The new order
+    // depends only on positions and grain indices, never on the previous order.
+    // Nothing but storage moves: the broadphase is rebuilt from the same anchors,
+    // so it has the same fat boxes and hence the same candidate pairs, and each
+    // pair keeps its history (the law is symmetric in i and j, see
+    // contact_state()). What changes is the order of the force sums.
+    void reorder() {
+        const int32_t N = n();
+        struct Key {
+            int64_t row, col;
+            int32_t id, slot;
+        };
+        std::vector<Key> keys(static_cast<size_t>(N));
+        for (int32_t k = 0; k < N; ++k)
+            keys[k] = {static_cast<int64_t>(std::floor(g[k].z / diameter)),
+                       static_cast<int64_t>(std::floor(g[k].x / diameter)), id_of[k], k};
+        std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+            if (a.row != b.row) return a.row < b.row;
+            if (a.col != b.col) return a.col < b.col;
+            return a.id < b.id;
+        });
+        bool same = true;
+        for (int32_t k = 0; k < N && same; ++k) same = keys[k].slot == k;
+        if (same) return;
+        std::vector<int32_t> from(static_cast<size_t>(N));  // new slot -> old slot
+        for (int32_t k = 0; k < N; ++k) from[k] = keys[k].slot;
+        permute_slots(from);
+    }
+
+    // Moves the grain in old slot from[k] to slot k, everything with it.
+    void permute_slots(const std::vector<int32_t>& from) {
+        const int32_t N = n();
+        std::vector<int32_t> to(static_cast<size_t>(N));  // old slot -> new slot
+        for (int32_t k = 0; k < N; ++k) to[from[k]] = k;
+        auto gather = [&](auto& v, size_t stride) {
+            std::remove_reference_t<decltype(v)> out(v.size());
+            for (int32_t k = 0; k < N; ++k)
+                std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(from[k] * stride), stride,
+                            out.begin() + static_cast<std::ptrdiff_t>(k * stride));
+            v.swap(out);
+        };
+        gather(g, 1);
+        gather(th, 1);
+        gather(walls, kWallsPerGrain);
+        gather(wall_touching, 1);
+        gather(stay, 1);
+        gather(id_of, 1);
+        for (int32_t k = 0; k < N; ++k) slot_of[id_of[k]] = k;
+
+        std::vector<detail::FloatBox> anchors(static_cast<size_t>(N));
+        for (int32_t k = 0; k < N; ++k) anchors[k] = broadphase.anchor(from[k]);
+        broadphase.clear();
+        for (const detail::FloatBox& a : anchors) broadphase.add(a);
+
+        // Touching pairs carry their history; update_pairs() adds the rest of the
+        // candidates (every pair is new to the rebuilt tree).
+        struct Moved {
+            uint64_t key;
+            Pair pair;
+            PairFormation formation;
+        };
+        std::vector<Moved> moved;
+        for (size_t k = 0; k < pairs.size(); ++k) {
+            if (!pairs[k].touching) continue;
+            Pair p = pairs[k];
+            p.i = to[p.i];
+            p.j = to[p.j];
+            if (p.j < p.i) std::swap(p.i, p.j);
+            moved.push_back({detail::pair_key(p.i, p.j), p, formation[k]});
+        }
+        std::sort(moved.begin(), moved.end(), [](const Moved& a, const Moved& b) { return a.key < b.key; });
+        pairs.clear();
+        formation.clear();
+        for (const Moved& m : moved) {
+            pairs.push_back(m.pair);
+            formation.push_back(m.formation);
+        }
+        update_pairs();
     }
 
     // Merge newly reported pairs into the sorted candidate list and drop pairs
@@ -353,6 +459,9 @@ struct Pile::Impl {
     // finish_kick(), so between calls the velocities are full-step values.
     template <bool kPendingKick>
     void advance() {
+        // At the start of the step, so the re-sort is a function of the step
+        // number alone: how the caller splits step() calls does not matter.
+        if (def.reorder_interval > 0 && step % def.reorder_interval == 0) reorder();
         const int32_t N = n();
         const double h = 0.5 * dt, full = dt;
         const double im = inv_mass, ii = inv_inertia;
@@ -403,11 +512,17 @@ struct Pile::Impl {
         }
     }
 
+    // Slots i, j (or a wall id). The contact is reported from the grain with the
+    // lower index, as in an engine that never re-sorts: the pair loop computes it
+    // from the lower slot, but every force it gives is exactly symmetric (swapping
+    // i and j negates dx, dz, the relative velocity and n exactly, so F_n, F_t, zeta
+    // and the torque are the same bits).
     ContactState contact_state(int32_t i, int32_t j, double zeta, double fn, double ft, bool sliding,
                                int64_t formed_step, uint64_t formed_order) const {
+        if (j >= 0 && id_of[j] < id_of[i]) std::swap(i, j);
         ContactState c{};
-        c.i = i;
-        c.j = j;
+        c.i = id_of[i];
+        c.j = j >= 0 ? id_of[j] : j;
         double nx, nz, overlap;
         if (j >= 0) {
             const double dx = g[j].x - g[i].x, dz = g[j].z - g[i].z;

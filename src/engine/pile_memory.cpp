@@ -68,6 +68,8 @@ void list_containers(const Impl& s, MemorySink& sink) {
     sink.vector("Impl::th", G::Grain, s.th);
     sink.vector("Impl::wall_touching", G::Grain, s.wall_touching);
     sink.vector("Impl::stay (StayBox)", G::Grain, s.stay);
+    sink.vector("Impl::id_of (slot -> grain)", G::Grain, s.id_of);
+    sink.vector("Impl::slot_of (grain -> slot)", G::Grain, s.slot_of);
     sink.vector("Impl::walls (WallSlot)", G::WallSlots, s.walls);
     sink.vector("Impl::pairs (Pair)", G::PairList, s.pairs);
     sink.vector("Impl::formation (PairFormation)", G::Formation, s.formation);

@@ -58,7 +58,7 @@ PileStats Pile::stats() const {
     });
     const double m = s.def.grain_mass, I = m * s.diameter * s.diameter / 8.0;
     for (int32_t i = 0; i < N; ++i) {
-        const Impl::GrainDyn& d = s.g[i];
+        const Impl::GrainDyn& d = s.g[s.slot_of[i]];
         const double v2 = d.vx * d.vx + d.vz * d.vz;
         const double ke = 0.5 * m * v2 + 0.5 * I * d.om * d.om;
         st.kinetic_energy += ke;
@@ -84,20 +84,32 @@ uint64_t Pile::state_hash() const {
     using G = Impl::GrainDyn;
     h.add(s.column(&G::x));
     h.add(s.column(&G::z));
-    h.add(s.th);
+    h.add(s.theta_column());
     h.add(s.column(&G::vx));
     h.add(s.column(&G::vz));
     h.add(s.column(&G::om));
     h.add(s.column(&G::fx));
     h.add(s.column(&G::fz));
     h.add(s.column(&G::tq));
-    s.for_each_contact([&](const ContactState& c) {
+    // Contacts in a fixed order whatever the storage order: grain pairs by (i, j),
+    // then each grain's floor, left and right walls. The storage order itself is
+    // not hashed: it is a function of the trajectory, and it only decides the
+    // order of future force sums, which a later hash of the same run sees.
+    std::vector<ContactState> contacts;
+    s.for_each_contact([&](const ContactState& c) { contacts.push_back(c); });
+    std::sort(contacts.begin(), contacts.end(), [](const ContactState& a, const ContactState& b) {
+        const bool wa = a.j < 0, wb = b.j < 0;
+        if (wa != wb) return wb;
+        if (a.i != b.i) return a.i < b.i;
+        return wa ? a.j > b.j : a.j < b.j;
+    });
+    for (const ContactState& c : contacts) {
         h.add(static_cast<int64_t>(c.i));
         h.add(static_cast<int64_t>(c.j));
         h.add(c.zeta);
         h.add(c.formed_step);
         h.add(c.formed_order);
-    });
+    }
     return h.value();
 }
 
@@ -113,7 +125,7 @@ PileState Pile::save_state() const {
     using G = Impl::GrainDyn;
     st.x = s.column(&G::x);
     st.z = s.column(&G::z);
-    st.theta = s.th;
+    st.theta = s.theta_column();
     st.vx = s.column(&G::vx);
     st.vz = s.column(&G::vz);
     st.omega = s.column(&G::om);
@@ -122,10 +134,11 @@ PileState Pile::save_state() const {
     st.torque = s.column(&G::tq);
     st.anchors.reserve(s.n());
     for (int32_t i = 0; i < s.n(); ++i) {
-        const detail::FloatBox& a = s.broadphase.anchor(i);
+        const detail::FloatBox& a = s.broadphase.anchor(s.slot_of[i]);
         st.anchors.push_back({a.lo_x, a.lo_z, a.hi_x, a.hi_z});
     }
     s.for_each_contact([&](const ContactState& c) { st.contacts.push_back(c); });
+    st.storage_order = s.id_of;
     return st;
 }
 
@@ -145,6 +158,22 @@ void Pile::restore_state(const PileState& st) {
     check(st.fz.size(), "fz");
     check(st.torque.size(), "torque");
     check(st.anchors.size(), "anchors");
+    // Slot k holds grain id_of[k]; check that the order is a permutation.
+    std::vector<int32_t> id_of(N);
+    if (st.storage_order.empty()) {
+        for (size_t k = 0; k < N; ++k) id_of[k] = static_cast<int32_t>(k);
+    } else {
+        check(st.storage_order.size(), "storage_order");
+        std::vector<uint8_t> seen(N, 0);
+        for (size_t k = 0; k < N; ++k) {
+            const int32_t id = st.storage_order[k];
+            if (id < 0 || static_cast<size_t>(id) >= N || seen[id])
+                throw InvalidParameter("pile state storage_order[" + std::to_string(k) + "]", std::to_string(id),
+                                       "a permutation of the grain indices 0.." + std::to_string(N - 1));
+            seen[id] = 1;
+            id_of[k] = id;
+        }
+    }
 
     auto fresh = std::make_unique<Impl>(impl_->def);
     Impl& s = *fresh;
@@ -155,28 +184,39 @@ void Pile::restore_state(const PileState& st) {
     s.deaths = st.deaths_total;
     s.pulse = st.pulse;
     s.box = s.pulse.at(s.time());
+    s.id_of = id_of;
+    s.slot_of.resize(N);
+    for (size_t k = 0; k < N; ++k) s.slot_of[id_of[k]] = static_cast<int32_t>(k);
     s.g.resize(N);
-    for (size_t i = 0; i < N; ++i)
-        s.g[i] = {st.x[i], st.z[i], st.vx[i], st.vz[i], st.omega[i], st.fx[i], st.fz[i], st.torque[i]};
-    s.th = st.theta;
+    s.th.resize(N);
+    for (size_t k = 0; k < N; ++k) {
+        const size_t i = static_cast<size_t>(id_of[k]);
+        s.g[k] = {st.x[i], st.z[i], st.vx[i], st.vz[i], st.omega[i], st.fx[i], st.fz[i], st.torque[i]};
+        s.th[k] = st.theta[i];
+    }
     s.walls.assign(N * kWallsPerGrain, WallSlot{});
     s.wall_touching.assign(N, 0);
     s.stay.resize(N);
-    for (const auto& a : st.anchors) s.broadphase.add({a.lo_x, a.lo_z, a.hi_x, a.hi_z});
-    for (int32_t i = 0; i < static_cast<int32_t>(N); ++i) s.refresh_stay(i);
+    for (size_t k = 0; k < N; ++k) {
+        const auto& a = st.anchors[static_cast<size_t>(id_of[k])];
+        s.broadphase.add({a.lo_x, a.lo_z, a.hi_x, a.hi_z});
+    }
+    for (int32_t k = 0; k < static_cast<int32_t>(N); ++k) s.refresh_stay(k);
     s.update_pairs();  // every fat-overlapping pair, canonical order
     for (const ContactState& c : st.contacts) {
         if (c.i < 0 || static_cast<size_t>(c.i) >= N || c.j >= static_cast<int32_t>(N) || c.j < kRightWall)
             throw InvalidParameter("pile state contact", std::to_string(c.i) + "-" + std::to_string(c.j),
                                    "grain indices below " + std::to_string(N) + " or a wall id");
+        const int32_t a = s.slot_of[c.i];
         if (c.j < 0) {
-            WallSlot& w = s.walls[static_cast<size_t>(c.i) * kWallsPerGrain + wall_slot_of(c.j)];
+            WallSlot& w = s.walls[static_cast<size_t>(a) * kWallsPerGrain + wall_slot_of(c.j)];
             w = {c.zeta, c.normal_force, c.tangential_force, c.formed_step, c.formed_order,
                  static_cast<uint8_t>(c.sliding)};
-            s.wall_touching[c.i] |= static_cast<uint8_t>(1u << wall_slot_of(c.j));
+            s.wall_touching[a] |= static_cast<uint8_t>(1u << wall_slot_of(c.j));
             continue;
         }
-        const uint64_t key = detail::pair_key(c.i, c.j);
+        const int32_t b = s.slot_of[c.j];
+        const uint64_t key = detail::pair_key(std::min(a, b), std::max(a, b));
         auto it = std::lower_bound(s.pairs.begin(), s.pairs.end(), key, [](const Pair& p, uint64_t k) {
             return detail::pair_key(p.i, p.j) < k;
         });

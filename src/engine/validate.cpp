@@ -30,6 +30,9 @@ void validate(const PileDef& def) {
                                "a finite width >= the grain diameter " + format_value(def.grain_diameter));
     if (!std::isfinite(def.gravity_x)) throw InvalidParameter("gravity_x", format_value(def.gravity_x), "a finite number");
     if (!std::isfinite(def.gravity_z)) throw InvalidParameter("gravity_z", format_value(def.gravity_z), "a finite number");
+    if (def.reorder_interval < 0)
+        throw InvalidParameter("reorder_interval", std::to_string(def.reorder_interval),
+                               "a number of steps >= 0 (0: never re-sort the grains in memory)");
     validate(def.contact_law);
     const ContactLawDef& law = def.contact_law;
     // The stiffer of the two contacts (grain-grain, m_eff = m/2) must span enough steps.

@@ -63,6 +63,7 @@ void write_checkpoint(const std::string& path, const PointCheckpoint& ck) {
     for (const auto* v : {&p.x, &p.z, &p.theta, &p.vx, &p.vz, &p.omega, &p.fx, &p.fz, &p.torque}) w.put_vector(*v);
     w.put_vector(p.anchors);
     w.put_vector(p.contacts);
+    w.put_vector(p.storage_order);
     const std::string& payload = w.bytes();
     std::string file(kMagic, sizeof kMagic);
     detail::ByteWriter head;
@@ -120,6 +121,7 @@ PointCheckpoint read_checkpoint(const std::string& path) {
     for (auto* v : {&p.x, &p.z, &p.theta, &p.vx, &p.vz, &p.omega, &p.fx, &p.fz, &p.torque}) *v = r.get_vector<double>();
     p.anchors = r.get_vector<PileState::AnchorBox>();
     p.contacts = r.get_vector<ContactState>();
+    p.storage_order = r.get_vector<int32_t>();
     if (!r.at_end()) throw std::runtime_error(path + ": checkpoint has trailing bytes");
     return ck;
 }
