@@ -127,7 +127,7 @@ int run(const Options& o, const std::string& command_line) {
 
     struct Row {
         int32_t n;
-        double ours, lmp, ratio, ratio_lo, ratio_hi, tap;
+        double ours, lmp, ratio, ratio_lo, ratio_hi, tap, tap_lmp, tap_ratio;
     };
     std::vector<Row> rows;
 
@@ -139,9 +139,11 @@ int run(const Options& o, const std::string& command_line) {
         sys.box_width = L;
         sys.seed = o.seed;
         sys.reorder_interval = o.reorder_interval;
-        const SettledPile pile = build_settled_pile(sys);
-        std::printf("  ours: %s after t = %.2f (%lld steps, %.1f s wall); contacts %d (walls %d), rattlers %d\n",
-                    pile.at_rest ? "settled" : "NOT settled (max time hit)", pile.settle_time,
+        bool cached = false;
+        const SettledPile pile = settled_pile_cached(sys, o.work_dir + "/ours", cached);
+        std::printf("  ours: %s%s after t = %.2f (%lld steps, %.1f s wall); contacts %d (walls %d), rattlers %d\n",
+                    cached ? "cached pile, " : "", pile.at_rest ? "settled" : "NOT settled (max time hit)",
+                    pile.settle_time,
                     static_cast<long long>(pile.settle_steps), pile.settle_wall_seconds, pile.stats.contacts,
                     pile.stats.wall_contacts, pile.stats.rattlers);
         if (lammps) {
@@ -167,24 +169,40 @@ int run(const Options& o, const std::string& command_line) {
             std::fflush(stdout);
         }
 
-        double tap_rate = 0.0;
+        double tap_rate = 0.0, tap_lmp = 0.0, tap_ratio = 0.0;
         nlohmann::json tap_json = nullptr;
         if (o.tap) {
-            std::vector<double> taps;
+            std::vector<double> taps, lmp_taps, tap_ratios;
             int64_t tap_steps = 0;
+            const int64_t relax_steps = static_cast<int64_t>(std::llround(o.tap_relax / arches::PileDef{}.time_step));
             for (int r = 0; r < o.repeats; ++r) {
                 const Timing t = time_tap(pile, o.tap_gamma, o.tap_relax);
                 taps.push_back(t.particle_steps_per_second);
                 tap_steps = t.steps;
+                std::printf("  tap %d: ours %.3e particle-steps/s (%.3f s)", r, t.particle_steps_per_second,
+                            t.wall_seconds);
+                if (lammps) {
+                    const LammpsLoop l = time_lammps_tap(*lammps, n, L, o.tap_gamma, relax_steps, r);
+                    lmp_taps.push_back(l.particle_steps_per_second);
+                    tap_ratios.push_back(t.particle_steps_per_second / l.particle_steps_per_second);
+                    std::printf(", LAMMPS %.3e (%.3f s, %lld steps), ratio %.2f", l.particle_steps_per_second,
+                                l.loop_seconds, static_cast<long long>(l.steps), tap_ratios.back());
+                }
+                std::printf("\n");
+                std::fflush(stdout);
             }
             tap_rate = median(taps);
+            tap_lmp = lmp_taps.empty() ? 0.0 : median(lmp_taps);
+            tap_ratio = tap_ratios.empty() ? 0.0 : median(tap_ratios);
             std::printf("  tap (Gamma = %g pulse + %g time units of relaxation, %lld steps): ours %.3e particle-steps/s\n",
                         o.tap_gamma, o.tap_relax, static_cast<long long>(tap_steps), tap_rate);
             tap_json = {{"gamma", o.tap_gamma}, {"relax_time", o.tap_relax}, {"steps", tap_steps},
-                        {"ours_particle_steps_per_second", taps}, {"ours_median", tap_rate}};
+                        {"ours_particle_steps_per_second", taps}, {"ours_median", tap_rate},
+                        {"lammps_particle_steps_per_second", lmp_taps}, {"ratios", tap_ratios},
+                        {"ratio_median", tap_ratio}};
         }
 
-        Row row{n, median(ours), median(lmp), median(ratios), 0.0, 0.0, tap_rate};
+        Row row{n, median(ours), median(lmp), median(ratios), 0.0, 0.0, tap_rate, tap_lmp, tap_ratio};
         if (!ratios.empty()) {
             row.ratio_lo = *std::min_element(ratios.begin(), ratios.end());
             row.ratio_hi = *std::max_element(ratios.begin(), ratios.end());
@@ -207,13 +225,22 @@ int run(const Options& o, const std::string& command_line) {
     std::printf("\nSettled pile, %lld steps x %d repeats, particle-steps/s (median); ratio = median of the "
                 "per-repeat ours/LAMMPS ratios (interleaved runs)\n",
                 static_cast<long long>(o.steps), o.repeats);
-    std::printf("| N | ours | LAMMPS serial | ours / LAMMPS (min-max) | ours during tap |\n|---|---|---|---|---|\n");
-    for (const Row& r : rows) {
-        if (lammps)
-            std::printf("| %d | %.3e | %.3e | %.2f (%.2f-%.2f) | %.3e |\n", r.n, r.ours, r.lmp, r.ratio, r.ratio_lo,
-                        r.ratio_hi, r.tap);
+    std::printf("| N | ours | LAMMPS serial | ours / LAMMPS (min-max) | ours during a tap | LAMMPS during a tap | "
+                "ours / LAMMPS during a tap |\n|---|---|---|---|---|---|---|\n");
+    auto rate = [](double v) {
+        char buf[32];
+        if (v > 0.0)
+            std::snprintf(buf, sizeof buf, "%.3e", v);
         else
-            std::printf("| %d | %.3e | not run | - | %.3e |\n", r.n, r.ours, r.tap);
+            std::snprintf(buf, sizeof buf, "not run");
+        return std::string(buf);
+    };
+    for (const Row& r : rows) {
+        char ratio[64] = "-", tap_ratio[32] = "-";
+        if (r.lmp > 0.0) std::snprintf(ratio, sizeof ratio, "%.2f (%.2f-%.2f)", r.ratio, r.ratio_lo, r.ratio_hi);
+        if (r.tap_ratio > 0.0) std::snprintf(tap_ratio, sizeof tap_ratio, "%.2f", r.tap_ratio);
+        std::printf("| %d | %s | %s | %s | %s | %s | %s |\n", r.n, rate(r.ours).c_str(), rate(r.lmp).c_str(), ratio,
+                    rate(r.tap).c_str(), rate(r.tap_lmp).c_str(), tap_ratio);
     }
 
     if (!o.json_file.empty()) {

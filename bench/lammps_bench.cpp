@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kInputFiles = {"gen_data.py", "model.in", "deposit.in", "static.in"};
+const std::vector<std::string> kInputFiles = {"gen_data.py", "model.in", "deposit.in", "static.in", "tap.in"};
 
 std::string find_on_path(const std::string& name) {
     const char* path = std::getenv("PATH");
@@ -139,18 +139,34 @@ std::optional<LammpsLoop> parse_loop_time(const std::string& text) {
     return last;
 }
 
-LammpsLoop time_lammps_static(const LammpsSetup& s, int32_t n, double L, int64_t steps, int repeat_index) {
+namespace {
+// Runs `lmp -in <input> -var N .. -var L .. <vars> -log <log>` and checks its one "Loop time" line.
+LammpsLoop run_timed(const LammpsSetup& s, const std::string& input, int32_t n, double L, const std::string& vars,
+                     const std::string& log, int64_t expected_steps) {
     const std::string N = std::to_string(n);
-    const std::string log = "log.static_N" + N + "_r" + std::to_string(repeat_index);
-    const int rc = run_in(s.work_dir, shell_quote(s.executable) + " -in static.in -var N " + N + " -var L " +
-                                          width_text(L) + " -var nsteps " + std::to_string(steps) + " -log " + log +
-                                          " -screen none");
+    const int rc = run_in(s.work_dir, shell_quote(s.executable) + " -in " + input + " -var N " + N + " -var L " +
+                                          width_text(L) + " " + vars + " -log " + log + " -screen none");
     const fs::path log_path = fs::path(s.work_dir) / log;
     const auto loop = parse_loop_time(read_text(log_path));
-    if (rc != 0 || !loop || loop->steps != steps || loop->atoms != n)
-        throw std::runtime_error("LAMMPS static run failed or did not report `Loop time ... for " +
-                                 std::to_string(steps) + " steps with " + N + " atoms`; see " + log_path.string());
+    if (rc != 0 || !loop || (expected_steps > 0 && loop->steps != expected_steps) || loop->atoms != n)
+        throw std::runtime_error("LAMMPS " + input + " failed or did not report `Loop time ... for " +
+                                 (expected_steps > 0 ? std::to_string(expected_steps) : std::string("S")) +
+                                 " steps with " + N + " atoms`; see " + log_path.string());
     return *loop;
+}
+}  // namespace
+
+LammpsLoop time_lammps_static(const LammpsSetup& s, int32_t n, double L, int64_t steps, int repeat_index) {
+    return run_timed(s, "static.in", n, L, "-var nsteps " + std::to_string(steps),
+                     "log.static_N" + std::to_string(n) + "_r" + std::to_string(repeat_index), steps);
+}
+
+LammpsLoop time_lammps_tap(const LammpsSetup& s, int32_t n, double L, double gamma, int64_t relax_steps,
+                           int repeat_index) {
+    char vars[128];
+    std::snprintf(vars, sizeof vars, "-var Gamma %.17g -var nrelax %lld", gamma, static_cast<long long>(relax_steps));
+    return run_timed(s, "tap.in", n, L, vars, "log.tap_N" + std::to_string(n) + "_r" + std::to_string(repeat_index),
+                     0);
 }
 
 }  // namespace arches::bench

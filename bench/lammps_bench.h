@@ -2,7 +2,7 @@
 //
 // The inputs live in bench/lammps/ (copies of the peer scripts). They are copied into a work
 // directory inside the build tree; gen_data.py -> deposit.in makes a settled restart (cached
-// there, keyed by N, L and the inputs' content), static.in times S steps on it.
+// there, keyed by N, L and the inputs' content), static.in times S steps on it, tap.in one tap.
 #pragma once
 
 #include <cstdint>
@@ -42,5 +42,10 @@ std::optional<LammpsLoop> parse_loop_time(const std::string& log_text);
 /// Runs static.in for `steps` steps on the settled pile; throws std::runtime_error on failure.
 LammpsLoop time_lammps_static(const LammpsSetup& setup, int32_t grain_count, double box_width, int64_t steps,
                               int repeat_index);
+
+/// Runs tap.in: one Gamma tap of the whole box (half-sine pulse, nu = pi/2, region walls) and
+/// `relax_steps` steps of relaxation, from the settled pile; throws std::runtime_error on failure.
+LammpsLoop time_lammps_tap(const LammpsSetup& setup, int32_t grain_count, double box_width, double gamma,
+                           int64_t relax_steps, int repeat_index);
 
 }  // namespace arches::bench

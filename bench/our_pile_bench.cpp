@@ -2,8 +2,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "arches/scene.h"
+#include "io/pile_state_codec.h"
 
 // Under `valgrind --tool=callgrind --instr-atstart=no` only the timed static steps are instrumented
 // (the settling run would otherwise dominate the profile); outside valgrind these are no-ops.
@@ -52,6 +57,64 @@ SettledPile build_settled_pile(const SystemDef& system) {
     out.settle_steps = pile.step_count();
     out.stats = rest.stats;
     out.state = pile.save_state();
+    return out;
+}
+
+namespace {
+// What the cached pile must have been made with. A pile settled by an older engine is still a
+// settled pile of this system; only the file format and the inputs matter.
+std::string cache_stamp(const SystemDef& s) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "arches bench settled pile, format 1; N=%d L=%.17g seed=%llu reorder=%lld; "
+                  "run_until_rest defaults; PileDef defaults", s.grain_count, s.box_width,
+                  static_cast<unsigned long long>(s.seed), static_cast<long long>(s.reorder_interval));
+    return buf;
+}
+}  // namespace
+
+SettledPile settled_pile_cached(const SystemDef& system, const std::string& cache_dir, bool& from_cache) {
+    from_cache = false;
+    if (cache_dir.empty()) return build_settled_pile(system);
+    namespace fs = std::filesystem;
+    const fs::path file = fs::path(cache_dir) / ("ours_settled_N" + std::to_string(system.grain_count) + "_seed" +
+                                                 std::to_string(system.seed) + "_reorder" +
+                                                 std::to_string(system.reorder_interval) + ".bin");
+    const std::string stamp = cache_stamp(system);
+    if (fs::is_regular_file(file)) {
+        std::ifstream in(file, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        try {
+            detail::ByteReader r(bytes.data(), bytes.size(), file.string() + ": truncated");
+            if (r.get_string() == stamp) {
+                SettledPile out;
+                out.def.box_width = system.box_width;
+                out.def.reorder_interval = system.reorder_interval;
+                out.at_rest = r.get<uint8_t>() != 0;
+                out.settle_time = r.get<double>();
+                out.settle_wall_seconds = r.get<double>();
+                out.settle_steps = r.get<int64_t>();
+                out.stats = r.get<PileStats>();
+                out.state = detail::get_pile_state(r);
+                from_cache = true;
+                return out;
+            }
+        } catch (const std::exception&) {
+            // unreadable or another format: settle again and overwrite it
+        }
+    }
+    SettledPile out = build_settled_pile(system);
+    detail::ByteWriter w;
+    w.put_string(stamp);
+    w.put<uint8_t>(out.at_rest ? 1 : 0);
+    w.put(out.settle_time);
+    w.put(out.settle_wall_seconds);
+    w.put(out.settle_steps);
+    w.put(out.stats);
+    detail::put_pile_state(w, out.state);
+    fs::create_directories(cache_dir);
+    const fs::path tmp = file.string() + ".tmp";
+    std::ofstream(tmp, std::ios::binary) << w.bytes();
+    fs::rename(tmp, file);
     return out;
 }
 

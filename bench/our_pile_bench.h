@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "arches/pile.h"
 
@@ -30,6 +31,11 @@ struct SettledPile {
     PileStats stats;
 };
 SettledPile build_settled_pile(const SystemDef& system);
+
+/// The same, cached in `cache_dir` (settling N = 8192 takes minutes, 32768 far longer): a cached pile is
+/// used when its stamp (system, settle criterion, file format) matches, and written after settling
+/// otherwise. `from_cache` says which happened. An empty `cache_dir` disables the cache.
+SettledPile settled_pile_cached(const SystemDef& system, const std::string& cache_dir, bool& from_cache);
 
 /// One timed run.
 struct Timing {

@@ -2,6 +2,7 @@
 #include "arches/checkpoint.h"
 #include "engine/state_hash.h"
 #include "io/byte_codec.h"
+#include "io/pile_state_codec.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -53,17 +54,7 @@ void write_checkpoint(const std::string& path, const PointCheckpoint& ck) {
     w.put(ck.dump_bytes);
     w.put(ck.wall_seconds);
     w.put(ck.particle_steps);
-    const PileState& p = ck.pile;
-    w.put(p.step);
-    w.put(p.time);
-    w.put(p.next_order);
-    w.put(p.births_total);
-    w.put(p.deaths_total);
-    w.put(p.pulse);
-    for (const auto* v : {&p.x, &p.z, &p.theta, &p.vx, &p.vz, &p.omega, &p.fx, &p.fz, &p.torque}) w.put_vector(*v);
-    w.put_vector(p.anchors);
-    w.put_vector(p.contacts);
-    w.put_vector(p.storage_order);
+    detail::put_pile_state(w, ck.pile);
     const std::string& payload = w.bytes();
     std::string file(kMagic, sizeof kMagic);
     detail::ByteWriter head;
@@ -111,17 +102,7 @@ PointCheckpoint read_checkpoint(const std::string& path) {
     ck.dump_bytes = r.get<uint64_t>();
     ck.wall_seconds = r.get<double>();
     ck.particle_steps = r.get<int64_t>();
-    PileState& p = ck.pile;
-    p.step = r.get<int64_t>();
-    p.time = r.get<double>();
-    p.next_order = r.get<uint64_t>();
-    p.births_total = r.get<int64_t>();
-    p.deaths_total = r.get<int64_t>();
-    p.pulse = r.get<BoxPulse>();
-    for (auto* v : {&p.x, &p.z, &p.theta, &p.vx, &p.vz, &p.omega, &p.fx, &p.fz, &p.torque}) *v = r.get_vector<double>();
-    p.anchors = r.get_vector<PileState::AnchorBox>();
-    p.contacts = r.get_vector<ContactState>();
-    p.storage_order = r.get_vector<int32_t>();
+    ck.pile = detail::get_pile_state(r);
     if (!r.at_end()) throw std::runtime_error(path + ": checkpoint has trailing bytes");
     return ck;
 }
