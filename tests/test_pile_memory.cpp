@@ -100,7 +100,7 @@ TEST(PileMemory, ItemsFollowTheLayout) {
     EXPECT_EQ(pairs->element_bytes, 40u);  // the force loop's 40-byte stream (docs/performance.md)
 
     // Bytes per grain: at least the layout of every per-grain container at its size (grain
-    // line 105, wall slots 144, broadphase wrapper 36, 2 tree nodes) plus the pairs; at most
+    // line 113, wall slots 144, broadphase wrapper 36, 2 tree nodes) plus the pairs; at most
     // twice that plus the fixed object and scratch, since std::vector and Box2D at most double.
     const double pairs_per_grain = double(m.candidate_pairs) / n;
     const double per_grain_floor = kGrainLayoutBytes + 3 * sizeof(detail::WallSlot) + 36 + 2 * sizeof(b2TreeNode) + sizeof(int32_t) +
@@ -132,17 +132,20 @@ TEST(PileMemory, AgreesWithTheHeap) {
     const double held = double(landed.heap_bytes);
     const PileMemory m = landed.pile->memory_usage();
     const PileMemoryItem* pair_buffer = find(m, "b2BroadPhase pair buffer (b2Pair)");
+    const PileMemoryItem* move_buffer = find(m, "b2BroadPhase move buffer");
     ASSERT_NE(pair_buffer, nullptr);
+    ASSERT_NE(move_buffer, nullptr);
     // The pile owns Impl (heap, via unique_ptr) and every container in it, Box2D's buffers
     // included (b2Alloc = malloc), so the heap must hold what memory_usage() reports.
-    // Upward: malloc's block headers and alignment (< 64 bytes per block, ~25 blocks) and one
-    // page of rounding; the estimated Box2D parts cannot be too low here (N = 512 = 2^9 makes
-    // the node, move-buffer and wrapper capacities exact, and a pair buffer update reports
-    // each overlapping pair once, so its high-water mark is below the next power of two of
-    // the ~1250 pairs of this, the densest state so far). A container missing from
-    // list_containers() of more than ~6 kB (12 bytes a grain) fails here.
+    // Upward: malloc's block headers and alignment (< 64 bytes per block, ~25 blocks), one
+    // page of rounding, and the move buffer, which may have doubled once more than estimated
+    // (2N entries after a re-sort). The other estimated Box2D parts cannot be too low here
+    // (N = 512 = 2^9 makes the node and wrapper capacities exact, and a pair buffer update
+    // reports each overlapping pair once, so its high-water mark is below the next power of
+    // two of the ~1250 pairs of this, the densest state so far). A container missing from
+    // list_containers() of more than ~8 kB (16 bytes a grain) fails here.
     // Downward: the pair buffer may have stopped one doubling below the estimate.
-    EXPECT_LE(held, double(m.total_bytes) + 25 * 64.0 + 4096.0);
+    EXPECT_LE(held, double(m.total_bytes) + 25 * 64.0 + 4096.0 + double(move_buffer->bytes));
     EXPECT_GE(held, double(m.total_bytes) - 0.5 * double(pair_buffer->bytes));
     EXPECT_GE(held, double(m.total_bytes - m.estimated_bytes));
 }

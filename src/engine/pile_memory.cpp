@@ -82,8 +82,10 @@ void list_containers(const Impl& s, MemorySink& sink) {
     // can add up to as much again). Box2D: 2N - 1 tree nodes for N proxies (a
     // re-insertion frees and re-allocates one node, so the count stays); every
     // proxy goes through the move buffer when it is created; the pair buffer's
-    // high-water mark is taken as the candidate pair count (during a tap nearly
-    // every grain moves, so nearly every pair is reported in one update).
+    // high-water mark is taken as the candidate pair count (a re-sort rebuilds the
+    // tree, after which one update reports every pair). The move buffer can reach
+    // 2N after a re-sort (destroyed proxies leave null entries until the next
+    // update), so its estimate may be low by one doubling (4N bytes).
     const std::size_t n = static_cast<std::size_t>(s.broadphase.size());
     const std::size_t pairs = s.pairs.size();
     sink.estimated("Broadphase::proxy_", G::Broadphase, sizeof(int32_t), n, n);
