@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -92,11 +93,81 @@ struct Options {
     bool tap = true;
     uint64_t seed = 1;
     int64_t reorder_interval = arches::PileDef{}.reorder_interval;
+    std::string scaling;  // grain counts 512 k^2 for the cost-versus-N table (run_scaling)
     std::string lammps_inputs = std::string(ARCHES_SOURCE_DIR) + "/bench/lammps";
     std::string work_dir = default_work_dir();
 };
 
+// Cost versus N (issue 6: linear from 512 to 32768): our engine only, on piles made of k x k copies of
+// the settled N = 512 pile (deposit_tiled; a dilute start of 32768 grains would take an hour to settle),
+// so the aspect ratio is the paper's at every N and so is the work per grain.
+int run_scaling(const Options& o, const std::string& command_line) {
+    const std::vector<int32_t> sizes = parse_sizes(o.scaling);
+    std::printf("arches_bench: %s\n", command_line.c_str());
+    std::printf("machine: %u hardware threads, CPU \"%s\", load average %s\n", std::thread::hardware_concurrency(),
+                cpu_model().c_str(), load_average().c_str());
+    SystemDef tile;
+    tile.grain_count = 512;
+    tile.box_width = paper_box_width(512);
+    tile.seed = o.seed;
+    tile.reorder_interval = o.reorder_interval;
+    struct Row {
+        int32_t n, copies;
+        double contacts_per_grain, ours, tap;
+    };
+    std::vector<Row> rows;
+    nlohmann::json report;
+    report["command"] = command_line;
+    report["load_average_at_start"] = load_average();
+    report["sizes"] = nlohmann::json::array();
+    for (const int32_t n : sizes) {
+        const int32_t copies = static_cast<int32_t>(std::llround(std::sqrt(n / 512.0)));
+        if (copies < 1 || 512 * copies * copies != n)
+            throw arches::InvalidParameter("--scaling", std::to_string(n), "grain counts 512 k^2 (512, 2048, 8192, 32768, ...)");
+        bool cached = false;
+        const SettledPile pile = tiled_pile_cached(tile, copies, o.work_dir + "/ours", cached);
+        std::printf("\nN = %d (%d x %d copies of N = 512), L = %.4g d: %s%s after t = %.2f (%.1f s wall); "
+                    "contacts %d\n", n, copies, copies, pile.def.box_width, cached ? "cached, " : "",
+                    pile.at_rest ? "settled" : "NOT settled", pile.settle_time, pile.settle_wall_seconds,
+                    pile.stats.contacts);
+        std::vector<double> ours, taps;
+        for (int r = 0; r < o.repeats; ++r) {
+            const Timing t = time_static(pile, o.steps);
+            ours.push_back(t.particle_steps_per_second);
+            std::printf("  repeat %d: static %.3e particle-steps/s (%.3f s)", r, t.particle_steps_per_second,
+                        t.wall_seconds);
+            if (o.tap) {
+                const Timing tt = time_tap(pile, o.tap_gamma, o.tap_relax);
+                taps.push_back(tt.particle_steps_per_second);
+                std::printf(", tap %.3e (%.3f s)", tt.particle_steps_per_second, tt.wall_seconds);
+            }
+            std::printf("\n");
+            std::fflush(stdout);
+        }
+        rows.push_back({n, copies, 2.0 * pile.stats.contacts / n, median(ours), taps.empty() ? 0.0 : median(taps)});
+        report["sizes"].push_back({{"grain_count", n}, {"copies", copies}, {"box_width", pile.def.box_width},
+                                   {"settled", pile.at_rest}, {"contacts", pile.stats.contacts},
+                                   {"static_particle_steps_per_second", ours},
+                                   {"tap_particle_steps_per_second", taps}});
+    }
+    std::printf("\nCost versus N, %lld static steps x %d repeats (median); tap: Gamma = %g pulse + %g of relaxation\n",
+                static_cast<long long>(o.steps), o.repeats, o.tap_gamma, o.tap_relax);
+    std::printf("| N | L [d] | contacts per grain | static [particle-steps/s] | ns per particle-step | "
+                "cost per particle-step / N=512's | tap [particle-steps/s] |\n|---|---|---|---|---|---|---|\n");
+    for (const Row& r : rows)
+        std::printf("| %d | %.2f | %.2f | %.3e | %.1f | %.2f | %.3e |\n", r.n, paper_box_width(r.n),
+                    r.contacts_per_grain, r.ours, 1e9 / r.ours, rows.front().ours / r.ours, r.tap);
+    if (!o.json_file.empty()) {
+        std::ofstream out(o.json_file);
+        if (!out) throw arches::InvalidParameter("--json", o.json_file, "a writable file path");
+        out << report.dump(2) << "\n";
+        std::printf("wrote %s\n", o.json_file.c_str());
+    }
+    return 0;
+}
+
 int run(const Options& o, const std::string& command_line) {
+    if (!o.scaling.empty()) return run_scaling(o, command_line);
     const std::vector<int32_t> sizes = parse_sizes(o.sizes);
     std::printf("arches_bench: %s\n", command_line.c_str());
     std::printf("machine: %u hardware threads, CPU \"%s\", load average %s\n", std::thread::hardware_concurrency(),
@@ -276,6 +347,9 @@ int main(int argc, char** argv) {
                    "PileDef::reorder_interval of our pile [steps]; 0 keeps the deposition's order (A/B)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--scaling", o.scaling,
+                   "cost-versus-N table instead: comma-separated grain counts 512 k^2 (e.g. 512,2048,8192,32768), "
+                   "piles made of k x k copies of the settled N = 512 pile, our engine only");
     app.add_option("--lammps-inputs", o.lammps_inputs, "directory with gen_data.py, model.in, deposit.in, static.in")
         ->capture_default_str();
     app.add_option("--work-dir", o.work_dir, "scratch directory (LAMMPS logs, cached restarts)")->capture_default_str();

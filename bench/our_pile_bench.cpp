@@ -40,24 +40,19 @@ Timing timed_steps(Pile& pile, int64_t steps) {
 }
 }  // namespace
 
+namespace {
+SettledPile settle(Pile& pile, const PileDef& def);
+PileDef def_of(const SystemDef& s);
+}  // namespace
+
 SettledPile build_settled_pile(const SystemDef& system) {
-    SettledPile out;
-    out.def.box_width = system.box_width;
-    out.def.reorder_interval = system.reorder_interval;
-    Pile pile(out.def);
+    const PileDef def = def_of(system);
+    Pile pile(def);
     DepositionDef dep;
     dep.grain_count = system.grain_count;
     dep.seed = system.seed;
     deposit_dilute(pile, dep);
-    const auto t0 = std::chrono::steady_clock::now();
-    const RestResult rest = run_until_rest(pile);
-    out.settle_wall_seconds = seconds_since(t0);
-    out.at_rest = rest.at_rest;
-    out.settle_time = rest.elapsed;
-    out.settle_steps = pile.step_count();
-    out.stats = rest.stats;
-    out.state = pile.save_state();
-    return out;
+    return settle(pile, def);
 }
 
 namespace {
@@ -72,14 +67,15 @@ std::string cache_stamp(const SystemDef& s) {
 }
 }  // namespace
 
-SettledPile settled_pile_cached(const SystemDef& system, const std::string& cache_dir, bool& from_cache) {
+namespace {
+// Loads the pile cached in `file` if its stamp matches, else builds, writes and returns it.
+template <typename Build>
+SettledPile cached(const std::string& cache_dir, const std::string& name, const std::string& stamp,
+                   const PileDef& def, bool& from_cache, Build build) {
     from_cache = false;
-    if (cache_dir.empty()) return build_settled_pile(system);
+    if (cache_dir.empty()) return build();
     namespace fs = std::filesystem;
-    const fs::path file = fs::path(cache_dir) / ("ours_settled_N" + std::to_string(system.grain_count) + "_seed" +
-                                                 std::to_string(system.seed) + "_reorder" +
-                                                 std::to_string(system.reorder_interval) + ".bin");
-    const std::string stamp = cache_stamp(system);
+    const fs::path file = fs::path(cache_dir) / name;
     if (fs::is_regular_file(file)) {
         std::ifstream in(file, std::ios::binary);
         const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -87,8 +83,7 @@ SettledPile settled_pile_cached(const SystemDef& system, const std::string& cach
             detail::ByteReader r(bytes.data(), bytes.size(), file.string() + ": truncated");
             if (r.get_string() == stamp) {
                 SettledPile out;
-                out.def.box_width = system.box_width;
-                out.def.reorder_interval = system.reorder_interval;
+                out.def = def;
                 out.at_rest = r.get<uint8_t>() != 0;
                 out.settle_time = r.get<double>();
                 out.settle_wall_seconds = r.get<double>();
@@ -99,10 +94,10 @@ SettledPile settled_pile_cached(const SystemDef& system, const std::string& cach
                 return out;
             }
         } catch (const std::exception&) {
-            // unreadable or another format: settle again and overwrite it
+            // unreadable or another format: build it again and overwrite it
         }
     }
-    SettledPile out = build_settled_pile(system);
+    SettledPile out = build();
     detail::ByteWriter w;
     w.put_string(stamp);
     w.put<uint8_t>(out.at_rest ? 1 : 0);
@@ -116,6 +111,62 @@ SettledPile settled_pile_cached(const SystemDef& system, const std::string& cach
     std::ofstream(tmp, std::ios::binary) << w.bytes();
     fs::rename(tmp, file);
     return out;
+}
+
+PileDef def_of(const SystemDef& s) {
+    PileDef def;
+    def.box_width = s.box_width;
+    def.reorder_interval = s.reorder_interval;
+    return def;
+}
+
+// Settles `pile` (already filled) with run_until_rest and packs the result.
+SettledPile settle(Pile& pile, const PileDef& def) {
+    SettledPile out;
+    out.def = def;
+    const auto t0 = std::chrono::steady_clock::now();
+    const RestResult rest = run_until_rest(pile);
+    out.settle_wall_seconds = seconds_since(t0);
+    out.at_rest = rest.at_rest;
+    out.settle_time = rest.elapsed;
+    out.settle_steps = pile.step_count();
+    out.stats = rest.stats;
+    out.state = pile.save_state();
+    return out;
+}
+}  // namespace
+
+SettledPile settled_pile_cached(const SystemDef& system, const std::string& cache_dir, bool& from_cache) {
+    const std::string name = "ours_settled_N" + std::to_string(system.grain_count) + "_seed" +
+                             std::to_string(system.seed) + "_reorder" + std::to_string(system.reorder_interval) +
+                             ".bin";
+    return cached(cache_dir, name, cache_stamp(system), def_of(system), from_cache,
+                  [&] { return build_settled_pile(system); });
+}
+
+SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t copies, const std::string& cache_dir,
+                              bool& from_cache) {
+    bool tile_cached = false;
+    const SettledPile tile = settled_pile_cached(tile_system, cache_dir, tile_cached);
+    SystemDef big = tile_system;
+    big.grain_count = tile_system.grain_count * copies * copies;
+    big.box_width = tile_system.box_width * copies;
+    const std::string name = "ours_tiled_" + std::to_string(copies) + "x" + std::to_string(copies) + "_of_N" +
+                             std::to_string(tile_system.grain_count) + "_seed" + std::to_string(tile_system.seed) +
+                             "_reorder" + std::to_string(tile_system.reorder_interval) + ".bin";
+    const std::string stamp = cache_stamp(big) + "; tiled " + std::to_string(copies) + "x" + std::to_string(copies) +
+                              " from " + cache_stamp(tile_system);
+    return cached(cache_dir, name, stamp, def_of(big), from_cache, [&] {
+        Pile tile_pile(tile.def);
+        tile_pile.restore_state(tile.state);
+        const PileDef def = def_of(big);
+        Pile pile(def);
+        TilingDef tiling;
+        tiling.columns = copies;
+        tiling.rows = copies;
+        deposit_tiled(pile, tile_pile.configuration(), tiling);
+        return settle(pile, def);
+    });
 }
 
 Timing time_static(const SettledPile& settled, int64_t steps) {

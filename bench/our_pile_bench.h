@@ -37,6 +37,11 @@ SettledPile build_settled_pile(const SystemDef& system);
 /// otherwise. `from_cache` says which happened. An empty `cache_dir` disables the cache.
 SettledPile settled_pile_cached(const SystemDef& system, const std::string& cache_dir, bool& from_cache);
 
+/// A pile of copies^2 x N grains in a box copies x L wide (the paper's L ~ sqrt(N) aspect): copies x copies
+/// copies of the settled (cached) pile of `tile_system`, placed with deposit_tiled() and settled; cached too.
+SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t copies, const std::string& cache_dir,
+                              bool& from_cache);
+
 /// One timed run.
 struct Timing {
     int64_t steps = 0;

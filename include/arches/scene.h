@@ -22,6 +22,22 @@ void validate(const DepositionDef& def);
 /// Adds def.grain_count grains to an empty pile.
 void deposit_dilute(Pile& pile, const DepositionDef& def);
 
+/// A large dense start made of copies of a (settled) pile: `columns` x `rows`
+/// copies of `tile`'s grains at rest, copy (c, r) shifted by c times the tile's
+/// box width and r times (the tile's height + row_gap). The pile's box must be
+/// exactly `columns` times as wide as the tile's, so that the aspect ratio stays
+/// that of the tile when columns == rows (the paper's L ~ sqrt(N) scaling). Grains
+/// the tile has pressed into a wall or the floor (overlap <= PileDef::max_overlap) are moved
+/// onto it. The result still needs settling (seams, and the rows above land).
+/// Grain (c, r, k) gets index (r * columns + c) * n + k. Used for piles too large
+/// to settle from a dilute start in reasonable time (arches_bench --scaling).
+struct TilingDef {
+    int32_t columns = 2;        ///< copies side by side [-]
+    int32_t rows = 2;           ///< copies on top of each other [-]
+    double row_gap = 0.05;      ///< gap between a copy's top grain and the next row's bottom [d]
+};
+void deposit_tiled(Pile& pile, const Configuration& tile, const TilingDef& def);
+
 /// A basic "at rest" test used by the deposition and the tests; the protocol's
 /// full mechanical-equilibrium criterion lives in arches/equilibrium.h.
 struct RestCriterion {
