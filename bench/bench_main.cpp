@@ -98,6 +98,15 @@ struct Options {
     std::string work_dir = default_work_dir();
 };
 
+// --json FILE: the run's numbers, for scripts. Nothing is written without --json.
+void write_report(const std::string& file, const nlohmann::json& report) {
+    if (file.empty()) return;
+    std::ofstream out(file);
+    if (!out) throw arches::InvalidParameter("--json", file, "a writable file path");
+    out << report.dump(2) << "\n";
+    std::printf("wrote %s\n", file.c_str());
+}
+
 // Cost versus N (issue 6: linear from 512 to 32768): our engine only, on piles made of k x k copies of
 // the settled N = 512 pile (deposit_tiled; a dilute start of 32768 grains would take an hour to settle),
 // so the aspect ratio is the paper's at every N and so is the work per grain.
@@ -157,12 +166,7 @@ int run_scaling(const Options& o, const std::string& command_line) {
     for (const Row& r : rows)
         std::printf("| %d | %.2f | %.2f | %.3e | %.1f | %.2f | %.3e |\n", r.n, paper_box_width(r.n),
                     r.contacts_per_grain, r.ours, 1e9 / r.ours, rows.front().ours / r.ours, r.tap);
-    if (!o.json_file.empty()) {
-        std::ofstream out(o.json_file);
-        if (!out) throw arches::InvalidParameter("--json", o.json_file, "a writable file path");
-        out << report.dump(2) << "\n";
-        std::printf("wrote %s\n", o.json_file.c_str());
-    }
+    write_report(o.json_file, report);
     return 0;
 }
 
@@ -314,12 +318,7 @@ int run(const Options& o, const std::string& command_line) {
                     rate(r.tap).c_str(), rate(r.tap_lmp).c_str(), tap_ratio);
     }
 
-    if (!o.json_file.empty()) {
-        std::ofstream out(o.json_file);
-        if (!out) throw arches::InvalidParameter("--json", o.json_file, "a writable file path");
-        out << report.dump(2) << "\n";
-        std::printf("wrote %s\n", o.json_file.c_str());
-    }
+    write_report(o.json_file, report);
     return 0;
 }
 
