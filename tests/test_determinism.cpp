@@ -90,3 +90,57 @@ TEST(Determinism, PinnedSmallDeposit) { EXPECT_EQ(pinned_hash(PileDef{}.reorder_
 // With the re-sort off the trajectory is the one pinned before the re-sort existed:
 // the slot/index indirection changed no arithmetic.
 TEST(Determinism, PinnedSmallDepositWithoutReorder) { EXPECT_EQ(pinned_hash(0), 0xb0a6255e1682f704ULL); }
+
+namespace {
+
+// Runs `total` steps uninterrupted, and again with a save at `save_at` restored into
+// a fresh pile; compares hashes at the end and at every checkpoint after the save.
+void expect_resume_is_exact(PileContext& reference, PileContext& resumed, int64_t save_at,
+                            const std::vector<int64_t>& later) {
+    reference.pile().step(save_at - reference.pile().step_count());
+    resumed.pile().restore_state(reference.pile().save_state());
+    EXPECT_EQ(resumed.pile().state_hash(), reference.pile().state_hash());
+    for (int64_t target : later) {
+        reference.pile().step(target - reference.pile().step_count());
+        resumed.pile().step(target - resumed.pile().step_count());
+        EXPECT_EQ(resumed.pile().state_hash(), reference.pile().state_hash()) << "at step " << target;
+        EXPECT_EQ(resumed.pile().stats().births_total, reference.pile().stats().births_total);
+    }
+}
+
+}  // namespace
+
+TEST(Determinism, RestoreContinuesBitForBit) {
+    PileContext reference, resumed;
+    reference.deposit(small_deposit(3));
+    // Save while grains are landing (contacts forming and breaking every step).
+    expect_resume_is_exact(reference, resumed, 15000, {15001, 16000, 25000});
+}
+
+TEST(Determinism, RestoreContinuesBitForBitDuringATap) {
+    PileContext reference, resumed;
+    reference.deposit(small_deposit(3));
+    reference.settle();  // coarse rest is enough: the tap throws everything up again
+    const int64_t tap_step = reference.pile().step_count() + 10;
+    const BoxPulse tap = BoxPulse::tap(5.0, static_cast<double>(tap_step) * reference.def().time_step);
+    reference.pile().set_box_pulse(tap);
+    // Mid-pulse: the box is moving (pulse lasts 1/pi = 3183 steps); then well after it.
+    const int64_t mid = tap_step + 1500;
+    expect_resume_is_exact(reference, resumed, mid, {mid + 1, mid + 1000, mid + 3000, mid + 10000});
+    EXPECT_EQ(resumed.pile().box_pulse().start_time, tap.start_time);
+    EXPECT_EQ(resumed.pile().box_pulse().amplitude, tap.amplitude);
+}
+
+// Rewinding the same pile to an earlier state replays the same trajectory.
+TEST(Determinism, RewindReplaysTheSameTrajectory) {
+    PileContext ctx;
+    ctx.deposit(small_deposit(5));
+    ctx.pile().step(8000);
+    const PileState saved = ctx.pile().save_state();
+    ctx.pile().step(4000);
+    const uint64_t first = ctx.pile().state_hash();
+    ctx.pile().restore_state(saved);
+    EXPECT_EQ(ctx.pile().step_count(), 8000);
+    ctx.pile().step(4000);
+    EXPECT_EQ(ctx.pile().state_hash(), first);
+}
