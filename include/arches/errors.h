@@ -30,4 +30,10 @@ public:
 /// Formats a double so that the message shows it exactly (17 significant digits).
 std::string format_value(double value);
 
+/// The validators' common checks: each throws InvalidParameter(parameter, value,
+/// "a finite number" / "... > 0" / "... >= 0").
+void require_finite(const std::string& parameter, double value);
+void require_positive(const std::string& parameter, double value);
+void require_non_negative(const std::string& parameter, double value);
+
 }  // namespace arches

@@ -17,9 +17,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void positive(double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw InvalidParameter(std::string("analysis.") + name, format_value(v), "> 0");
-}
+void positive(double v, const char* name) { require_positive(std::string("analysis.") + name, v); }
 
 double pooled_mean(const TapSamples& s) {
     double sum = 0.0;

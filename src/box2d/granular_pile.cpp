@@ -18,13 +18,10 @@ namespace arches::box2d {
 
 void validate(const GranularDef& def) {
     validate(def.contact_law);
-    auto positive = [](double v, const char* name) {
-        if (!(v > 0.0 && std::isfinite(v))) throw InvalidParameter(name, format_value(v), "a finite number > 0");
-    };
-    positive(def.grain_diameter, "granular.grain_diameter");
-    positive(def.grain_mass, "granular.grain_mass");
-    positive(def.time_step, "granular.time_step");
-    positive(def.max_overlap, "granular.max_overlap");
+    require_positive("granular.grain_diameter", def.grain_diameter);
+    require_positive("granular.grain_mass", def.grain_mass);
+    require_positive("granular.time_step", def.time_step);
+    require_positive("granular.max_overlap", def.max_overlap);
     if (def.velocity_iterations < 1)
         throw InvalidParameter("granular.velocity_iterations", std::to_string(def.velocity_iterations), ">= 1");
     if (def.position_iterations < 0)
@@ -244,7 +241,7 @@ int32_t GranularPile::add_grain(const GrainDef& g) {
     const std::string idx = "grain " + std::to_string(s.grains.size());
     for (auto [v, name] : {std::pair{g.x, "x"}, {g.z, "z"}, {g.vx, "vx"}, {g.vz, "vz"}, {g.omega, "omega"},
                            {g.theta, "theta"}})
-        if (!std::isfinite(v)) throw InvalidParameter(idx + "." + name, format_value(v), "a finite number");
+        require_finite(idx + "." + name, v);
     if (s.world->IsLocked()) throw InvalidParameter("add_grain", "inside b2World::Step", "a call between steps");
     b2BodyDef bd;
     bd.type = b2_dynamicBody;

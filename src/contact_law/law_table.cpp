@@ -49,16 +49,11 @@ TangentialLaw tangential_law_from_string(const std::string& name, const std::str
 }
 
 void validate(const ContactLawDef& law) {
-    auto nonneg = [](const char* name, double v) {
-        if (!(std::isfinite(v) && v >= 0.0)) throw InvalidParameter(name, format_value(v), "a finite number >= 0");
-    };
-    if (!(std::isfinite(law.normal_stiffness) && law.normal_stiffness > 0.0))
-        throw InvalidParameter("normal_stiffness", format_value(law.normal_stiffness), "a finite number > 0");
-    if (!(std::isfinite(law.tangential_stiffness) && law.tangential_stiffness > 0.0))
-        throw InvalidParameter("tangential_stiffness", format_value(law.tangential_stiffness), "a finite number > 0");
-    nonneg("normal_damping", law.normal_damping);
-    nonneg("tangential_damping", law.tangential_damping);
-    nonneg("friction", law.friction);
+    require_positive("normal_stiffness", law.normal_stiffness);
+    require_positive("tangential_stiffness", law.tangential_stiffness);
+    require_non_negative("normal_damping", law.normal_damping);
+    require_non_negative("tangential_damping", law.tangential_damping);
+    require_non_negative("friction", law.friction);
     if (static_cast<size_t>(law.normal) >= normal_law_table().size())
         throw InvalidParameter("normal_law", std::to_string(static_cast<int>(law.normal)), "a known family");
     if (static_cast<size_t>(law.tangential) >= tangential_law_table().size())

@@ -35,15 +35,9 @@ int32_t Pile::add_grain(const GrainInit& g) {
     Impl& s = *impl_;
     const double R = s.radius;
     const std::string idx = "grain " + std::to_string(s.n());
-    auto finite = [&](double v, const char* name) {
-        if (!std::isfinite(v)) throw InvalidParameter(idx + "." + name, format_value(v), "a finite number");
-    };
-    finite(g.x, "x");
-    finite(g.z, "z");
-    finite(g.vx, "vx");
-    finite(g.vz, "vz");
-    finite(g.omega, "omega");
-    finite(g.theta, "theta");
+    for (const auto& [v, name] : {std::pair{g.x, "x"}, {g.z, "z"}, {g.vx, "vx"}, {g.vz, "vz"}, {g.omega, "omega"},
+                                  {g.theta, "theta"}})
+        require_finite(idx + "." + name, v);
     if (g.x < R || g.x > s.def.box_width - R)
         throw InvalidParameter(idx + ".x", format_value(g.x),
                                "the grain inside the box, " + format_value(R) + " <= x <= " +

@@ -13,11 +13,15 @@ std::string format_value(double value) {
     return buf;
 }
 
-namespace {
+void require_finite(const std::string& name, double v) {
+    if (!std::isfinite(v)) throw InvalidParameter(name, format_value(v), "a finite number");
+}
 void require_positive(const std::string& name, double v) {
     if (!(std::isfinite(v) && v > 0.0)) throw InvalidParameter(name, format_value(v), "a finite number > 0");
 }
-}  // namespace
+void require_non_negative(const std::string& name, double v) {
+    if (!(std::isfinite(v) && v >= 0.0)) throw InvalidParameter(name, format_value(v), "a finite number >= 0");
+}
 
 void validate(const PileDef& def) {
     require_positive("grain_diameter", def.grain_diameter);
@@ -28,8 +32,8 @@ void validate(const PileDef& def) {
     if (!(std::isfinite(def.box_width) && def.box_width >= def.grain_diameter))
         throw InvalidParameter("box_width", format_value(def.box_width),
                                "a finite width >= the grain diameter " + format_value(def.grain_diameter));
-    if (!std::isfinite(def.gravity_x)) throw InvalidParameter("gravity_x", format_value(def.gravity_x), "a finite number");
-    if (!std::isfinite(def.gravity_z)) throw InvalidParameter("gravity_z", format_value(def.gravity_z), "a finite number");
+    require_finite("gravity_x", def.gravity_x);
+    require_finite("gravity_z", def.gravity_z);
     if (def.reorder_interval < 0)
         throw InvalidParameter("reorder_interval", std::to_string(def.reorder_interval),
                                "a number of steps >= 0 (0: never re-sort the grains in memory)");

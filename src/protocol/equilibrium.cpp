@@ -9,14 +9,11 @@
 namespace arches {
 
 void validate(const EquilibriumDef& d) {
-    auto positive = [](const char* name, double v) {
-        if (!(v > 0.0 && std::isfinite(v))) throw InvalidParameter(name, format_value(v), "a finite number > 0");
-    };
-    positive("equilibrium.window", d.window);
-    positive("equilibrium.check_interval", d.check_interval);
-    positive("equilibrium.max_net_force", d.max_net_force);
-    positive("equilibrium.max_speed", d.max_speed);
-    positive("equilibrium.max_settle_time", d.max_settle_time);
+    require_positive("equilibrium.window", d.window);
+    require_positive("equilibrium.check_interval", d.check_interval);
+    require_positive("equilibrium.max_net_force", d.max_net_force);
+    require_positive("equilibrium.max_speed", d.max_speed);
+    require_positive("equilibrium.max_settle_time", d.max_settle_time);
     if (d.min_contacts < 0 || d.min_contacts > 6)
         throw InvalidParameter("equilibrium.min_contacts", std::to_string(d.min_contacts), "0 <= n <= 6");
     if (!(d.max_rattler_fraction >= 0.0 && d.max_rattler_fraction <= 1.0))
