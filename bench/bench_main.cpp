@@ -93,6 +93,7 @@ struct Options {
     bool tap = true;
     uint64_t seed = 1;
     int64_t reorder_interval = arches::PileDef{}.reorder_interval;
+    bool unsorted = false;
     std::string scaling;  // grain counts 512 k^2 for the cost-versus-N table (run_scaling)
     std::string lammps_inputs = std::string(ARCHES_SOURCE_DIR) + "/bench/lammps";
     std::string work_dir = default_work_dir();
@@ -134,7 +135,8 @@ int run_scaling(const Options& o, const std::string& command_line) {
         if (copies < 1 || 512 * copies * copies != n)
             throw arches::InvalidParameter("--scaling", std::to_string(n), "grain counts 512 k^2 (512, 2048, 8192, 32768, ...)");
         bool cached = false;
-        const SettledPile pile = tiled_pile_cached(tile, copies, o.work_dir + "/ours", cached);
+        const SettledPile tiled = tiled_pile_cached(tile, copies, o.work_dir + "/ours", cached);
+        const SettledPile pile = o.unsorted ? unsorted(tiled) : tiled;
         std::printf("\nN = %d (%d x %d copies of N = 512), L = %.4g d: %s%s after t = %.2f (%.1f s wall); "
                     "contacts %d\n", n, copies, copies, pile.def.box_width, cached ? "cached, " : "",
                     pile.at_rest ? "settled" : "NOT settled", pile.settle_time, pile.settle_wall_seconds,
@@ -197,6 +199,7 @@ int run(const Options& o, const std::string& command_line) {
     report["steps"] = o.steps;
     report["repeats"] = o.repeats;
     report["reorder_interval"] = o.reorder_interval;
+    report["unsorted"] = o.unsorted;
     report["lammps"] = lammps ? nlohmann::json(lammps->executable) : nlohmann::json(nullptr);
     report["sizes"] = nlohmann::json::array();
 
@@ -215,7 +218,8 @@ int run(const Options& o, const std::string& command_line) {
         sys.seed = o.seed;
         sys.reorder_interval = o.reorder_interval;
         bool cached = false;
-        const SettledPile pile = settled_pile_cached(sys, o.work_dir + "/ours", cached);
+        const SettledPile settled = settled_pile_cached(sys, o.work_dir + "/ours", cached);
+        const SettledPile pile = o.unsorted ? unsorted(settled) : settled;
         std::printf("  ours: %s%s after t = %.2f (%lld steps, %.1f s wall); contacts %d (walls %d), rattlers %d\n",
                     cached ? "cached pile, " : "", pile.at_rest ? "settled" : "NOT settled (max time hit)",
                     pile.settle_time,
@@ -346,6 +350,9 @@ int main(int argc, char** argv) {
                    "PileDef::reorder_interval of our pile [steps]; 0 keeps the deposition's order (A/B)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
+    app.add_flag("--unsorted", o.unsorted,
+                 "time our settled pile as the engine before the re-sort held it: grains in index (= deposition, "
+                 "random in space) order, never re-sorted (A/B of PileDef::reorder_interval on the same pile)");
     app.add_option("--scaling", o.scaling,
                    "cost-versus-N table instead: comma-separated grain counts 512 k^2 (e.g. 512,2048,8192,32768), "
                    "piles made of k x k copies of the settled N = 512 pile, our engine only");

@@ -169,6 +169,12 @@ SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t copies, cons
     });
 }
 
+SettledPile unsorted(SettledPile pile) {
+    pile.def.reorder_interval = 0;
+    pile.state.storage_order.clear();  // identity: slot k holds grain k
+    return pile;
+}
+
 Timing time_static(const SettledPile& settled, int64_t steps) {
     Pile pile(settled.def);
     pile.restore_state(settled.state);

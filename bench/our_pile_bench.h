@@ -42,6 +42,11 @@ SettledPile settled_pile_cached(const SystemDef& system, const std::string& cach
 SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t copies, const std::string& cache_dir,
                               bool& from_cache);
 
+/// The same pile as the engine before the re-sort (PileDef::reorder_interval) held it: grains stored in
+/// index order, which is the deposition's random order in space, and never re-sorted. For the A/B of the
+/// re-sort on one and the same settled pile (arches_bench --unsorted).
+SettledPile unsorted(SettledPile pile);
+
 /// One timed run.
 struct Timing {
     int64_t steps = 0;
