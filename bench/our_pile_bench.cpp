@@ -41,7 +41,7 @@ Timing timed_steps(Pile& pile, int64_t steps) {
 }  // namespace
 
 namespace {
-SettledPile settle(Pile& pile, const PileDef& def);
+SettledPile settle(Pile& pile, const PileDef& def, const RestCriterion& criterion = {});
 PileDef def_of(const SystemDef& s);
 }  // namespace
 
@@ -121,11 +121,11 @@ PileDef def_of(const SystemDef& s) {
 }
 
 // Settles `pile` (already filled) with run_until_rest and packs the result.
-SettledPile settle(Pile& pile, const PileDef& def) {
+SettledPile settle(Pile& pile, const PileDef& def, const RestCriterion& criterion) {
     SettledPile out;
     out.def = def;
     const auto t0 = std::chrono::steady_clock::now();
-    const RestResult rest = run_until_rest(pile);
+    const RestResult rest = run_until_rest(pile, criterion);
     out.settle_wall_seconds = seconds_since(t0);
     out.at_rest = rest.at_rest;
     out.settle_time = rest.elapsed;
@@ -144,6 +144,16 @@ SettledPile settled_pile_cached(const SystemDef& system, const std::string& cach
                   [&] { return build_settled_pile(system); });
 }
 
+RestCriterion tiled_quiet_criterion() {
+    RestCriterion c;
+    c.max_net_force = 1.0e-2;
+    c.max_kinetic_energy_per_grain = 1.0e-6;
+    c.require_no_sliding = false;
+    c.hold_time = 0.2;
+    c.max_time = 60.0;
+    return c;
+}
+
 SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t copies, const std::string& cache_dir,
                               bool& from_cache) {
     bool tile_cached = false;
@@ -155,7 +165,7 @@ SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t copies, cons
                              std::to_string(tile_system.grain_count) + "_seed" + std::to_string(tile_system.seed) +
                              "_reorder" + std::to_string(tile_system.reorder_interval) + ".bin";
     const std::string stamp = cache_stamp(big) + "; tiled " + std::to_string(copies) + "x" + std::to_string(copies) +
-                              " from " + cache_stamp(tile_system);
+                              " from " + cache_stamp(tile_system) + "; quiet criterion 1";
     return cached(cache_dir, name, stamp, def_of(big), from_cache, [&] {
         Pile tile_pile(tile.def);
         tile_pile.restore_state(tile.state);
@@ -165,7 +175,7 @@ SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t copies, cons
         tiling.columns = copies;
         tiling.rows = copies;
         deposit_tiled(pile, tile_pile.configuration(), tiling);
-        return settle(pile, def);
+        return settle(pile, def, tiled_quiet_criterion());
     });
 }
 
