@@ -33,7 +33,7 @@ struct PairFormation {
 
 // History of one grain-wall contact. Whether it is touching lives in the grain's
 // wall bit mask (Impl::wall_touching), which the wall pass reads for every grain
-// without touching these 40-byte slots.
+// without touching these 48-byte slots.
 struct WallSlot {
     double zeta = 0.0, fn = 0.0, ft = 0.0;
     int64_t formed_step = 0;
