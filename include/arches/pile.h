@@ -44,7 +44,7 @@ struct PileDef {
     /// neighbours sit close in memory; 0 never re-sorts [steps]. Grain indices seen
     /// through the API never change. It changes the order in which contact forces
     /// are summed (so the last bits of a trajectory), not the model
-    /// (docs/performance.md: 2.7x faster per particle at N = 8192).
+    /// (docs/performance.md, "Spatial re-sort": +15% at N = 8192, none at 2048).
     int64_t reorder_interval = 10000;
 };
 
