@@ -113,7 +113,9 @@ grep -q "the sweep failed on [12] of 2 ranks" <<<"$out" || fail "no summary of t
 # 8. An interruption (Ctrl-C to mpirun once a rank has written its first
 # checkpoint) and `--resume`: the sweep continues from the checkpoints and the
 # merged directory is again byte for byte the single-process run's.
-longer=(--set protocol.taps_record=4 --set output.checkpoint_interval=0.1)
+# 20 recorded taps (about 5 s in one process, 3 s on two ranks, against the ~1 s until the first
+# checkpoint appears): with 4 taps the run sometimes finished before the Ctrl-C on a busy CI machine.
+longer=(--set protocol.taps_record=20 --set output.checkpoint_interval=0.1)
 "$CLI" run tiny.json --out whole4 --jobs 1 --quiet "${longer[@]}"
 "$MPIEXEC" "${flags[@]}" -n 2 "$MPI_APP" run tiny.json --out cut --quiet "${longer[@]}" &
 mpirun_pid=$!
