@@ -144,3 +144,22 @@ TEST(Determinism, RewindReplaysTheSameTrajectory) {
     ctx.pile().step(4000);
     EXPECT_EQ(ctx.pile().state_hash(), first);
 }
+
+// The pair forces are stored only by the last step of each step() call (the one a
+// snapshot can see); the snapshot after step(30000) must show the same F_n, F_t
+// bits as after 30000 calls of step(1), which store them every time (t = 3: grains landed).
+TEST(Determinism, ReportedForcesDoNotDependOnHowStepsAreSplit) {
+    PileContext whole, single;
+    whole.deposit(small_deposit(11));
+    single.deposit(small_deposit(11));
+    whole.pile().step(30000);
+    for (int k = 0; k < 30000; ++k) single.pile().step(1);
+    const Configuration a = whole.pile().configuration(), b = single.pile().configuration();
+    ASSERT_EQ(a.contacts.size(), b.contacts.size());
+    ASSERT_GT(a.contacts.size(), 10u);  // grains landed: contacts to compare
+    for (size_t k = 0; k < a.contacts.size(); ++k) {
+        EXPECT_EQ(a.contacts[k].normal_force, b.contacts[k].normal_force) << "contact " << k;
+        EXPECT_EQ(a.contacts[k].tangential_force, b.contacts[k].tangential_force) << "contact " << k;
+        EXPECT_EQ(a.contacts[k].sliding, b.contacts[k].sliding) << "contact " << k;
+    }
+}

@@ -97,7 +97,10 @@ TEST(PileMemory, ItemsFollowTheLayout) {
     const PileMemoryItem* pairs = find(m, "Impl::pairs (Pair)");
     ASSERT_NE(pairs, nullptr);
     EXPECT_EQ(pairs->elements, static_cast<std::size_t>(m.candidate_pairs));
-    EXPECT_EQ(pairs->element_bytes, 40u);  // the force loop's 40-byte stream (docs/performance.md)
+    EXPECT_EQ(pairs->element_bytes, 24u);  // the force loop's 24-byte stream (docs/performance.md)
+    const PileMemoryItem* formation = find(m, "Impl::formation (PairFormation)");
+    ASSERT_NE(formation, nullptr);
+    EXPECT_EQ(formation->element_bytes, 32u);  // formation step and order, F_n and F_t of the last stored step
 
     // Bytes per grain: at least the layout of every per-grain container at its size (grain
     // line 113, wall slots 144, broadphase wrapper 36, 2 tree nodes) plus the pairs; at most
@@ -107,7 +110,7 @@ TEST(PileMemory, ItemsFollowTheLayout) {
                                    pairs_per_grain * (sizeof(detail::Pair) + sizeof(detail::PairFormation));
     EXPECT_GE(m.bytes_per_grain(), per_grain_floor);
     EXPECT_LE(m.bytes_per_grain(), 2.0 * per_grain_floor + double(m.object_bytes + m.scratch_bytes) / n);
-    // Per candidate pair: the 40 + 16 bytes of the pair list and its formation data, plus
+    // Per candidate pair: the 24 + 32 bytes of the pair list and its formation data, plus
     // scratch of at most the same again (and its 8-byte keys).
     EXPECT_GE(m.bytes_per_candidate_pair(), 56.0);
     EXPECT_LE(m.bytes_per_candidate_pair(), 4.0 * (56.0 + 8.0));

@@ -132,7 +132,9 @@ public:
     std::vector<ContactState> contacts_in_formation_order(int32_t i) const;
     PileStats stats() const;
 
-    /// Observer of contact births and deaths (not owned; nullptr to detach).
+    /// Observer of contact births and deaths (not owned; nullptr to detach). It is
+    /// called inside step(); a snapshot taken there shows the contact forces F_n, F_t
+    /// stored by the last step of the previous step() call (only that step stores them).
     void set_contact_observer(ContactObserver* observer);
 
     /// 64-bit hash of the complete dynamical state (positions, velocities,

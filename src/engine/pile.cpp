@@ -64,8 +64,8 @@ void Pile::step(int64_t steps) {
     Impl& s = *impl_;
     if (s.broadphase_dirty) s.update_pairs();
     if (steps <= 0) return;
-    s.advance<false>();
-    for (int64_t k = 1; k < steps; ++k) s.advance<true>();
+    s.advance<false>(steps == 1);
+    for (int64_t k = 1; k < steps; ++k) s.advance<true>(k == steps - 1);
     s.finish_kick();
 }
 

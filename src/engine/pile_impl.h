@@ -17,18 +17,21 @@ namespace arches {
 
 namespace detail {
 
-// A candidate pair as the force loop streams it (40 bytes); its formation data,
-// read only at births, deaths and snapshots, sits in a parallel array.
+// A candidate pair as the force loop streams it (24 bytes): only what feeds the
+// dynamics back (the spring) and the flags. Its formation data and the forces of
+// the last evaluation, which nothing in the step reads, sit in a parallel array:
+// the forces are stored only by the last step of a Pile::step() call, the one a
+// snapshot can see, so most steps stream 24 bytes a pair instead of 40.
 struct Pair {
     int32_t i, j;
     double zeta;          // tangential spring [d]
-    double fn, ft;        // forces of the last evaluation [mg]
     uint8_t touching;
     uint8_t sliding;
 };
 struct PairFormation {
     int64_t formed_step = 0;  // valid while touching
     uint64_t formed_order = 0;
+    double fn = 0.0, ft = 0.0;  // forces of the last stored evaluation [mg]
 };
 
 // History of one grain-wall contact. Whether it is touching lives in the grain's
@@ -268,30 +271,39 @@ struct Pile::Impl {
     // One force evaluation. The law's families are dispatched once here, to a loop
     // compiled for them, so evaluate_contact's family switches fold away inside
     // the pair loop (the coefficients stay run-time values).
-    void compute_forces() {
-        if (def.contact_law.normal == NormalLaw::LinearDashpotNoTension)
-            compute_forces_normal<NormalLaw::LinearDashpotNoTension>();
+    // `store_forces`: keep each pair's F_n, F_t (the last step of a step() call).
+    void compute_forces(bool store_forces) {
+        if (store_forces)
+            compute_forces_store<true>();
         else
-            compute_forces_normal<NormalLaw::LinearDashpot>();
+            compute_forces_store<false>();
     }
 
-    template <NormalLaw kNormal>
+    template <bool kStore>
+    void compute_forces_store() {
+        if (def.contact_law.normal == NormalLaw::LinearDashpotNoTension)
+            compute_forces_normal<NormalLaw::LinearDashpotNoTension, kStore>();
+        else
+            compute_forces_normal<NormalLaw::LinearDashpot, kStore>();
+    }
+
+    template <NormalLaw kNormal, bool kStore>
     void compute_forces_normal() {
         switch (def.contact_law.tangential) {
             case TangentialLaw::PaperLiteral:
-                return compute_forces_for<kNormal, TangentialLaw::PaperLiteral>();
+                return compute_forces_for<kNormal, TangentialLaw::PaperLiteral, kStore>();
             case TangentialLaw::UntruncatedSignFs:
-                return compute_forces_for<kNormal, TangentialLaw::UntruncatedSignFs>();
+                return compute_forces_for<kNormal, TangentialLaw::UntruncatedSignFs, kStore>();
             case TangentialLaw::TruncatedSpring:
-                return compute_forces_for<kNormal, TangentialLaw::TruncatedSpring>();
+                return compute_forces_for<kNormal, TangentialLaw::TruncatedSpring, kStore>();
             case TangentialLaw::TruncatedSpringDashpot:
-                return compute_forces_for<kNormal, TangentialLaw::TruncatedSpringDashpot>();
+                return compute_forces_for<kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>();
         }
     }
 
     // The arithmetic, and its order, is exactly that of the plain loop: pairs in
     // ascending (i, j), then per grain its floor, left and right walls.
-    template <NormalLaw kNormal, TangentialLaw kTangential>
+    template <NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
     void compute_forces_for() {
         // A local copy with compile-time families: after inlining, the coefficients
         // live in registers and the switches disappear.
@@ -313,6 +325,7 @@ struct Pile::Impl {
         const double R = radius, d = diameter, d2 = diameter * diameter, max_ov = def.max_overlap, h = dt;
 
         Pair* const P = pairs.data();
+        PairFormation* const PF = formation.data();
         const size_t pair_count = pairs.size();
         for (size_t k = 0; k < pair_count; ++k) {
             Pair& p = P[k];
@@ -331,9 +344,11 @@ struct Pile::Impl {
                 if (__builtin_expect(!p.touching, 0)) begin_pair(k);
                 const ContactForces f = evaluate_contact(law, {overlap, vn, vt}, p.zeta, h);
                 p.zeta = f.zeta;
-                p.fn = f.normal;
-                p.ft = f.tangential;
                 p.sliding = f.sliding;
+                if (kStore) {
+                    PF[k].fn = f.normal;
+                    PF[k].ft = f.tangential;
+                }
                 const double Fx = -f.normal * nx - f.tangential * nz;
                 const double Fz = -f.normal * nz + f.tangential * nx;
                 G[i].fx += Fx;
@@ -345,7 +360,7 @@ struct Pile::Impl {
                 G[j].tq += torque;
             } else if (__builtin_expect(p.touching, 0)) {
                 p.touching = 0;
-                end_contact(p.zeta, p.fn, p.ft, p.sliding, formation[k].formed_order, i, j);
+                end_contact(p.zeta, PF[k].fn, PF[k].ft, p.sliding, PF[k].formed_order, i, j);
             }
         }
 
@@ -457,8 +472,9 @@ struct Pile::Impl {
     // forces and run back to back on each grain in one pass (the same two
     // additions, in the same order, as two passes); step() finishes with
     // finish_kick(), so between calls the velocities are full-step values.
+    // `last`: the last step of a Pile::step() call (it stores the pair forces).
     template <bool kPendingKick>
-    void advance() {
+    void advance(bool last) {
         // At the start of the step, so the re-sort is a function of the step
         // number alone: how the caller splits step() calls does not matter.
         if (def.reorder_interval > 0 && step % def.reorder_interval == 0) reorder();
@@ -489,7 +505,7 @@ struct Pile::Impl {
         ++step;
         box = pulse.at(time());
         if (broadphase_dirty) update_pairs();
-        compute_forces();
+        compute_forces(last);
     }
 
     void finish_kick() {
@@ -562,7 +578,7 @@ struct Pile::Impl {
         for (size_t k = 0; k < pairs.size(); ++k) {
             const Pair& p = pairs[k];
             if (p.touching)
-                f(contact_state(p.i, p.j, p.zeta, p.fn, p.ft, p.sliding, formation[k].formed_step,
+                f(contact_state(p.i, p.j, p.zeta, formation[k].fn, formation[k].ft, p.sliding, formation[k].formed_step,
                                 formation[k].formed_order));
         }
         for (int32_t i = 0; i < n(); ++i)

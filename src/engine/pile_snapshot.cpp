@@ -224,10 +224,10 @@ void Pile::restore_state(const PileState& st) {
             throw InvalidParameter("pile state contact", std::to_string(c.i) + "-" + std::to_string(c.j),
                                    "a pair whose broadphase boxes overlap");
         it->zeta = c.zeta;
-        it->fn = c.normal_force;
-        it->ft = c.tangential_force;
         it->sliding = c.sliding;
         PairFormation& formed = s.formation[static_cast<size_t>(it - s.pairs.begin())];
+        formed.fn = c.normal_force;
+        formed.ft = c.tangential_force;
         formed.formed_step = c.formed_step;
         formed.formed_order = c.formed_order;
         it->touching = 1;
