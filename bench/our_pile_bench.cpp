@@ -38,24 +38,29 @@ Timing timed_steps(Pile& pile, int64_t steps) {
     t.particle_steps_per_second = static_cast<double>(pile.grain_count()) * static_cast<double>(steps) / t.wall_seconds;
     return t;
 }
-}  // namespace
 
-namespace {
-SettledPile settle(Pile& pile, const PileDef& def, const RestCriterion& criterion = {});
-PileDef def_of(const SystemDef& s);
-}  // namespace
-
-SettledPile build_settled_pile(const SystemDef& system) {
-    const PileDef def = def_of(system);
-    Pile pile(def);
-    DepositionDef dep;
-    dep.grain_count = system.grain_count;
-    dep.seed = system.seed;
-    deposit_dilute(pile, dep);
-    return settle(pile, def);
+PileDef def_of(const SystemDef& s) {
+    PileDef def;
+    def.box_width = s.box_width;
+    def.reorder_interval = s.reorder_interval;
+    return def;
 }
 
-namespace {
+// Settles `pile` (already filled) with run_until_rest and packs the result.
+SettledPile settle(Pile& pile, const PileDef& def, const RestCriterion& criterion = {}) {
+    SettledPile out;
+    out.def = def;
+    const auto t0 = std::chrono::steady_clock::now();
+    const RestResult rest = run_until_rest(pile, criterion);
+    out.settle_wall_seconds = seconds_since(t0);
+    out.at_rest = rest.at_rest;
+    out.settle_time = rest.elapsed;
+    out.settle_steps = pile.step_count();
+    out.stats = rest.stats;
+    out.state = pile.save_state();
+    return out;
+}
+
 // What the cached pile must have been made with. A pile settled by an older engine is still a
 // settled pile of this system; only the file format and the inputs matter.
 std::string cache_stamp(const SystemDef& s) {
@@ -65,9 +70,13 @@ std::string cache_stamp(const SystemDef& s) {
                   static_cast<unsigned long long>(s.seed), static_cast<long long>(s.reorder_interval));
     return buf;
 }
-}  // namespace
 
-namespace {
+// The system part of a cache file's name.
+std::string cache_key(const SystemDef& s) {
+    return "N" + std::to_string(s.grain_count) + "_seed" + std::to_string(s.seed) + "_reorder" +
+           std::to_string(s.reorder_interval);
+}
+
 // Loads the pile cached in `file` if its stamp matches, else builds, writes and returns it.
 template <typename Build>
 SettledPile cached(const std::string& cache_dir, const std::string& name, const std::string& stamp,
@@ -112,35 +121,20 @@ SettledPile cached(const std::string& cache_dir, const std::string& name, const 
     fs::rename(tmp, file);
     return out;
 }
-
-PileDef def_of(const SystemDef& s) {
-    PileDef def;
-    def.box_width = s.box_width;
-    def.reorder_interval = s.reorder_interval;
-    return def;
-}
-
-// Settles `pile` (already filled) with run_until_rest and packs the result.
-SettledPile settle(Pile& pile, const PileDef& def, const RestCriterion& criterion) {
-    SettledPile out;
-    out.def = def;
-    const auto t0 = std::chrono::steady_clock::now();
-    const RestResult rest = run_until_rest(pile, criterion);
-    out.settle_wall_seconds = seconds_since(t0);
-    out.at_rest = rest.at_rest;
-    out.settle_time = rest.elapsed;
-    out.settle_steps = pile.step_count();
-    out.stats = rest.stats;
-    out.state = pile.save_state();
-    return out;
-}
 }  // namespace
 
+SettledPile build_settled_pile(const SystemDef& system) {
+    const PileDef def = def_of(system);
+    Pile pile(def);
+    DepositionDef dep;
+    dep.grain_count = system.grain_count;
+    dep.seed = system.seed;
+    deposit_dilute(pile, dep);
+    return settle(pile, def);
+}
+
 SettledPile settled_pile_cached(const SystemDef& system, const std::string& cache_dir, bool& from_cache) {
-    const std::string name = "ours_settled_N" + std::to_string(system.grain_count) + "_seed" +
-                             std::to_string(system.seed) + "_reorder" + std::to_string(system.reorder_interval) +
-                             ".bin";
-    return cached(cache_dir, name, cache_stamp(system), def_of(system), from_cache,
+    return cached(cache_dir, "ours_settled_" + cache_key(system) + ".bin", cache_stamp(system), def_of(system), from_cache,
                   [&] { return build_settled_pile(system); });
 }
 
@@ -161,9 +155,8 @@ SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t copies, cons
     SystemDef big = tile_system;
     big.grain_count = tile_system.grain_count * copies * copies;
     big.box_width = tile_system.box_width * copies;
-    const std::string name = "ours_tiled_" + std::to_string(copies) + "x" + std::to_string(copies) + "_of_N" +
-                             std::to_string(tile_system.grain_count) + "_seed" + std::to_string(tile_system.seed) +
-                             "_reorder" + std::to_string(tile_system.reorder_interval) + ".bin";
+    const std::string name =
+        "ours_tiled_" + std::to_string(copies) + "x" + std::to_string(copies) + "_of_" + cache_key(tile_system) + ".bin";
     const std::string stamp = cache_stamp(big) + "; tiled " + std::to_string(copies) + "x" + std::to_string(copies) +
                               " from " + cache_stamp(tile_system) + "; quiet criterion 1";
     return cached(cache_dir, name, stamp, def_of(big), from_cache, [&] {
