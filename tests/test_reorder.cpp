@@ -180,7 +180,9 @@ TEST(Reorder, ObserverSeesGrainIndicesThroughResorts) {
     ctx.pile().step(kFallSteps);
     ctx.pile().set_contact_observer(nullptr);
     for (const ContactEvent& e : chronology.log()) {
-        if (e.j >= 0) ASSERT_LT(e.i, e.j);
+        if (e.j >= 0) {
+            ASSERT_LT(e.i, e.j);
+        }
         ASSERT_GE(e.i, 0);
         ASSERT_LT(e.i, 200);
     }

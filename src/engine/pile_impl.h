@@ -150,8 +150,9 @@ struct Pile::Impl {
     }
 
     // Spatial re-sort (PileDef::reorder_interval). A pile deposited at random has
-    // its neighbours at random indices, so at N = 8192 nearly every pair reads a
-    // cold cache line. Sorting the slots by (row, column) of one-diameter cells
+    // its neighbours at random indices, so each pair's G[j] is a random access
+    // (27% more L1 misses at N = 8192; +15% speed there, none at 2048, measured in
+    // docs/performance.md). Sorting the slots by (row, column) of one-diameter cells
     // puts a grain's neighbours within a few rows' worth of slots. The new order
     // depends only on positions and grain indices, never on the previous order.
     // Nothing but storage moves: the broadphase is rebuilt from the same anchors,
