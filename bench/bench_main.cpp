@@ -99,6 +99,23 @@ struct Options {
     std::string work_dir = default_work_dir();
 };
 
+// The first lines of every run: the command and the machine's state.
+void print_header(const std::string& command_line) {
+    std::printf("arches_bench: %s\n", command_line.c_str());
+    std::printf("machine: %u hardware threads, CPU \"%s\", load average %s\n", std::thread::hardware_concurrency(),
+                cpu_model().c_str(), load_average().c_str());
+}
+
+// A throughput for the tables: "not run" when it was not measured (0).
+std::string rate_text(double particle_steps_per_second) {
+    char buf[32];
+    if (particle_steps_per_second > 0.0)
+        std::snprintf(buf, sizeof buf, "%.3e", particle_steps_per_second);
+    else
+        std::snprintf(buf, sizeof buf, "not run");
+    return buf;
+}
+
 // --json FILE: the run's numbers, for scripts. Nothing is written without --json.
 void write_report(const std::string& file, const nlohmann::json& report) {
     if (file.empty()) return;
@@ -113,9 +130,11 @@ void write_report(const std::string& file, const nlohmann::json& report) {
 // so the aspect ratio is the paper's at every N and so is the work per grain.
 int run_scaling(const Options& o, const std::string& command_line) {
     const std::vector<int32_t> sizes = parse_sizes(o.scaling);
-    std::printf("arches_bench: %s\n", command_line.c_str());
-    std::printf("machine: %u hardware threads, CPU \"%s\", load average %s\n", std::thread::hardware_concurrency(),
-                cpu_model().c_str(), load_average().c_str());
+    auto copies_of = [](int32_t n) { return static_cast<int32_t>(std::llround(std::sqrt(n / 512.0))); };
+    for (const int32_t n : sizes)
+        if (copies_of(n) < 1 || 512 * copies_of(n) * copies_of(n) != n)
+            throw arches::InvalidParameter("--scaling", std::to_string(n), "grain counts 512 k^2 (512, 2048, 8192, 32768, ...)");
+    print_header(command_line);
     SystemDef tile;
     tile.grain_count = 512;
     tile.box_width = paper_box_width(512);
@@ -131,9 +150,7 @@ int run_scaling(const Options& o, const std::string& command_line) {
     report["load_average_at_start"] = load_average();
     report["sizes"] = nlohmann::json::array();
     for (const int32_t n : sizes) {
-        const int32_t copies = static_cast<int32_t>(std::llround(std::sqrt(n / 512.0)));
-        if (copies < 1 || 512 * copies * copies != n)
-            throw arches::InvalidParameter("--scaling", std::to_string(n), "grain counts 512 k^2 (512, 2048, 8192, 32768, ...)");
+        const int32_t copies = copies_of(n);
         bool cached = false;
         const SettledPile tiled = tiled_pile_cached(tile, copies, o.work_dir + "/ours", cached);
         const SettledPile pile = o.unsorted ? unsorted(tiled) : tiled;
@@ -166,8 +183,8 @@ int run_scaling(const Options& o, const std::string& command_line) {
     std::printf("| N | L [d] | contacts per grain | static [particle-steps/s] | ns per particle-step | "
                 "cost per particle-step / N=512's | tap [particle-steps/s] |\n|---|---|---|---|---|---|---|\n");
     for (const Row& r : rows)
-        std::printf("| %d | %.2f | %.2f | %.3e | %.1f | %.2f | %.3e |\n", r.n, paper_box_width(r.n),
-                    r.contacts_per_grain, r.ours, 1e9 / r.ours, rows.front().ours / r.ours, r.tap);
+        std::printf("| %d | %.2f | %.2f | %.3e | %.1f | %.2f | %s |\n", r.n, paper_box_width(r.n),
+                    r.contacts_per_grain, r.ours, 1e9 / r.ours, rows.front().ours / r.ours, rate_text(r.tap).c_str());
     write_report(o.json_file, report);
     return 0;
 }
@@ -175,9 +192,7 @@ int run_scaling(const Options& o, const std::string& command_line) {
 int run(const Options& o, const std::string& command_line) {
     if (!o.scaling.empty()) return run_scaling(o, command_line);
     const std::vector<int32_t> sizes = parse_sizes(o.sizes);
-    std::printf("arches_bench: %s\n", command_line.c_str());
-    std::printf("machine: %u hardware threads, CPU \"%s\", load average %s\n", std::thread::hardware_concurrency(),
-                cpu_model().c_str(), load_average().c_str());
+    print_header(command_line);
 
     std::optional<LammpsSetup> lammps;
     std::string why_not = "disabled by --lammps off";
@@ -306,20 +321,12 @@ int run(const Options& o, const std::string& command_line) {
                 static_cast<long long>(o.steps), o.repeats);
     std::printf("| N | ours | LAMMPS serial | ours / LAMMPS (min-max) | ours during a tap | LAMMPS during a tap | "
                 "ours / LAMMPS during a tap |\n|---|---|---|---|---|---|---|\n");
-    auto rate = [](double v) {
-        char buf[32];
-        if (v > 0.0)
-            std::snprintf(buf, sizeof buf, "%.3e", v);
-        else
-            std::snprintf(buf, sizeof buf, "not run");
-        return std::string(buf);
-    };
     for (const Row& r : rows) {
         char ratio[64] = "-", tap_ratio[32] = "-";
         if (r.lmp > 0.0) std::snprintf(ratio, sizeof ratio, "%.2f (%.2f-%.2f)", r.ratio, r.ratio_lo, r.ratio_hi);
         if (r.tap_ratio > 0.0) std::snprintf(tap_ratio, sizeof tap_ratio, "%.2f", r.tap_ratio);
-        std::printf("| %d | %s | %s | %s | %s | %s | %s |\n", r.n, rate(r.ours).c_str(), rate(r.lmp).c_str(), ratio,
-                    rate(r.tap).c_str(), rate(r.tap_lmp).c_str(), tap_ratio);
+        std::printf("| %d | %s | %s | %s | %s | %s | %s |\n", r.n, rate_text(r.ours).c_str(), rate_text(r.lmp).c_str(),
+                    ratio, rate_text(r.tap).c_str(), rate_text(r.tap_lmp).c_str(), tap_ratio);
     }
 
     write_report(o.json_file, report);
