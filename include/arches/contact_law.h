@@ -20,6 +20,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -64,6 +66,22 @@ struct ContactForces {
     bool sliding;       ///< true when the Coulomb cap was active this step
 };
 
+namespace detail {
+/// `condition ? a : b` without a branch, bit for bit. In a moving pile the sign of
+/// F_s and whether a contact slides are coin flips, and a mispredicted branch costs
+/// more than both arms (the N = 8192 tap in docs/performance.md).
+inline double select(bool condition, double a, double b) {
+    uint64_t ua, ub;
+    std::memcpy(&ua, &a, sizeof ua);
+    std::memcpy(&ub, &b, sizeof ub);
+    const uint64_t mask = uint64_t{0} - static_cast<uint64_t>(condition);
+    const uint64_t u = (ua & mask) | (ub & ~mask);
+    double out;
+    std::memcpy(&out, &u, sizeof out);
+    return out;
+}
+}  // namespace detail
+
 /// Evaluates Eqs. (1)-(2) for one contact.
 /// `zeta_before` is the tangential history at the end of the previous step (0 at
 /// contact birth); the law integrates zeta += v_t dt first, as the paper's
@@ -80,7 +98,7 @@ inline ContactForces evaluate_contact(const ContactLawDef& law, const ContactKin
     const double cap = law.friction * std::fabs(fn);
     const double afs = std::fabs(fs);
     out.sliding = afs > cap;
-    const double mag = out.sliding ? cap : afs;
+    const double mag = detail::select(out.sliding, cap, afs);
 
     switch (law.tangential) {
         case TangentialLaw::PaperLiteral:
@@ -97,14 +115,15 @@ inline ContactForces evaluate_contact(const ContactLawDef& law, const ContactKin
                 zeta = zeta > zcap ? zcap : (zeta < -zcap ? -zcap : zeta);
             }
             break;
-        case TangentialLaw::TruncatedSpringDashpot:
-            out.tangential = fs >= 0.0 ? mag : -mag;
-            if (out.sliding) {
-                // k_s zeta + gamma_s v_t = -F_t: the spring keeps exactly the cap.
-                zeta = -(out.tangential + law.tangential_damping * k.tangential_velocity) /
-                       law.tangential_stiffness;
-            }
+        case TangentialLaw::TruncatedSpringDashpot: {
+            out.tangential = detail::select(fs >= 0.0, mag, -mag);
+            // While sliding, k_s zeta + gamma_s v_t = -F_t: the spring keeps exactly the
+            // cap. Computed always and selected (see detail::select).
+            const double zeta_cut =
+                -(out.tangential + law.tangential_damping * k.tangential_velocity) / law.tangential_stiffness;
+            zeta = detail::select(out.sliding, zeta_cut, zeta);
             break;
+        }
     }
     out.zeta = zeta;
     return out;
