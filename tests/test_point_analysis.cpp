@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "arches/analysis_report.h"
 #include "arches/errors.h"
@@ -87,6 +88,28 @@ TEST(PointAnalysis, ArchSizesAndMscForces) {
     EXPECT_GT(r.out_arch_trace.mean, 0.0);
     EXPECT_EQ(r.snapshot.segments.size(), 2u);
     EXPECT_EQ(r.snapshot.grains.size(), 5u);
+}
+
+TEST(PointAnalysis, MemoryHeldDoesNotGrowWithTheTaps) {
+    // The same two configurations over and over: every series and histogram has its final
+    // shape after the first taps. 320 and 5120 taps end with the same block layout of the
+    // samples (40 blocks of 8 and of 128 taps), so the bytes held must be equal; keeping raw
+    // samples and per-tap series would have grown 16-fold. Beyond series_capacity = 1024 taps
+    // the series are block sums, and the pooled means stay exact.
+    auto run = [](int taps) {
+        auto point = std::make_unique<PointAnalysis>(3.0, whole_pile_slab());
+        const Configuration a = bridge(2.0, 1.0), b = bridge(4.0, 1.0);
+        for (int t = 0; t < taps; ++t) point->add(t % 2 ? b : a);
+        return point;
+    };
+    const auto few = run(320), many = run(5120);
+    EXPECT_EQ(many->memory_bytes(), few->memory_bytes());
+    const PointResult r = many->summarize();
+    EXPECT_EQ(r.taps, 5120);
+    EXPECT_NEAR(r.msc_fn.mean, 3.0, 1e-12);
+    EXPECT_NEAR(r.in_arch_fraction.mean, 0.6, 1e-12);
+    EXPECT_NEAR(r.pdf_units.at("msc_fn"), 3.0, 1e-12);
+    EXPECT_EQ(r.fn_vs_depth.size(), few->summarize().fn_vs_depth.size());
 }
 
 TEST(PointAnalysis, WritesAnalysisJsonAndCsvs) {

@@ -13,13 +13,15 @@ namespace {
 
 using test::standard_normal;
 
-// 200 taps of 100 forces each.
+// 200 taps of 100 forces each, binned with the analysis defaults.
 template <typename Draw>
-TapSamples synthetic(Draw draw, uint64_t seed) {
+BinnedSamples synthetic(Draw draw, uint64_t seed) {
     Rng rng(seed);
-    TapSamples s(200);
-    for (auto& tap : s)
-        for (int k = 0; k < 100; ++k) tap.push_back(draw(rng));
+    BinnedSamples s;
+    for (int t = 0; t < 200; ++t) {
+        s.begin_tap();
+        for (int k = 0; k < 100; ++k) s.add(draw(rng));
+    }
     return s;
 }
 
@@ -35,7 +37,7 @@ TEST(TailFit, IncompleteGammaKnownValues) {
 TEST(TailFit, RecoversExponential) {
     // f ~ Exp(mean 2 mg). In units of the mean the tail above 1 is exp(-(x-1)):
     // c = 1. About 7400 tail values -> relative error of c ~ 1.2%; we allow 5%.
-    const TapSamples s = synthetic([](Rng& r) { return -2.0 * std::log(1.0 - r.uniform()); }, 11);
+    const BinnedSamples s = synthetic([](Rng& r) { return -2.0 * std::log(1.0 - r.uniform()); }, 11);
     const TailFit fit = fit_tail(s);
     ASSERT_TRUE(fit.valid);
     EXPECT_NEAR(fit.mean, 2.0, 0.05);  // 20000 values, sd of the mean 0.014
@@ -54,7 +56,7 @@ TEST(TailFit, RecoversGaussian) {
     // f = |N(0, 1)|: p ~ exp(-f^2/2), mean sqrt(2/pi). In units of the mean,
     // p ~ exp(-c x^2) with c = mean^2 / 2 = 1/pi. About 6500 tail values:
     // c within 3%, alpha within 0.15 of 2.
-    const TapSamples s = synthetic([](Rng& r) { return std::fabs(standard_normal(r)); }, 12);
+    const BinnedSamples s = synthetic([](Rng& r) { return std::fabs(standard_normal(r)); }, 12);
     const TailFit fit = fit_tail(s);
     ASSERT_TRUE(fit.valid);
     EXPECT_NEAR(fit.gaussian.c, 1.0 / M_PI, 0.03 / M_PI);
@@ -66,7 +68,8 @@ TEST(TailFit, RecoversGaussian) {
 }
 
 TEST(TailFit, TooFewTailValuesIsInvalid) {
-    TapSamples s{{1.0, 1.0, 1.0}};
+    BinnedSamples s;
+    for (double v : {1.0, 1.0, 1.0}) s.add(v);
     EXPECT_FALSE(fit_tail(s).valid);
     TailFitDef bad;
     bad.threshold = 0.0;

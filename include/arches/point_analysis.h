@@ -11,17 +11,28 @@
 // Per tap: supports from the chronology, MSCs and arches, per-grain stress,
 // the free surface and depth, packing fraction (arches/packing_fraction.h),
 // fabric. Then per point: tap-series means with correlation-corrected sems,
-// pooled PDFs, tail fits. "The slab" is the horizontal band of depths
+// pooled PDFs, tail fits.
+//
+// Memory is bounded whatever the number of taps: the per-tap series keep at
+// most `series_capacity` entries (arches/bounded_series.h; exact per tap up to
+// that many taps, block sums beyond), and the force and stress samples are
+// kept as logarithmic histograms of relative bin width `sample_bin_width`,
+// with `sample_blocks` tap blocks per force population for the bootstrap
+// (arches/binned_samples.h), not as raw values. memory_bytes() says how much
+// is held. "The slab" is the horizontal band of depths
 // [slab_depth - slab_width/2, slab_depth + slab_width/2] below the free surface
 // (paper: 10 d wide at 35 d). A contact is in it if its contact point is; a
 // grain if its centre is. Units: forces mg, stresses mg/d, lengths d.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "arches/binned_samples.h"
+#include "arches/bounded_series.h"
 #include "arches/configuration.h"
 #include "arches/force_statistics.h"
 #include "arches/packing_fraction.h"
@@ -45,6 +56,12 @@ struct PointAnalysisDef {
     double deviator_pdf_max = 3.0;
     /// Tap kept for the Fig. 1 snapshot: the tap index passed to add(); -1: the last added.
     int64_t snapshot_tap = -1;
+    /// Relative width h of the log bins of the force/stress samples: a value moves by <= h/2 [-].
+    double sample_bin_width = 0.005;
+    /// Tap blocks kept per force population for the tail-fit bootstrap (even >= 2, or 0: no interval).
+    int32_t sample_blocks = 64;
+    /// Entries kept per tap series (even >= 2): up to this many taps every series is kept per tap.
+    int32_t series_capacity = kDefaultSeriesCapacity;
     PackingFractionDef packing;
     SupportDef supports;
     TailFitDef tail;
@@ -99,7 +116,7 @@ public:
 
     /// Adds one recorded static configuration. tap_index labels it (default: the count so far).
     void add(const Configuration& config, int64_t tap_index = -1);
-    int64_t taps() const { return static_cast<int64_t>(phi_.size()); }
+    int64_t taps() const { return phi_.taps(); }
     double gamma() const { return gamma_; }
     const PointAnalysisDef& def() const { return def_; }
 
@@ -108,26 +125,26 @@ public:
     nlohmann::json result() const { return to_json(summarize()); }
     /// The figure CSVs of this point alone (see write_figure_csvs).
     void write_csvs(const std::string& dir) const;
+    /// Bytes held by this object and its heap storage (bounded: does not grow with the taps
+    /// once every series and histogram has reached its capacity or range).
+    std::size_t memory_bytes() const;
 
 private:
     double gamma_;
     PointAnalysisDef def_;
     int32_t grains_ = 0;
-    // One entry per tap.
-    std::vector<double> phi_, in_arch_, in_arch_free_, rattlers_, history_free_, ambiguous_, msc_fraction_, coordination_,
+    // One entry per tap (block sums beyond series_capacity taps).
+    BoundedSeries phi_, in_arch_, in_arch_free_, rattlers_, history_free_, ambiguous_, msc_fraction_, coordination_,
         column_height_, arch_count_, fabric_, fabric_excess_;
     // Ratio series: numerator and denominator per tap.
-    struct Ratio { std::vector<double> num, den; void begin() { num.push_back(0); den.push_back(0); }
-                   void add(double v) { num.back() += v; den.back() += 1; } };
-    Ratio all_fn_, msc_fn_, non_msc_fn_, msc_ft_, non_msc_ft_;
-    Ratio in_trace_, out_trace_, in_dev_, out_dev_, all_trace_;
-    std::vector<double> sxz_sum_, trace_sum_;
+    BoundedRatioSeries all_fn_, msc_fn_, non_msc_fn_, msc_ft_, non_msc_ft_;
+    BoundedRatioSeries in_trace_, out_trace_, in_dev_, out_dev_, all_trace_, sxz_over_trace_;
     std::map<int32_t, int64_t> units_by_size_;
     std::map<int32_t, double> span_sum_by_size_;
     DepthProfile fn_depth_;
-    // Samples for PDFs and tail fits, grouped by tap.
-    TapSamples s_all_fn_, s_msc_fn_, s_non_msc_fn_, s_msc_ft_, s_non_msc_ft_;
-    TapSamples s_in_trace_, s_out_trace_, s_in_dev_, s_out_dev_;
+    // Samples for PDFs and tail fits (the forces with bootstrap blocks).
+    BinnedSamples s_all_fn_, s_msc_fn_, s_non_msc_fn_, s_msc_ft_, s_non_msc_ft_;
+    BinnedSamples s_in_trace_, s_out_trace_, s_in_dev_, s_out_dev_;
     Snapshot snapshot_;
 };
 

@@ -10,29 +10,44 @@
 // force-ensemble predictions), so their log-likelihoods compare directly;
 // AIC = 2 k - 2 ln L. With y = x^alpha the normalisation is
 //     Z = c^(-1/alpha) Gamma(1/alpha, c m^alpha) / alpha,   m = threshold.
-// The interval of alpha comes from a moving-block bootstrap over taps: whole
-// taps are resampled (in blocks of successive taps, the block length set from
-// the autocorrelation time of the per-tap mean force), the mean is recomputed,
-// the tail re-cut and alpha refitted; the interval is the central
-// `confidence` percentile range of the replicates.
+//
+// The samples are binned (arches/binned_samples.h, relative bin width h): the
+// likelihood is that of every value placed at its bin's centre, i.e. a
+// weighted MLE with the bin counts as weights; the mean is exact. Placing a
+// value at the centre moves ln x by at most h/2 (nearly uniformly, so it adds
+// a variance ~h^2/12 to ln x: a relative change of alpha of order h^2 / var(ln x)).
+// The one bin that straddles the cut contributes the part of its width above
+// the cut (its values taken as uniform in ln x), so the cut is exact to first
+// order; what remains is small against the statistical error of alpha
+// (tests/test_tail_fit.cpp bounds it on synthetic draws; docs/performance.md
+// gives the change on a real run).
+//
+// The interval of alpha comes from a moving-block bootstrap over the sample's
+// tap blocks (L consecutive taps each, L = 1 while there are at most
+// `max_blocks` taps, so then it is the bootstrap over taps): units of b
+// consecutive blocks, b = max(1, ceil(block_length / L)) with block_length =
+// max(1, ceil(2 tau_int)) of the per-tap mean force unless set, are drawn with
+// replacement until they cover the blocks, the mean is recomputed, the tail
+// re-cut and alpha refitted; the interval is the central `confidence`
+// percentile range of the replicates. A replicate whose tail would reach below
+// what a block kept (BinnedSamples::Block::floor_bin, i.e. its mean fell below
+// block_floor / threshold of the pooled mean) is not used.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "arches/binned_samples.h"
 #include "nlohmann/json.hpp"
 
 namespace arches {
-
-/// Samples grouped by tap: per_tap[t] holds the values recorded at tap t.
-using TapSamples = std::vector<std::vector<double>>;
 
 struct TailFitDef {
     double threshold = 1.0;            ///< tail is f / <f> > threshold [-]
     int32_t min_tail_samples = 20;     ///< fewer tail values: no fit (valid = false)
     int32_t bootstrap_replicates = 100;///< 0: no interval
-    int32_t block_length = 0;          ///< taps per bootstrap block; 0: max(1, ceil(2 tau_int))
+    int32_t block_length = 0;          ///< taps per bootstrap unit; 0: max(1, ceil(2 tau_int))
     double confidence = 0.95;          ///< central probability of the alpha interval [-]
     double alpha_min = 0.2;            ///< search range of alpha [-]
     double alpha_max = 6.0;
@@ -56,7 +71,15 @@ struct TailFit {
     std::string best_by_aic;      ///< "exponential", "gaussian" or "stretched_exponential"
     double alpha_low = 0.0, alpha_high = 0.0;  ///< bootstrap interval of alpha (NaN if none)
     int32_t bootstrap_replicates = 0;          ///< replicates that gave a fit
-    int32_t block_length = 0;                  ///< [taps]
+    int32_t block_length = 0;                  ///< taps per bootstrap unit (a multiple of the sample's L) [taps]
+};
+
+/// Tail values with multiplicities: x[i] occurs weight[i] times (bin centres
+/// and counts of a binned sample; weight 1 for raw values).
+struct WeightedTail {
+    std::vector<double> x, weight;
+    void add(double value, double w = 1.0) { x.push_back(value); weight.push_back(w); }
+    double total() const;
 };
 
 /// ln Gamma(a, x), the upper incomplete gamma function, for a > 0, x >= 0.
@@ -64,13 +87,14 @@ double log_upper_incomplete_gamma(double a, double x);
 
 /// Maximum-likelihood rate c of exp(-c x^alpha) on (m, inf) for the given tail
 /// values (all > m > 0) and fixed alpha; returns the fit with its ln L.
-TailModelFit fit_tail_fixed_alpha(const std::vector<double>& tail, double m, double alpha);
+TailModelFit fit_tail_fixed_alpha(const WeightedTail& tail, double m, double alpha);
 
 /// Maximum likelihood over c and alpha.
-TailModelFit fit_tail_stretched(const std::vector<double>& tail, double m, const TailFitDef& def = {});
+TailModelFit fit_tail_stretched(const WeightedTail& tail, double m, const TailFitDef& def = {});
 
-/// Normalises, cuts the tail, fits the three models and bootstraps alpha.
-TailFit fit_tail(const TapSamples& samples, const TailFitDef& def = {});
+/// Normalises by the exact mean, cuts the tail, fits the three models and
+/// bootstraps alpha over the sample's tap blocks.
+TailFit fit_tail(const BinnedSamples& samples, const TailFitDef& def = {});
 
 nlohmann::json to_json(const TailFit& fit);
 

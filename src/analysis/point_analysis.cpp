@@ -19,23 +19,24 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void positive(double v, const char* name) { require_positive(std::string("analysis.") + name, v); }
 
-double pooled_mean(const TapSamples& s) {
-    double sum = 0.0;
-    int64_t n = 0;
-    for (const auto& tap : s) {
-        for (double v : tap) sum += v;
-        n += static_cast<int64_t>(tap.size());
-    }
-    return n > 0 ? sum / static_cast<double>(n) : kNaN;
+// The samples of a force population (with bootstrap blocks) or of a stress one (PDF only).
+BinnedSamplesDef force_samples(const PointAnalysisDef& def) {
+    BinnedSamplesDef b;
+    b.relative_bin_width = def.sample_bin_width;
+    b.max_blocks = def.sample_blocks;
+    b.block_floor = 0.5 * def.tail.threshold;  // a bootstrap mean must fall to half the pooled one to reach it
+    return b;
+}
+BinnedSamplesDef stress_samples(const PointAnalysisDef& def) {
+    BinnedSamplesDef b = force_samples(def);
+    b.max_blocks = 0;
+    b.block_floor = 0.0;
+    return b;
 }
 
-// Pooled values divided by `unit` (NaN or non-positive unit: empty).
-std::vector<double> normalised(const TapSamples& s, double unit) {
-    std::vector<double> out;
-    if (!(unit > 0.0)) return out;
-    for (const auto& tap : s)
-        for (double v : tap) out.push_back(v / unit);
-    return out;
+const PointAnalysisDef& validated(const PointAnalysisDef& def) {
+    validate(def);
+    return def;
 }
 
 }  // namespace
@@ -52,12 +53,26 @@ void validate(const PointAnalysisDef& def) {
     if (!(def.deviator_pdf_max > def.deviator_pdf_min))
         throw InvalidParameter("analysis.deviator_pdf_max", format_value(def.deviator_pdf_max),
                                "> deviator_pdf_min = " + format_value(def.deviator_pdf_min));
+    validate(force_samples(def));
+    BoundedSeries check(def.series_capacity);  // names analysis.series_capacity if it is bad
 }
 
 PointAnalysis::PointAnalysis(double gamma, const PointAnalysisDef& def)
-    : gamma_(gamma), def_(def), fn_depth_(def.depth_bin) {
-    validate(def_);
-}
+    : gamma_(gamma), def_(validated(def)),
+      phi_(def.series_capacity), in_arch_(def.series_capacity), in_arch_free_(def.series_capacity),
+      rattlers_(def.series_capacity), history_free_(def.series_capacity), ambiguous_(def.series_capacity),
+      msc_fraction_(def.series_capacity), coordination_(def.series_capacity), column_height_(def.series_capacity),
+      arch_count_(def.series_capacity), fabric_(def.series_capacity), fabric_excess_(def.series_capacity),
+      all_fn_(def.series_capacity), msc_fn_(def.series_capacity), non_msc_fn_(def.series_capacity),
+      msc_ft_(def.series_capacity), non_msc_ft_(def.series_capacity), in_trace_(def.series_capacity),
+      out_trace_(def.series_capacity), in_dev_(def.series_capacity), out_dev_(def.series_capacity),
+      all_trace_(def.series_capacity), sxz_over_trace_(def.series_capacity),
+      fn_depth_(def.depth_bin, def.series_capacity),
+      s_all_fn_(force_samples(def), def.series_capacity), s_msc_fn_(force_samples(def), def.series_capacity),
+      s_non_msc_fn_(force_samples(def), def.series_capacity), s_msc_ft_(force_samples(def), def.series_capacity),
+      s_non_msc_ft_(force_samples(def), def.series_capacity), s_in_trace_(stress_samples(def), def.series_capacity),
+      s_out_trace_(stress_samples(def), def.series_capacity), s_in_dev_(stress_samples(def), def.series_capacity),
+      s_out_dev_(stress_samples(def), def.series_capacity) {}
 
 void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     if (tap_index < 0) tap_index = taps();
@@ -71,17 +86,17 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     // Structure.
     const Supports supports = find_supports(config, def_.supports);
     const ArchStructure arches = find_arches(config, supports);
-    in_arch_.push_back(arches.grains_in_arches * inv_n);
-    in_arch_free_.push_back(find_arches(config, supports, SupportRule::HistoryFree).grains_in_arches * inv_n);
-    rattlers_.push_back(supports.rattlers * inv_n);
+    in_arch_.push(arches.grains_in_arches * inv_n);
+    in_arch_free_.push(find_arches(config, supports, SupportRule::HistoryFree).grains_in_arches * inv_n);
+    rattlers_.push(supports.rattlers * inv_n);
     const int32_t stable = n - supports.rattlers;
-    history_free_.push_back(stable > 0 ? static_cast<double>(supports.differs_from_history_free) / stable : 0.0);
-    ambiguous_.push_back(stable > 0 ? static_cast<double>(supports.ambiguous) / stable : 0.0);
+    history_free_.push(stable > 0 ? static_cast<double>(supports.differs_from_history_free) / stable : 0.0);
+    ambiguous_.push(stable > 0 ? static_cast<double>(supports.ambiguous) / stable : 0.0);
     int32_t grain_contacts = 0;
     for (const ContactState& c : config.contacts) grain_contacts += !is_wall(c.j);
-    msc_fraction_.push_back(grain_contacts > 0 ? static_cast<double>(arches.msc_count) / grain_contacts : 0.0);
-    coordination_.push_back(2.0 * grain_contacts * inv_n);
-    arch_count_.push_back(static_cast<double>(arches.arches.size()));
+    msc_fraction_.push(grain_contacts > 0 ? static_cast<double>(arches.msc_count) / grain_contacts : 0.0);
+    coordination_.push(2.0 * grain_contacts * inv_n);
+    arch_count_.push(static_cast<double>(arches.arches.size()));
     units_by_size_[1] += n - arches.grains_in_arches;
     for (const Arch& a : arches.arches) {
         units_by_size_[a.size()] += 1;
@@ -89,17 +104,18 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     }
 
     // Geometry: packing fraction, surface and depth.
-    phi_.push_back(measure_packing_fraction(config, def_.packing).phi);
+    phi_.push(measure_packing_fraction(config, def_.packing).phi);
     const double surface = free_surface_height(config, def_.surface_column_width);
-    column_height_.push_back(surface - config.box_z);
+    column_height_.push(surface - config.box_z);
     auto in_slab = [&](double z) { return std::fabs((surface - z) - def_.slab_depth) <= 0.5 * def_.slab_width; };
     const FabricTensor fabric = contact_fabric(config);
-    fabric_.push_back(fabric.deviator_fraction());
-    fabric_excess_.push_back(fabric.vertical_excess());
+    // Non-finite fabric values (no grain-grain contact) are left out of their series.
+    if (std::isfinite(fabric.deviator_fraction())) fabric_.push(fabric.deviator_fraction());
+    if (std::isfinite(fabric.vertical_excess())) fabric_excess_.push(fabric.vertical_excess());
 
     // Contact forces.
-    for (Ratio* r : {&all_fn_, &msc_fn_, &non_msc_fn_, &msc_ft_, &non_msc_ft_}) r->begin();
-    for (TapSamples* s : {&s_all_fn_, &s_msc_fn_, &s_non_msc_fn_, &s_msc_ft_, &s_non_msc_ft_}) s->emplace_back();
+    for (BoundedRatioSeries* r : {&all_fn_, &msc_fn_, &non_msc_fn_, &msc_ft_, &non_msc_ft_}) r->begin_tap();
+    for (BinnedSamples* s : {&s_all_fn_, &s_msc_fn_, &s_non_msc_fn_, &s_msc_ft_, &s_non_msc_ft_}) s->begin_tap();
     fn_depth_.begin_tap();
     for (size_t k = 0; k < config.contacts.size(); ++k) {
         const ContactState& c = config.contacts[k];
@@ -108,24 +124,25 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
         if (!in_slab(c.pz)) continue;
         const double ft = std::fabs(c.tangential_force);
         all_fn_.add(c.normal_force);
-        s_all_fn_.back().push_back(c.normal_force);
+        s_all_fn_.add(c.normal_force);
         if (arches.is_msc[k]) {
             msc_fn_.add(c.normal_force);
             msc_ft_.add(ft);
-            s_msc_fn_.back().push_back(c.normal_force);
-            s_msc_ft_.back().push_back(ft);
+            s_msc_fn_.add(c.normal_force);
+            s_msc_ft_.add(ft);
         } else {
             non_msc_fn_.add(c.normal_force);
             non_msc_ft_.add(ft);
-            s_non_msc_fn_.back().push_back(c.normal_force);
-            s_non_msc_ft_.back().push_back(ft);
+            s_non_msc_fn_.add(c.normal_force);
+            s_non_msc_ft_.add(ft);
         }
     }
 
     // Per-grain stress.
     const std::vector<StressTensor> stress = grain_stresses(config);
-    for (Ratio* r : {&in_trace_, &out_trace_, &in_dev_, &out_dev_, &all_trace_}) r->begin();
-    for (TapSamples* s : {&s_in_trace_, &s_out_trace_, &s_in_dev_, &s_out_dev_}) s->emplace_back();
+    for (BoundedRatioSeries* r : {&in_trace_, &out_trace_, &in_dev_, &out_dev_, &all_trace_, &sxz_over_trace_})
+        r->begin_tap();
+    for (BinnedSamples* s : {&s_in_trace_, &s_out_trace_, &s_in_dev_, &s_out_dev_}) s->begin_tap();
     double sxz = 0.0, trace = 0.0;
     for (int32_t g = 0; g < n; ++g) {
         if (!in_slab(config.grains[static_cast<size_t>(g)].z)) continue;
@@ -133,14 +150,13 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
         const bool in_arch = arches.arch_of_grain[static_cast<size_t>(g)] >= 0;
         (in_arch ? in_trace_ : out_trace_).add(s.trace());
         (in_arch ? in_dev_ : out_dev_).add(s.deviator());
-        (in_arch ? s_in_trace_ : s_out_trace_).back().push_back(s.trace());
-        (in_arch ? s_in_dev_ : s_out_dev_).back().push_back(s.deviator());
+        (in_arch ? s_in_trace_ : s_out_trace_).add(s.trace());
+        (in_arch ? s_in_dev_ : s_out_dev_).add(s.deviator());
         all_trace_.add(s.trace());
         sxz += s.shear();
         trace += s.trace();
     }
-    sxz_sum_.push_back(sxz);
-    trace_sum_.push_back(trace);
+    sxz_over_trace_.add(sxz, trace);
 
     // Fig. 1 snapshot.
     if (def_.snapshot_tap < 0 || def_.snapshot_tap == tap_index) {
@@ -170,24 +186,18 @@ PointResult PointAnalysis::summarize() const {
     r.gamma = gamma_;
     r.taps = taps();
     r.grains = grains_;
-    r.phi = summarize_series(phi_);
-    r.in_arch_fraction = summarize_series(in_arch_);
-    r.in_arch_fraction_history_free = summarize_series(in_arch_free_);
-    r.rattler_fraction = summarize_series(rattlers_);
-    r.history_free_difference_fraction = summarize_series(history_free_);
-    r.ambiguous_fraction = summarize_series(ambiguous_);
-    r.msc_fraction = summarize_series(msc_fraction_);
-    r.coordination = summarize_series(coordination_);
-    r.column_height = summarize_series(column_height_);
-    r.arches_per_tap = summarize_series(arch_count_);
-    auto finite = [](const std::vector<double>& v) {
-        std::vector<double> out;
-        for (double f : v)
-            if (std::isfinite(f)) out.push_back(f);
-        return out;
-    };
-    r.fabric_deviator_fraction = summarize_series(finite(fabric_));
-    r.fabric_vertical_excess = summarize_series(finite(fabric_excess_));
+    r.phi = phi_.summary();
+    r.in_arch_fraction = in_arch_.summary();
+    r.in_arch_fraction_history_free = in_arch_free_.summary();
+    r.rattler_fraction = rattlers_.summary();
+    r.history_free_difference_fraction = history_free_.summary();
+    r.ambiguous_fraction = ambiguous_.summary();
+    r.msc_fraction = msc_fraction_.summary();
+    r.coordination = coordination_.summary();
+    r.column_height = column_height_.summary();
+    r.arches_per_tap = arch_count_.summary();
+    r.fabric_deviator_fraction = fabric_.summary();
+    r.fabric_vertical_excess = fabric_excess_.summary();
 
     int64_t units = 0, grains = 0;
     for (const auto& [s, count] : units_by_size_) {
@@ -210,26 +220,26 @@ PointResult PointAnalysis::summarize() const {
         r.fn_vs_depth.push_back({(static_cast<double>(b) + 0.5) * fn_depth_.bin_width(), fn_depth_.bin_summary(b),
                                  fn_depth_.bin_count(b)});
 
-    r.all_fn = summarize_ratio(all_fn_.num, all_fn_.den);
-    r.msc_fn = summarize_ratio(msc_fn_.num, msc_fn_.den);
-    r.non_msc_fn = summarize_ratio(non_msc_fn_.num, non_msc_fn_.den);
-    r.msc_ft = summarize_ratio(msc_ft_.num, msc_ft_.den);
-    r.non_msc_ft = summarize_ratio(non_msc_ft_.num, non_msc_ft_.den);
-    r.in_arch_trace = summarize_ratio(in_trace_.num, in_trace_.den);
-    r.out_arch_trace = summarize_ratio(out_trace_.num, out_trace_.den);
-    r.in_arch_dev = summarize_ratio(in_dev_.num, in_dev_.den);
-    r.out_arch_dev = summarize_ratio(out_dev_.num, out_dev_.den);
-    r.all_trace = summarize_ratio(all_trace_.num, all_trace_.den);
-    r.sxz_over_trace = summarize_ratio(sxz_sum_, trace_sum_);
+    r.all_fn = all_fn_.summary();
+    r.msc_fn = msc_fn_.summary();
+    r.non_msc_fn = non_msc_fn_.summary();
+    r.msc_ft = msc_ft_.summary();
+    r.non_msc_ft = non_msc_ft_.summary();
+    r.in_arch_trace = in_trace_.summary();
+    r.out_arch_trace = out_trace_.summary();
+    r.in_arch_dev = in_dev_.summary();
+    r.out_arch_dev = out_dev_.summary();
+    r.all_trace = all_trace_.summary();
+    r.sxz_over_trace = sxz_over_trace_.summary();
 
-    const std::map<std::string, const TapSamples*> forces{{"all_fn", &s_all_fn_},     {"msc_fn", &s_msc_fn_},
+    const std::map<std::string, const BinnedSamples*> forces{{"all_fn", &s_all_fn_},     {"msc_fn", &s_msc_fn_},
                                                           {"non_msc_fn", &s_non_msc_fn_}, {"msc_ft", &s_msc_ft_},
                                                           {"non_msc_ft", &s_non_msc_ft_}};
     uint64_t stream = 0;  // one bootstrap stream per population, fixed by its rank in the map
     for (const auto& [name, samples] : forces) {
-        const double unit = pooled_mean(*samples);
+        const double unit = samples->mean();
         r.pdf_units[name] = unit;
-        r.force_pdfs[name] = make_pdf(normalised(*samples, unit), 0.0, def_.force_pdf_max, def_.force_pdf_bin);
+        r.force_pdfs[name] = samples->pdf(unit, 0.0, def_.force_pdf_max, def_.force_pdf_bin);
         TailFitDef tail = def_.tail;
         tail.seed = def_.tail.seed + 7919 * ++stream;
         r.tail_fits[name] = fit_tail(*samples, tail);
@@ -237,22 +247,44 @@ PointResult PointAnalysis::summarize() const {
     // Both stress populations share one unit, the slab's mean trace, so in- and
     // out-of-arch PDFs sit on the same axis.
     const double trace_unit = r.all_trace.mean;
-    const std::map<std::string, const TapSamples*> traces{{"in_arch_trace", &s_in_trace_},
+    const std::map<std::string, const BinnedSamples*> traces{{"in_arch_trace", &s_in_trace_},
                                                           {"out_arch_trace", &s_out_trace_}};
     for (const auto& [name, samples] : traces) {
         r.pdf_units[name] = trace_unit;
-        r.stress_pdfs[name] = make_pdf(normalised(*samples, trace_unit), 0.0, def_.trace_pdf_max, def_.stress_pdf_bin);
+        r.stress_pdfs[name] = samples->pdf(trace_unit, 0.0, def_.trace_pdf_max, def_.stress_pdf_bin);
     }
-    const std::map<std::string, const TapSamples*> devs{{"in_arch_dev", &s_in_dev_}, {"out_arch_dev", &s_out_dev_}};
+    const std::map<std::string, const BinnedSamples*> devs{{"in_arch_dev", &s_in_dev_}, {"out_arch_dev", &s_out_dev_}};
     for (const auto& [name, samples] : devs) {
         r.pdf_units[name] = trace_unit;
-        r.stress_pdfs[name] = make_pdf(normalised(*samples, trace_unit), def_.deviator_pdf_min, def_.deviator_pdf_max,
-                                       def_.stress_pdf_bin);
+        r.stress_pdfs[name] =
+            samples->pdf(trace_unit, def_.deviator_pdf_min, def_.deviator_pdf_max, def_.stress_pdf_bin);
     }
     r.snapshot = snapshot_;
     return r;
 }
 
 void PointAnalysis::write_csvs(const std::string& dir) const { write_figure_csvs(dir, {summarize()}); }
+
+std::size_t PointAnalysis::memory_bytes() const {
+    auto heap = [](const auto& member) { return member.memory_bytes() - sizeof(member); };
+    std::size_t bytes = sizeof(*this);
+    for (const BoundedSeries* s : {&phi_, &in_arch_, &in_arch_free_, &rattlers_, &history_free_, &ambiguous_,
+                                   &msc_fraction_, &coordination_, &column_height_, &arch_count_, &fabric_,
+                                   &fabric_excess_})
+        bytes += heap(*s);
+    for (const BoundedRatioSeries* s : {&all_fn_, &msc_fn_, &non_msc_fn_, &msc_ft_, &non_msc_ft_, &in_trace_,
+                                        &out_trace_, &in_dev_, &out_dev_, &all_trace_, &sxz_over_trace_})
+        bytes += heap(*s);
+    for (const BinnedSamples* s : {&s_all_fn_, &s_msc_fn_, &s_non_msc_fn_, &s_msc_ft_, &s_non_msc_ft_, &s_in_trace_,
+                                   &s_out_trace_, &s_in_dev_, &s_out_dev_})
+        bytes += heap(*s);
+    bytes += heap(fn_depth_);
+    // std::map nodes: a red-black node header (4 words) plus the pair; N bounds the number of sizes.
+    bytes += units_by_size_.size() * (4 * sizeof(void*) + sizeof(std::pair<const int32_t, int64_t>));
+    bytes += span_sum_by_size_.size() * (4 * sizeof(void*) + sizeof(std::pair<const int32_t, double>));
+    bytes += snapshot_.grains.capacity() * sizeof(Snapshot::Grain) +
+             snapshot_.segments.capacity() * sizeof(Snapshot::Segment);
+    return bytes;
+}
 
 }  // namespace arches

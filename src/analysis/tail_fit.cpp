@@ -1,4 +1,4 @@
-// Maximum-likelihood tail fits with a tap bootstrap (see arches/tail_fit.h).
+// Maximum-likelihood tail fits of binned samples with a tap-block bootstrap (see arches/tail_fit.h).
 #include "arches/tail_fit.h"
 
 #include <algorithm>
@@ -14,10 +14,27 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Sufficient statistics of a tail for one alpha: n, sum of x^alpha.
-double sum_of_powers(const std::vector<double>& log_tail, double alpha) {
+// A tail as ln x with weights: the form the profile likelihood sums over.
+struct LogTail {
+    std::vector<double> log_x, weight;
+    double total = 0.0;
+};
+
+LogTail logs_of(const WeightedTail& tail) {
+    LogTail out;
+    out.log_x.reserve(tail.x.size());
+    for (size_t i = 0; i < tail.x.size(); ++i) {
+        out.log_x.push_back(std::log(tail.x[i]));
+        out.weight.push_back(tail.weight[i]);
+        out.total += tail.weight[i];
+    }
+    return out;
+}
+
+// Sufficient statistic of a tail for one alpha: sum of w x^alpha.
+double sum_of_powers(const LogTail& tail, double alpha) {
     double s = 0.0;
-    for (double lx : log_tail) s += std::exp(alpha * lx);
+    for (size_t i = 0; i < tail.log_x.size(); ++i) s += tail.weight[i] * std::exp(alpha * tail.log_x[i]);
     return s;
 }
 
@@ -53,9 +70,8 @@ void finish(TailModelFit& fit, int32_t parameters) {
     fit.aic = 2.0 * parameters - 2.0 * fit.log_likelihood;
 }
 
-TailModelFit stretched_from_logs(const std::vector<double>& log_tail, double m, const TailFitDef& def) {
-    const double n = static_cast<double>(log_tail.size());
-    auto profile = [&](double alpha) { return fit_rate(n, sum_of_powers(log_tail, alpha), m, alpha); };
+TailModelFit stretched_from_logs(const LogTail& tail, double m, const TailFitDef& def) {
+    auto profile = [&](double alpha) { return fit_rate(tail.total, sum_of_powers(tail, alpha), m, alpha); };
     // Golden-section search of the profile likelihood in alpha (unimodal in practice).
     const double g = 0.5 * (std::sqrt(5.0) - 1.0);
     double a = def.alpha_min, b = def.alpha_max;
@@ -75,13 +91,30 @@ TailModelFit stretched_from_logs(const std::vector<double>& log_tail, double m, 
     return best;
 }
 
-std::vector<double> logs_above(const std::vector<double>& values, double scale, double threshold) {
-    std::vector<double> out;
-    for (double v : values) {
-        const double x = v / scale;
-        if (x > threshold) out.push_back(std::log(x));
+// The tail of binned values in units of `mean`: every bin above the cut
+// x = threshold at its centre, weighted by its count. The one bin that
+// straddles the cut contributes the fraction of its width (in ln x) above the
+// cut, at the log-middle of that part, as if its values were spread uniformly
+// in ln x: this makes the cut exact to first order in h.
+template <typename Count>
+WeightedTail tail_of(const BinnedSamples& samples, const DenseBins<Count>& bins, double mean, double threshold) {
+    WeightedTail tail;
+    const double log_r = std::log1p(samples.def().relative_bin_width);
+    for (size_t i = 0; i < bins.counts.size(); ++i) {
+        if (bins.counts[i] == 0) continue;
+        const int32_t k = bins.lo + static_cast<int32_t>(i);
+        const double upper = samples.centre(k) * std::exp(0.5 * log_r) / mean;  // upper edge in x
+        if (!(upper > threshold)) continue;
+        const double lower = upper / std::exp(log_r);
+        const double count = static_cast<double>(bins.counts[i]);
+        if (lower >= threshold) {
+            tail.add(samples.centre(k) / mean, count);
+        } else {
+            const double above = std::log(upper / threshold) / log_r;  // fraction of the bin above the cut
+            tail.add(std::sqrt(threshold * upper), count * above);
+        }
     }
-    return out;
+    return tail;
 }
 
 }  // namespace
@@ -121,22 +154,25 @@ double log_upper_incomplete_gamma(double a, double x) {
     return -x + a * std::log(x) + std::log(h);
 }
 
-TailModelFit fit_tail_fixed_alpha(const std::vector<double>& tail, double m, double alpha) {
+double WeightedTail::total() const {
+    double t = 0.0;
+    for (double w : weight) t += w;
+    return t;
+}
+
+TailModelFit fit_tail_fixed_alpha(const WeightedTail& tail, double m, double alpha) {
     double s = 0.0;
-    for (double x : tail) s += std::pow(x, alpha);
-    TailModelFit fit = fit_rate(static_cast<double>(tail.size()), s, m, alpha);
+    for (size_t i = 0; i < tail.x.size(); ++i) s += tail.weight[i] * std::pow(tail.x[i], alpha);
+    TailModelFit fit = fit_rate(tail.total(), s, m, alpha);
     finish(fit, 1);
     return fit;
 }
 
-TailModelFit fit_tail_stretched(const std::vector<double>& tail, double m, const TailFitDef& def) {
-    std::vector<double> logs;
-    logs.reserve(tail.size());
-    for (double x : tail) logs.push_back(std::log(x));
-    return stretched_from_logs(logs, m, def);
+TailModelFit fit_tail_stretched(const WeightedTail& tail, double m, const TailFitDef& def) {
+    return stretched_from_logs(logs_of(tail), m, def);
 }
 
-TailFit fit_tail(const TapSamples& samples, const TailFitDef& def) {
+TailFit fit_tail(const BinnedSamples& samples, const TailFitDef& def) {
     if (!(def.threshold > 0.0))
         throw InvalidParameter("tail_fit.threshold", format_value(def.threshold), "> 0 (in units of the mean)");
     if (!(def.alpha_min > 0.0 && def.alpha_max > def.alpha_min))
@@ -146,17 +182,11 @@ TailFit fit_tail(const TapSamples& samples, const TailFitDef& def) {
         throw InvalidParameter("tail_fit.confidence", format_value(def.confidence), "0 < confidence < 1");
     TailFit out;
     out.alpha_low = out.alpha_high = kNaN;
-    double sum = 0.0;
-    for (const auto& tap : samples)
-        for (double v : tap) sum += v;
-    for (const auto& tap : samples) out.samples += static_cast<int64_t>(tap.size());
-    if (out.samples == 0 || !(sum > 0.0)) return out;
-    out.mean = sum / static_cast<double>(out.samples);
-    std::vector<double> tail;
-    for (const auto& tap : samples)
-        for (double v : tap)
-            if (v / out.mean > def.threshold) tail.push_back(v / out.mean);
-    out.tail_samples = static_cast<int64_t>(tail.size());
+    out.samples = samples.count();
+    if (out.samples == 0 || !(samples.sum() > 0.0)) return out;
+    out.mean = samples.mean();
+    const WeightedTail tail = tail_of(samples, samples.positive_bins(), out.mean, def.threshold);
+    out.tail_samples = static_cast<int64_t>(std::llround(tail.total()));
     if (out.tail_samples < def.min_tail_samples) return out;
     out.valid = true;
     out.exponential = fit_tail_fixed_alpha(tail, def.threshold, 1.0);
@@ -167,37 +197,50 @@ TailFit fit_tail(const TapSamples& samples, const TailFitDef& def) {
     if (out.gaussian.aic < best) { best = out.gaussian.aic; out.best_by_aic = "gaussian"; }
     if (out.stretched.aic < best) out.best_by_aic = "stretched_exponential";
 
-    // Moving-block bootstrap over taps.
-    const size_t taps = samples.size();
-    if (def.bootstrap_replicates <= 0 || taps < 2) return out;
-    std::vector<double> tap_means;
-    for (const auto& tap : samples) {
-        if (tap.empty()) continue;
-        double s = 0.0;
-        for (double v : tap) s += v;
-        tap_means.push_back(s / static_cast<double>(tap.size()));
-    }
-    int32_t block = def.block_length;
-    if (block <= 0) block = std::max(1, static_cast<int32_t>(std::ceil(2.0 * integrated_autocorrelation_time(tap_means))));
-    block = std::min<int32_t>(block, static_cast<int32_t>(taps));
-    out.block_length = block;
-    const size_t blocks = (taps + static_cast<size_t>(block) - 1) / static_cast<size_t>(block);
+    // Moving-block bootstrap over the tap blocks.
+    const std::vector<BinnedSamples::Block>& blocks = samples.blocks();
+    if (def.bootstrap_replicates <= 0 || samples.taps() < 2 || blocks.empty()) return out;
+    const int64_t per_block = samples.taps_per_block();
+    int64_t wanted = def.block_length;  // [taps]
+    if (wanted <= 0) wanted = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(2.0 * samples.tap_mean_summary().tau_int)));
+    const size_t n_blocks = blocks.size();
+    const size_t unit = std::min<size_t>(static_cast<size_t>((wanted + per_block - 1) / per_block), n_blocks);
+    out.block_length = static_cast<int32_t>(static_cast<int64_t>(unit) * per_block);
+    const size_t units = (n_blocks + unit - 1) / unit;
     Rng rng(def.seed);
     std::vector<double> alphas;
-    std::vector<double> values;
-    for (int32_t r = 0; r < def.bootstrap_replicates; ++r) {
-        values.clear();
-        for (size_t b = 0; b < blocks; ++b) {
-            const size_t start = rng.below(taps - static_cast<size_t>(block) + 1);
-            for (size_t t = start; t < start + static_cast<size_t>(block); ++t)
-                values.insert(values.end(), samples[t].begin(), samples[t].end());
+    DenseBins<uint64_t> resampled;  // spans every block's bins
+    for (const BinnedSamples::Block& b : blocks)
+        if (!b.bins.empty()) {
+            resampled.add(b.bins.lo, 0);
+            resampled.add(b.bins.end() - 1, 0);
         }
-        double s = 0.0;
-        for (double v : values) s += v;
-        if (values.empty() || !(s > 0.0)) continue;
-        const std::vector<double> logs = logs_above(values, s / static_cast<double>(values.size()), def.threshold);
-        if (static_cast<int32_t>(logs.size()) < def.min_tail_samples) continue;
-        alphas.push_back(stretched_from_logs(logs, def.threshold, def).alpha);
+    for (int32_t r = 0; r < def.bootstrap_replicates; ++r) {
+        std::fill(resampled.counts.begin(), resampled.counts.end(), 0);
+        int64_t count = 0;
+        double sum = 0.0;
+        int32_t floor_bin = std::numeric_limits<int32_t>::min();
+        for (size_t u = 0; u < units; ++u) {
+            const size_t start = rng.below(n_blocks - unit + 1);
+            for (size_t k = start; k < start + unit; ++k) {
+                const BinnedSamples::Block& b = blocks[k];
+                count += b.count;
+                sum += b.sum;
+                floor_bin = std::max(floor_bin, b.floor_bin);
+                for (size_t i = 0; i < b.bins.counts.size(); ++i)
+                    resampled.counts[static_cast<size_t>(b.bins.lo - resampled.lo) + i] += b.bins.counts[i];
+            }
+        }
+        if (count == 0 || !(sum > 0.0)) continue;
+        const double mean = sum / static_cast<double>(count);
+        // No bin of this replicate's tail may have been dropped by a block: the
+        // highest dropped bin, floor_bin - 1, must end at or below the cut.
+        if (floor_bin > std::numeric_limits<int32_t>::min() &&
+            samples.centre(floor_bin - 1) * std::sqrt(1.0 + samples.def().relative_bin_width) / mean > def.threshold)
+            continue;
+        const WeightedTail t = tail_of(samples, resampled, mean, def.threshold);
+        if (t.total() < def.min_tail_samples) continue;
+        alphas.push_back(stretched_from_logs(logs_of(t), def.threshold, def).alpha);
     }
     out.bootstrap_replicates = static_cast<int32_t>(alphas.size());
     if (alphas.size() < 2) return out;

@@ -1,0 +1,151 @@
+// Logarithmically binned samples with tap blocks (see arches/binned_samples.h).
+#include "arches/binned_samples.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "arches/errors.h"
+
+namespace arches {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kClampDecades = 12.0;  // bins kept either side of the first non-zero |value|
+
+}  // namespace
+
+void validate(const BinnedSamplesDef& def, const char* prefix) {
+    const std::string p(prefix);
+    if (!(def.relative_bin_width > 0.0 && def.relative_bin_width <= 0.1))
+        throw InvalidParameter(p + "sample_bin_width", format_value(def.relative_bin_width),
+                               "0 < h <= 0.1 (relative width of the sample bins)");
+    if (def.max_blocks < 0 || def.max_blocks == 1 || def.max_blocks % 2 != 0)
+        throw InvalidParameter(p + "sample_blocks", std::to_string(def.max_blocks),
+                               "0 (no bootstrap blocks) or an even number >= 2");
+    if (!(def.block_floor >= 0.0))
+        throw InvalidParameter(p + "sample_block_floor", format_value(def.block_floor),
+                               ">= 0 (in units of the pooled mean)");
+}
+
+BinnedSamples::BinnedSamples(const BinnedSamplesDef& def, int32_t series_capacity)
+    : def_(def), log_r_(std::log1p(def.relative_bin_width)), tap_means_(series_capacity) {
+    validate(def_);
+    blocks_.reserve(static_cast<size_t>(def_.max_blocks));
+}
+
+double BinnedSamples::mean() const { return count_ > 0 ? sum_ / static_cast<double>(count_) : kNaN; }
+
+int32_t BinnedSamples::bin_of(double magnitude) const {
+    double k = std::floor(std::log(magnitude) / log_r_);
+    if (have_reference_) k = std::min(std::max(k, static_cast<double>(min_bin_)), static_cast<double>(max_bin_));
+    return static_cast<int32_t>(k);
+}
+
+double BinnedSamples::centre(int32_t bin) const { return std::exp((static_cast<double>(bin) + 0.5) * log_r_); }
+
+void BinnedSamples::close_tap() {
+    if (tap_count_ > 0) tap_means_.push(tap_sum_ / static_cast<double>(tap_count_));
+    tap_count_ = 0;
+    tap_sum_ = 0.0;
+}
+
+void BinnedSamples::drop_low_bins(Block& b) const {
+    const double m = mean();
+    if (!(m > 0.0) || !(def_.block_floor > 0.0) || !have_reference_) return;
+    const int32_t floor_bin = bin_of(def_.block_floor * m);
+    b.bins.drop_below(floor_bin);
+    b.floor_bin = std::max(b.floor_bin, floor_bin);
+}
+
+void BinnedSamples::begin_tap() {
+    if (taps_ > 0) close_tap();
+    ++taps_;
+    if (def_.max_blocks == 0) return;
+    if (!blocks_.empty() && blocks_.back().taps < block_taps_) {
+        ++blocks_.back().taps;
+        return;
+    }
+    if (!blocks_.empty()) drop_low_bins(blocks_.back());  // it is complete
+    if (blocks_.size() == static_cast<size_t>(def_.max_blocks)) {
+        for (size_t k = 0; 2 * k + 1 < blocks_.size(); ++k) {
+            Block merged = std::move(blocks_[2 * k]);
+            const Block& b = blocks_[2 * k + 1];
+            merged.taps += b.taps;
+            merged.count += b.count;
+            merged.sum += b.sum;
+            merged.floor_bin = std::max(merged.floor_bin, b.floor_bin);
+            merged.bins.drop_below(merged.floor_bin);
+            for (size_t i = 0; i < b.bins.counts.size(); ++i) {
+                const int32_t bin = b.bins.lo + static_cast<int32_t>(i);
+                if (b.bins.counts[i] > 0 && bin >= merged.floor_bin) merged.bins.add(bin, b.bins.counts[i]);
+            }
+            drop_low_bins(merged);
+            blocks_[k] = std::move(merged);
+        }
+        blocks_.resize(blocks_.size() / 2);
+        block_taps_ *= 2;
+    }
+    blocks_.emplace_back();
+    blocks_.back().taps = 1;
+}
+
+void BinnedSamples::add(double value) {
+    if (!std::isfinite(value)) throw InvalidParameter("sample value", format_value(value), "a finite number");
+    if (taps_ == 0) begin_tap();
+    ++count_;
+    sum_ += value;
+    ++tap_count_;
+    tap_sum_ += value;
+    if (!blocks_.empty()) {
+        ++blocks_.back().count;
+        blocks_.back().sum += value;
+    }
+    if (value == 0.0) {
+        ++zeros_;
+        return;
+    }
+    const double magnitude = std::fabs(value);
+    if (!have_reference_) {
+        const int32_t k0 = bin_of(magnitude);
+        const int32_t span = static_cast<int32_t>(std::ceil(kClampDecades * std::log(10.0) / log_r_));
+        min_bin_ = k0 - span;
+        max_bin_ = k0 + span;
+        have_reference_ = true;
+    }
+    const int32_t k = bin_of(magnitude);
+    if (value > 0.0) {
+        positive_.add(k);
+        if (!blocks_.empty()) blocks_.back().bins.add(k);
+    } else {
+        negative_.add(k);
+    }
+}
+
+SeriesSummary BinnedSamples::tap_mean_summary() const {
+    BoundedSeries series = tap_means_;
+    if (tap_count_ > 0) series.push(tap_sum_ / static_cast<double>(tap_count_));
+    return series.summary();
+}
+
+Pdf BinnedSamples::pdf(double unit, double lo, double hi, double bin_width) const {
+    Pdf p = empty_pdf(lo, hi, bin_width);
+    if (unit > 0.0) {
+        for (size_t i = 0; i < negative_.counts.size(); ++i)
+            p.add(-centre(negative_.lo + static_cast<int32_t>(i)) / unit, static_cast<int64_t>(negative_.counts[i]));
+        p.add(0.0, zeros_);
+        for (size_t i = 0; i < positive_.counts.size(); ++i)
+            p.add(centre(positive_.lo + static_cast<int32_t>(i)) / unit, static_cast<int64_t>(positive_.counts[i]));
+    }
+    p.normalise();
+    return p;
+}
+
+std::size_t BinnedSamples::memory_bytes() const {
+    std::size_t bytes = sizeof(*this) + positive_.memory_bytes() + negative_.memory_bytes() +
+                        (tap_means_.memory_bytes() - sizeof(tap_means_)) + blocks_.capacity() * sizeof(Block);
+    for (const Block& b : blocks_) bytes += b.bins.memory_bytes();
+    return bytes;
+}
+
+}  // namespace arches
