@@ -12,6 +12,14 @@
 // Ratios (e.g. the mean normal force of the MSCs in a slab, whose number
 // changes from tap to tap) are pooled, R = sum num_t / sum den_t, with the sem
 // from the linearised series y_t = num_t - R den_t: sem(R) = sem(y) / mean(den).
+//
+// These functions take the full per-tap series. The analysis keeps its series
+// in bounded memory (arches/bounded_series.h): up to its capacity (1024 taps by
+// default) it calls these on the exact per-tap series; beyond, the series are
+// block sums of L consecutive taps and the sem is the blocking-method estimate
+// sem = sem_b sqrt(M L / n) from the Sokal summary of the M block means (for a
+// ratio, of Y_k / L with Y_k = NUM_k - R DEN_k), with
+// tau_int = n sem^2 / (2 var) and the exact pooled mean.
 #pragma once
 
 #include <cstdint>
