@@ -51,8 +51,10 @@ TEST(BinnedSamples, ExactMeanAndPdfWithinHalfABinOfTheRawHistogram) {
     EXPECT_GT(b.binned.zeros(), 0);
     EXPECT_FALSE(b.binned.negative_bins().empty());
 
-    // A value is placed at its bin's centre, within a relative sqrt(1+h) - 1 of it: only values
-    // that close to a PDF bin edge can change bin. Bound each bin's difference by their number.
+    // Only a log bin that straddles a PDF edge is shared out (its values lie within a relative h
+    // of that edge): bound each bin's difference by the number of such values. The share follows
+    // the bin's width, so the difference is the scatter of those values about an even spread:
+    // in all, far fewer than half of them (placing each at its centre would move about half).
     const double unit = b.binned.mean(), lo = -3.0, hi = 5.0, width = 0.1;
     const Pdf binned = b.binned.pdf(unit, lo, hi, width);
     std::vector<double> x;
@@ -60,8 +62,8 @@ TEST(BinnedSamples, ExactMeanAndPdfWithinHalfABinOfTheRawHistogram) {
     const Pdf raw = make_pdf(x, lo, hi, width);
     ASSERT_EQ(binned.counts.size(), raw.counts.size());
     EXPECT_EQ(binned.samples, raw.samples);
-    const double shift = std::sqrt(1.0 + b.binned.def().relative_bin_width) - 1.0;
-    int64_t moved_total = 0;
+    const double shift = b.binned.def().relative_bin_width;
+    int64_t moved_total = 0, near_total = 0;
     for (size_t k = 0; k < raw.counts.size(); ++k) {
         const double left = lo + static_cast<double>(k) * width, right = left + width;
         int64_t near_edge = 0;
@@ -71,8 +73,12 @@ TEST(BinnedSamples, ExactMeanAndPdfWithinHalfABinOfTheRawHistogram) {
         const int64_t diff = std::llabs(binned.counts[k] - raw.counts[k]);
         EXPECT_LE(diff, near_edge) << "bin " << k;
         moved_total += diff;
+        near_total += near_edge;
     }
     EXPECT_GT(moved_total, 0);  // the bound is not vacuous: some values did move
+    // Shared evenly, a PDF bin receives the expected share: binomial scatter sqrt(n/4) per edge
+    // from n ~ near_edge/2 values in the straddling bin, against ~n/2 moved by centre placement.
+    EXPECT_LT(moved_total, near_total / 8);
     EXPECT_NEAR(binned.density[20], raw.density[20], 0.01 * raw.density[20] + 1e-12);
 }
 

@@ -113,9 +113,12 @@ public:
     /// Summary of the per-tap means (taps with no value left out), as of now.
     SeriesSummary tap_mean_summary() const;
 
-    /// Histogram of value / unit on [lo, hi) (make_pdf semantics), every value
-    /// placed at its bin's centre: a value within a relative h/2 of a PDF bin
-    /// edge may land in the neighbouring PDF bin, no other is moved.
+    /// Histogram of value / unit on [lo, hi) (make_pdf semantics). A log bin
+    /// inside one PDF bin counts there; one that straddles a PDF edge is shared
+    /// out by the fraction of its width (in ln|v|) on each side, rounded. So a
+    /// PDF bin's count can differ from the raw histogram's only by values within
+    /// a relative h of its edges, and by much less than their number: the
+    /// difference is the scatter of a straddling bin's values about the even share.
     /// A non-positive or NaN unit gives an empty PDF (0 samples).
     Pdf pdf(double unit, double lo, double hi, double bin_width) const;
 

@@ -24,6 +24,9 @@ struct Pdf {
     double centre(size_t k) const { return lo + (static_cast<double>(k) + 0.5) * bin_width; }
     /// Counts `count` samples of `value` (in range or not); density is filled by normalise().
     void add(double value, int64_t count = 1);
+    /// Counts `count` samples spread uniformly in ln|x| over [x_lo, x_hi] (same sign, x_lo < x_hi):
+    /// each bin gets its share, rounded so that the shares add up to the total in range.
+    void add_spread(double x_lo, double x_hi, int64_t count);
     void normalise();
 };
 

@@ -131,11 +131,18 @@ SeriesSummary BinnedSamples::tap_mean_summary() const {
 Pdf BinnedSamples::pdf(double unit, double lo, double hi, double bin_width) const {
     Pdf p = empty_pdf(lo, hi, bin_width);
     if (unit > 0.0) {
-        for (size_t i = 0; i < negative_.counts.size(); ++i)
-            p.add(-centre(negative_.lo + static_cast<int32_t>(i)) / unit, static_cast<int64_t>(negative_.counts[i]));
+        // Bin k spans [r^k, r^(k+1)) in |v|; a bin that straddles a PDF edge is shared out.
+        auto edge = [&](int32_t k) { return std::exp(static_cast<double>(k) * log_r_) / unit; };
+        for (size_t i = 0; i < negative_.counts.size(); ++i) {
+            const int32_t k = negative_.lo + static_cast<int32_t>(i);
+            if (negative_.counts[i] > 0)
+                p.add_spread(-edge(k + 1), -edge(k), static_cast<int64_t>(negative_.counts[i]));
+        }
         p.add(0.0, zeros_);
-        for (size_t i = 0; i < positive_.counts.size(); ++i)
-            p.add(centre(positive_.lo + static_cast<int32_t>(i)) / unit, static_cast<int64_t>(positive_.counts[i]));
+        for (size_t i = 0; i < positive_.counts.size(); ++i) {
+            const int32_t k = positive_.lo + static_cast<int32_t>(i);
+            if (positive_.counts[i] > 0) p.add_spread(edge(k), edge(k + 1), static_cast<int64_t>(positive_.counts[i]));
+        }
     }
     p.normalise();
     return p;

@@ -26,6 +26,25 @@ void Pdf::add(double value, int64_t count) {
     if (k >= 0.0 && k < static_cast<double>(counts.size())) counts[static_cast<size_t>(k)] += count;
 }
 
+void Pdf::add_spread(double x_lo, double x_hi, int64_t count) {
+    const double k_lo = std::floor((x_lo - lo) / bin_width), k_hi = std::floor((x_hi - lo) / bin_width);
+    if (k_lo == k_hi) {  // inside one bin (or outside the range): no need to share out
+        add(0.5 * (x_lo + x_hi), count);
+        return;
+    }
+    samples += count;
+    // Cumulative share below x, uniform in ln|x|, rounded: consecutive differences add up exactly.
+    const double span = std::log(x_hi / x_lo);  // same sign: > 0 for x > 0, < 0 for x < 0
+    auto below = [&](double x) {
+        return std::llround(static_cast<double>(count) * std::log(x / x_lo) / span);
+    };
+    const double bins = static_cast<double>(counts.size());
+    for (double k = std::max(k_lo, 0.0); k <= std::min(k_hi, bins - 1.0); ++k) {
+        const double left = std::max(x_lo, lo + k * bin_width), right = std::min(x_hi, lo + (k + 1.0) * bin_width);
+        counts[static_cast<size_t>(k)] += (right >= x_hi ? count : below(right)) - (left <= x_lo ? 0 : below(left));
+    }
+}
+
 void Pdf::normalise() {
     density.assign(counts.size(), 0.0);
     if (samples > 0)
