@@ -20,8 +20,6 @@
 #pragma once
 
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -66,22 +64,6 @@ struct ContactForces {
     bool sliding;       ///< true when the Coulomb cap was active this step
 };
 
-namespace detail {
-/// `condition ? a : b` without a branch, bit for bit. In a moving pile the sign of
-/// F_s and whether a contact slides are coin flips, and a mispredicted branch costs
-/// more than both arms (the N = 8192 tap in docs/performance.md).
-inline double select(bool condition, double a, double b) {
-    uint64_t ua, ub;
-    std::memcpy(&ua, &a, sizeof ua);
-    std::memcpy(&ub, &b, sizeof ub);
-    const uint64_t mask = uint64_t{0} - static_cast<uint64_t>(condition);
-    const uint64_t u = (ua & mask) | (ub & ~mask);
-    double out;
-    std::memcpy(&out, &u, sizeof out);
-    return out;
-}
-}  // namespace detail
-
 /// Evaluates Eqs. (1)-(2) for one contact.
 /// `zeta_before` is the tangential history at the end of the previous step (0 at
 /// contact birth); the law integrates zeta += v_t dt first, as the paper's
@@ -98,7 +80,12 @@ inline ContactForces evaluate_contact(const ContactLawDef& law, const ContactKin
     const double cap = law.friction * std::fabs(fn);
     const double afs = std::fabs(fs);
     out.sliding = afs > cap;
-    const double mag = detail::select(out.sliding, cap, afs);
+    const double mag = out.sliding ? cap : afs;
+    // sign(F_s) as a factor (+1 for F_s = +-0) instead of a branch: in a moving
+    // pile it is a coin flip, and its mispredictions halved the speed of an
+    // N = 8192 tap (docs/performance.md, item 9). mag * -1 is exactly -mag.
+    static constexpr double kSignOf[2] = {-1.0, 1.0};
+    const double signed_mag = mag * kSignOf[fs >= 0.0];
 
     switch (law.tangential) {
         case TangentialLaw::PaperLiteral:
@@ -106,24 +93,23 @@ inline ContactForces evaluate_contact(const ContactLawDef& law, const ContactKin
             out.tangential = zeta > 0.0 ? -mag : (zeta < 0.0 ? mag : 0.0);
             break;
         case TangentialLaw::UntruncatedSignFs:
-            out.tangential = fs >= 0.0 ? mag : -mag;
+            out.tangential = signed_mag;
             break;
         case TangentialLaw::TruncatedSpring:
-            out.tangential = fs >= 0.0 ? mag : -mag;
+            out.tangential = signed_mag;
             if (out.sliding) {
                 const double zcap = cap / law.tangential_stiffness;
                 zeta = zeta > zcap ? zcap : (zeta < -zcap ? -zcap : zeta);
             }
             break;
-        case TangentialLaw::TruncatedSpringDashpot: {
-            out.tangential = detail::select(fs >= 0.0, mag, -mag);
+        case TangentialLaw::TruncatedSpringDashpot:
+            out.tangential = signed_mag;
             // While sliding, k_s zeta + gamma_s v_t = -F_t: the spring keeps exactly the
-            // cap. Computed always and selected (see detail::select).
-            const double zeta_cut =
-                -(out.tangential + law.tangential_damping * k.tangential_velocity) / law.tangential_stiffness;
-            zeta = detail::select(out.sliding, zeta_cut, zeta);
+            // cap. A branch: few contacts slide, and the division it skips costs more
+            // than the rare misprediction.
+            if (out.sliding)
+                zeta = -(out.tangential + law.tangential_damping * k.tangential_velocity) / law.tangential_stiffness;
             break;
-        }
     }
     out.zeta = zeta;
     return out;

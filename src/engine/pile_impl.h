@@ -328,38 +328,13 @@ struct Pile::Impl {
         Pair* const P = pairs.data();
         PairFormation* const PF = formation.data();
         const size_t pair_count = pairs.size();
-        // Candidates go in blocks of kPairBlock through two passes. The first only
-        // decides which pairs touch: it keeps their indices without a branch (whether a
-        // candidate touches is a coin flip for the ~1/3 that do not, and mispredicting it
-        // cost ~20% at N = 8192, docs/performance.md) and handles births and deaths, in
-        // ascending k as before. The second evaluates the touching ones, also in
-        // ascending k, so every force and every sum is the same bits as one plain loop.
-        constexpr size_t kPairBlock = 256;
-        uint32_t touching[kPairBlock];
-        for (size_t k0 = 0; k0 < pair_count; k0 += kPairBlock) {
-            const size_t k1 = std::min(pair_count, k0 + kPairBlock);
-            size_t m = 0;
-            for (size_t k = k0; k < k1; ++k) {
-                Pair& p = P[k];
-                const double dx = G[p.j].x - G[p.i].x, dz = G[p.j].z - G[p.i].z;
-                const bool touches = dx * dx + dz * dz < d2;
-                touching[m] = static_cast<uint32_t>(k - k0);
-                m += touches ? 1u : 0u;
-                if (__builtin_expect(touches != (p.touching != 0), 0)) {
-                    if (touches) {
-                        begin_pair(k);
-                    } else {
-                        p.touching = 0;
-                        end_contact(p.zeta, PF[k].fn, PF[k].ft, p.sliding, PF[k].formed_order, p.i, p.j);
-                    }
-                }
-            }
-            for (size_t t = 0; t < m; ++t) {
-                const size_t k = k0 + touching[t];
-                Pair& p = P[k];
-                const int32_t i = p.i, j = p.j;
-                const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
-                const double r = std::sqrt(dx * dx + dz * dz);
+        for (size_t k = 0; k < pair_count; ++k) {
+            Pair& p = P[k];
+            const int32_t i = p.i, j = p.j;
+            const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
+            const double r2 = dx * dx + dz * dz;
+            if (r2 < d2) {
+                const double r = std::sqrt(r2);
                 const double inv = 1.0 / r;
                 const double nx = dx * inv, nz = dz * inv;
                 const double overlap = d - r;
@@ -367,6 +342,7 @@ struct Pile::Impl {
                 const double dvx = G[i].vx - G[j].vx, dvz = G[i].vz - G[j].vz;
                 const double vn = -(dvx * nx + dvz * nz);
                 const double vt = -dvx * nz + dvz * nx + R * (G[i].om + G[j].om);
+                if (__builtin_expect(!p.touching, 0)) begin_pair(k);
                 const ContactForces f = evaluate_contact(law, {overlap, vn, vt}, p.zeta, h);
                 p.zeta = f.zeta;
                 p.sliding = f.sliding;
@@ -383,6 +359,9 @@ struct Pile::Impl {
                 const double torque = R * f.tangential;
                 G[i].tq += torque;
                 G[j].tq += torque;
+            } else if (__builtin_expect(p.touching, 0)) {
+                p.touching = 0;
+                end_contact(p.zeta, PF[k].fn, PF[k].ft, p.sliding, PF[k].formed_order, i, j);
             }
         }
 
