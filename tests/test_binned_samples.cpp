@@ -152,6 +152,24 @@ TEST(BinnedSamples, MemoryDoesNotGrowWithTheTaps) {
                 40.0 * sizeof(uint32_t));
 }
 
+TEST(BinnedSamples, TinyValuesAreCountedNotBinned) {
+    // A first value 1e-20 of the rest must neither stretch the bins over 20 decades nor push
+    // the others out: it becomes "tiny" (> 12 decades below the mean |v|) once the mean is known.
+    BinnedSamples s;
+    s.add(1e-20);
+    for (int k = 0; k < 100; ++k) s.add(1.0 + 0.01 * k);
+    s.add(-1e-19);
+    EXPECT_EQ(s.tiny(), 2);
+    EXPECT_EQ(s.count(), 102);
+    // The rest spans ln(1.99) / ln(1.005) ~ 138 bins.
+    EXPECT_LT(s.positive_bins().counts.size(), 140u);
+    EXPECT_TRUE(s.negative_bins().empty());
+    const Pdf p = s.pdf(1.0, -1.0, 3.0, 0.5);  // tiny values sit next to 0: either side of the edge at 0
+    EXPECT_EQ(p.counts[1], 1);
+    EXPECT_EQ(p.counts[2], 1);
+    EXPECT_EQ(p.counts[4] + p.counts[5], 100);  // 1.00 ... 1.99
+}
+
 TEST(BinnedSamples, BadOptionsNameTheKey) {
     BinnedSamplesDef def;
     def.relative_bin_width = 0.0;

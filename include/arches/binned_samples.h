@@ -10,9 +10,11 @@
 // apart and stand for 0. The count and the sum of all values are kept exactly
 // (summed in the order added, as a pooled mean over the raw values would be),
 // so mean() is the exact pooled mean. Bins are dense between the lowest and
-// highest one used; to bound them whatever the data, indices are clamped to
-// 12 decades either side of the first non-zero |value| (a value beyond goes
-// into the end bin; its exact value still enters the sum).
+// highest one used. To bound them whatever the data, values more than 12
+// decades below the running mean of |v| are "tiny": they are counted (per
+// sign) but not binned, and sit next to 0 on their side in the PDFs (they enter the exact
+// sum as they are). This only affects contacts that barely touch; it keeps a
+// population at about (28 + ln(max / mean)) / h bins per sign.
 //
 // For the tail-fit bootstrap (arches/tail_fit.h) the positive values are also
 // binned per block of L consecutive taps, in at most `max_blocks` blocks: when
@@ -101,12 +103,13 @@ public:
     double mean() const;  ///< exact pooled mean; NaN if empty
     const BinnedSamplesDef& def() const { return def_; }
 
-    /// Bin of a magnitude > 0 (clamped, see above) and the magnitude a bin stands for.
+    /// Bin of a magnitude > 0 and the magnitude a bin stands for.
     int32_t bin_of(double magnitude) const;
     double centre(int32_t bin) const;
     const DenseBins<uint64_t>& positive_bins() const { return positive_; }
     const DenseBins<uint64_t>& negative_bins() const { return negative_; }
     int64_t zeros() const { return zeros_; }
+    int64_t tiny() const { return tiny_positive_ + tiny_negative_; }
 
     const std::vector<Block>& blocks() const { return blocks_; }
     int64_t taps_per_block() const { return block_taps_; }
@@ -129,10 +132,9 @@ private:
     void drop_low_bins(Block& b) const;
     BinnedSamplesDef def_;
     double log_r_;
-    bool have_reference_ = false;
-    int32_t min_bin_ = 0, max_bin_ = 0;
-    int64_t taps_ = 0, count_ = 0, zeros_ = 0;
-    double sum_ = 0.0;
+    int32_t tiny_bin() const;
+    int64_t taps_ = 0, count_ = 0, zeros_ = 0, tiny_positive_ = 0, tiny_negative_ = 0;
+    double sum_ = 0.0, magnitude_sum_ = 0.0;
     DenseBins<uint64_t> positive_, negative_;
     int64_t tap_count_ = 0;
     double tap_sum_ = 0.0;

@@ -11,15 +11,23 @@ namespace arches {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kClampDecades = 12.0;  // bins kept either side of the first non-zero |value|
+constexpr double kTinyFraction = 1e-12;  // below this x the mean |value|: counted, not binned
+
+// Moves the bins below k into `tiny`.
+template <typename Count>
+void make_tiny_below(DenseBins<Count>& bins, int32_t k, int64_t& tiny) {
+    for (size_t i = 0; i < bins.counts.size() && bins.lo + static_cast<int32_t>(i) < k; ++i)
+        tiny += static_cast<int64_t>(bins.counts[i]);
+    bins.drop_below(k);
+}
 
 }  // namespace
 
 void validate(const BinnedSamplesDef& def, const char* prefix) {
     const std::string p(prefix);
-    if (!(def.relative_bin_width > 0.0 && def.relative_bin_width <= 0.1))
+    if (!(def.relative_bin_width >= 1e-4 && def.relative_bin_width <= 0.1))
         throw InvalidParameter(p + "sample_bin_width", format_value(def.relative_bin_width),
-                               "0 < h <= 0.1 (relative width of the sample bins)");
+                               "1e-4 <= h <= 0.1 (relative width of the sample bins)");
     if (def.max_blocks < 0 || def.max_blocks == 1 || def.max_blocks % 2 != 0)
         throw InvalidParameter(p + "sample_blocks", std::to_string(def.max_blocks),
                                "0 (no bootstrap blocks) or an even number >= 2");
@@ -37,9 +45,13 @@ BinnedSamples::BinnedSamples(const BinnedSamplesDef& def, int32_t series_capacit
 double BinnedSamples::mean() const { return count_ > 0 ? sum_ / static_cast<double>(count_) : kNaN; }
 
 int32_t BinnedSamples::bin_of(double magnitude) const {
-    double k = std::floor(std::log(magnitude) / log_r_);
-    if (have_reference_) k = std::min(std::max(k, static_cast<double>(min_bin_)), static_cast<double>(max_bin_));
-    return static_cast<int32_t>(k);
+    // |ln| of a finite double is < 745 and h >= 1e-4: the index fits an int32 with room to spare.
+    return static_cast<int32_t>(std::floor(std::log(magnitude) / log_r_));
+}
+
+int32_t BinnedSamples::tiny_bin() const {
+    const double m = magnitude_sum_ / static_cast<double>(count_);
+    return m > 0.0 ? bin_of(kTinyFraction * m) : std::numeric_limits<int32_t>::min();
 }
 
 double BinnedSamples::centre(int32_t bin) const { return std::exp((static_cast<double>(bin) + 0.5) * log_r_); }
@@ -52,8 +64,8 @@ void BinnedSamples::close_tap() {
 
 void BinnedSamples::drop_low_bins(Block& b) const {
     const double m = mean();
-    if (!(m > 0.0) || !(def_.block_floor > 0.0) || !have_reference_) return;
-    const int32_t floor_bin = bin_of(def_.block_floor * m);
+    if (!(m > 0.0) || !(def_.block_floor > 0.0)) return;
+    const int32_t floor_bin = std::max(bin_of(def_.block_floor * m), tiny_bin());
     b.bins.drop_below(floor_bin);
     b.floor_bin = std::max(b.floor_bin, floor_bin);
 }
@@ -106,14 +118,16 @@ void BinnedSamples::add(double value) {
         return;
     }
     const double magnitude = std::fabs(value);
-    if (!have_reference_) {
-        const int32_t k0 = bin_of(magnitude);
-        const int32_t span = static_cast<int32_t>(std::ceil(kClampDecades * std::log(10.0) / log_r_));
-        min_bin_ = k0 - span;
-        max_bin_ = k0 + span;
-        have_reference_ = true;
-    }
+    magnitude_sum_ += magnitude;
+    const int32_t tiny = tiny_bin();
+    // The cut rises with the mean: bins that fell below it become tiny (rarely any).
+    if (!positive_.empty() && positive_.lo < tiny) make_tiny_below(positive_, tiny, tiny_positive_);
+    if (!negative_.empty() && negative_.lo < tiny) make_tiny_below(negative_, tiny, tiny_negative_);
     const int32_t k = bin_of(magnitude);
+    if (k < tiny) {
+        ++(value > 0.0 ? tiny_positive_ : tiny_negative_);
+        return;
+    }
     if (value > 0.0) {
         positive_.add(k);
         if (!blocks_.empty()) blocks_.back().bins.add(k);
@@ -139,6 +153,10 @@ Pdf BinnedSamples::pdf(double unit, double lo, double hi, double bin_width) cons
                 p.add_spread(-edge(k + 1), -edge(k), static_cast<int64_t>(negative_.counts[i]));
         }
         p.add(0.0, zeros_);
+        // Tiny values sit next to 0 on their side: at the cut, the largest a tiny value can be.
+        const double tiny_cut = kTinyFraction * magnitude_sum_ / static_cast<double>(std::max<int64_t>(count_, 1));
+        p.add(tiny_cut / unit, tiny_positive_);
+        p.add(-tiny_cut / unit, tiny_negative_);
         for (size_t i = 0; i < positive_.counts.size(); ++i) {
             const int32_t k = positive_.lo + static_cast<int32_t>(i);
             if (positive_.counts[i] > 0) p.add_spread(edge(k), edge(k + 1), static_cast<int64_t>(positive_.counts[i]));
