@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 #include "arches/contact_law.h"
 #include "arches/errors.h"
@@ -73,6 +75,21 @@ TEST(ContactLaw, PaperLiteralUsesTheSignOfZeta) {
     EXPECT_NEAR(f.tangential, -std::fabs(fs), 1e-12);
     law.tangential = TangentialLaw::UntruncatedSignFs;
     EXPECT_NEAR(evaluate_contact(law, {1e-3, 0.0, vt}, zeta0, 1e-5).tangential, fs, 1e-12);
+}
+
+// The branch-free sign must be the ternary it replaces, bit for bit (the pinned state
+// hashes depend on it): also for signed zeros, infinities and NaN.
+TEST(ContactLaw, BranchFreeSignIsTheTernaryBitForBit) {
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    const double signs[] = {0.0, -0.0, 1e-310, -1e-310, 2.5, -2.5, inf, -inf, nan};
+    const double magnitudes[] = {0.0, 1e-310, 1.5, inf};
+    for (const double s : signs) {
+        for (const double m : magnitudes) {
+            const double expected = s >= 0.0 ? m : -m;
+            const double got = detail::with_sign_of(m, s);
+            EXPECT_EQ(0, std::memcmp(&expected, &got, sizeof got)) << "m = " << m << ", s = " << s;
+        }
+    }
 }
 
 TEST(ContactLaw, NamesRoundTripThroughTheTable) {

@@ -21,6 +21,9 @@
 
 #include <cmath>
 #include <string>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <vector>
 
 namespace arches {
@@ -64,6 +67,20 @@ struct ContactForces {
     bool sliding;       ///< true when the Coulomb cap was active this step
 };
 
+namespace detail {
+/// `s >= 0 ? m : -m` for m >= 0, bit for bit, without a branch where SSE2 exists (all
+/// x86-64): the sign bit of m is flipped by a mask from one compare.
+inline double with_sign_of(double m, double s) {
+#if defined(__SSE2__)
+    const __m128d non_negative = _mm_cmple_sd(_mm_setzero_pd(), _mm_set_sd(s));  // all ones iff 0 <= s
+    const __m128d flip = _mm_andnot_pd(non_negative, _mm_set_sd(-0.0));
+    return _mm_cvtsd_f64(_mm_xor_pd(_mm_set_sd(m), flip));
+#else
+    return s >= 0.0 ? m : -m;
+#endif
+}
+}  // namespace detail
+
 /// Evaluates Eqs. (1)-(2) for one contact.
 /// `zeta_before` is the tangential history at the end of the previous step (0 at
 /// contact birth); the law integrates zeta += v_t dt first, as the paper's
@@ -80,12 +97,11 @@ inline ContactForces evaluate_contact(const ContactLawDef& law, const ContactKin
     const double cap = law.friction * std::fabs(fn);
     const double afs = std::fabs(fs);
     out.sliding = afs > cap;
-    const double mag = out.sliding ? cap : afs;
-    // sign(F_s) as a factor (+1 for F_s = +-0) instead of a branch: in a moving
-    // pile it is a coin flip, and its mispredictions halved the speed of an
-    // N = 8192 tap (docs/performance.md, item 9). mag * -1 is exactly -mag.
-    static constexpr double kSignOf[2] = {-1.0, 1.0};
-    const double signed_mag = mag * kSignOf[fs >= 0.0];
+    const double mag = cap < afs ? cap : afs;
+    // sign(F_s) (+ for F_s = +-0) without a branch: in a moving pile it is a coin
+    // flip, and its mispredictions halved the speed of an N = 8192 tap
+    // (docs/performance.md, item 9).
+    const double signed_mag = detail::with_sign_of(mag, fs);
 
     switch (law.tangential) {
         case TangentialLaw::PaperLiteral:
