@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 #include <vector>
 
+#include "arches/errors.h"
 #include "pile_fixture.h"
 
 using namespace arches;
@@ -70,9 +72,10 @@ TEST(Determinism, DifferentSeedsDiffer) {
 // an unintentional one is a determinism or physics regression. To regenerate: run
 //   build/bin/arches_tests --gtest_filter='Determinism.Pinned*'
 // and copy the hash it prints.
-uint64_t pinned_hash(int64_t reorder_interval) {
+uint64_t pinned_hash(int64_t reorder_interval, int64_t sign_mask_min_pairs = PileDef{}.sign_mask_min_pairs) {
     PileDef def;
     def.reorder_interval = reorder_interval;
+    def.sign_mask_min_pairs = sign_mask_min_pairs;
     PileContext ctx(def);
     ctx.deposit(small_deposit(1));
     ctx.pile().step(20000);
@@ -90,6 +93,26 @@ TEST(Determinism, PinnedSmallDeposit) { EXPECT_EQ(pinned_hash(PileDef{}.reorder_
 // With the re-sort off the trajectory is the one pinned before the re-sort existed:
 // the slot/index indirection changed no arithmetic.
 TEST(Determinism, PinnedSmallDepositWithoutReorder) { EXPECT_EQ(pinned_hash(0), 0xb0a6255e1682f704ULL); }
+
+// The two ways of taking the sign of F_s (arches::SignSelect, chosen by the candidate
+// count) are the same trajectory: the N = 64 pile (~100 candidates) runs the branch by
+// default; forced to the mask (threshold 0) it must give the same pinned bits.
+TEST(Determinism, SignByMaskIsTheSameTrajectory) {
+    EXPECT_EQ(pinned_hash(PileDef{}.reorder_interval, 0), 0x324b6feb3d7c0ff3ULL);
+    EXPECT_EQ(pinned_hash(0, 0), 0xb0a6255e1682f704ULL);
+}
+
+TEST(Determinism, NegativeSignMaskThresholdIsRefused) {
+    PileDef def;
+    def.sign_mask_min_pairs = -1;
+    try {
+        Pile p(def);
+        FAIL() << "a negative sign_mask_min_pairs was accepted";
+    } catch (const InvalidParameter& e) {
+        EXPECT_NE(std::string(e.what()).find("sign_mask_min_pairs"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
+    }
+}
 
 namespace {
 

@@ -81,10 +81,20 @@ inline double with_sign_of(double m, double s) {
 }
 }  // namespace detail
 
+/// How evaluate_contact takes the sign of F_s. Both give the same bits; which is
+/// faster depends on whether the CPU can predict the sign (docs/performance.md,
+/// item 9): a branch costs nothing while it is predicted and ~15 cycles when it is
+/// not, the mask costs a few instructions always.
+enum class SignSelect {
+    Branch,  // predicted well in small piles (N <= 2048), at rest or tapped
+    Mask     // a coin flip the predictor cannot learn in large moving piles
+};
+
 /// Evaluates Eqs. (1)-(2) for one contact.
 /// `zeta_before` is the tangential history at the end of the previous step (0 at
 /// contact birth); the law integrates zeta += v_t dt first, as the paper's
 /// zeta(t) = int_{t0}^{t} v_t dt' does, then computes the forces.
+template <SignSelect kSign = SignSelect::Mask>
 inline ContactForces evaluate_contact(const ContactLawDef& law, const ContactKinematics& k,
                                       double zeta_before, double dt) {
     ContactForces out{};
@@ -98,10 +108,8 @@ inline ContactForces evaluate_contact(const ContactLawDef& law, const ContactKin
     const double afs = std::fabs(fs);
     out.sliding = afs > cap;
     const double mag = cap < afs ? cap : afs;
-    // sign(F_s) (+ for F_s = +-0) without a branch: in a moving pile it is a coin
-    // flip, and its mispredictions halved the speed of an N = 8192 tap
-    // (docs/performance.md, item 9).
-    const double signed_mag = detail::with_sign_of(mag, fs);
+    // sign(F_s), + for F_s = +-0 (see SignSelect).
+    const double signed_mag = kSign == SignSelect::Mask ? detail::with_sign_of(mag, fs) : (fs >= 0.0 ? mag : -mag);
 
     switch (law.tangential) {
         case TangentialLaw::PaperLiteral:

@@ -46,6 +46,13 @@ struct PileDef {
     /// are summed (so the last bits of a trajectory), not the model
     /// (docs/performance.md, "Spatial re-sort": +15% at N = 8192, none at 2048).
     int64_t reorder_interval = 10000;
+    /// From this many candidate pairs on, the contact law takes the sign of F_s by
+    /// a mask instead of a branch (arches::SignSelect); 0: always by the mask
+    /// [pairs]. Not a model choice: both give the same bits. The default sits
+    /// between N = 2048 (~5.5e3 candidates; the branch is 4-6% faster) and N = 8192
+    /// (~2.2e4; the mask is 5% faster at rest and 60% during a tap),
+    /// docs/performance.md, item 9.
+    int64_t sign_mask_min_pairs = 12000;
 };
 
 /// Throws InvalidParameter naming the first bad field of `def`.

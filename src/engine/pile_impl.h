@@ -274,37 +274,46 @@ struct Pile::Impl {
     // the pair loop (the coefficients stay run-time values).
     // `store_forces`: keep each pair's F_n, F_t (the last step of a step() call).
     void compute_forces(bool store_forces) {
-        if (store_forces)
-            compute_forces_store<true>();
-        else
-            compute_forces_store<false>();
+        // Dispatched once per step (PileDef::sign_mask_min_pairs; both give the same bits).
+        const bool mask = static_cast<int64_t>(pairs.size()) >= def.sign_mask_min_pairs;
+        if (mask) {
+            if (store_forces)
+                compute_forces_store<SignSelect::Mask, true>();
+            else
+                compute_forces_store<SignSelect::Mask, false>();
+        } else {
+            if (store_forces)
+                compute_forces_store<SignSelect::Branch, true>();
+            else
+                compute_forces_store<SignSelect::Branch, false>();
+        }
     }
 
-    template <bool kStore>
+    template <SignSelect kSign, bool kStore>
     void compute_forces_store() {
         if (def.contact_law.normal == NormalLaw::LinearDashpotNoTension)
-            compute_forces_normal<NormalLaw::LinearDashpotNoTension, kStore>();
+            compute_forces_normal<kSign, NormalLaw::LinearDashpotNoTension, kStore>();
         else
-            compute_forces_normal<NormalLaw::LinearDashpot, kStore>();
+            compute_forces_normal<kSign, NormalLaw::LinearDashpot, kStore>();
     }
 
-    template <NormalLaw kNormal, bool kStore>
+    template <SignSelect kSign, NormalLaw kNormal, bool kStore>
     void compute_forces_normal() {
         switch (def.contact_law.tangential) {
             case TangentialLaw::PaperLiteral:
-                return compute_forces_for<kNormal, TangentialLaw::PaperLiteral, kStore>();
+                return compute_forces_for<kSign, kNormal, TangentialLaw::PaperLiteral, kStore>();
             case TangentialLaw::UntruncatedSignFs:
-                return compute_forces_for<kNormal, TangentialLaw::UntruncatedSignFs, kStore>();
+                return compute_forces_for<kSign, kNormal, TangentialLaw::UntruncatedSignFs, kStore>();
             case TangentialLaw::TruncatedSpring:
-                return compute_forces_for<kNormal, TangentialLaw::TruncatedSpring, kStore>();
+                return compute_forces_for<kSign, kNormal, TangentialLaw::TruncatedSpring, kStore>();
             case TangentialLaw::TruncatedSpringDashpot:
-                return compute_forces_for<kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>();
+                return compute_forces_for<kSign, kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>();
         }
     }
 
     // The arithmetic, and its order, is exactly that of the plain loop: pairs in
     // ascending (i, j), then per grain its floor, left and right walls.
-    template <NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
+    template <SignSelect kSign, NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
     void compute_forces_for() {
         // A local copy with compile-time families: after inlining, the coefficients
         // live in registers and the switches disappear.
@@ -343,7 +352,7 @@ struct Pile::Impl {
                 const double vn = -(dvx * nx + dvz * nz);
                 const double vt = -dvx * nz + dvz * nx + R * (G[i].om + G[j].om);
                 if (__builtin_expect(!p.touching, 0)) begin_pair(k);
-                const ContactForces f = evaluate_contact(law, {overlap, vn, vt}, p.zeta, h);
+                const ContactForces f = evaluate_contact<kSign>(law, {overlap, vn, vt}, p.zeta, h);
                 p.zeta = f.zeta;
                 p.sliding = f.sliding;
                 if (kStore) {
@@ -381,7 +390,7 @@ struct Pile::Impl {
             if (ov_floor > 0.0) {
                 const double vn = G[i].vz - vb;
                 const double vt = G[i].vx + R * G[i].om;
-                const ContactForces f = wall_contact(law, w[0], WT[i], 0, ov_floor, vn, vt, i, kFloor);
+                const ContactForces f = wall_contact<kSign>(law, w[0], WT[i], 0, ov_floor, vn, vt, i, kFloor);
                 G[i].fx += f.tangential;
                 G[i].fz += f.normal;
                 G[i].tq += R * f.tangential;
@@ -393,7 +402,7 @@ struct Pile::Impl {
             if (ov_left > 0.0) {
                 const double vn = G[i].vx;
                 const double vt = -(G[i].vz - vb) + R * G[i].om;
-                const ContactForces f = wall_contact(law, w[1], WT[i], 1, ov_left, vn, vt, i, kLeftWall);
+                const ContactForces f = wall_contact<kSign>(law, w[1], WT[i], 1, ov_left, vn, vt, i, kLeftWall);
                 G[i].fx += f.normal;
                 G[i].fz -= f.tangential;
                 G[i].tq += R * f.tangential;
@@ -405,7 +414,7 @@ struct Pile::Impl {
             if (ov_right > 0.0) {
                 const double vn = -G[i].vx;
                 const double vt = (G[i].vz - vb) + R * G[i].om;
-                const ContactForces f = wall_contact(law, w[2], WT[i], 2, ov_right, vn, vt, i, kRightWall);
+                const ContactForces f = wall_contact<kSign>(law, w[2], WT[i], 2, ov_right, vn, vt, i, kRightWall);
                 G[i].fx -= f.normal;
                 G[i].fz += f.tangential;
                 G[i].tq += R * f.tangential;
@@ -432,6 +441,7 @@ struct Pile::Impl {
         notify(ContactEvent::Kind::Begin, f.formed_order, p.i, p.j);
     }
 
+    template <SignSelect kSign>
     ContactForces wall_contact(const ContactLawDef& law, WallSlot& w, uint8_t& touching_bits, int slot, double overlap,
                                double vn, double vt, int32_t i, int32_t wall) {
         if (__builtin_expect(!(overlap <= def.max_overlap), 0)) overlap_fault("grain-wall", overlap, i);
@@ -444,7 +454,7 @@ struct Pile::Impl {
             ++births;
             notify(ContactEvent::Kind::Begin, w.formed_order, i, wall);
         }
-        const ContactForces f = evaluate_contact(law, {overlap, vn, vt}, w.zeta, dt);
+        const ContactForces f = evaluate_contact<kSign>(law, {overlap, vn, vt}, w.zeta, dt);
         w.zeta = f.zeta;
         w.fn = f.normal;
         w.ft = f.tangential;

@@ -37,6 +37,9 @@ void validate(const PileDef& def) {
     if (def.reorder_interval < 0)
         throw InvalidParameter("reorder_interval", std::to_string(def.reorder_interval),
                                "a number of steps >= 0 (0: never re-sort the grains in memory)");
+    if (def.sign_mask_min_pairs < 0)
+        throw InvalidParameter("sign_mask_min_pairs", std::to_string(def.sign_mask_min_pairs),
+                               "a number of candidate pairs >= 0 (0: always take the sign of F_s by a mask)");
     validate(def.contact_law);
     const ContactLawDef& law = def.contact_law;
     // The stiffer of the two contacts (grain-grain, m_eff = m/2) must span enough steps.
