@@ -100,4 +100,8 @@ TEST(AnalyzeCli, RecomputesFromSavedConfigurations) {
     const CliResult slab = run_cli({"analyze", dir.string(), "--quiet", "--slab-width", "-1"});
     EXPECT_EQ(slab.exit_code, 2);
     EXPECT_NE(slab.err.find("analysis.slab_width"), std::string::npos) << slab.err;
+    // The bounded-memory options reach the analysis from the command line: an odd block count is refused by name.
+    const CliResult blocks = run_cli({"analyze", dir.string(), "--quiet", "--sample-blocks", "3"});
+    EXPECT_EQ(blocks.exit_code, 2);
+    EXPECT_NE(blocks.err.find("analysis.sample_blocks = 3"), std::string::npos) << blocks.err;
 }

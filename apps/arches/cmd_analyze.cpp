@@ -28,6 +28,15 @@ void add_analysis_options(CLI::App* cmd, PointAnalysisDef& def) {
         ->capture_default_str();
     cmd->add_option("--phi-slab-fraction", def.packing.slab_fraction, "phi slab height / column height")
         ->capture_default_str();
+    cmd->add_option("--sample-bin-width", def.sample_bin_width,
+                    "relative width of the log bins of the force/stress samples (a value moves by <= half of it)")
+        ->capture_default_str();
+    cmd->add_option("--sample-blocks", def.sample_blocks,
+                    "tap blocks kept per force population for the tail bootstrap (even >= 2; 0: no interval)")
+        ->capture_default_str();
+    cmd->add_option("--series-capacity", def.series_capacity,
+                    "entries kept per tap series (even >= 2); beyond it neighbouring taps merge")
+        ->capture_default_str();
 }
 
 void add_analyze_command(CLI::App& app) {
