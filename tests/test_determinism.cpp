@@ -72,10 +72,12 @@ TEST(Determinism, DifferentSeedsDiffer) {
 // an unintentional one is a determinism or physics regression. To regenerate: run
 //   build/bin/arches_tests --gtest_filter='Determinism.Pinned*'
 // and copy the hash it prints.
-uint64_t pinned_hash(int64_t reorder_interval, int64_t sign_mask_min_pairs = PileDef{}.sign_mask_min_pairs) {
+uint64_t pinned_hash(int64_t reorder_interval, int64_t sign_mask_min_pairs = PileDef{}.sign_mask_min_pairs,
+                     int64_t two_pass_min_pairs = PileDef{}.two_pass_min_pairs) {
     PileDef def;
     def.reorder_interval = reorder_interval;
     def.sign_mask_min_pairs = sign_mask_min_pairs;
+    def.two_pass_min_pairs = two_pass_min_pairs;
     PileContext ctx(def);
     ctx.deposit(small_deposit(1));
     ctx.pile().step(20000);
@@ -102,7 +104,40 @@ TEST(Determinism, SignByMaskIsTheSameTrajectory) {
     EXPECT_EQ(pinned_hash(0, 0), 0xb0a6255e1682f704ULL);
 }
 
-TEST(Determinism, NegativeSignMaskThresholdIsRefused) {
+// Likewise the two compilations of the pair loop (PileDef::two_pass_min_pairs), alone
+// and with the mask.
+TEST(Determinism, TwoPassPairLoopIsTheSameTrajectory) {
+    const int64_t never = PileDef{}.sign_mask_min_pairs * 1000;
+    EXPECT_EQ(pinned_hash(PileDef{}.reorder_interval, never, 0), 0x324b6feb3d7c0ff3ULL);
+    EXPECT_EQ(pinned_hash(PileDef{}.reorder_interval, 0, 0), 0x324b6feb3d7c0ff3ULL);
+    EXPECT_EQ(pinned_hash(0, 0, 0), 0xb0a6255e1682f704ULL);
+}
+
+// The same with more than one block of 256 candidates and births and deaths in them: 512
+// grains falling and landing (~470 candidates at the end), 30000 steps, every loop and sign path.
+TEST(Determinism, LoopAndSignPathsAgreeOnALargerPile) {
+    auto hash = [](int64_t sign_mask_min_pairs, int64_t two_pass_min_pairs) {
+        PileDef def;
+        def.sign_mask_min_pairs = sign_mask_min_pairs;
+        def.two_pass_min_pairs = two_pass_min_pairs;
+        PileContext ctx(def);
+        DepositionDef dep;
+        dep.grain_count = 512;
+        dep.seed = 5;
+        ctx.deposit(dep);
+        ctx.pile().step(30000);
+        EXPECT_GT(ctx.pile().candidate_pair_count(), 256);  // more than one block
+        EXPECT_GT(ctx.pile().stats().births_total, 100);
+        return ctx.pile().state_hash();
+    };
+    const int64_t never = int64_t{1} << 40;
+    const uint64_t reference = hash(never, never);
+    EXPECT_EQ(hash(0, never), reference);
+    EXPECT_EQ(hash(never, 0), reference);
+    EXPECT_EQ(hash(0, 0), reference);
+}
+
+TEST(Determinism, NegativeLoopThresholdsAreRefused) {
     PileDef def;
     def.sign_mask_min_pairs = -1;
     try {
@@ -111,6 +146,14 @@ TEST(Determinism, NegativeSignMaskThresholdIsRefused) {
     } catch (const InvalidParameter& e) {
         EXPECT_NE(std::string(e.what()).find("sign_mask_min_pairs"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
+    }
+    def = PileDef{};
+    def.two_pass_min_pairs = -5;
+    try {
+        Pile p(def);
+        FAIL() << "a negative two_pass_min_pairs was accepted";
+    } catch (const InvalidParameter& e) {
+        EXPECT_NE(std::string(e.what()).find("two_pass_min_pairs"), std::string::npos) << e.what();
     }
 }
 

@@ -56,6 +56,12 @@ constexpr int kWallsPerGrain = 3;  // floor, left, right
 constexpr int32_t kWallIds[kWallsPerGrain] = {kFloor, kLeftWall, kRightWall};
 inline int wall_slot_of(int32_t wall_id) { return wall_id == kFloor ? 0 : (wall_id == kLeftWall ? 1 : 2); }
 
+// The two compilations of the pair loop (PileDef::two_pass_min_pairs); the same bits.
+enum class PairLoop {
+    OnePass,  // a branch on "touches?" per candidate: cheapest while it is predicted
+    TwoPass   // per block: which touch (no branch), then their forces; ~20 more instructions a candidate
+};
+
 }  // namespace detail
 
 struct Pile::Impl {
@@ -63,6 +69,7 @@ struct Pile::Impl {
     using PairFormation = detail::PairFormation;
     using WallSlot = detail::WallSlot;
     using StayBox = detail::StayBox;
+    using PairLoop = detail::PairLoop;
     static constexpr int kWallsPerGrain = detail::kWallsPerGrain;
     PileDef def;
     double radius, diameter, inv_mass, inv_inertia, dt;
@@ -274,46 +281,56 @@ struct Pile::Impl {
     // the pair loop (the coefficients stay run-time values).
     // `store_forces`: keep each pair's F_n, F_t (the last step of a step() call).
     void compute_forces(bool store_forces) {
-        // Dispatched once per step (PileDef::sign_mask_min_pairs; both give the same bits).
-        const bool mask = static_cast<int64_t>(pairs.size()) >= def.sign_mask_min_pairs;
+        // Both choices are made once per step from the candidate count (PileDef::
+        // sign_mask_min_pairs, two_pass_min_pairs); every combination gives the same bits.
+        const int64_t candidates = static_cast<int64_t>(pairs.size());
+        const bool mask = candidates >= def.sign_mask_min_pairs, two_pass = candidates >= def.two_pass_min_pairs;
+        if (two_pass)
+            compute_forces_loop<PairLoop::TwoPass>(mask, store_forces);
+        else
+            compute_forces_loop<PairLoop::OnePass>(mask, store_forces);
+    }
+
+    template <PairLoop kLoop>
+    void compute_forces_loop(bool mask, bool store_forces) {
         if (mask) {
             if (store_forces)
-                compute_forces_store<SignSelect::Mask, true>();
+                compute_forces_store<kLoop, SignSelect::Mask, true>();
             else
-                compute_forces_store<SignSelect::Mask, false>();
+                compute_forces_store<kLoop, SignSelect::Mask, false>();
         } else {
             if (store_forces)
-                compute_forces_store<SignSelect::Branch, true>();
+                compute_forces_store<kLoop, SignSelect::Branch, true>();
             else
-                compute_forces_store<SignSelect::Branch, false>();
+                compute_forces_store<kLoop, SignSelect::Branch, false>();
         }
     }
 
-    template <SignSelect kSign, bool kStore>
+    template <PairLoop kLoop, SignSelect kSign, bool kStore>
     void compute_forces_store() {
         if (def.contact_law.normal == NormalLaw::LinearDashpotNoTension)
-            compute_forces_normal<kSign, NormalLaw::LinearDashpotNoTension, kStore>();
+            compute_forces_normal<kLoop, kSign, NormalLaw::LinearDashpotNoTension, kStore>();
         else
-            compute_forces_normal<kSign, NormalLaw::LinearDashpot, kStore>();
+            compute_forces_normal<kLoop, kSign, NormalLaw::LinearDashpot, kStore>();
     }
 
-    template <SignSelect kSign, NormalLaw kNormal, bool kStore>
+    template <PairLoop kLoop, SignSelect kSign, NormalLaw kNormal, bool kStore>
     void compute_forces_normal() {
         switch (def.contact_law.tangential) {
             case TangentialLaw::PaperLiteral:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::PaperLiteral, kStore>();
+                return compute_forces_for<kLoop, kSign, kNormal, TangentialLaw::PaperLiteral, kStore>();
             case TangentialLaw::UntruncatedSignFs:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::UntruncatedSignFs, kStore>();
+                return compute_forces_for<kLoop, kSign, kNormal, TangentialLaw::UntruncatedSignFs, kStore>();
             case TangentialLaw::TruncatedSpring:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::TruncatedSpring, kStore>();
+                return compute_forces_for<kLoop, kSign, kNormal, TangentialLaw::TruncatedSpring, kStore>();
             case TangentialLaw::TruncatedSpringDashpot:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>();
+                return compute_forces_for<kLoop, kSign, kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>();
         }
     }
 
     // The arithmetic, and its order, is exactly that of the plain loop: pairs in
     // ascending (i, j), then per grain its floor, left and right walls.
-    template <SignSelect kSign, NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
+    template <PairLoop kLoop, SignSelect kSign, NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
     void compute_forces_for() {
         // A local copy with compile-time families: after inlining, the coefficients
         // live in registers and the switches disappear.
@@ -337,40 +354,80 @@ struct Pile::Impl {
         Pair* const P = pairs.data();
         PairFormation* const PF = formation.data();
         const size_t pair_count = pairs.size();
-        for (size_t k = 0; k < pair_count; ++k) {
+        // The force of touching pair k (r2 = dx^2 + dz^2 < d^2) on its two grains; a
+        // birth has been handled (history reset) before.
+        auto touching_pair = [&](size_t k, int32_t i, int32_t j, double dx, double dz, double r2) {
             Pair& p = P[k];
-            const int32_t i = p.i, j = p.j;
-            const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
-            const double r2 = dx * dx + dz * dz;
-            if (r2 < d2) {
-                const double r = std::sqrt(r2);
-                const double inv = 1.0 / r;
-                const double nx = dx * inv, nz = dz * inv;
-                const double overlap = d - r;
-                if (__builtin_expect(!(overlap <= max_ov), 0)) overlap_fault("grain-grain", overlap, i);
-                const double dvx = G[i].vx - G[j].vx, dvz = G[i].vz - G[j].vz;
-                const double vn = -(dvx * nx + dvz * nz);
-                const double vt = -dvx * nz + dvz * nx + R * (G[i].om + G[j].om);
-                if (__builtin_expect(!p.touching, 0)) begin_pair(k);
-                const ContactForces f = evaluate_contact<kSign>(law, {overlap, vn, vt}, p.zeta, h);
-                p.zeta = f.zeta;
-                p.sliding = f.sliding;
-                if (kStore) {
-                    PF[k].fn = f.normal;
-                    PF[k].ft = f.tangential;
+            const double r = std::sqrt(r2);
+            const double inv = 1.0 / r;
+            const double nx = dx * inv, nz = dz * inv;
+            const double overlap = d - r;
+            if (__builtin_expect(!(overlap <= max_ov), 0)) overlap_fault("grain-grain", overlap, i);
+            const double dvx = G[i].vx - G[j].vx, dvz = G[i].vz - G[j].vz;
+            const double vn = -(dvx * nx + dvz * nz);
+            const double vt = -dvx * nz + dvz * nx + R * (G[i].om + G[j].om);
+            const ContactForces f = evaluate_contact<kSign>(law, {overlap, vn, vt}, p.zeta, h);
+            p.zeta = f.zeta;
+            p.sliding = f.sliding;
+            if (kStore) {
+                PF[k].fn = f.normal;
+                PF[k].ft = f.tangential;
+            }
+            const double Fx = -f.normal * nx - f.tangential * nz;
+            const double Fz = -f.normal * nz + f.tangential * nx;
+            G[i].fx += Fx;
+            G[i].fz += Fz;
+            G[j].fx -= Fx;
+            G[j].fz -= Fz;
+            const double torque = R * f.tangential;
+            G[i].tq += torque;
+            G[j].tq += torque;
+        };
+        auto death = [&](size_t k) {
+            Pair& p = P[k];
+            p.touching = 0;
+            end_contact(p.zeta, PF[k].fn, PF[k].ft, p.sliding, PF[k].formed_order, p.i, p.j);
+        };
+        if (kLoop == PairLoop::OnePass) {
+            for (size_t k = 0; k < pair_count; ++k) {
+                const Pair& p = P[k];
+                const int32_t i = p.i, j = p.j;
+                const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
+                const double r2 = dx * dx + dz * dz;
+                if (r2 < d2) {
+                    if (__builtin_expect(!p.touching, 0)) begin_pair(k);
+                    touching_pair(k, i, j, dx, dz, r2);
+                } else if (__builtin_expect(p.touching, 0)) {
+                    death(k);
                 }
-                const double Fx = -f.normal * nx - f.tangential * nz;
-                const double Fz = -f.normal * nz + f.tangential * nx;
-                G[i].fx += Fx;
-                G[i].fz += Fz;
-                G[j].fx -= Fx;
-                G[j].fz -= Fz;
-                const double torque = R * f.tangential;
-                G[i].tq += torque;
-                G[j].tq += torque;
-            } else if (__builtin_expect(p.touching, 0)) {
-                p.touching = 0;
-                end_contact(p.zeta, PF[k].fn, PF[k].ft, p.sliding, PF[k].formed_order, i, j);
+            }
+        } else {
+            // Per block of kPairBlock candidates: first which touch, kept without a branch
+            // (births and deaths handled in ascending k), then their forces in ascending k.
+            constexpr size_t kPairBlock = 256;
+            uint32_t touching[kPairBlock];
+            for (size_t k0 = 0; k0 < pair_count; k0 += kPairBlock) {
+                const size_t k1 = std::min(pair_count, k0 + kPairBlock);
+                size_t m = 0;
+                for (size_t k = k0; k < k1; ++k) {
+                    const Pair& p = P[k];
+                    const double dx = G[p.j].x - G[p.i].x, dz = G[p.j].z - G[p.i].z;
+                    const bool touches = dx * dx + dz * dz < d2;
+                    touching[m] = static_cast<uint32_t>(k - k0);
+                    m += touches ? 1u : 0u;
+                    if (__builtin_expect(touches != (p.touching != 0), 0)) {
+                        if (touches)
+                            begin_pair(k);
+                        else
+                            death(k);
+                    }
+                }
+                for (size_t t = 0; t < m; ++t) {
+                    const size_t k = k0 + touching[t];
+                    const int32_t i = P[k].i, j = P[k].j;
+                    const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
+                    touching_pair(k, i, j, dx, dz, dx * dx + dz * dz);
+                }
             }
         }
 
