@@ -12,9 +12,11 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "arches/configuration.h"
+#include "arches/errors.h"
 #include "arches/pile.h"
 #include "arches/scene.h"
 
@@ -105,6 +107,16 @@ inline double fitted_order(const std::vector<double>& dts, const std::vector<dou
         sxy += lx * ly;
     }
     return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+/// The message with which `Pile(def)` refuses `def`, or "" if it accepts it.
+inline std::string refusal_of(const PileDef& def) {
+    try {
+        Pile p(def);
+    } catch (const InvalidParameter& e) {
+        return e.what();
+    }
+    return "";
 }
 
 }  // namespace arches::testing

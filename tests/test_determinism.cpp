@@ -13,6 +13,7 @@
 
 using namespace arches;
 using arches::testing::PileContext;
+using arches::testing::refusal_of;
 
 namespace {
 
@@ -140,21 +141,13 @@ TEST(Determinism, LoopAndSignPathsAgreeOnALargerPile) {
 TEST(Determinism, NegativeLoopThresholdsAreRefused) {
     PileDef def;
     def.sign_mask_min_pairs = -1;
-    try {
-        Pile p(def);
-        FAIL() << "a negative sign_mask_min_pairs was accepted";
-    } catch (const InvalidParameter& e) {
-        EXPECT_NE(std::string(e.what()).find("sign_mask_min_pairs"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
-    }
+    const std::string sign = refusal_of(def);
+    EXPECT_NE(sign.find("sign_mask_min_pairs"), std::string::npos) << "accepted or unnamed: '" << sign << "'";
+    EXPECT_NE(sign.find("-1"), std::string::npos) << sign;
     def = PileDef{};
     def.two_pass_min_pairs = -5;
-    try {
-        Pile p(def);
-        FAIL() << "a negative two_pass_min_pairs was accepted";
-    } catch (const InvalidParameter& e) {
-        EXPECT_NE(std::string(e.what()).find("two_pass_min_pairs"), std::string::npos) << e.what();
-    }
+    const std::string loop = refusal_of(def);
+    EXPECT_NE(loop.find("two_pass_min_pairs"), std::string::npos) << "accepted or unnamed: '" << loop << "'";
 }
 
 namespace {

@@ -17,6 +17,7 @@
 
 using namespace arches;
 using arches::testing::PileContext;
+using arches::testing::refusal_of;
 
 namespace {
 
@@ -199,12 +200,8 @@ TEST(Reorder, ObserverSeesGrainIndicesThroughResorts) {
 TEST(Reorder, BadIntervalAndBadStorageOrderAreRefused) {
     PileDef def;
     def.reorder_interval = -1;
-    try {
-        Pile p(def);
-        FAIL() << "a negative reorder_interval was accepted";
-    } catch (const InvalidParameter& e) {
-        EXPECT_NE(std::string(e.what()).find("reorder_interval"), std::string::npos) << e.what();
-    }
+    const std::string refused = refusal_of(def);
+    EXPECT_NE(refused.find("reorder_interval"), std::string::npos) << "accepted or unnamed: '" << refused << "'";
     PileContext a = fallen_pile();
     PileState st = a.pile().save_state();
     st.storage_order[5] = st.storage_order[6];  // a duplicate: not a permutation
