@@ -34,6 +34,9 @@ namespace arches {
 /// Default entries kept per series: the paper's 500 taps per point stay unmerged.
 constexpr int32_t kDefaultSeriesCapacity = 1024;
 
+/// Throws InvalidParameter naming analysis.series_capacity unless it is even and >= 2.
+void validate_series_capacity(int32_t capacity);
+
 /// One value per tap (summarize_series semantics).
 class BoundedSeries {
 public:

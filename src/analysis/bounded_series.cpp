@@ -13,12 +13,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-int32_t checked_capacity(int32_t capacity) {
-    if (capacity < 2 || capacity % 2 != 0)
-        throw InvalidParameter("analysis.series_capacity", std::to_string(capacity), "an even number >= 2 [entries]");
-    return capacity;
-}
-
 // Sums adjacent pairs in place: entries [2k, 2k+1] -> k.
 void merge_pairs(std::vector<double>& v) {
     for (size_t k = 0; 2 * k + 1 < v.size(); ++k) v[k] = v[2 * k] + v[2 * k + 1];
@@ -46,7 +40,17 @@ SeriesSummary from_blocks(const std::vector<double>& block_means, int64_t entry_
     return s;
 }
 
+int32_t checked_capacity(int32_t capacity) {
+    validate_series_capacity(capacity);
+    return capacity;
+}
+
 }  // namespace
+
+void validate_series_capacity(int32_t capacity) {
+    if (capacity < 2 || capacity % 2 != 0)
+        throw InvalidParameter("analysis.series_capacity", std::to_string(capacity), "an even number >= 2 [entries]");
+}
 
 BoundedSeries::BoundedSeries(int32_t capacity) : capacity_(checked_capacity(capacity)) {
     entries_.reserve(static_cast<size_t>(capacity_));

@@ -62,7 +62,7 @@ Pdf make_pdf(const std::vector<double>& values, double lo, double hi, double bin
 DepthProfile::DepthProfile(double bin_width, int32_t series_capacity)
     : bin_width_(bin_width), series_capacity_(series_capacity) {
     if (!(bin_width > 0.0)) throw InvalidParameter("depth_bin", format_value(bin_width), "> 0 [d]");
-    BoundedRatioSeries check(series_capacity);  // validates the capacity up front
+    validate_series_capacity(series_capacity);
 }
 
 void DepthProfile::begin_tap() {

@@ -54,7 +54,7 @@ void validate(const PointAnalysisDef& def) {
         throw InvalidParameter("analysis.deviator_pdf_max", format_value(def.deviator_pdf_max),
                                "> deviator_pdf_min = " + format_value(def.deviator_pdf_min));
     validate(force_samples(def));
-    BoundedSeries check(def.series_capacity);  // names analysis.series_capacity if it is bad
+    validate_series_capacity(def.series_capacity);
 }
 
 PointAnalysis::PointAnalysis(double gamma, const PointAnalysisDef& def)
