@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "arches/errors.h"
+#include "arches/chronology.h"
+#include "engine/state_hash.h"
 #include "pile_fixture.h"
 
 using namespace arches;
@@ -73,12 +75,10 @@ TEST(Determinism, DifferentSeedsDiffer) {
 // an unintentional one is a determinism or physics regression. To regenerate: run
 //   build/bin/arches_tests --gtest_filter='Determinism.Pinned*'
 // and copy the hash it prints.
-uint64_t pinned_hash(int64_t reorder_interval, int64_t sign_mask_min_pairs = PileDef{}.sign_mask_min_pairs,
-                     int64_t two_pass_min_pairs = PileDef{}.two_pass_min_pairs) {
+uint64_t pinned_hash(int64_t reorder_interval, int64_t sign_mask_min_pairs = PileDef{}.sign_mask_min_pairs) {
     PileDef def;
     def.reorder_interval = reorder_interval;
     def.sign_mask_min_pairs = sign_mask_min_pairs;
-    def.two_pass_min_pairs = two_pass_min_pairs;
     PileContext ctx(def);
     ctx.deposit(small_deposit(1));
     ctx.pile().step(20000);
@@ -105,49 +105,50 @@ TEST(Determinism, SignByMaskIsTheSameTrajectory) {
     EXPECT_EQ(pinned_hash(0, 0), 0xb0a6255e1682f704ULL);
 }
 
-// Likewise the two compilations of the pair loop (PileDef::two_pass_min_pairs), alone
-// and with the mask.
-TEST(Determinism, TwoPassPairLoopIsTheSameTrajectory) {
-    const int64_t never = PileDef{}.sign_mask_min_pairs * 1000;
-    EXPECT_EQ(pinned_hash(PileDef{}.reorder_interval, never, 0), 0x324b6feb3d7c0ff3ULL);
-    EXPECT_EQ(pinned_hash(PileDef{}.reorder_interval, 0, 0), 0x324b6feb3d7c0ff3ULL);
-    EXPECT_EQ(pinned_hash(0, 0, 0), 0xb0a6255e1682f704ULL);
-}
-
-// The same with more than one block of 256 candidates and births and deaths in them: 512
-// grains falling and landing (~470 candidates at the end), 30000 steps, every loop and sign path.
-TEST(Determinism, LoopAndSignPathsAgreeOnALargerPile) {
-    auto hash = [](int64_t sign_mask_min_pairs, int64_t two_pass_min_pairs) {
+// The chronology (every birth and death, its step, order number and pair) and the state
+// of a 512-grain deposit falling and landing, 30000 steps, ~700 births, pinned from the
+// engine before the pair loop walked gaps and contacts in two lists (item 11 of
+// docs/performance.md): that engine walked all candidates in ascending (i, j), so these
+// constants say the two lists give the same events in the same order and the same bits.
+// With the sign of F_s by branch and by mask.
+TEST(Determinism, PinnedChronologyOfALargerDeposit) {
+    struct EventHash : ContactObserver {
+        detail::StateHasher h;
+        int64_t count = 0;
+        void on_contact_event(const ContactEvent& e) override {
+            const uint8_t kind = static_cast<uint8_t>(e.kind);
+            h.add_bytes(&kind, 1);
+            h.add_bytes(&e.step, sizeof e.step);
+            h.add_bytes(&e.order, sizeof e.order);
+            h.add_bytes(&e.i, sizeof e.i);
+            h.add_bytes(&e.j, sizeof e.j);
+            ++count;
+        }
+    };
+    for (const int64_t sign_mask_min_pairs : {int64_t{0}, int64_t{1} << 40}) {
         PileDef def;
         def.sign_mask_min_pairs = sign_mask_min_pairs;
-        def.two_pass_min_pairs = two_pass_min_pairs;
         PileContext ctx(def);
+        EventHash events;
+        ctx.pile().set_contact_observer(&events);
         DepositionDef dep;
         dep.grain_count = 512;
         dep.seed = 5;
         ctx.deposit(dep);
         ctx.pile().step(30000);
-        EXPECT_GT(ctx.pile().candidate_pair_count(), 256);  // more than one block
-        EXPECT_GT(ctx.pile().stats().births_total, 100);
-        return ctx.pile().state_hash();
-    };
-    const int64_t never = int64_t{1} << 40;
-    const uint64_t reference = hash(never, never);
-    EXPECT_EQ(hash(0, never), reference);
-    EXPECT_EQ(hash(never, 0), reference);
-    EXPECT_EQ(hash(0, 0), reference);
+        EXPECT_EQ(events.count, 1339) << "sign_mask_min_pairs " << sign_mask_min_pairs;
+        EXPECT_EQ(events.h.value(), 0xa282a80d9bc15672ULL) << "sign_mask_min_pairs " << sign_mask_min_pairs;
+        EXPECT_EQ(ctx.pile().state_hash(), 0x019a3718f0ff4528ULL) << "sign_mask_min_pairs " << sign_mask_min_pairs;
+        ctx.pile().set_contact_observer(nullptr);
+    }
 }
 
-TEST(Determinism, NegativeLoopThresholdsAreRefused) {
+TEST(Determinism, NegativeSignThresholdIsRefused) {
     PileDef def;
     def.sign_mask_min_pairs = -1;
     const std::string sign = refusal_of(def);
     EXPECT_NE(sign.find("sign_mask_min_pairs"), std::string::npos) << "accepted or unnamed: '" << sign << "'";
     EXPECT_NE(sign.find("-1"), std::string::npos) << sign;
-    def = PileDef{};
-    def.two_pass_min_pairs = -5;
-    const std::string loop = refusal_of(def);
-    EXPECT_NE(loop.find("two_pass_min_pairs"), std::string::npos) << "accepted or unnamed: '" << loop << "'";
 }
 
 namespace {

@@ -53,12 +53,6 @@ struct PileDef {
     /// (~2.2e4; the mask is 5% faster at rest and 60% during a tap),
     /// docs/performance.md, item 9.
     int64_t sign_mask_min_pairs = 12000;
-    /// From this many candidate pairs on, the pair loop runs in two passes per block
-    /// of 256 candidates: first which touch (without a branch), then their forces;
-    /// 0: always [pairs]. Not a model choice: the same bits. The default sits between
-    /// N = 8192 (~2.2e4 candidates; one pass is 6-18% faster) and N = 32768 (~9e4;
-    /// two passes are 27-30% faster), docs/performance.md, item 10.
-    int64_t two_pass_min_pairs = 45000;
 };
 
 /// Throws InvalidParameter naming the first bad field of `def`.

@@ -24,7 +24,7 @@ enum class PileMemoryGroup {
     PairList,    ///< candidate grain-grain pairs as the force loop streams them
     Formation,   ///< formation step and order of each candidate pair (parallel to the pair list)
     Broadphase,  ///< the broadphase wrapper's per-grain boxes and Box2D's tree and buffers
-    Scratch,     ///< buffers reused by every pair-list update (keep their high-water capacity)
+    Scratch,     ///< buffers reused by every pair-list update or step (keep their high-water capacity)
 };
 
 const char* to_string(PileMemoryGroup group);

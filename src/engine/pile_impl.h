@@ -56,12 +56,6 @@ constexpr int kWallsPerGrain = 3;  // floor, left, right
 constexpr int32_t kWallIds[kWallsPerGrain] = {kFloor, kLeftWall, kRightWall};
 inline int wall_slot_of(int32_t wall_id) { return wall_id == kFloor ? 0 : (wall_id == kLeftWall ? 1 : 2); }
 
-// The two compilations of the pair loop (PileDef::two_pass_min_pairs); the same bits.
-enum class PairLoop {
-    OnePass,  // a branch on "touches?" per candidate: cheapest while it is predicted
-    TwoPass   // per block: which touch (no branch), then their forces; ~20 more instructions a candidate
-};
-
 }  // namespace detail
 
 struct Pile::Impl {
@@ -69,7 +63,6 @@ struct Pile::Impl {
     using PairFormation = detail::PairFormation;
     using WallSlot = detail::WallSlot;
     using StayBox = detail::StayBox;
-    using PairLoop = detail::PairLoop;
     static constexpr int kWallsPerGrain = detail::kWallsPerGrain;
     PileDef def;
     double radius, diameter, inv_mass, inv_inertia, dt;
@@ -94,10 +87,24 @@ struct Pile::Impl {
     std::vector<WallSlot> walls;             // kWallsPerGrain per grain
     std::vector<uint8_t> wall_touching;      // per grain, bit k set while wall slot k touches
     std::vector<StayBox> stay;               // per grain, see StayBox
+    // Slots the wall pass must visit this step, ascending: those touching a wall or
+    // within detail::kStayMargin of one, found by advance() while it has the grain in
+    // cache. Every other grain is skipped, so the wall pass no longer streams the
+    // whole grain array (at N = 32768 that is 2 MB, twice the L2). Scratch: rebuilt
+    // each step, never saved.
+    std::vector<int32_t> near_wall;
+    int32_t near_wall_count = 0;
     detail::Broadphase broadphase;
     std::vector<uint64_t> scratch_keys;
     std::vector<Pair> scratch_pairs;
     std::vector<PairFormation> formation;    // parallel to pairs
+    // The candidates split by "touching?" as of the start of the step, each list in
+    // ascending k: the pair loop walks the gaps (is one born?) and then the
+    // contacts (does one die?), so neither walk has a coin-flip branch on
+    // "touches?". Rebuilt from the touching flags by index_pairs() after every
+    // change of the candidate list and after every step with a birth or a death.
+    std::vector<uint32_t> gap_index, contact_index;
+    std::vector<uint32_t> born, died;        // scratch of one step, ascending k
     std::vector<PairFormation> scratch_formation;
     // Grains are stored in slots; every per-grain vector above and the pair list
     // are indexed by slot, the API by grain index (see reorder()).
@@ -274,6 +281,27 @@ struct Pile::Impl {
         pairs.swap(scratch_pairs);
         formation.swap(scratch_formation);
         broadphase_dirty = false;
+        index_pairs();
+    }
+
+    // gap_index and contact_index from the touching flags, without a branch.
+    void index_pairs() {
+        const size_t count = pairs.size();
+        gap_index.resize(count);
+        contact_index.resize(count);
+        uint32_t* const GI = gap_index.data();
+        uint32_t* const CI = contact_index.data();
+        const Pair* const P = pairs.data();
+        size_t gaps = 0, contacts = 0;
+        for (size_t k = 0; k < count; ++k) {
+            const size_t t = P[k].touching != 0 ? 1 : 0;
+            GI[gaps] = static_cast<uint32_t>(k);
+            CI[contacts] = static_cast<uint32_t>(k);
+            gaps += 1 - t;
+            contacts += t;
+        }
+        gap_index.resize(gaps);
+        contact_index.resize(contacts);
     }
 
     // One force evaluation. The law's families are dispatched once here, to a loop
@@ -281,79 +309,63 @@ struct Pile::Impl {
     // the pair loop (the coefficients stay run-time values).
     // `store_forces`: keep each pair's F_n, F_t (the last step of a step() call).
     void compute_forces(bool store_forces) {
-        // Both choices are made once per step from the candidate count (PileDef::
-        // sign_mask_min_pairs, two_pass_min_pairs); every combination gives the same bits.
-        const int64_t candidates = static_cast<int64_t>(pairs.size());
-        const bool mask = candidates >= def.sign_mask_min_pairs, two_pass = candidates >= def.two_pass_min_pairs;
-        if (two_pass)
-            compute_forces_loop<PairLoop::TwoPass>(mask, store_forces);
-        else
-            compute_forces_loop<PairLoop::OnePass>(mask, store_forces);
-    }
-
-    template <PairLoop kLoop>
-    void compute_forces_loop(bool mask, bool store_forces) {
+        // Made once per step from the candidate count (PileDef::sign_mask_min_pairs);
+        // both choices give the same bits.
+        const bool mask = static_cast<int64_t>(pairs.size()) >= def.sign_mask_min_pairs;
         if (mask) {
             if (store_forces)
-                compute_forces_store<kLoop, SignSelect::Mask, true>();
+                compute_forces_store<SignSelect::Mask, true>();
             else
-                compute_forces_store<kLoop, SignSelect::Mask, false>();
+                compute_forces_store<SignSelect::Mask, false>();
         } else {
             if (store_forces)
-                compute_forces_store<kLoop, SignSelect::Branch, true>();
+                compute_forces_store<SignSelect::Branch, true>();
             else
-                compute_forces_store<kLoop, SignSelect::Branch, false>();
+                compute_forces_store<SignSelect::Branch, false>();
         }
     }
 
-    template <PairLoop kLoop, SignSelect kSign, bool kStore>
+    template <SignSelect kSign, bool kStore>
     void compute_forces_store() {
         if (def.contact_law.normal == NormalLaw::LinearDashpotNoTension)
-            compute_forces_normal<kLoop, kSign, NormalLaw::LinearDashpotNoTension, kStore>();
+            compute_forces_normal<kSign, NormalLaw::LinearDashpotNoTension, kStore>();
         else
-            compute_forces_normal<kLoop, kSign, NormalLaw::LinearDashpot, kStore>();
+            compute_forces_normal<kSign, NormalLaw::LinearDashpot, kStore>();
     }
 
-    template <PairLoop kLoop, SignSelect kSign, NormalLaw kNormal, bool kStore>
+    template <SignSelect kSign, NormalLaw kNormal, bool kStore>
     void compute_forces_normal() {
         switch (def.contact_law.tangential) {
             case TangentialLaw::PaperLiteral:
-                return compute_forces_for<kLoop, kSign, kNormal, TangentialLaw::PaperLiteral, kStore>();
+                return compute_forces_for<kSign, kNormal, TangentialLaw::PaperLiteral, kStore>();
             case TangentialLaw::UntruncatedSignFs:
-                return compute_forces_for<kLoop, kSign, kNormal, TangentialLaw::UntruncatedSignFs, kStore>();
+                return compute_forces_for<kSign, kNormal, TangentialLaw::UntruncatedSignFs, kStore>();
             case TangentialLaw::TruncatedSpring:
-                return compute_forces_for<kLoop, kSign, kNormal, TangentialLaw::TruncatedSpring, kStore>();
+                return compute_forces_for<kSign, kNormal, TangentialLaw::TruncatedSpring, kStore>();
             case TangentialLaw::TruncatedSpringDashpot:
-                return compute_forces_for<kLoop, kSign, kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>();
+                return compute_forces_for<kSign, kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>();
         }
     }
 
     // The arithmetic, and its order, is exactly that of the plain loop: pairs in
     // ascending (i, j), then per grain its floor, left and right walls.
-    template <PairLoop kLoop, SignSelect kSign, NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
+    template <SignSelect kSign, NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
     void compute_forces_for() {
         // A local copy with compile-time families: after inlining, the coefficients
         // live in registers and the switches disappear.
         ContactLawDef law = def.contact_law;
         law.normal = kNormal;
         law.tangential = kTangential;
-        const int32_t N = n();
         // Raw local pointers: the byte stores into the pair list (sliding,
         // touching) may alias anything, which would otherwise force the compiler
         // to reload the vectors' data pointers after each of them. (Not restrict:
         // the cold paths call the observer, which may read the pile.)
+        // advance() has set every grain's force to its weight and its torque to zero.
         GrainDyn* const G = g.data();
-        const double gx = def.gravity_x * def.grain_mass, gz = def.gravity_z * def.grain_mass;
-        for (int32_t i = 0; i < N; ++i) {
-            G[i].fx = gx;
-            G[i].fz = gz;
-            G[i].tq = 0.0;
-        }
         const double R = radius, d = diameter, d2 = diameter * diameter, max_ov = def.max_overlap, h = dt;
 
         Pair* const P = pairs.data();
         PairFormation* const PF = formation.data();
-        const size_t pair_count = pairs.size();
         // The force of touching pair k (r2 = dx^2 + dz^2 < d^2) on its two grains; a
         // birth has been handled (history reset) before.
         auto touching_pair = [&](size_t k, int32_t i, int32_t j, double dx, double dz, double r2) {
@@ -383,62 +395,61 @@ struct Pile::Impl {
             G[i].tq += torque;
             G[j].tq += torque;
         };
-        auto death = [&](size_t k) {
-            Pair& p = P[k];
-            p.touching = 0;
-            end_contact(p.zeta, PF[k].fn, PF[k].ft, p.sliding, PF[k].formed_order, p.i, p.j);
-        };
-        if (kLoop == PairLoop::OnePass) {
-            for (size_t k = 0; k < pair_count; ++k) {
-                const Pair& p = P[k];
-                const int32_t i = p.i, j = p.j;
-                const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
-                const double r2 = dx * dx + dz * dz;
-                if (r2 < d2) {
-                    if (__builtin_expect(!p.touching, 0)) begin_pair(k);
-                    touching_pair(k, i, j, dx, dz, r2);
-                } else if (__builtin_expect(p.touching, 0)) {
-                    death(k);
-                }
-            }
-        } else {
-            // Per block of kPairBlock candidates: first which touch, kept without a branch
-            // (births and deaths handled in ascending k), then their forces in ascending k.
-            constexpr size_t kPairBlock = 256;
-            uint32_t touching[kPairBlock];
-            for (size_t k0 = 0; k0 < pair_count; k0 += kPairBlock) {
-                const size_t k1 = std::min(pair_count, k0 + kPairBlock);
-                size_t m = 0;
-                for (size_t k = k0; k < k1; ++k) {
-                    const Pair& p = P[k];
-                    const double dx = G[p.j].x - G[p.i].x, dz = G[p.j].z - G[p.i].z;
-                    const bool touches = dx * dx + dz * dz < d2;
-                    touching[m] = static_cast<uint32_t>(k - k0);
-                    m += touches ? 1u : 0u;
-                    if (__builtin_expect(touches != (p.touching != 0), 0)) {
-                        if (touches)
-                            begin_pair(k);
-                        else
-                            death(k);
-                    }
-                }
-                for (size_t t = 0; t < m; ++t) {
-                    const size_t k = k0 + touching[t];
-                    const int32_t i = P[k].i, j = P[k].j;
-                    const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
-                    touching_pair(k, i, j, dx, dz, dx * dx + dz * dz);
-                }
-            }
+        // The pair loop walks the candidates in two lists, the gaps and then the
+        // contacts as of the start of the step (gap_index, contact_index), instead
+        // of all of them with a branch on "touches?": in a moving pile that branch
+        // is a coin flip (two thirds of the candidates touch) which the predictor
+        // learns only in small piles (docs/performance.md, item 11). In each list the
+        // branch that is left, birth or death, is rarely taken.
+        //
+        // The gaps: is one born? Rarely, so the branch is predicted. A birth's
+        // history is reset here; its order number and its event wait for
+        // emit_pair_events(), which numbers births in ascending k as before.
+        const uint32_t* const GI = gap_index.data();
+        const size_t gap_count = gap_index.size();
+        born.clear();
+        for (size_t t = 0; t < gap_count; ++t) {
+            const uint32_t k = GI[t];
+            const Pair& p = P[k];
+            const double dx = G[p.j].x - G[p.i].x, dz = G[p.j].z - G[p.i].z;
+            if (__builtin_expect(dx * dx + dz * dz < d2, 0)) born.push_back(k);
         }
+        // The contacts, with the newborn merged in at their place in k, so every
+        // grain sums its forces in ascending k as in the one-pass loop. That a
+        // contact dies is rare too. (One code path for both, so the force is
+        // inlined once and the law's families fold away.)
+        const uint32_t* const CI = contact_index.data();
+        const size_t contact_count = contact_index.size();
+        const uint32_t* const B = born.data();
+        const size_t born_count = born.size();
+        died.clear();
+        for (size_t t = 0, b = 0;;) {
+            uint32_t k;
+            if (__builtin_expect(b < born_count, 0) && (t == contact_count || B[b] < CI[t])) {
+                k = B[b++];
+                P[k].touching = 1;
+                P[k].zeta = 0.0;
+            } else if (t < contact_count) {
+                k = CI[t++];
+            } else {
+                break;
+            }
+            const Pair& p = P[k];
+            const int32_t i = p.i, j = p.j;
+            const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
+            const double r2 = dx * dx + dz * dz;
+            if (__builtin_expect(r2 < d2, 1))  // always, for the newborn
+                touching_pair(k, i, j, dx, dz, r2);
+            else
+                died.push_back(k);
+        }
+        if (__builtin_expect(born_count + died.size() > 0, 0)) emit_pair_events();
 
         const double L = def.box_width, zb = box.z, vb = box.vz;
         uint8_t* const WT = wall_touching.data();
-        // A grain that touched no wall and is clear of all three by detail::kStayMargin
-        // cannot overlap one (this implies the exact tests below all fail).
-        const double floor_clear = zb + R + detail::kStayMargin, left_clear = R + detail::kStayMargin,
-                     right_clear = L - R - detail::kStayMargin;
-        for (int32_t i = 0; i < N; ++i) {
-            if (WT[i] == 0 && G[i].z > floor_clear && G[i].x > left_clear && G[i].x < right_clear) continue;
+        const int32_t* const NW = near_wall.data();
+        for (int32_t w_k = 0; w_k < near_wall_count; ++w_k) {
+            const int32_t i = NW[w_k];
             const double ov_floor = R - (G[i].z - zb);
             const double ov_left = R - G[i].x;
             const double ov_right = R - (L - G[i].x);
@@ -486,16 +497,33 @@ struct Pile::Impl {
         fault(std::string(kind) + " overlap " + format_value(overlap), i);
     }
 
-    // Cold path: a grain-grain contact is born (history reset, chronology, observer).
-    [[gnu::noinline]] void begin_pair(size_t k) {
+    // After a pair loop with births or deaths: their bookkeeping and events in
+    // ascending k, interleaved, births numbered in that order (the order of a single
+    // walk over all candidates, so the chronology is that of the engine before
+    // item 11), then the index lists again.
+    [[gnu::noinline]] void emit_pair_events() {
+        size_t b = 0, e = 0;
+        while (b < born.size() || e < died.size()) {
+            if (e == died.size() || (b < born.size() && born[b] < died[e])) {
+                const uint32_t k = born[b++];
+                PairFormation& f = formation[k];
+                f.formed_step = step;
+                f.formed_order = next_order++;
+                ++births;
+                notify(ContactEvent::Kind::Begin, f.formed_order, pairs[k].i, pairs[k].j);
+            } else {
+                death(died[e++]);
+            }
+        }
+        index_pairs();
+    }
+
+    // A grain-grain contact ends (history cleared, chronology, observer).
+    void death(size_t k) {
         Pair& p = pairs[k];
         PairFormation& f = formation[k];
-        p.touching = 1;
-        p.zeta = 0.0;
-        f.formed_step = step;
-        f.formed_order = next_order++;
-        ++births;
-        notify(ContactEvent::Kind::Begin, f.formed_order, p.i, p.j);
+        p.touching = 0;
+        end_contact(p.zeta, f.fn, f.ft, p.sliding, f.formed_order, p.i, p.j);
     }
 
     template <SignSelect kSign>
@@ -549,12 +577,33 @@ struct Pile::Impl {
         const int32_t N = n();
         const double h = 0.5 * dt, full = dt;
         const double im = inv_mass, ii = inv_inertia;
+        // The box where the coming force evaluation sees it (the same bits as time()
+        // after ++step).
+        const BoxKinematics next_box = pulse.at(static_cast<double>(step + 1) * dt);
+        // This pass also does the two per-grain jobs of the force evaluation, so that
+        // it and the wall pass do not each stream the grain array again: it resets
+        // the force to the weight and the torque to zero (after the kick has used
+        // them), and it lists the grains the wall pass must visit (near_wall). A grain
+        // that touched no wall and is clear of all three by detail::kStayMargin cannot
+        // overlap one (this implies the wall pass's exact tests all fail); NaN
+        // positions are listed, and fault there or in check_broadphase().
+        const double gx = def.gravity_x * def.grain_mass, gz = def.gravity_z * def.grain_mass;
+        const double floor_clear = next_box.z + radius + detail::kStayMargin,
+                     left_clear = radius + detail::kStayMargin,
+                     right_clear = def.box_width - radius - detail::kStayMargin;
+        near_wall.resize(static_cast<size_t>(N));
+        int32_t* const NW = near_wall.data();
+        int32_t listed = 0;
+        const uint8_t* const WT = wall_touching.data();
         GrainDyn* const G = g.data();
         double* const TH = th.data();
         const StayBox* const S = stay.data();
         for (int32_t i = 0; i < N; ++i) {
             GrainDyn& a = G[i];
             const double kx = a.fx * im * h, kz = a.fz * im * h, kw = a.tq * ii * h;
+            a.fx = gx;
+            a.fz = gz;
+            a.tq = 0.0;
             if (kPendingKick) {
                 a.vx += kx;
                 a.vz += kz;
@@ -569,9 +618,14 @@ struct Pile::Impl {
             // Written so that NaN also takes the exact test (and faults there).
             if (!(a.x >= S[i].lo_x && a.z >= S[i].lo_z && a.x <= S[i].hi_x && a.z <= S[i].hi_z))
                 check_broadphase(i);
+            // Without a branch: in a pile a tenth of the grains are listed, at random.
+            const bool clear = (WT[i] == 0) & (a.z > floor_clear) & (a.x > left_clear) & (a.x < right_clear);
+            NW[listed] = i;
+            listed += clear ? 0 : 1;
         }
+        near_wall_count = listed;
         ++step;
-        box = pulse.at(time());
+        box = next_box;
         if (broadphase_dirty) update_pairs();
         compute_forces(last);
     }

@@ -76,6 +76,7 @@ void list_containers(const Impl& s, MemorySink& sink) {
     sink.vector("Impl::scratch_keys", G::Scratch, s.scratch_keys);
     sink.vector("Impl::scratch_pairs", G::Scratch, s.scratch_pairs);
     sink.vector("Impl::scratch_formation", G::Scratch, s.scratch_formation);
+    sink.vector("Impl::near_wall", G::Scratch, s.near_wall);
 
     // The broadphase wrapper's vectors are private: one proxy id and two float
     // boxes (fat, anchor) per grain, counted at their size (push_back growth

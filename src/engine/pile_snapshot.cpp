@@ -232,6 +232,7 @@ void Pile::restore_state(const PileState& st) {
         formed.formed_order = c.formed_order;
         it->touching = 1;
     }
+    s.index_pairs();
     impl_ = std::move(fresh);
 }
 

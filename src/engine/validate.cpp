@@ -40,9 +40,6 @@ void validate(const PileDef& def) {
     if (def.sign_mask_min_pairs < 0)
         throw InvalidParameter("sign_mask_min_pairs", std::to_string(def.sign_mask_min_pairs),
                                "a number of candidate pairs >= 0 (0: always take the sign of F_s by a mask)");
-    if (def.two_pass_min_pairs < 0)
-        throw InvalidParameter("two_pass_min_pairs", std::to_string(def.two_pass_min_pairs),
-                               "a number of candidate pairs >= 0 (0: always run the pair loop in two passes)");
     validate(def.contact_law);
     const ContactLawDef& law = def.contact_law;
     // The stiffer of the two contacts (grain-grain, m_eff = m/2) must span enough steps.
