@@ -149,42 +149,55 @@ int run_scaling(const Options& o, const std::string& command_line) {
     report["command"] = command_line;
     report["load_average_at_start"] = load_average();
     report["sizes"] = nlohmann::json::array();
+    // All piles first, then the repeats round-robin over the sizes: the machine's speed drifts by
+    // tens of percent over minutes, and interleaving puts the same drift into every size's median.
+    std::vector<SettledPile> piles;
     for (const int32_t n : sizes) {
         const int32_t copies = copies_of(n);
         bool cached = false;
         const SettledPile tiled = tiled_pile_cached(tile, copies, o.work_dir + "/ours", cached);
-        const SettledPile pile = o.unsorted ? unsorted(tiled) : tiled;
-        std::printf("\nN = %d (%d x %d copies of N = 512), L = %.4g d: %s%s after t = %.2f (%.1f s wall); "
+        piles.push_back(o.unsorted ? unsorted(tiled) : tiled);
+        const SettledPile& pile = piles.back();
+        std::printf("N = %d (%d x %d copies of N = 512), L = %.4g d: %s%s after t = %.2f (%.1f s wall); "
                     "contacts %d\n", n, copies, copies, pile.def.box_width, cached ? "cached, " : "",
                     pile.at_rest ? "settled" : "NOT settled", pile.settle_time, pile.settle_wall_seconds,
                     pile.stats.contacts);
-        std::vector<double> ours, taps;
-        for (int r = 0; r < o.repeats; ++r) {
-            const Timing t = time_static(pile, o.steps);
-            ours.push_back(t.particle_steps_per_second);
-            std::printf("  repeat %d: static %.3e particle-steps/s (%.3f s)", r, t.particle_steps_per_second,
-                        t.wall_seconds);
+    }
+    std::vector<std::vector<double>> ours(sizes.size()), taps(sizes.size());
+    for (int r = 0; r < o.repeats; ++r) {
+        for (size_t s = 0; s < sizes.size(); ++s) {
+            const Timing t = time_static(piles[s], o.steps);
+            ours[s].push_back(t.particle_steps_per_second);
+            std::printf("  N = %d repeat %d: static %.3e particle-steps/s (%.3f s)", sizes[s], r,
+                        t.particle_steps_per_second, t.wall_seconds);
             if (o.tap) {
-                const Timing tt = time_tap(pile, o.tap_gamma, o.tap_relax);
-                taps.push_back(tt.particle_steps_per_second);
+                const Timing tt = time_tap(piles[s], o.tap_gamma, o.tap_relax);
+                taps[s].push_back(tt.particle_steps_per_second);
                 std::printf(", tap %.3e (%.3f s)", tt.particle_steps_per_second, tt.wall_seconds);
             }
             std::printf("\n");
             std::fflush(stdout);
         }
-        rows.push_back({n, copies, 2.0 * pile.stats.contacts / n, median(ours), taps.empty() ? 0.0 : median(taps)});
-        report["sizes"].push_back({{"grain_count", n}, {"copies", copies}, {"box_width", pile.def.box_width},
+    }
+    for (size_t s = 0; s < sizes.size(); ++s) {
+        const int32_t n = sizes[s];
+        const SettledPile& pile = piles[s];
+        rows.push_back({n, copies_of(n), 2.0 * pile.stats.contacts / n, median(ours[s]),
+                        taps[s].empty() ? 0.0 : median(taps[s])});
+        report["sizes"].push_back({{"grain_count", n}, {"copies", copies_of(n)}, {"box_width", pile.def.box_width},
                                    {"settled", pile.at_rest}, {"contacts", pile.stats.contacts},
-                                   {"static_particle_steps_per_second", ours},
-                                   {"tap_particle_steps_per_second", taps}});
+                                   {"static_particle_steps_per_second", ours[s]},
+                                   {"tap_particle_steps_per_second", taps[s]}});
     }
     std::printf("\nCost versus N, %lld static steps x %d repeats (median); tap: Gamma = %g pulse + %g of relaxation\n",
                 static_cast<long long>(o.steps), o.repeats, o.tap_gamma, o.tap_relax);
     std::printf("| N | L [d] | contacts per grain | static [particle-steps/s] | ns per particle-step | "
-                "cost per particle-step / N=512's | tap [particle-steps/s] |\n|---|---|---|---|---|---|---|\n");
+                "cost per particle-step / first N's | tap [particle-steps/s] | tap cost / first N's |\n"
+                "|---|---|---|---|---|---|---|---|\n");
     for (const Row& r : rows)
-        std::printf("| %d | %.2f | %.2f | %.3e | %.1f | %.2f | %s |\n", r.n, paper_box_width(r.n),
-                    r.contacts_per_grain, r.ours, 1e9 / r.ours, rows.front().ours / r.ours, rate_text(r.tap).c_str());
+        std::printf("| %d | %.2f | %.2f | %.3e | %.1f | %.2f | %s | %s |\n", r.n, paper_box_width(r.n),
+                    r.contacts_per_grain, r.ours, 1e9 / r.ours, rows.front().ours / r.ours, rate_text(r.tap).c_str(),
+                    r.tap > 0.0 ? (std::to_string(rows.front().tap / r.tap).substr(0, 4)).c_str() : "-");
     write_report(o.json_file, report);
     return 0;
 }

@@ -103,8 +103,12 @@ struct Pile::Impl {
     // contacts (does one die?), so neither walk has a coin-flip branch on
     // "touches?". Rebuilt from the touching flags by index_pairs() after every
     // change of the candidate list and after every step with a birth or a death.
+    // The vectors only grow (their first *_count entries are the lists), so that
+    // rebuilding them never zero-fills.
     std::vector<uint32_t> gap_index, contact_index;
+    size_t gap_count = 0, contact_count = 0;
     std::vector<uint32_t> born, died;        // scratch of one step, ascending k
+    std::vector<uint32_t> scratch_index;     // for the merges of emit_pair_events()
     std::vector<PairFormation> scratch_formation;
     // Grains are stored in slots; every per-grain vector above and the pair list
     // are indexed by slot, the API by grain index (see reorder()).
@@ -287,8 +291,8 @@ struct Pile::Impl {
     // gap_index and contact_index from the touching flags, without a branch.
     void index_pairs() {
         const size_t count = pairs.size();
-        gap_index.resize(count);
-        contact_index.resize(count);
+        if (gap_index.size() < count) gap_index.resize(count);
+        if (contact_index.size() < count) contact_index.resize(count);
         uint32_t* const GI = gap_index.data();
         uint32_t* const CI = contact_index.data();
         const Pair* const P = pairs.data();
@@ -300,8 +304,41 @@ struct Pile::Impl {
             gaps += 1 - t;
             contacts += t;
         }
-        gap_index.resize(gaps);
-        contact_index.resize(contacts);
+        gap_count = gaps;
+        contact_count = contacts;
+    }
+
+    // list' = (list without `out`) merged with `in`; all three ascending, `out` a
+    // subset of list, `in` disjoint from it. The new list replaces the old one in
+    // `list` (swapped with scratch_index), its length in `count`.
+    void move_indices(std::vector<uint32_t>& list, size_t& count, const std::vector<uint32_t>& out,
+                      const std::vector<uint32_t>& in) {
+        const size_t n = count - out.size() + in.size();
+        if (scratch_index.size() < std::max(n, list.size())) scratch_index.resize(std::max(n, list.size()));
+        uint32_t* const dst = scratch_index.data();
+        const uint32_t* const L = list.data();
+        // Event by event: the run of the list up to it is copied whole (a few events
+        // a step against ~3 candidates a grain).
+        size_t m = 0, a = 0, o = 0, b = 0;
+        auto copy_run = [&](size_t end) {
+            std::memcpy(dst + m, L + a, (end - a) * sizeof(uint32_t));
+            m += end - a;
+            a = end;
+        };
+        while (o < out.size() || b < in.size()) {
+            const bool take_out = b == in.size() || (o < out.size() && out[o] < in[b]);
+            const uint32_t key = take_out ? out[o] : in[b];
+            copy_run(static_cast<size_t>(std::lower_bound(L + a, L + count, key) - L));
+            if (take_out) {
+                ++a;  // L[a] == key
+                ++o;
+            } else {
+                dst[m++] = in[b++];
+            }
+        }
+        copy_run(count);
+        list.swap(scratch_index);
+        count = m;
     }
 
     // One force evaluation. The law's families are dispatched once here, to a loop
@@ -406,9 +443,9 @@ struct Pile::Impl {
         // history is reset here; its order number and its event wait for
         // emit_pair_events(), which numbers births in ascending k as before.
         const uint32_t* const GI = gap_index.data();
-        const size_t gap_count = gap_index.size();
+        const size_t gaps = gap_count, contacts = contact_count;
         born.clear();
-        for (size_t t = 0; t < gap_count; ++t) {
+        for (size_t t = 0; t < gaps; ++t) {
             const uint32_t k = GI[t];
             const Pair& p = P[k];
             const double dx = G[p.j].x - G[p.i].x, dz = G[p.j].z - G[p.i].z;
@@ -419,17 +456,16 @@ struct Pile::Impl {
         // contact dies is rare too. (One code path for both, so the force is
         // inlined once and the law's families fold away.)
         const uint32_t* const CI = contact_index.data();
-        const size_t contact_count = contact_index.size();
         const uint32_t* const B = born.data();
         const size_t born_count = born.size();
         died.clear();
         for (size_t t = 0, b = 0;;) {
             uint32_t k;
-            if (__builtin_expect(b < born_count, 0) && (t == contact_count || B[b] < CI[t])) {
+            if (__builtin_expect(b < born_count, 0) && (t == contacts || B[b] < CI[t])) {
                 k = B[b++];
                 P[k].touching = 1;
                 P[k].zeta = 0.0;
-            } else if (t < contact_count) {
+            } else if (t < contacts) {
                 k = CI[t++];
             } else {
                 break;
@@ -500,7 +536,8 @@ struct Pile::Impl {
     // After a pair loop with births or deaths: their bookkeeping and events in
     // ascending k, interleaved, births numbered in that order (the order of a single
     // walk over all candidates, so the chronology is that of the engine before
-    // item 11), then the index lists again.
+    // item 11); then the newborn move from the gap list to the contact list and the
+    // dead back, by merges of the index lists (no pass over the pairs).
     [[gnu::noinline]] void emit_pair_events() {
         size_t b = 0, e = 0;
         while (b < born.size() || e < died.size()) {
@@ -515,7 +552,8 @@ struct Pile::Impl {
                 death(died[e++]);
             }
         }
-        index_pairs();
+        move_indices(contact_index, contact_count, died, born);
+        move_indices(gap_index, gap_count, born, died);
     }
 
     // A grain-grain contact ends (history cleared, chronology, observer).

@@ -73,10 +73,15 @@ void list_containers(const Impl& s, MemorySink& sink) {
     sink.vector("Impl::walls (WallSlot)", G::WallSlots, s.walls);
     sink.vector("Impl::pairs (Pair)", G::PairList, s.pairs);
     sink.vector("Impl::formation (PairFormation)", G::Formation, s.formation);
+    sink.vector("Impl::gap_index", G::PairList, s.gap_index);
+    sink.vector("Impl::contact_index", G::PairList, s.contact_index);
     sink.vector("Impl::scratch_keys", G::Scratch, s.scratch_keys);
     sink.vector("Impl::scratch_pairs", G::Scratch, s.scratch_pairs);
     sink.vector("Impl::scratch_formation", G::Scratch, s.scratch_formation);
     sink.vector("Impl::near_wall", G::Scratch, s.near_wall);
+    sink.vector("Impl::born", G::Scratch, s.born);
+    sink.vector("Impl::died", G::Scratch, s.died);
+    sink.vector("Impl::scratch_index", G::Scratch, s.scratch_index);
 
     // The broadphase wrapper's vectors are private: one proxy id and two float
     // boxes (fat, anchor) per grain, counted at their size (push_back growth
