@@ -142,7 +142,7 @@ int run_scaling(const Options& o, const std::string& command_line) {
     tile.reorder_interval = o.reorder_interval;
     struct Row {
         int32_t n, copies;
-        double contacts_per_grain, ours, tap;
+        double contacts_per_grain, ours, tap, tap_contacts_per_grain;
     };
     std::vector<Row> rows;
     nlohmann::json report;
@@ -182,22 +182,33 @@ int run_scaling(const Options& o, const std::string& command_line) {
     for (size_t s = 0; s < sizes.size(); ++s) {
         const int32_t n = sizes[s];
         const SettledPile& pile = piles[s];
+        const double tap_contacts = o.tap ? tap_contacts_per_grain(pile, o.tap_gamma, o.tap_relax) : 0.0;
         rows.push_back({n, copies_of(n), 2.0 * pile.stats.contacts / n, median(ours[s]),
-                        taps[s].empty() ? 0.0 : median(taps[s])});
+                        taps[s].empty() ? 0.0 : median(taps[s]), tap_contacts});
         report["sizes"].push_back({{"grain_count", n}, {"copies", copies_of(n)}, {"box_width", pile.def.box_width},
                                    {"settled", pile.at_rest}, {"contacts", pile.stats.contacts},
                                    {"static_particle_steps_per_second", ours[s]},
-                                   {"tap_particle_steps_per_second", taps[s]}});
+                                   {"tap_particle_steps_per_second", taps[s]},
+                                   {"tap_contacts_per_grain", tap_contacts}});
     }
     std::printf("\nCost versus N, %lld static steps x %d repeats (median); tap: Gamma = %g pulse + %g of relaxation\n",
                 static_cast<long long>(o.steps), o.repeats, o.tap_gamma, o.tap_relax);
+    // Costs relative to the first size: per particle-step, and per contact-step (the work of the pair
+    // loop grows with the contacts per grain, which differ between sizes, most in a tap).
     std::printf("| N | L [d] | contacts per grain | static [particle-steps/s] | ns per particle-step | "
-                "cost per particle-step / first N's | tap [particle-steps/s] | tap cost / first N's |\n"
-                "|---|---|---|---|---|---|---|---|\n");
-    for (const Row& r : rows)
-        std::printf("| %d | %.2f | %.2f | %.3e | %.1f | %.2f | %s | %s |\n", r.n, paper_box_width(r.n),
-                    r.contacts_per_grain, r.ours, 1e9 / r.ours, rows.front().ours / r.ours, rate_text(r.tap).c_str(),
-                    r.tap > 0.0 ? (std::to_string(rows.front().tap / r.tap).substr(0, 4)).c_str() : "-");
+                "cost / first N's | per contact | tap [particle-steps/s] | contacts per grain in the tap | "
+                "tap cost / first N's | per contact |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    const Row& f = rows.front();
+    for (const Row& r : rows) {
+        std::printf("| %d | %.2f | %.2f | %.3e | %.1f | %.2f | %.2f | %s", r.n, paper_box_width(r.n),
+                    r.contacts_per_grain, r.ours, 1e9 / r.ours, f.ours / r.ours,
+                    (f.ours * f.contacts_per_grain) / (r.ours * r.contacts_per_grain), rate_text(r.tap).c_str());
+        if (r.tap > 0.0 && f.tap > 0.0)
+            std::printf(" | %.2f | %.2f | %.2f |\n", r.tap_contacts_per_grain, f.tap / r.tap,
+                        (f.tap * f.tap_contacts_per_grain) / (r.tap * r.tap_contacts_per_grain));
+        else
+            std::printf(" | - | - | - |\n");
+    }
     write_report(o.json_file, report);
     return 0;
 }

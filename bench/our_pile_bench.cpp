@@ -1,5 +1,6 @@
 #include "our_pile_bench.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -195,6 +196,22 @@ Timing time_tap(const SettledPile& settled, double gamma, double relax_time) {
     const double dt = settled.def.time_step;
     const int64_t steps = static_cast<int64_t>(std::llround((pulse.duration() + relax_time) / dt));
     return timed_steps(pile, steps);
+}
+
+double tap_contacts_per_grain(const SettledPile& settled, double gamma, double relax_time, int64_t sample_every) {
+    Pile pile(settled.def);
+    pile.restore_state(settled.state);
+    const BoxPulse pulse = BoxPulse::tap(gamma, pile.time());
+    pile.set_box_pulse(pulse);
+    const int64_t steps = static_cast<int64_t>(std::llround((pulse.duration() + relax_time) / settled.def.time_step));
+    double sum = 0.0;
+    int64_t samples = 0;
+    for (int64_t done = 0; done < steps; done += sample_every) {
+        pile.step(std::min(sample_every, steps - done));
+        sum += 2.0 * pile.stats().contacts / pile.grain_count();
+        ++samples;
+    }
+    return samples > 0 ? sum / static_cast<double>(samples) : 0.0;
 }
 
 }  // namespace arches::bench

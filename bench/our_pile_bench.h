@@ -68,4 +68,9 @@ Timing time_static(const SettledPile& pile, int64_t steps);
 /// A Gamma tap (half-sine pulse, nu = pi/2) followed by `relax_time` of relaxation [sqrt(d/g)].
 Timing time_tap(const SettledPile& pile, double gamma, double relax_time);
 
+/// Mean number of touching contacts per grain over the same tap as time_tap (untimed, sampled every
+/// `sample_every` steps, from the first step on). The work per grain-step of a tap grows with it, and it
+/// differs between sizes: a narrow pile flies with fewer contacts than a wide one.
+double tap_contacts_per_grain(const SettledPile& pile, double gamma, double relax_time, int64_t sample_every = 500);
+
 }  // namespace arches::bench
