@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 
@@ -115,6 +116,13 @@ struct Pile::Impl {
     std::vector<int32_t> id_of;    // slot -> grain index
     std::vector<int32_t> slot_of;  // grain index -> slot
     bool broadphase_dirty = false;
+#ifdef ARCHES_PROFILE_STEP
+    // Build with -DARCHES_PROFILE_STEP for the per-phase cycle counts of
+    // docs/performance.md, item 12 (tools/perf/tap_phase_profile.cpp); never in a
+    // normal build.
+    uint64_t prof_update_cycles = 0, prof_force_cycles = 0, prof_updates = 0, prof_steps = 0;
+    ~Impl() { std::fprintf(stderr, "PROFILE N=%d steps %llu updates %llu update cycles/step %.0f force cycles/step %.0f\n", n(), (unsigned long long)prof_steps, (unsigned long long)prof_updates, prof_steps ? double(prof_update_cycles) / prof_steps : 0.0, prof_steps ? double(prof_force_cycles) / prof_steps : 0.0); }
+#endif
     ContactObserver* observer = nullptr;
 
     explicit Impl(const PileDef& d) : def(d) {
@@ -256,32 +264,54 @@ struct Pile::Impl {
     // tight boxes, hence fat boxes, overlap).
     void update_pairs() {
         broadphase.new_pairs(scratch_keys);
-        scratch_pairs.clear();
-        scratch_pairs.reserve(pairs.size() + scratch_keys.size());
-        scratch_formation.clear();
-        scratch_formation.reserve(pairs.size() + scratch_keys.size());
-        size_t a = 0, b = 0;
-        auto keep = [&](const Pair& p, const PairFormation& f) {
-            if (p.touching || detail::overlaps(broadphase.fat(p.i), broadphase.fat(p.j))) {
-                scratch_pairs.push_back(p);
-                scratch_formation.push_back(f);
-            }
+        const size_t old_count = pairs.size(), key_count = scratch_keys.size();
+        // The scratch vectors only grow (no zero-fill of the whole list each time),
+        // and every pair is written and then kept or not without a branch: which
+        // are touching is a coin flip (two thirds), and in a tap at N >= 8192 this
+        // runs on almost every step (docs/performance.md, item 12).
+        const size_t need = old_count + key_count;
+        if (scratch_pairs.size() < need) scratch_pairs.resize(need);
+        if (scratch_formation.size() < need) scratch_formation.resize(need);
+        Pair* const SP = scratch_pairs.data();
+        PairFormation* const SF = scratch_formation.data();
+        const Pair* const OP = pairs.data();
+        const PairFormation* const OF = formation.data();
+        const uint64_t* const K = scratch_keys.data();
+        const detail::FloatBox* const FB = broadphase.size() > 0 ? &broadphase.fat(0) : nullptr;
+        // Kept: touching, or fat boxes overlapping (detail::overlaps, without its branches).
+        auto kept = [FB](const Pair& p) -> size_t {
+            const detail::FloatBox &x = FB[p.i], &y = FB[p.j];
+            const int apart = (y.lo_x > x.hi_x) | (y.lo_z > x.hi_z) | (x.lo_x > y.hi_x) | (x.lo_z > y.hi_z);
+            return static_cast<size_t>((p.touching != 0) | (apart == 0));
         };
-        while (a < pairs.size() || b < scratch_keys.size()) {
-            const uint64_t ka = a < pairs.size() ? detail::pair_key(pairs[a].i, pairs[a].j) : UINT64_MAX;
-            const uint64_t kb = b < scratch_keys.size() ? scratch_keys[b] : UINT64_MAX;
-            if (ka <= kb) {
-                keep(pairs[a], formation[a]);
+        size_t m = 0, a = 0;
+        for (size_t b = 0;; ++b) {
+            const uint64_t kb = b < key_count ? K[b] : UINT64_MAX;
+            // The old pairs below the next new key: long runs, so this exit is predicted.
+            for (; a < old_count; ++a) {
+                if (detail::pair_key(OP[a].i, OP[a].j) >= kb) break;
+                SP[m] = OP[a];
+                SF[m] = OF[a];
+                m += kept(OP[a]);
+            }
+            if (b == key_count) break;
+            if (a < old_count && detail::pair_key(OP[a].i, OP[a].j) == kb) {
+                // Reported again: the old pair, with its history.
+                SP[m] = OP[a];
+                SF[m] = OF[a];
+                m += kept(OP[a]);
                 ++a;
-                if (ka == kb) ++b;
             } else {
                 Pair p{};
                 p.i = detail::key_i(kb);
                 p.j = detail::key_j(kb);
-                keep(p, PairFormation{});
-                ++b;
+                SP[m] = p;
+                SF[m] = PairFormation{};
+                m += kept(p);
             }
         }
+        scratch_pairs.resize(m);
+        scratch_formation.resize(m);
         pairs.swap(scratch_pairs);
         formation.swap(scratch_formation);
         broadphase_dirty = false;
@@ -664,8 +694,21 @@ struct Pile::Impl {
         near_wall_count = listed;
         ++step;
         box = next_box;
+#ifdef ARCHES_PROFILE_STEP
+        if (broadphase_dirty) {
+            const uint64_t t0 = __builtin_ia32_rdtsc();
+            update_pairs();
+            prof_update_cycles += __builtin_ia32_rdtsc() - t0;
+            ++prof_updates;
+        }
+        const uint64_t t1 = __builtin_ia32_rdtsc();
+        compute_forces(last);
+        prof_force_cycles += __builtin_ia32_rdtsc() - t1;
+        ++prof_steps;
+#else
         if (broadphase_dirty) update_pairs();
         compute_forces(last);
+#endif
     }
 
     void finish_kick() {
