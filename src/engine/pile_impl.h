@@ -10,6 +10,10 @@
 #include <cstring>
 #include <sstream>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "arches/errors.h"
 #include "arches/pile.h"
 #include "engine/broadphase.h"
@@ -666,6 +670,38 @@ struct Pile::Impl {
         GrainDyn* const G = g.data();
         double* const TH = th.data();
         const StayBox* const S = stay.data();
+#if defined(__SSE2__)
+        // The same operations on the (x, z), (vx, vz) and (fx, fz) pairs, two lanes at
+        // a time: each lane is the scalar loop's IEEE operation, so the same bits.
+        const __m128d im2 = _mm_set1_pd(im), h2 = _mm_set1_pd(h), full2 = _mm_set1_pd(full);
+        const __m128d weight = _mm_set_pd(gz, gx), clear_lo = _mm_set_pd(floor_clear, left_clear);
+        for (int32_t i = 0; i < N; ++i) {
+            GrainDyn& a = G[i];
+            const __m128d k = _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(&a.fx), im2), h2);
+            const double kw = a.tq * ii * h;
+            _mm_storeu_pd(&a.fx, weight);
+            a.tq = 0.0;
+            __m128d v = _mm_loadu_pd(&a.vx);
+            if (kPendingKick) {
+                v = _mm_add_pd(v, k);
+                a.om += kw;
+            }
+            v = _mm_add_pd(v, k);
+            a.om += kw;
+            _mm_storeu_pd(&a.vx, v);
+            const __m128d x = _mm_add_pd(_mm_loadu_pd(&a.x), _mm_mul_pd(v, full2));
+            _mm_storeu_pd(&a.x, x);
+            TH[i] += a.om * full;
+            // lo <= (x, z) <= hi in both lanes; false for NaN, which takes the exact test.
+            const __m128d inside = _mm_and_pd(_mm_cmpge_pd(x, _mm_loadu_pd(&S[i].lo_x)),
+                                              _mm_cmple_pd(x, _mm_loadu_pd(&S[i].hi_x)));
+            if (_mm_movemask_pd(inside) != 3) check_broadphase(i);
+            const bool clear = (WT[i] == 0) & (_mm_movemask_pd(_mm_cmpgt_pd(x, clear_lo)) == 3) &
+                               (_mm_cvtsd_f64(x) < right_clear);
+            NW[listed] = i;
+            listed += clear ? 0 : 1;
+        }
+#else
         for (int32_t i = 0; i < N; ++i) {
             GrainDyn& a = G[i];
             const double kx = a.fx * im * h, kz = a.fz * im * h, kw = a.tq * ii * h;
@@ -691,6 +727,7 @@ struct Pile::Impl {
             NW[listed] = i;
             listed += clear ? 0 : 1;
         }
+#endif
         near_wall_count = listed;
         ++step;
         box = next_box;
