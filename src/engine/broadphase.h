@@ -28,8 +28,10 @@ inline bool contains(const FloatBox& outer, const FloatBox& inner) {
     return outer.lo_x <= inner.lo_x && outer.lo_z <= inner.lo_z && inner.hi_x <= outer.hi_x &&
            inner.hi_z <= outer.hi_z;
 }
+/// Without branches (bitwise, not short-circuit): the pair-list merge asks this of
+/// every candidate, and its outcome is data-dependent.
 inline bool overlaps(const FloatBox& a, const FloatBox& b) {
-    return !(b.lo_x > a.hi_x || b.lo_z > a.hi_z || a.lo_x > b.hi_x || a.lo_z > b.hi_z);
+    return !((b.lo_x > a.hi_x) | (b.lo_z > a.hi_z) | (a.lo_x > b.hi_x) | (a.lo_z > b.hi_z));
 }
 
 class Broadphase {

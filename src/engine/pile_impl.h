@@ -107,9 +107,9 @@ struct Pile::Impl {
     // ascending k: the pair loop walks the gaps (is one born?) and then the
     // contacts (does one die?), so neither walk has a coin-flip branch on
     // "touches?". Rebuilt from the touching flags by index_pairs() after every
-    // change of the candidate list and after every step with a birth or a death.
-    // The vectors only grow (their first *_count entries are the lists), so that
-    // rebuilding them never zero-fills.
+    // change of the candidate list; after a step with births or deaths only those
+    // entries move (move_indices()). The vectors only grow (their first *_count
+    // entries are the lists), so that rebuilding them never zero-fills.
     std::vector<uint32_t> gap_index, contact_index;
     size_t gap_count = 0, contact_count = 0;
     std::vector<uint32_t> born, died;        // scratch of one step, ascending k
@@ -282,11 +282,9 @@ struct Pile::Impl {
         const PairFormation* const OF = formation.data();
         const uint64_t* const K = scratch_keys.data();
         const detail::FloatBox* const FB = broadphase.size() > 0 ? &broadphase.fat(0) : nullptr;
-        // Kept: touching, or fat boxes overlapping (detail::overlaps, without its branches).
+        // Kept: touching, or fat boxes overlapping.
         auto kept = [FB](const Pair& p) -> size_t {
-            const detail::FloatBox &x = FB[p.i], &y = FB[p.j];
-            const int apart = (y.lo_x > x.hi_x) | (y.lo_z > x.hi_z) | (x.lo_x > y.hi_x) | (x.lo_z > y.hi_z);
-            return static_cast<size_t>((p.touching != 0) | (apart == 0));
+            return static_cast<size_t>((p.touching != 0) | detail::overlaps(FB[p.i], FB[p.j]));
         };
         size_t m = 0, a = 0;
         for (size_t b = 0;; ++b) {
