@@ -575,11 +575,7 @@ struct Pile::Impl {
         while (b < born.size() || e < died.size()) {
             if (e == died.size() || (b < born.size() && born[b] < died[e])) {
                 const uint32_t k = born[b++];
-                PairFormation& f = formation[k];
-                f.formed_step = step;
-                f.formed_order = next_order++;
-                ++births;
-                notify(ContactEvent::Kind::Begin, f.formed_order, pairs[k].i, pairs[k].j);
+                begin_contact(formation[k].formed_step, formation[k].formed_order, pairs[k].i, pairs[k].j);
             } else {
                 death(died[e++]);
             }
@@ -604,10 +600,7 @@ struct Pile::Impl {
         if (!(touching_bits & bit)) {
             touching_bits |= bit;
             w.zeta = 0.0;
-            w.formed_step = step;
-            w.formed_order = next_order++;
-            ++births;
-            notify(ContactEvent::Kind::Begin, w.formed_order, i, wall);
+            begin_contact(w.formed_step, w.formed_order, i, wall);
         }
         const ContactForces f = evaluate_contact<kSign>(law, {overlap, vn, vt}, w.zeta, dt);
         w.zeta = f.zeta;
@@ -615,6 +608,15 @@ struct Pile::Impl {
         w.ft = f.tangential;
         w.sliding = f.sliding;
         return f;
+    }
+
+    // A contact is born (the caller has reset its history): its step, its order
+    // number, the count and the event. The twin of end_contact().
+    void begin_contact(int64_t& formed_step, uint64_t& formed_order, int32_t i, int32_t j) {
+        formed_step = step;
+        formed_order = next_order++;
+        ++births;
+        notify(ContactEvent::Kind::Begin, formed_order, i, j);
     }
 
     // Cold path: a contact ends (the caller has cleared its touching flag).
