@@ -188,22 +188,25 @@ Timing time_static(const SettledPile& settled, int64_t steps) {
     return t;
 }
 
-Timing time_tap(const SettledPile& settled, double gamma, double relax_time) {
-    Pile pile(settled.def);
+namespace {
+// `pile` restored to the settled state with the tap's pulse set; returns the tap's step count (pulse + relaxation).
+int64_t start_tap(Pile& pile, const SettledPile& settled, double gamma, double relax_time) {
     pile.restore_state(settled.state);
     const BoxPulse pulse = BoxPulse::tap(gamma, pile.time());
     pile.set_box_pulse(pulse);
-    const double dt = settled.def.time_step;
-    const int64_t steps = static_cast<int64_t>(std::llround((pulse.duration() + relax_time) / dt));
+    return static_cast<int64_t>(std::llround((pulse.duration() + relax_time) / settled.def.time_step));
+}
+}  // namespace
+
+Timing time_tap(const SettledPile& settled, double gamma, double relax_time) {
+    Pile pile(settled.def);
+    const int64_t steps = start_tap(pile, settled, gamma, relax_time);
     return timed_steps(pile, steps);
 }
 
 double tap_contacts_per_grain(const SettledPile& settled, double gamma, double relax_time, int64_t sample_every) {
     Pile pile(settled.def);
-    pile.restore_state(settled.state);
-    const BoxPulse pulse = BoxPulse::tap(gamma, pile.time());
-    pile.set_box_pulse(pulse);
-    const int64_t steps = static_cast<int64_t>(std::llround((pulse.duration() + relax_time) / settled.def.time_step));
+    const int64_t steps = start_tap(pile, settled, gamma, relax_time);
     double sum = 0.0;
     int64_t samples = 0;
     for (int64_t done = 0; done < steps; done += sample_every) {
