@@ -94,7 +94,8 @@ struct Options {
     uint64_t seed = 1;
     int64_t reorder_interval = arches::PileDef{}.reorder_interval;
     bool unsorted = false;
-    std::string scaling;  // grain counts 512 k^2 for the cost-versus-N table (run_scaling)
+    std::string scaling;  // grain counts for the cost-versus-N table (run_scaling)
+    std::string shape = "square";  // of its piles: "square" (k x k tiles) or "wide" (k x 1 tiles)
     std::string lammps_inputs = std::string(ARCHES_SOURCE_DIR) + "/bench/lammps";
     std::string work_dir = default_work_dir();
 };
@@ -125,15 +126,27 @@ void write_report(const std::string& file, const nlohmann::json& report) {
     std::printf("wrote %s\n", file.c_str());
 }
 
-// Cost versus N (issue 6: linear from 512 to 32768): our engine only, on piles made of k x k copies of
-// the settled N = 512 pile (deposit_tiled; a dilute start of 32768 grains would take an hour to settle),
-// so the aspect ratio is the paper's at every N and so is the work per grain.
+// Cost versus N (issue 6: linear from 512 to 32768): our engine only, on piles made of copies of the
+// settled N = 512 pile (deposit_tiled; a dilute start of 32768 grains would take an hour to settle).
+// --shape square: k x k copies, so the aspect ratio is the paper's at every N (the pile is k times deeper,
+// and its grains carry more contacts); --shape wide: k x 1 copies side by side (N = 512 k), the tile's depth at every
+// N, so the work per grain is the tile's and any excess cost is the engine's.
 int run_scaling(const Options& o, const std::string& command_line) {
     const std::vector<int32_t> sizes = parse_sizes(o.scaling);
-    auto copies_of = [](int32_t n) { return static_cast<int32_t>(std::llround(std::sqrt(n / 512.0))); };
+    const bool wide = o.shape == "wide";
+    struct Tiles {
+        int32_t columns, rows;
+    };
+    auto tiles_of = [wide](int32_t n) -> Tiles {
+        if (wide) return {n / 512, 1};
+        const int32_t k = static_cast<int32_t>(std::llround(std::sqrt(n / 512.0)));
+        return {k, k};
+    };
+    const char* expected = wide ? "grain counts 512 k (512, 1024, 2048, ...) for --shape wide"
+                                : "grain counts 512 k^2 (512, 2048, 8192, 32768, ...) for --shape square";
     for (const int32_t n : sizes)
-        if (copies_of(n) < 1 || 512 * copies_of(n) * copies_of(n) != n)
-            throw arches::InvalidParameter("--scaling", std::to_string(n), "grain counts 512 k^2 (512, 2048, 8192, 32768, ...)");
+        if (n < 512 || 512 * tiles_of(n).columns * tiles_of(n).rows != n)
+            throw arches::InvalidParameter("--scaling", std::to_string(n), expected);
     print_header(command_line);
     SystemDef tile;
     tile.grain_count = 512;
@@ -141,25 +154,27 @@ int run_scaling(const Options& o, const std::string& command_line) {
     tile.seed = o.seed;
     tile.reorder_interval = o.reorder_interval;
     struct Row {
-        int32_t n, copies;
-        double contacts_per_grain, ours, tap, tap_contacts_per_grain;
+        int32_t n;
+        Tiles tiles;
+        double box_width, contacts_per_grain, ours, tap, tap_contacts_per_grain;
     };
     std::vector<Row> rows;
     nlohmann::json report;
     report["command"] = command_line;
     report["load_average_at_start"] = load_average();
+    report["shape"] = o.shape;
     report["sizes"] = nlohmann::json::array();
     // All piles first, then the repeats round-robin over the sizes: the machine's speed drifts by
     // tens of percent over minutes, and interleaving puts the same drift into every size's median.
     std::vector<SettledPile> piles;
     for (const int32_t n : sizes) {
-        const int32_t copies = copies_of(n);
+        const Tiles t = tiles_of(n);
         bool cached = false;
-        const SettledPile tiled = tiled_pile_cached(tile, copies, o.work_dir + "/ours", cached);
+        const SettledPile tiled = tiled_pile_cached(tile, t.columns, t.rows, o.work_dir + "/ours", cached);
         piles.push_back(o.unsorted ? unsorted(tiled) : tiled);
         const SettledPile& pile = piles.back();
         std::printf("N = %d (%d x %d copies of N = 512), L = %.4g d: %s%s after t = %.2f (%.1f s wall); "
-                    "contacts %d\n", n, copies, copies, pile.def.box_width, cached ? "cached, " : "",
+                    "contacts %d\n", n, t.columns, t.rows, pile.def.box_width, cached ? "cached, " : "",
                     pile.at_rest ? "settled" : "NOT settled", pile.settle_time, pile.settle_wall_seconds,
                     pile.stats.contacts);
     }
@@ -183,16 +198,16 @@ int run_scaling(const Options& o, const std::string& command_line) {
         const int32_t n = sizes[s];
         const SettledPile& pile = piles[s];
         const double tap_contacts = o.tap ? tap_contacts_per_grain(pile, o.tap_gamma, o.tap_relax) : 0.0;
-        rows.push_back({n, copies_of(n), 2.0 * pile.stats.contacts / n, median(ours[s]),
+        rows.push_back({n, tiles_of(n), pile.def.box_width, 2.0 * pile.stats.contacts / n, median(ours[s]),
                         taps[s].empty() ? 0.0 : median(taps[s]), tap_contacts});
-        report["sizes"].push_back({{"grain_count", n}, {"copies", copies_of(n)}, {"box_width", pile.def.box_width},
+        report["sizes"].push_back({{"grain_count", n}, {"columns", tiles_of(n).columns}, {"rows", tiles_of(n).rows}, {"box_width", pile.def.box_width},
                                    {"settled", pile.at_rest}, {"contacts", pile.stats.contacts},
                                    {"static_particle_steps_per_second", ours[s]},
                                    {"tap_particle_steps_per_second", taps[s]},
                                    {"tap_contacts_per_grain", tap_contacts}});
     }
-    std::printf("\nCost versus N, %lld static steps x %d repeats (median); tap: Gamma = %g pulse + %g of relaxation\n",
-                static_cast<long long>(o.steps), o.repeats, o.tap_gamma, o.tap_relax);
+    std::printf("\nCost versus N, %s piles, %lld static steps x %d repeats (median); tap: Gamma = %g pulse + %g of "
+                "relaxation\n", o.shape.c_str(), static_cast<long long>(o.steps), o.repeats, o.tap_gamma, o.tap_relax);
     // Costs relative to the first size: per particle-step, and per contact-step (the work of the pair
     // loop grows with the contacts per grain, which differ between sizes, most in a tap).
     std::printf("| N | L [d] | contacts per grain | static [particle-steps/s] | ns per particle-step | "
@@ -200,7 +215,7 @@ int run_scaling(const Options& o, const std::string& command_line) {
                 "tap cost / first N's | per contact |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     const Row& f = rows.front();
     for (const Row& r : rows) {
-        std::printf("| %d | %.2f | %.2f | %.3e | %.1f | %.2f | %.2f | %s", r.n, paper_box_width(r.n),
+        std::printf("| %d | %.2f | %.2f | %.3e | %.1f | %.2f | %.2f | %s", r.n, r.box_width,
                     r.contacts_per_grain, r.ours, 1e9 / r.ours, f.ours / r.ours,
                     (f.ours * f.contacts_per_grain) / (r.ours * r.contacts_per_grain), rate_text(r.tap).c_str());
         if (r.tap > 0.0 && f.tap > 0.0)
@@ -386,7 +401,12 @@ int main(int argc, char** argv) {
                  "random in space) order, never re-sorted (A/B of PileDef::reorder_interval on the same pile)");
     app.add_option("--scaling", o.scaling,
                    "cost-versus-N table instead: comma-separated grain counts 512 k^2 (e.g. 512,2048,8192,32768), "
-                   "piles made of k x k copies of the settled N = 512 pile, our engine only");
+                   "piles made of copies of the settled N = 512 pile (see --shape), our engine only");
+    app.add_option("--shape", o.shape,
+                   "of the --scaling piles: square (k x k copies, N = 512 k^2, the paper's L ~ sqrt(N): deeper with "
+                   "N) or wide (k copies side by side, N = 512 k, the tile's depth: the same work per grain)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"square", "wide"}));
     app.add_option("--lammps-inputs", o.lammps_inputs, "directory with gen_data.py, model.in, deposit.in, static.in")
         ->capture_default_str();
     app.add_option("--work-dir", o.work_dir, "scratch directory (LAMMPS logs, cached restarts)")->capture_default_str();

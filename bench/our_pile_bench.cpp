@@ -149,25 +149,25 @@ RestCriterion tiled_quiet_criterion() {
     return c;
 }
 
-SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t copies, const std::string& cache_dir,
-                              bool& from_cache) {
+SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t columns, int32_t rows,
+                              const std::string& cache_dir, bool& from_cache) {
     bool tile_cached = false;
     const SettledPile tile = settled_pile_cached(tile_system, cache_dir, tile_cached);
     SystemDef big = tile_system;
-    big.grain_count = tile_system.grain_count * copies * copies;
-    big.box_width = tile_system.box_width * copies;
-    const std::string name =
-        "ours_tiled_" + std::to_string(copies) + "x" + std::to_string(copies) + "_of_" + cache_key(tile_system) + ".bin";
-    const std::string stamp = cache_stamp(big) + "; tiled " + std::to_string(copies) + "x" + std::to_string(copies) +
-                              " from " + cache_stamp(tile_system) + "; quiet criterion 1";
+    big.grain_count = tile_system.grain_count * columns * rows;
+    big.box_width = tile_system.box_width * columns;
+    const std::string shape = std::to_string(columns) + "x" + std::to_string(rows);
+    const std::string name = "ours_tiled_" + shape + "_of_" + cache_key(tile_system) + ".bin";
+    const std::string stamp =
+        cache_stamp(big) + "; tiled " + shape + " from " + cache_stamp(tile_system) + "; quiet criterion 1";
     return cached(cache_dir, name, stamp, def_of(big), from_cache, [&] {
         Pile tile_pile(tile.def);
         tile_pile.restore_state(tile.state);
         const PileDef def = def_of(big);
         Pile pile(def);
         TilingDef tiling;
-        tiling.columns = copies;
-        tiling.rows = copies;
+        tiling.columns = columns;
+        tiling.rows = rows;
         deposit_tiled(pile, tile_pile.configuration(), tiling);
         return settle(pile, def, tiled_quiet_criterion());
     });

@@ -38,13 +38,15 @@ SettledPile build_settled_pile(const SystemDef& system);
 /// otherwise. `from_cache` says which happened. An empty `cache_dir` disables the cache.
 SettledPile settled_pile_cached(const SystemDef& system, const std::string& cache_dir, bool& from_cache);
 
-/// A pile of copies^2 x N grains in a box copies x L wide (the paper's L ~ sqrt(N) aspect): copies x copies
-/// copies of the settled (cached) pile of `tile_system`, placed with deposit_tiled() and brought to quiet
-/// with tiled_quiet_criterion(); cached too. Full rest (run_until_rest's defaults) takes t ~ 110 at N = 8192
-/// from this start, longer than from a dilute one: the last 1e-6 of kinetic energy per grain leaks out of a
-/// large pile slowly. The work per step, which is what the bench times, is that of the dense pile already.
-SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t copies, const std::string& cache_dir,
-                              bool& from_cache);
+/// A pile of columns x rows x N grains in a box columns x L wide: that many copies of the settled (cached)
+/// pile of `tile_system`, placed with deposit_tiled() and brought to quiet with tiled_quiet_criterion();
+/// cached too. columns == rows keeps the paper's aspect (L ~ sqrt(N), so the pile gets deeper with N);
+/// rows == 1 keeps the tile's depth, so the work per grain (contacts, candidates, pressure) stays that of
+/// the tile. Full rest (run_until_rest's defaults) takes t ~ 110 at N = 8192 (4 x 4) from this start,
+/// longer than from a dilute one: the last 1e-6 of kinetic energy per grain leaks out of a large pile
+/// slowly. The work per step, which is what the bench times, is that of the dense pile already.
+SettledPile tiled_pile_cached(const SystemDef& tile_system, int32_t columns, int32_t rows,
+                              const std::string& cache_dir, bool& from_cache);
 
 /// "Quiet" for the tiled piles: KE/N < 1e-6 mgd and net forces < 1e-2 mg over non-rattlers, sliding
 /// allowed, held 0.2 time units; at most 60 time units.

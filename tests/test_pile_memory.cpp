@@ -96,7 +96,8 @@ TEST(PileMemory, ItemsFollowTheLayout) {
     EXPECT_EQ(walls->element_bytes, 48u);  // 5 x 8-byte fields + the sliding byte, padded to 8
     const PileMemoryItem* pairs = find(m, "Impl::pairs (Pair)");
     ASSERT_NE(pairs, nullptr);
-    EXPECT_EQ(pairs->elements, static_cast<std::size_t>(m.candidate_pairs));
+    // Every entry is a candidate or a hole (the rows' slack, pile_impl.h's row_start).
+    EXPECT_EQ(pairs->elements, static_cast<std::size_t>(m.candidate_pairs) + static_cast<std::size_t>(m.pair_list_holes));
     EXPECT_EQ(pairs->element_bytes, 24u);  // the force loop's 24-byte stream (docs/performance.md)
     const PileMemoryItem* formation = find(m, "Impl::formation (PairFormation)");
     ASSERT_NE(formation, nullptr);

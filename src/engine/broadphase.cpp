@@ -73,4 +73,15 @@ void Broadphase::new_pairs(std::vector<uint64_t>& out) {
     out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
+void Broadphase::query(const FloatBox& box, std::vector<int32_t>& out) {
+    query_sink_ = &out;
+    tree_.Query(this, to_b2(box));
+    query_sink_ = nullptr;
+}
+
+bool Broadphase::QueryCallback(int32_t proxy_id) {
+    query_sink_->push_back(grain_of(tree_.GetUserData(proxy_id)));
+    return true;
+}
+
 }  // namespace arches::detail

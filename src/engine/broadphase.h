@@ -47,16 +47,20 @@ public:
     /// Removes every proxy (the next add() is index 0 again); the move count stays.
     void clear();
     /// Collects the new pairs of every proxy added or moved since the last call,
-    /// sorted by (i, j) without duplicates, into `out`.
+    /// sorted by (i, j) without duplicates, into `out`. For a moved proxy these are
+    /// all the pairs its new fat box overlaps, old partners included.
     void new_pairs(std::vector<uint64_t>& out);
+    /// Appends every grain whose fat box overlaps `box` to `out` (tree order).
+    void query(const FloatBox& box, std::vector<int32_t>& out);
 
     const FloatBox& fat(int32_t i) const { return fat_[i]; }
     const FloatBox& anchor(int32_t i) const { return anchor_[i]; }
     int32_t size() const { return static_cast<int32_t>(fat_.size()); }
     int64_t moves() const { return moves_; }
 
-    /// b2BroadPhase callback.
+    /// b2BroadPhase callbacks (new_pairs and query).
     void AddPair(void* user_a, void* user_b);
+    bool QueryCallback(int32_t proxy_id);
 
 private:
     b2BroadPhase tree_;
@@ -64,6 +68,7 @@ private:
     std::vector<FloatBox> fat_;
     std::vector<FloatBox> anchor_;
     std::vector<uint64_t>* sink_ = nullptr;
+    std::vector<int32_t>* query_sink_ = nullptr;
     int64_t moves_ = 0;
 };
 

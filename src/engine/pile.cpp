@@ -55,6 +55,7 @@ int32_t Pile::add_grain(const GrainInit& g) {
     s.slot_of.push_back(s.n() - 1);
     s.refresh_stay(s.n() - 1);
     s.broadphase_dirty = true;
+    s.rebuild_pairs = true;
     return s.n() - 1;
 }
 
@@ -107,7 +108,7 @@ int32_t Pile::contact_count(int32_t i) const {
 
 void Pile::set_contact_observer(ContactObserver* observer) { impl_->observer = observer; }
 
-int32_t Pile::candidate_pair_count() const { return static_cast<int32_t>(impl_->pairs.size()); }
+int32_t Pile::candidate_pair_count() const { return static_cast<int32_t>(impl_->live_pairs()); }
 int64_t Pile::broadphase_moves() const { return impl_->broadphase.moves(); }
 
 }  // namespace arches

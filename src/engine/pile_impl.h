@@ -88,7 +88,7 @@ struct Pile::Impl {
     };
     std::vector<GrainDyn> g;
     std::vector<double> th;                  // [rad], never read by the force loop
-    std::vector<Pair> pairs;                 // candidates, sorted by (i, j)
+    std::vector<Pair> pairs;                 // candidates, sorted by (i, j), and holes (see row_start)
     std::vector<WallSlot> walls;             // kWallsPerGrain per grain
     std::vector<uint8_t> wall_touching;      // per grain, bit k set while wall slot k touches
     std::vector<StayBox> stay;               // per grain, see StayBox
@@ -106,13 +106,42 @@ struct Pile::Impl {
     // The candidates split by "touching?" as of the start of the step, each list in
     // ascending k: the pair loop walks the gaps (is one born?) and then the
     // contacts (does one die?), so neither walk has a coin-flip branch on
-    // "touches?". Rebuilt from the touching flags by index_pairs() after every
-    // change of the candidate list; after a step with births or deaths only those
-    // entries move (move_indices()). The vectors only grow (their first *_count
+    // "touches?". Rebuilt from the touching flags by index_pairs() after a full
+    // merge of the candidate list; update_rows() splices in the rows it rewrote
+    // (splice_index()), and after a step with births or deaths only those entries
+    // move (move_indices()). The vectors only grow (their first *_count
     // entries are the lists), so that rebuilding them never zero-fills.
     std::vector<uint32_t> gap_index, contact_index;
     size_t gap_count = 0, contact_count = 0;
     std::vector<uint32_t> born, died;        // scratch of one step, ascending k
+    // Row i of the candidate list, the pairs (i, j > i), owns the span
+    // [row_start[i], row_start[i + 1]) of `pairs`: leading holes, then its pairs
+    // sorted by j. A hole is an entry with i == j (no pair has that key, and its key
+    // (i, i) keeps the list sorted); it is in neither index list, so the force loop
+    // never reads it. A step that re-inserts a few grains rewrites only their rows
+    // and their partners' rows, each inside its span (update_rows()); a full merge
+    // (merge_all()) runs when a row outgrows its span, and lays the list out with
+    // kRowSlack holes per row then, so that the next steps fit.
+    std::vector<uint32_t> row_start;         // N + 1 entries
+    // Grains re-inserted into the broadphase since the last update_pairs(), with
+    // the fat box each had before: their old partners overlap it.
+    struct MovedGrain {
+        int32_t slot;
+        detail::FloatBox old_fat;
+    };
+    std::vector<MovedGrain> moved;
+    // The next update_pairs() must merge the whole list: grains were added, or the
+    // broadphase was rebuilt (permute_slots(), restore_state()).
+    bool rebuild_pairs = true;
+    struct RowEdit {
+        int32_t row;
+        uint32_t lo, hi;      // the row's span
+        uint32_t begin, count;  // its new pairs in row_pairs / row_formation
+    };
+    std::vector<int32_t> touched_rows, query_hits;  // scratch of update_rows()
+    std::vector<RowEdit> row_edits;
+    std::vector<Pair> row_pairs;
+    std::vector<PairFormation> row_formation;
     std::vector<uint32_t> scratch_index;     // for the merges of emit_pair_events()
     std::vector<PairFormation> scratch_formation;
     // Grains are stored in slots; every per-grain vector above and the pair list
@@ -139,6 +168,8 @@ struct Pile::Impl {
     }
 
     int32_t n() const { return static_cast<int32_t>(g.size()); }
+    // Candidate pairs (entries of `pairs` that are not holes).
+    size_t live_pairs() const { return gap_count + contact_count; }
 
     // One field of every grain in grain-index order, as the public state and the hash see it.
     std::vector<double> column(double GrainDyn::*field) const {
@@ -260,19 +291,40 @@ struct Pile::Impl {
             pairs.push_back(m.pair);
             formation.push_back(m.formation);
         }
+        rebuild_pairs = true;
+        this->moved.clear();
         update_pairs();
     }
 
-    // Merge newly reported pairs into the sorted candidate list and drop pairs
-    // whose fat boxes no longer overlap (never a touching one: a touching pair's
-    // tight boxes, hence fat boxes, overlap).
+    // Holes a row gets in a full merge after a row outgrew its span: one is enough
+    // for a grain to gain a partner in a step, and the list grows by N entries
+    // (a third at ~3 candidates a grain).
+    static constexpr uint32_t kRowSlack = 1;
+
+    // The candidate list after the broadphase re-inserted grains: newly reported
+    // pairs merged in, pairs whose fat boxes no longer overlap dropped (never a
+    // touching one: a touching pair's tight boxes, hence fat boxes, overlap).
+    // Only the pairs of moved grains can change, so only their rows and their
+    // partners' rows are rewritten, unless the broadphase was rebuilt, a tenth of
+    // the grains moved, or a row outgrew its span. Both ways give the same
+    // candidates in the same order (holes aside), hence the same bits.
     void update_pairs() {
         broadphase.new_pairs(scratch_keys);
+        const bool incremental = !rebuild_pairs && moved.size() * 10 <= static_cast<size_t>(n());
+        if (!incremental || !update_rows()) merge_all(rebuild_pairs ? 0 : kRowSlack);
+        moved.clear();
+        rebuild_pairs = false;
+        broadphase_dirty = false;
+    }
+
+    // The whole list: old pairs kept or not, reported ones merged in, holes dropped;
+    // then laid out with `slack` holes leading every row.
+    void merge_all(uint32_t slack) {
         const size_t old_count = pairs.size(), key_count = scratch_keys.size();
         // The scratch vectors only grow (no zero-fill of the whole list each time),
         // and every pair is written and then kept or not without a branch: which
         // are touching is a coin flip (two thirds), and in a tap at N >= 8192 this
-        // runs on almost every step (docs/performance.md, item 12).
+        // ran on almost every step before update_rows() (docs/performance.md, item 12).
         const size_t need = old_count + key_count;
         if (scratch_pairs.size() < need) scratch_pairs.resize(need);
         if (scratch_formation.size() < need) scratch_formation.resize(need);
@@ -282,9 +334,10 @@ struct Pile::Impl {
         const PairFormation* const OF = formation.data();
         const uint64_t* const K = scratch_keys.data();
         const detail::FloatBox* const FB = broadphase.size() > 0 ? &broadphase.fat(0) : nullptr;
-        // Kept: touching, or fat boxes overlapping.
+        // Kept: not a hole, and touching or with fat boxes overlapping (a hole's
+        // (i, i) boxes overlap, so the hole test comes last).
         auto kept = [FB](const Pair& p) -> size_t {
-            return static_cast<size_t>((p.touching != 0) | detail::overlaps(FB[p.i], FB[p.j]));
+            return static_cast<size_t>(((p.touching != 0) | detail::overlaps(FB[p.i], FB[p.j])) & (p.i != p.j));
         };
         size_t m = 0, a = 0;
         for (size_t b = 0;; ++b) {
@@ -312,15 +365,140 @@ struct Pile::Impl {
                 m += kept(p);
             }
         }
-        scratch_pairs.resize(m);
-        scratch_formation.resize(m);
-        pairs.swap(scratch_pairs);
-        formation.swap(scratch_formation);
-        broadphase_dirty = false;
+        const int32_t N = n();
+        row_start.resize(static_cast<size_t>(N) + 1);
+        if (slack == 0) {
+            scratch_pairs.resize(m);
+            scratch_formation.resize(m);
+            pairs.swap(scratch_pairs);
+            formation.swap(scratch_formation);
+            size_t k = 0;
+            for (int32_t r = 0; r < N; ++r) {
+                row_start[r] = static_cast<uint32_t>(k);
+                while (k < m && pairs[k].i == r) ++k;
+            }
+        } else {
+            // The old list is no longer needed: lay the merged one out in its place.
+            pairs.resize(m + static_cast<size_t>(N) * slack);
+            formation.resize(pairs.size());
+            Pair* const D = pairs.data();
+            PairFormation* const DF = formation.data();
+            size_t w = 0, k = 0;
+            for (int32_t r = 0; r < N; ++r) {
+                row_start[r] = static_cast<uint32_t>(w);
+                for (uint32_t h = 0; h < slack; ++h, ++w) {
+                    D[w] = Pair{r, r, 0.0, 0, 0};
+                    DF[w] = PairFormation{};
+                }
+                for (; k < m && SP[k].i == r; ++k, ++w) {
+                    D[w] = SP[k];
+                    DF[w] = SF[k];
+                }
+            }
+        }
+        row_start[N] = static_cast<uint32_t>(pairs.size());
         index_pairs();
     }
 
-    // gap_index and contact_index from the touching flags, without a branch.
+    // The rows that can change after the re-insertion of the `moved` grains, each
+    // rewritten inside its span: the moved grains' own rows; the rows of their
+    // partners of lower slot, old (whose fat boxes overlap the moved grain's old
+    // one; the broadphase finds them) or new (reported). Returns false, having
+    // changed nothing, when a row outgrows its span.
+    bool update_rows() {
+        touched_rows.clear();
+        for (const MovedGrain& mg : moved) {
+            touched_rows.push_back(mg.slot);
+            query_hits.clear();
+            broadphase.query(mg.old_fat, query_hits);
+            for (const int32_t i : query_hits)
+                if (i < mg.slot) touched_rows.push_back(i);
+        }
+        const uint64_t* const K = scratch_keys.data();
+        const size_t key_count = scratch_keys.size();
+        for (size_t b = 0; b < key_count; ++b) touched_rows.push_back(detail::key_i(K[b]));
+        std::sort(touched_rows.begin(), touched_rows.end());
+        touched_rows.erase(std::unique(touched_rows.begin(), touched_rows.end()), touched_rows.end());
+
+        // Each row's new pairs: its old pairs kept or not, as in merge_all(), merged
+        // with its reported keys (both sorted by j; keys are sorted by (i, j) and
+        // every key's row is among the touched rows).
+        const detail::FloatBox* const FB = &broadphase.fat(0);
+        row_edits.clear();
+        row_pairs.clear();
+        row_formation.clear();
+        size_t b = 0;
+        for (const int32_t r : touched_rows) {
+            const uint32_t lo = row_start[r], hi = row_start[r + 1];
+            const uint32_t begin = static_cast<uint32_t>(row_pairs.size());
+            uint32_t a = lo;
+            while (a < hi && pairs[a].i == pairs[a].j) ++a;  // the leading holes
+            for (;;) {
+                const uint64_t ka = a < hi ? detail::pair_key(pairs[a].i, pairs[a].j) : UINT64_MAX;
+                const uint64_t kb = b < key_count && detail::key_i(K[b]) == r ? K[b] : UINT64_MAX;
+                if (ka == UINT64_MAX && kb == UINT64_MAX) break;
+                if (ka <= kb) {
+                    const Pair& p = pairs[a];
+                    if (p.touching || detail::overlaps(FB[p.i], FB[p.j])) {
+                        row_pairs.push_back(p);
+                        row_formation.push_back(formation[a]);
+                    }
+                    ++a;
+                    if (ka == kb) ++b;  // reported again: the old pair, with its history
+                } else {
+                    Pair p{};
+                    p.i = detail::key_i(kb);
+                    p.j = detail::key_j(kb);
+                    row_pairs.push_back(p);
+                    row_formation.push_back(PairFormation{});
+                    ++b;
+                }
+            }
+            const uint32_t count = static_cast<uint32_t>(row_pairs.size()) - begin;
+            if (count > hi - lo) return false;
+            row_edits.push_back({r, lo, hi, begin, count});
+        }
+        for (const RowEdit& e : row_edits) {
+            const uint32_t first = e.hi - e.count;
+            for (uint32_t k = e.lo; k < first; ++k) {
+                pairs[k] = Pair{e.row, e.row, 0.0, 0, 0};
+                formation[k] = PairFormation{};
+            }
+            std::copy_n(row_pairs.begin() + e.begin, e.count, pairs.begin() + first);
+            std::copy_n(row_formation.begin() + e.begin, e.count, formation.begin() + first);
+        }
+        splice_index(gap_index, gap_count, 0);
+        splice_index(contact_index, contact_count, 1);
+        return true;
+    }
+
+    // After update_rows(): the entries of `list` inside each edited span replaced by
+    // the positions of the span's new pairs with touching == `touching`. The list's
+    // runs between spans are copied whole.
+    void splice_index(std::vector<uint32_t>& list, size_t& count, uint8_t touching) {
+        size_t cap = count;
+        for (const RowEdit& e : row_edits) cap += e.count;
+        if (scratch_index.size() < std::max(cap, list.size())) scratch_index.resize(std::max(cap, list.size()));
+        uint32_t* const dst = scratch_index.data();
+        const uint32_t* const L = list.data();
+        size_t m = 0, a = 0;
+        for (const RowEdit& e : row_edits) {
+            const size_t lo = static_cast<size_t>(std::lower_bound(L + a, L + count, e.lo) - L);
+            std::memcpy(dst + m, L + a, (lo - a) * sizeof(uint32_t));
+            m += lo - a;
+            a = static_cast<size_t>(std::lower_bound(L + lo, L + count, e.hi) - L);
+            const uint32_t first = e.hi - e.count;
+            for (uint32_t t = 0; t < e.count; ++t)
+                if (row_pairs[e.begin + t].touching == touching) dst[m++] = first + t;
+        }
+        std::memcpy(dst + m, L + a, (count - a) * sizeof(uint32_t));
+        m += count - a;
+        list.swap(scratch_index);
+        count = m;
+    }
+
+    // gap_index and contact_index from the touching flags (holes in neither),
+    // without a branch.
     void index_pairs() {
         const size_t count = pairs.size();
         if (gap_index.size() < count) gap_index.resize(count);
@@ -330,10 +508,11 @@ struct Pile::Impl {
         const Pair* const P = pairs.data();
         size_t gaps = 0, contacts = 0;
         for (size_t k = 0; k < count; ++k) {
-            const size_t t = P[k].touching != 0 ? 1 : 0;
+            const size_t t = P[k].touching != 0 ? 1 : 0;  // never a hole
+            const size_t live = P[k].i != P[k].j ? 1 : 0;
             GI[gaps] = static_cast<uint32_t>(k);
             CI[contacts] = static_cast<uint32_t>(k);
-            gaps += 1 - t;
+            gaps += live - t;
             contacts += t;
         }
         gap_count = gaps;
@@ -380,7 +559,7 @@ struct Pile::Impl {
     void compute_forces(bool store_forces) {
         // Made once per step from the candidate count (PileDef::sign_mask_min_pairs);
         // both choices give the same bits.
-        const bool mask = static_cast<int64_t>(pairs.size()) >= def.sign_mask_min_pairs;
+        const bool mask = static_cast<int64_t>(live_pairs()) >= def.sign_mask_min_pairs;
         if (mask) {
             if (store_forces)
                 compute_forces_store<SignSelect::Mask, true>();
@@ -762,6 +941,7 @@ struct Pile::Impl {
         if (!(std::fabs(g[i].x) < 1e12 && std::fabs(g[i].z) < 1e12)) fault("non-finite position", i);
         const detail::FloatBox tight = detail::tight_box(g[i].x, g[i].z, radius);
         if (!detail::contains(broadphase.fat(i), tight)) {
+            moved.push_back({i, broadphase.fat(i)});
             broadphase.move(i, tight);
             refresh_stay(i);
             broadphase_dirty = true;

@@ -82,6 +82,13 @@ void list_containers(const Impl& s, MemorySink& sink) {
     sink.vector("Impl::born", G::Scratch, s.born);
     sink.vector("Impl::died", G::Scratch, s.died);
     sink.vector("Impl::scratch_index", G::Scratch, s.scratch_index);
+    sink.vector("Impl::row_start", G::PairList, s.row_start);
+    sink.vector("Impl::moved (MovedGrain)", G::Scratch, s.moved);
+    sink.vector("Impl::touched_rows", G::Scratch, s.touched_rows);
+    sink.vector("Impl::query_hits", G::Scratch, s.query_hits);
+    sink.vector("Impl::row_edits (RowEdit)", G::Scratch, s.row_edits);
+    sink.vector("Impl::row_pairs (Pair)", G::Scratch, s.row_pairs);
+    sink.vector("Impl::row_formation (PairFormation)", G::Scratch, s.row_formation);
 
     // The broadphase wrapper's vectors are private: one proxy id and two float
     // boxes (fat, anchor) per grain, counted at their size (push_back growth
@@ -93,7 +100,7 @@ void list_containers(const Impl& s, MemorySink& sink) {
     // 2N after a re-sort (destroyed proxies leave null entries until the next
     // update), so its estimate may be low by one doubling (4N bytes).
     const std::size_t n = static_cast<std::size_t>(s.broadphase.size());
-    const std::size_t pairs = s.pairs.size();
+    const std::size_t pairs = s.live_pairs();
     sink.estimated("Broadphase::proxy_", G::Broadphase, sizeof(int32_t), n, n);
     sink.estimated("Broadphase::fat_", G::Broadphase, sizeof(detail::FloatBox), n, n);
     sink.estimated("Broadphase::anchor_", G::Broadphase, sizeof(detail::FloatBox), n, n);
@@ -109,7 +116,8 @@ PileMemory Pile::memory_usage() const {
     const Impl& s = *impl_;
     PileMemory m;
     m.grains = s.n();
-    m.candidate_pairs = static_cast<int32_t>(s.pairs.size());
+    m.candidate_pairs = static_cast<int32_t>(s.live_pairs());
+    m.pair_list_holes = static_cast<int32_t>(s.pairs.size() - s.live_pairs());
     int32_t contacts = 0;
     for (const detail::Pair& p : s.pairs) contacts += p.touching ? 1 : 0;
     for (uint8_t bits : s.wall_touching) contacts += __builtin_popcount(bits);

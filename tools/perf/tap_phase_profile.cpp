@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     const int warm = std::atoi(argv[2]), timed = std::atoi(argv[3]);
     bench::SystemDef tile;
     bool fc = false;
-    bench::SettledPile p = bench::tiled_pile_cached(tile, copies, argc > 4 ? argv[4] : "build/bench-work/ours", fc);
+    bench::SettledPile p = bench::tiled_pile_cached(tile, copies, copies, argc > 4 ? argv[4] : "build/bench-work/ours", fc);
     Pile pile(p.def);
     pile.restore_state(p.state);
     pile.set_box_pulse(BoxPulse::tap(5.0, pile.time()));
