@@ -306,8 +306,9 @@ struct Pile::Impl {
     // touching one: a touching pair's tight boxes, hence fat boxes, overlap).
     // Only the pairs of moved grains can change, so only their rows and their
     // partners' rows are rewritten, unless the broadphase was rebuilt, a tenth of
-    // the grains moved, or a row outgrew its span. Both ways give the same
-    // candidates in the same order (holes aside), hence the same bits.
+    // the grains moved, or a row outgrew its span and the next row's holes. Both
+    // ways give the same candidates in the same order (holes aside), hence the
+    // same bits.
     void update_pairs() {
         broadphase.new_pairs(scratch_keys);
         const bool incremental = !rebuild_pairs && moved.size() * 10 <= static_cast<size_t>(n());
@@ -404,7 +405,8 @@ struct Pile::Impl {
     // rewritten inside its span: the moved grains' own rows; the rows of their
     // partners of lower slot, old (whose fat boxes overlap the moved grain's old
     // one; the broadphase finds them) or new (reported). Returns false, having
-    // changed nothing, when a row outgrows its span.
+    // changed nothing but row_start (which merge_all() rebuilds), when a row
+    // outgrows its span and the next row's leading holes.
     bool update_rows() {
         touched_rows.clear();
         for (const MovedGrain& mg : moved) {
@@ -427,9 +429,11 @@ struct Pile::Impl {
         row_edits.clear();
         row_pairs.clear();
         row_formation.clear();
+        const int32_t N = n();
         size_t b = 0;
         for (const int32_t r : touched_rows) {
-            const uint32_t lo = row_start[r], hi = row_start[r + 1];
+            const uint32_t lo = row_start[r];
+            uint32_t hi = row_start[r + 1];
             const uint32_t begin = static_cast<uint32_t>(row_pairs.size());
             uint32_t a = lo;
             while (a < hi && pairs[a].i == pairs[a].j) ++a;  // the leading holes
@@ -455,7 +459,20 @@ struct Pile::Impl {
                 }
             }
             const uint32_t count = static_cast<uint32_t>(row_pairs.size()) - begin;
-            if (count > hi - lo) return false;
+            if (count > hi - lo) {
+                // The row outgrew its span: it takes over the next row's leading holes,
+                // which follow its span, if there are enough (the next row, if touched,
+                // is read after this one, from its shortened span). Else a full merge,
+                // which lays row_start out anew.
+                const uint32_t need = count - (hi - lo);
+                if (r + 1 >= N) return false;
+                const uint32_t next_hi = row_start[r + 2];
+                uint32_t spare = 0;
+                while (spare < need && hi + spare < next_hi && pairs[hi + spare].i == pairs[hi + spare].j) ++spare;
+                if (spare < need) return false;
+                hi += need;
+                row_start[r + 1] = hi;
+            }
             row_edits.push_back({r, lo, hi, begin, count});
         }
         for (const RowEdit& e : row_edits) {
