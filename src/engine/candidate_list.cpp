@@ -6,6 +6,28 @@
 
 namespace arches {
 
+namespace {
+using detail::FloatBox;
+using detail::Pair;
+
+// A hole: the spare entry of row `row`, key (row, row), which no pair has.
+Pair hole(int32_t row) { return Pair{row, row, 0.0, 0, 0}; }
+bool is_hole(const Pair& p) { return p.i == p.j; }
+// A newly reported pair: no history, not touching.
+Pair new_pair(uint64_t key) {
+    Pair p{};
+    p.i = detail::key_i(key);
+    p.j = detail::key_j(key);
+    return p;
+}
+// Whether a listed entry stays a candidate: touching or with fat boxes overlapping,
+// and not a hole (whose boxes, those of (i, i), overlap trivially). Without a
+// branch: merge_all() asks it of every entry, and its outcome is data-dependent.
+size_t kept(const Pair& p, const FloatBox* FB) {
+    return static_cast<size_t>(((p.touching != 0) | detail::overlaps(FB[p.i], FB[p.j])) & !is_hole(p));
+}
+}  // namespace
+
 void Pile::Impl::update_pairs() {
     broadphase.new_pairs(scratch_keys);
     const bool incremental = !rebuild_pairs && moved.size() * 10 <= static_cast<size_t>(n());
@@ -29,12 +51,7 @@ void Pile::Impl::merge_all(uint32_t slack) {
     const Pair* const OP = pairs.data();
     const PairFormation* const OF = formation.data();
     const uint64_t* const K = scratch_keys.data();
-    const detail::FloatBox* const FB = broadphase.size() > 0 ? &broadphase.fat(0) : nullptr;
-    // Kept: touching or with fat boxes overlapping, and not a hole (whose boxes,
-    // those of (i, i), overlap trivially).
-    auto kept = [FB](const Pair& p) -> size_t {
-        return static_cast<size_t>(((p.touching != 0) | detail::overlaps(FB[p.i], FB[p.j])) & (p.i != p.j));
-    };
+    const FloatBox* const FB = broadphase.size() > 0 ? &broadphase.fat(0) : nullptr;
     size_t m = 0, a = 0;
     for (size_t b = 0;; ++b) {
         const uint64_t kb = b < key_count ? K[b] : UINT64_MAX;
@@ -43,22 +60,19 @@ void Pile::Impl::merge_all(uint32_t slack) {
             if (detail::pair_key(OP[a].i, OP[a].j) >= kb) break;
             SP[m] = OP[a];
             SF[m] = OF[a];
-            m += kept(OP[a]);
+            m += kept(OP[a], FB);
         }
         if (b == key_count) break;
         if (a < old_count && detail::pair_key(OP[a].i, OP[a].j) == kb) {
             // Reported again: the old pair, with its history.
             SP[m] = OP[a];
             SF[m] = OF[a];
-            m += kept(OP[a]);
+            m += kept(OP[a], FB);
             ++a;
         } else {
-            Pair p{};
-            p.i = detail::key_i(kb);
-            p.j = detail::key_j(kb);
-            SP[m] = p;
+            SP[m] = new_pair(kb);
             SF[m] = PairFormation{};
-            m += kept(p);
+            m += kept(SP[m], FB);
         }
     }
     const int32_t N = n();
@@ -83,7 +97,7 @@ void Pile::Impl::merge_all(uint32_t slack) {
         for (int32_t r = 0; r < N; ++r) {
             row_start[r] = static_cast<uint32_t>(w);
             for (uint32_t h = 0; h < slack; ++h, ++w) {
-                D[w] = Pair{r, r, 0.0, 0, 0};
+                D[w] = hole(r);
                 DF[w] = PairFormation{};
             }
             for (; k < m && SP[k].i == r; ++k, ++w) {
@@ -114,7 +128,7 @@ bool Pile::Impl::update_rows() {
     // Each row's new pairs: its old pairs kept or not, as in merge_all(), merged
     // with its reported keys (both sorted by j; keys are sorted by (i, j) and
     // every key's row is among the touched rows).
-    const detail::FloatBox* const FB = &broadphase.fat(0);
+    const FloatBox* const FB = &broadphase.fat(0);
     row_edits.clear();
     row_pairs.clear();
     row_formation.clear();
@@ -125,24 +139,21 @@ bool Pile::Impl::update_rows() {
         uint32_t hi = row_start[r + 1];
         const uint32_t begin = static_cast<uint32_t>(row_pairs.size());
         uint32_t a = lo;
-        while (a < hi && pairs[a].i == pairs[a].j) ++a;  // the leading holes
+        while (a < hi && is_hole(pairs[a])) ++a;  // the leading holes
         for (;;) {
             const uint64_t ka = a < hi ? detail::pair_key(pairs[a].i, pairs[a].j) : UINT64_MAX;
             const uint64_t kb = b < key_count && detail::key_i(K[b]) == r ? K[b] : UINT64_MAX;
             if (ka == UINT64_MAX && kb == UINT64_MAX) break;
             if (ka <= kb) {
                 const Pair& p = pairs[a];
-                if (p.touching || detail::overlaps(FB[p.i], FB[p.j])) {
+                if (kept(p, FB)) {
                     row_pairs.push_back(p);
                     row_formation.push_back(formation[a]);
                 }
                 ++a;
                 if (ka == kb) ++b;  // reported again: the old pair, with its history
             } else {
-                Pair p{};
-                p.i = detail::key_i(kb);
-                p.j = detail::key_j(kb);
-                row_pairs.push_back(p);
+                row_pairs.push_back(new_pair(kb));
                 row_formation.push_back(PairFormation{});
                 ++b;
             }
@@ -157,7 +168,7 @@ bool Pile::Impl::update_rows() {
             if (r + 1 >= N) return false;
             const uint32_t next_hi = row_start[r + 2];
             uint32_t spare = 0;
-            while (spare < need && hi + spare < next_hi && pairs[hi + spare].i == pairs[hi + spare].j) ++spare;
+            while (spare < need && hi + spare < next_hi && is_hole(pairs[hi + spare])) ++spare;
             if (spare < need) return false;
             hi += need;
             row_start[r + 1] = hi;
@@ -167,7 +178,7 @@ bool Pile::Impl::update_rows() {
     for (const RowEdit& e : row_edits) {
         const uint32_t first = e.hi - e.count;
         for (uint32_t k = e.lo; k < first; ++k) {
-            pairs[k] = Pair{e.row, e.row, 0.0, 0, 0};
+            pairs[k] = hole(e.row);
             formation[k] = PairFormation{};
         }
         std::copy_n(row_pairs.begin() + e.begin, e.count, pairs.begin() + first);
@@ -210,7 +221,7 @@ void Pile::Impl::index_pairs() {
     size_t gaps = 0, contacts = 0;
     for (size_t k = 0; k < count; ++k) {
         const size_t t = P[k].touching != 0 ? 1 : 0;  // never a hole
-        const size_t live = P[k].i != P[k].j ? 1 : 0;
+        const size_t live = is_hole(P[k]) ? 0 : 1;
         GI[gaps] = static_cast<uint32_t>(k);
         CI[contacts] = static_cast<uint32_t>(k);
         gaps += live - t;
