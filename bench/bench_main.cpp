@@ -144,9 +144,11 @@ int run_scaling(const Options& o, const std::string& command_line) {
     };
     const char* expected = wide ? "grain counts 512 k (512, 1024, 2048, ...) for --shape wide"
                                 : "grain counts 512 k^2 (512, 2048, 8192, 32768, ...) for --shape square";
-    for (const int32_t n : sizes)
-        if (n < 512 || 512 * tiles_of(n).columns * tiles_of(n).rows != n)
+    for (const int32_t n : sizes) {
+        const Tiles t = tiles_of(n);
+        if (n < 512 || 512 * t.columns * t.rows != n)
             throw arches::InvalidParameter("--scaling", std::to_string(n), expected);
+    }
     print_header(command_line);
     SystemDef tile;
     tile.grain_count = 512;
@@ -155,7 +157,6 @@ int run_scaling(const Options& o, const std::string& command_line) {
     tile.reorder_interval = o.reorder_interval;
     struct Row {
         int32_t n;
-        Tiles tiles;
         double box_width, contacts_per_grain, ours, tap, tap_contacts_per_grain;
     };
     std::vector<Row> rows;
@@ -197,10 +198,12 @@ int run_scaling(const Options& o, const std::string& command_line) {
     for (size_t s = 0; s < sizes.size(); ++s) {
         const int32_t n = sizes[s];
         const SettledPile& pile = piles[s];
+        const Tiles t = tiles_of(n);
         const double tap_contacts = o.tap ? tap_contacts_per_grain(pile, o.tap_gamma, o.tap_relax) : 0.0;
-        rows.push_back({n, tiles_of(n), pile.def.box_width, 2.0 * pile.stats.contacts / n, median(ours[s]),
+        rows.push_back({n, pile.def.box_width, 2.0 * pile.stats.contacts / n, median(ours[s]),
                         taps[s].empty() ? 0.0 : median(taps[s]), tap_contacts});
-        report["sizes"].push_back({{"grain_count", n}, {"columns", tiles_of(n).columns}, {"rows", tiles_of(n).rows}, {"box_width", pile.def.box_width},
+        report["sizes"].push_back({{"grain_count", n}, {"columns", t.columns}, {"rows", t.rows},
+                                   {"box_width", pile.def.box_width},
                                    {"settled", pile.at_rest}, {"contacts", pile.stats.contacts},
                                    {"static_particle_steps_per_second", ours[s]},
                                    {"tap_particle_steps_per_second", taps[s]},
