@@ -71,13 +71,15 @@ inline CliResult run_cli(const std::vector<std::string>& args) {
     return r;
 }
 
-/// Every regular file under `dir` (relative path -> bytes), except `skip` names.
+/// Every regular file under `dir` (relative path -> bytes), except `skip` names and
+/// the run directory's lock file (arches/run_lock.h: empty once released, but a
+/// merged directory has none).
 inline std::map<std::string, std::string> tree(const fs::path& dir, const std::vector<std::string>& skip) {
     std::map<std::string, std::string> m;
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
         if (!e.is_regular_file()) continue;
         const std::string name = e.path().filename().string();
-        bool skipped = false;
+        bool skipped = name == ".arches.lock";
         for (const auto& s : skip) skipped = skipped || name == s;
         if (!skipped) m[fs::relative(e.path(), dir).string()] = read_bytes(e.path());
     }
@@ -85,10 +87,12 @@ inline std::map<std::string, std::string> tree(const fs::path& dir, const std::v
 }
 
 /// A small, fast scenario: 40 grains in a box 5 d wide (about 9 layers).
-inline std::string tiny_scenario(const std::string& gammas, int discard, int record, const std::string& extra = "") {
+/// `replicas` chains per Gamma point (arches/chain.h).
+inline std::string tiny_scenario(const std::string& gammas, int discard, int record, const std::string& extra = "",
+                                 int replicas = 1) {
     return R"({"name": "tiny", "system": {"grains": 40, "box_width": 5.0},
       "protocol": {"gamma": )" + gammas + R"(, "taps_discard": )" + std::to_string(discard) +
-           R"(, "taps_record": )" + std::to_string(record) + R"(},
+           R"(, "taps_record": )" + std::to_string(record) + R"(, "replicas": )" + std::to_string(replicas) + R"(},
       "output": {"dump": "lammps")" + extra + "}}";
 }
 

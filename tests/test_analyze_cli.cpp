@@ -73,12 +73,17 @@ TEST(ConfigurationFrames, RoundTripIsExact) {
 
 TEST(AnalyzeCli, RecomputesFromSavedConfigurations) {
     const fs::path dir = fresh_dir("analyze");
+    // A run directory by hand: the resolved scenario (Gamma list, one replica) and
+    // each chain's frames, with the chain.json that says how many it recorded.
+    write_file(dir / "scenario.resolved.json", R"({"protocol": {"gamma": [3.0, 6.0], "replicas": 1}})");
     for (int p = 0; p < 2; ++p) {
         const double gamma = p == 0 ? 3.0 : 6.0;
-        fs::create_directories(dir / ("point_00" + std::to_string(p)));
+        const fs::path chain = dir / ("point_00" + std::to_string(p)) / "replica_000";
+        fs::create_directories(chain);
         std::string frames;
         for (int t = 0; t < 3; ++t) frames += arches::configuration_frame(p, 11 + t, gamma, bridge(2.0 + t));
-        write_file(dir / ("point_00" + std::to_string(p)) / "configurations.bin", frames);
+        write_file(chain / "configurations.bin", frames);
+        write_file(chain / "chain.json", R"({"taps_recorded": 3})");
     }
     // The slab covers the whole (tiny) pile; no bootstrap for a test this small.
     const CliResult r = run_cli({"analyze", dir.string(), "--quiet", "--slab-depth", "0", "--slab-width", "100",
@@ -93,10 +98,22 @@ TEST(AnalyzeCli, RecomputesFromSavedConfigurations) {
     EXPECT_EQ(j["points"][0]["snapshot_tap"].get<int>(), 13);             // the last recorded tap
     EXPECT_TRUE(fs::exists(dir / "fig4_msc_forces.csv"));
 
-    // No saved configurations: the error names the directory and the output key.
+    // Not a run directory: named.
     const CliResult bad = run_cli({"analyze", (dir / "point_000").string(), "--quiet"});
     EXPECT_NE(bad.exit_code, 0);
-    EXPECT_NE(bad.err.find("output.configurations"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("not an arches run directory"), std::string::npos) << bad.err;
+    // A frame missing against chain.json (a file cut at a frame boundary) is refused, naming the file.
+    const fs::path cut = dir / "point_001" / "replica_000" / "configurations.bin";
+    const std::string all = read_bytes(cut);
+    write_file(cut, all.substr(0, 2 * all.size() / 3));
+    const CliResult missing = run_cli({"analyze", dir.string(), "--quiet", "--out", (dir / "again").string()});
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_NE(missing.err.find("point_001/replica_000/configurations.bin: holds 2 configurations, but its chain.json "
+                               "records 3"), std::string::npos) << missing.err;
+    EXPECT_FALSE(fs::exists(dir / "again" / "analysis.json"));
+    write_file(cut, "");  // emptied
+    EXPECT_EQ(run_cli({"analyze", dir.string(), "--quiet", "--out", (dir / "again").string()}).exit_code, 1);
+    write_file(cut, all);
     const CliResult slab = run_cli({"analyze", dir.string(), "--quiet", "--slab-width", "-1"});
     EXPECT_EQ(slab.exit_code, 2);
     EXPECT_NE(slab.err.find("analysis.slab_width"), std::string::npos) << slab.err;

@@ -144,18 +144,31 @@ TEST(PointAnalysis, WritesAnalysisJsonAndCsvs) {
     std::filesystem::remove_all(dir);
 }
 
-TEST(RunAnalysis, PointObserversFeedTheirOwnPoint) {
-    RunAnalysis run({2.0, 5.0, 9.0}, whole_pile_slab());
-    auto second = run.point_observer(1);
-    second->on_recorded_tap(1, 12, bridge(2.0, 1.0));
-    second->on_recorded_tap(1, 13, bridge(4.0, 1.0));
-    EXPECT_THROW(second->on_recorded_tap(0, 14, bridge(4.0, 1.0)), InvalidParameter);  // not its point
-    EXPECT_THROW(run.point_observer(3), InvalidParameter);
+TEST(RunAnalysis, ChainObserversFeedTheirOwnChain) {
+    RunAnalysis run({2.0, 5.0, 9.0}, 2, whole_pile_slab());
+    auto second = run.chain_observer({1, 0});
+    second->on_recorded_tap({1, 0}, 12, bridge(2.0, 1.0));
+    second->on_recorded_tap({1, 0}, 13, bridge(4.0, 1.0));
+    EXPECT_THROW(second->on_recorded_tap({0, 0}, 14, bridge(4.0, 1.0)), InvalidParameter);  // not its chain
+    EXPECT_THROW(second->on_recorded_tap({1, 1}, 14, bridge(4.0, 1.0)), InvalidParameter);  // not its replica
+    EXPECT_THROW(run.chain_observer({3, 0}), InvalidParameter);
+    EXPECT_THROW(run.chain_observer({0, 2}), InvalidParameter);
     const std::vector<PointResult> results = run.summarize();  // points without taps are left out
     ASSERT_EQ(results.size(), 1u);
     EXPECT_EQ(results[0].gamma, 5.0);
     EXPECT_EQ(results[0].taps, 2);
+    EXPECT_EQ(results[0].replicas, 1);  // replica 1 of point 1 has no tap
     EXPECT_NEAR(results[0].msc_fn.mean, 3.0, 1e-12);
+    // The second replica pools with the first: the mean of the two replica means.
+    auto other = run.chain_observer({1, 1});
+    for (int t = 0; t < 2; ++t) other->on_recorded_tap({1, 1}, 12 + t, bridge(6.0, 1.0));
+    const PointResult pooled = run.summarize().at(0);
+    EXPECT_EQ(pooled.replicas, 2);
+    EXPECT_EQ(pooled.taps, 4);
+    EXPECT_NEAR(pooled.msc_fn.mean, 0.5 * (3.0 + 6.0), 1e-12);
+    ASSERT_EQ(pooled.msc_fn.replicas.means.size(), 2u);
+    EXPECT_NEAR(pooled.msc_fn.replicas.means[1], 6.0, 1e-12);
+    EXPECT_FALSE(pooled.msc_fn.replicas.sem_is_lower_bound);
 }
 
 TEST(GammaMin, ParabolaAroundTheMinimum) {

@@ -89,14 +89,14 @@ void make_tiny_run(const fs::path& dir) {
     adef.tail.min_tail_samples = 10;
     adef.tail.bootstrap_replicates = 20;
     const std::vector<double> gammas{2.0, 5.0, 12.0};
-    arches::RunAnalysis analysis(gammas, adef);
+    arches::RunAnalysis analysis(gammas, 1, adef);
     for (size_t k = 0; k < gammas.size(); ++k)
         for (int tap = 1; tap <= 3; ++tap) {
             const arches::BoxPulse pulse = arches::BoxPulse::tap(gammas[k], pile.time());
             pile.set_box_pulse(pulse);
             pile.step(static_cast<int64_t>(std::ceil(pulse.duration() / def.time_step)));
             arches::run_until_rest(pile, rest);
-            analysis.on_recorded_tap(static_cast<int>(k), tap, pile.configuration());
+            analysis.on_recorded_tap({k, 0}, tap, pile.configuration());
         }
     analysis.write(dir.string());
 }

@@ -1,5 +1,5 @@
-// Exact resume: SIGKILL a run mid-settle, --resume it, compare with an
-// uninterrupted run byte for byte.
+// Exact resume: SIGKILL a run mid-settle in its second replica, --resume it,
+// compare with an uninterrupted run byte for byte.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -16,17 +16,20 @@ TEST(Resume, KilledRunResumesToByteIdenticalOutputs) {
     // Checkpoints every 0.01 s of wall time while settling, so the kill lands
     // after a mid-settle checkpoint.
     const fs::path sc =
-        write_file(dir / "tiny.json", tiny_scenario("[4.0]", 1, 3, R"(, "checkpoint_interval": 0.01)"));
-    ASSERT_EQ(run_cli({"run", sc.string(), "--out", (dir / "ref").string(), "--quiet"}).exit_code, 0);
+        write_file(dir / "tiny.json", tiny_scenario("[4.0]", 1, 3, R"(, "checkpoint_interval": 0.01)", 2));
+    ASSERT_EQ(run_cli({"run", sc.string(), "--out", (dir / "ref").string(), "--quiet", "--jobs", "1"}).exit_code, 0);
 
     const fs::path out = dir / "killed";
-    const pid_t pid = spawn_cli({"run", sc.string(), "--out", out.string(), "--quiet"}, dir / "o1", dir / "e1");
+    // One job: replica 0 runs to its end, then replica 1, which is killed.
+    const fs::path chain = out / "point_000" / "replica_001";
+    const pid_t pid =
+        spawn_cli({"run", sc.string(), "--out", out.string(), "--quiet", "--jobs", "1"}, dir / "o1", dir / "e1");
     // Wait until the deposition and one tap have settled (3 lines in taps.csv), then
     // for a checkpoint written while a tap settles (checkpoint.bin changes, taps.csv
     // does not), and kill right after it.
     const auto t0 = std::chrono::steady_clock::now();
     auto settled_lines = [&] {
-        const std::string csv = read_bytes(out / "point_000" / "taps.csv");
+        const std::string csv = read_bytes(chain / "taps.csv");
         return std::count(csv.begin(), csv.end(), '\n');
     };
     auto timed_out = [&] { return std::chrono::steady_clock::now() - t0 > std::chrono::seconds(60); };
@@ -34,11 +37,11 @@ TEST(Resume, KilledRunResumesToByteIdenticalOutputs) {
     // taps.csv the first checkpoint change is that tap's own checkpoint, the second
     // (with no new row) is a mid-settle one. Any tap after the deposition will do.
     auto lines = settled_lines();
-    std::string ck = read_bytes(out / "point_000" / "checkpoint.bin");
+    std::string ck = read_bytes(chain / "checkpoint.bin");
     for (int changes = 0;;) {
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
         const auto now_lines = settled_lines();
-        const std::string now = read_bytes(out / "point_000" / "checkpoint.bin");
+        const std::string now = read_bytes(chain / "checkpoint.bin");
         if (now_lines != lines) {
             lines = now_lines;
             changes = 0;
@@ -57,8 +60,10 @@ TEST(Resume, KilledRunResumesToByteIdenticalOutputs) {
     // Killed: nothing looks complete.
     EXPECT_EQ(nlohmann::json::parse(read_bytes(out / "summary.json"))["status"], "running");
     EXPECT_FALSE(fs::exists(out / "point_000" / "point.json"));
+    EXPECT_TRUE(fs::exists(out / "point_000" / "replica_000" / "chain.json"));
+    EXPECT_FALSE(fs::exists(chain / "chain.json"));
 
-    const CliResult r = run_cli({"run", sc.string(), "--out", out.string(), "--resume"});
+    const CliResult r = run_cli({"run", sc.string(), "--out", out.string(), "--resume", "--jobs", "2"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     // The resume started mid-settle: "(K steps into the tap)" with K > 0.
     const size_t at = r.err.find("steps into the tap");

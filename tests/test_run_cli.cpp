@@ -16,13 +16,14 @@ int count_lines(const std::string& s) { return static_cast<int>(std::count(s.beg
 
 TEST(RunCli, SweepWritesEveryOutputAndJobsDoNotChangeResults) {
     const fs::path dir = fresh_dir("run");
-    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[3.0, 8.0]", 1, 2));
+    // 2 points x 2 replicas.
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[3.0, 8.0]", 1, 2, "", 2));
     const CliResult one = run_cli({"run", sc.string(), "--out", (dir / "j1").string(), "--jobs", "1", "--quiet"});
     ASSERT_EQ(one.exit_code, 0) << one.err;
     EXPECT_EQ(one.err, "");  // --quiet
     const CliResult two = run_cli({"run", sc.string(), "--out", (dir / "j2").string(), "--jobs", "2", "--quiet"});
     ASSERT_EQ(two.exit_code, 0) << two.err;
-    // Fresh-deposition points are independent: every output byte is the same for
+    // Fresh-deposition chains are independent: every output byte is the same for
     // any number of workers (summary.json differs only in jobs and timings).
     // checkpoint.bin holds wall-clock timings; everything else is compared.
     const auto t1 = tree(dir / "j1", {"summary.json", "checkpoint.bin"});
@@ -30,7 +31,8 @@ TEST(RunCli, SweepWritesEveryOutputAndJobsDoNotChangeResults) {
     EXPECT_EQ(t1.size(), t2.size());
     for (const auto& [name, bytes] : t1) EXPECT_TRUE(t2.count(name) && t2.at(name) == bytes) << name;
 
-    for (const char* p : {"point_000", "point_001"}) {
+    for (const char* p : {"point_000/replica_000", "point_000/replica_001", "point_001/replica_000",
+                          "point_001/replica_001"}) {
         const fs::path pd = dir / "j1" / p;
         // Header + deposition + 1 discarded + 2 recorded taps.
         EXPECT_EQ(count_lines(read_bytes(pd / "taps.csv")), 1 + 4) << p;
@@ -51,16 +53,30 @@ TEST(RunCli, SweepWritesEveryOutputAndJobsDoNotChangeResults) {
         EXPECT_EQ(pos, cfg.size());
         EXPECT_EQ(frames, 2);
         EXPECT_EQ(count_lines(read_bytes(pd / "dump.lammpstrj")), 2 * (9 + 40));
-        const json pj = json::parse(read_bytes(pd / "point.json"));
-        EXPECT_EQ(pj["taps_recorded"], 2);
+        const json cj = json::parse(read_bytes(pd / "chain.json"));
+        EXPECT_EQ(cj["taps_recorded"], 2);
         // phi of a small 2D disk pile with walls: 0.6 < phi < 0.91.
-        EXPECT_GT(pj["phi"]["mean"].get<double>(), 0.6);
-        EXPECT_LT(pj["phi"]["mean"].get<double>(), 0.91);
+        EXPECT_GT(cj["phi"]["mean"].get<double>(), 0.6);
+        EXPECT_LT(cj["phi"]["mean"].get<double>(), 0.91);
+    }
+    // point.json pools the two replicas: the mean of their means.
+    for (const char* p : {"point_000", "point_001"}) {
+        const json pj = json::parse(read_bytes(dir / "j1" / p / "point.json"));
+        const json c0 = json::parse(read_bytes(dir / "j1" / p / "replica_000" / "chain.json"));
+        const json c1 = json::parse(read_bytes(dir / "j1" / p / "replica_001" / "chain.json"));
+        EXPECT_EQ(pj["replicas"], 2);
+        EXPECT_EQ(pj["taps_recorded"], 4);
+        EXPECT_NEAR(pj["phi"]["mean"].get<double>(),
+                    0.5 * (c0["phi"]["mean"].get<double>() + c1["phi"]["mean"].get<double>()), 1e-15);
+        EXPECT_TRUE(pj["steady_state"].contains("steady"));
     }
     const json summary = json::parse(read_bytes(dir / "j1" / "summary.json"));
     EXPECT_EQ(summary["status"], "complete");
+    EXPECT_EQ(summary["replicas"], 2);
     EXPECT_EQ(summary["points"].size(), 2u);
-    EXPECT_EQ(summary["points"][1]["seed"], 2);
+    // Chain (k, r) deposits with seed + k + 2^32 r.
+    EXPECT_EQ(summary["points"][1]["replicas"][0]["seed"], 2);
+    EXPECT_EQ(summary["points"][1]["replicas"][1]["seed"], 2 + (int64_t{1} << 32));
     EXPECT_EQ(summary["points"][1]["status"], "done");
     EXPECT_EQ(summary["scenario_hash"].get<std::string>().size(), 16u);
     // The resolved scenario is written beside the results and is itself valid.
@@ -141,8 +157,8 @@ TEST(RunCli, PreviousStartContinuesTheLastPointsPile) {
     const CliResult r = run_cli({"run", sc.string(), "--out", (dir / "o").string(), "--quiet", "--jobs", "2",
                                  "--set", "protocol.start=previous"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    const std::string first = read_bytes(dir / "o" / "point_000" / "taps.csv");
-    const std::string second = read_bytes(dir / "o" / "point_001" / "taps.csv");
+    const std::string first = read_bytes(dir / "o" / "point_000" / "replica_000" / "taps.csv");
+    const std::string second = read_bytes(dir / "o" / "point_001" / "replica_000" / "taps.csv");
     EXPECT_EQ(count_lines(first), 1 + 2);   // deposition + 1 tap
     EXPECT_EQ(count_lines(second), 1 + 1);  // no deposition: tap 1 only
     // Point 1's tap 1 starts at the step where point 0's last tap ended.

@@ -22,7 +22,8 @@ const std::vector<std::string> kTimed = {"summary.json", "checkpoint.bin"};
 
 TEST(ShardMerge, TwoShardsMergeToTheWholeRunByteForByte) {
     const fs::path dir = fresh_dir("shard");
-    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[3.0, 5.0, 8.0]", 0, 2));
+    // 3 points x 2 replicas: the unit of a shard is a chain (point, replica).
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[3.0, 5.0, 8.0]", 0, 2, "", 2));
     const CliResult whole = run_cli({"run", sc.string(), "--out", (dir / "whole").string(), "--quiet", "--jobs", "1"});
     ASSERT_EQ(whole.exit_code, 0) << whole.err;
     for (const char* s : {"0/2", "1/2"}) {
@@ -30,17 +31,24 @@ TEST(ShardMerge, TwoShardsMergeToTheWholeRunByteForByte) {
         const CliResult r = run_cli({"run", sc.string(), "--out", (dir / name).string(), "--quiet", "--shard", s});
         ASSERT_EQ(r.exit_code, 0) << r.err;
     }
-    // Round robin: shard 0/2 holds points 0 and 2, shard 1/2 point 1 only.
-    EXPECT_TRUE(fs::exists(dir / "shard0" / "point_000" / "point.json"));
-    EXPECT_FALSE(fs::exists(dir / "shard0" / "point_001"));
-    EXPECT_TRUE(fs::exists(dir / "shard0" / "point_002" / "point.json"));
-    EXPECT_TRUE(fs::exists(dir / "shard1" / "point_001" / "point.json"));
-    EXPECT_FALSE(fs::exists(dir / "shard1" / "point_000"));
+    // Round robin over chains c = 3 r + k: shard 0/2 holds c = 0, 2, 4, i.e.
+    // (point, replica) = (0, 0), (2, 0), (1, 1); shard 1/2 holds (1, 0), (0, 1), (2, 1).
+    EXPECT_TRUE(fs::exists(dir / "shard0" / "point_000" / "replica_000" / "chain.json"));
+    EXPECT_TRUE(fs::exists(dir / "shard0" / "point_001" / "replica_001" / "chain.json"));
+    EXPECT_FALSE(fs::exists(dir / "shard0" / "point_001" / "replica_000"));
+    EXPECT_TRUE(fs::exists(dir / "shard1" / "point_000" / "replica_001" / "chain.json"));
+    EXPECT_FALSE(fs::exists(dir / "shard1" / "point_000" / "replica_000"));
+    // No shard holds both replicas of a point, so none has a pooled point.json.
+    for (const char* shard : {"shard0", "shard1"})
+        for (const char* p : {"point_000", "point_001", "point_002"})
+            EXPECT_FALSE(fs::exists(dir / shard / p / "point.json")) << shard << " " << p;
     const json s1 = json::parse(read_bytes(dir / "shard1" / "summary.json"));
     EXPECT_EQ(s1["shard"], "1/2");
     EXPECT_EQ(s1["status"], "complete");
-    EXPECT_EQ(s1["points"][0]["status"], "other shard");
-    EXPECT_EQ(s1["points"][1]["status"], "done");
+    EXPECT_EQ(s1["points"][0]["status"], "partial");
+    EXPECT_EQ(s1["points"][0]["replicas"][0]["status"], "other shard");
+    EXPECT_EQ(s1["points"][0]["replicas"][1]["status"], "done");
+    EXPECT_EQ(s1["points"][1]["replicas"][0]["status"], "done");
     // Resuming a shard as another shard would mix the assignments.
     const CliResult wrong =
         run_cli({"run", sc.string(), "--out", (dir / "shard1").string(), "--resume", "--shard", "0/2", "--quiet"});
@@ -78,9 +86,9 @@ TEST(ShardMerge, TwoShardsMergeToTheWholeRunByteForByte) {
     CliResult r = run_cli({"merge", "--out", (dir / "m1").string(), (dir / "shard0").string(), "--quiet"});
     EXPECT_NE(r.exit_code, 0);
     EXPECT_TRUE(one_line_error(r)) << r.err;
-    EXPECT_TRUE(has(r.err, "point 1 (Gamma = 5, point_001)")) << r.err;
+    EXPECT_TRUE(has(r.err, "point 1 (Gamma = 5), replica 0")) << r.err;
     EXPECT_FALSE(fs::exists(dir / "m1"));
-    // The same point twice.
+    // The same chain twice.
     r = run_cli({"merge", "--out", (dir / "m2").string(), (dir / "shard0").string(), (dir / "shard1").string(),
                  (dir / "whole").string(), "--quiet"});
     EXPECT_NE(r.exit_code, 0);
@@ -122,12 +130,14 @@ TEST(ShardMerge, BadShardValuesAreOneLineErrorsNamingTheOption) {
         EXPECT_TRUE(has(r.err, "--shard") && has(r.err, "\"" + bad + "\"") && has(r.err, "i/n")) << r.err;
         EXPECT_FALSE(fs::exists(dir / "o")) << bad;
     }
-    // start = previous chains the points: splitting is refused, naming the option and the key.
+    // start = previous chains the points of a replica, so a shard takes whole
+    // replicas: more shards than replicas is refused, naming the option and the keys.
     const CliResult r = run_cli({"run", sc.string(), "--out", (dir / "o").string(), "--shard", "0/2", "--set",
                                  "protocol.start=previous"});
     EXPECT_NE(r.exit_code, 0);
     EXPECT_TRUE(one_line_error(r)) << r.err;
-    EXPECT_TRUE(has(r.err, "--shard 0/2") && has(r.err, "/protocol/start")) << r.err;
+    EXPECT_TRUE(has(r.err, "--shard 0/2") && has(r.err, "/protocol/start") && has(r.err, "/protocol/replicas"))
+        << r.err;
     EXPECT_FALSE(fs::exists(dir / "o"));
     fs::remove_all(dir);
 }

@@ -1,4 +1,5 @@
 // `arches run SCENARIO --out DIR [--jobs K] [--shard i/n] [--resume] [--set k=v]... [--quiet]`
+#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -12,23 +13,40 @@
 #include "commands.h"
 
 namespace arches::cli {
+namespace {
+
+// SIGINT / SIGTERM: the sweep finishes its current equilibrium checks, writes a
+// checkpoint for every running chain and stops (RunOptions::interrupt).
+std::atomic<int> g_signal{0};
+extern "C" void on_stop_signal(int sig) { g_signal.store(sig); }
+
+void catch_stop_signals() {
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+}
+
+}  // namespace
 
 void add_run_command(CLI::App& app) {
-    auto* cmd = app.add_subcommand("run", "run a scenario: a sweep of tapping experiments over Gamma");
+    auto* cmd = app.add_subcommand("run", "run a scenario: a sweep of tapping experiments over Gamma and replicas");
     struct Args {
         std::string scenario, out;
         int jobs = 0;
         bool resume = false, quiet = false;
         std::vector<std::string> sets;
-        std::string shard = "0/1";  // i/n: only the points k with k % n == i (docs/scale_out.md)
+        std::string shard = "0/1";  // i/n: only the units u with u % n == i (docs/scale_out.md)
         bool no_analysis = false;   // analysis: arches, forces, stresses (cmd_analyze.cpp)
         PointAnalysisDef analysis;
     };
     auto a = std::make_shared<Args>();
     cmd->add_option("scenario", a->scenario, "scenario file (JSON, docs/scenario.md)")->required();
     cmd->add_option("--out", a->out, "output directory (must be new or empty, unless --resume)")->required();
-    cmd->add_option("--jobs,-j", a->jobs, "worker threads for independent Gamma points (default: all cores)");
-    cmd->add_option("--shard", a->shard, "i/n: run only the points k with k % n == i (then `arches merge`)");
+    cmd->add_option("--jobs,-j", a->jobs, "worker threads for independent chains (0: all cores)")
+        ->check(CLI::Range(0, 4096));
+    cmd->add_option("--shard", a->shard, "i/n: run only the chains c with c % n == i (then `arches merge`)");
     cmd->add_flag("--resume", a->resume, "continue the run in --out (a new run if --out is empty)");
     cmd->add_option("--set", a->sets, "override a scenario key: --set protocol.taps_record=20 (repeatable)");
     cmd->add_flag("--quiet,-q", a->quiet, "no progress on stderr");
@@ -42,25 +60,34 @@ void add_run_command(CLI::App& app) {
         opt.jobs = a->jobs > 0 ? a->jobs : std::max(1u, std::thread::hardware_concurrency());
         opt.resume = a->resume;
         opt.quiet = a->quiet;
+        opt.interrupt = &g_signal;
         // The analysis is fed every recorded configuration as the run goes (one
-        // observer per point, on that point's thread) and written at the end.
+        // observer per chain, on that chain's thread) and written before the run
+        // is marked complete; a resumed run recomputes it from the saved frames,
+        // which hold the taps recorded before the resume too.
         std::unique_ptr<RunAnalysis> analysis;
         if (!a->no_analysis) {
-            validate(a->analysis);
-            analysis = std::make_unique<RunAnalysis>(sc.gammas, a->analysis);
-            opt.observer_factory = [&analysis](int k) { return analysis->point_observer(k); };
+            PointAnalysisDef def = a->analysis;
+            def.convergence = sc.convergence;
+            validate(def);
+            analysis = std::make_unique<RunAnalysis>(sc.gammas, sc.replicas, def);
+            opt.observer_factory = [&analysis](const ChainId& c) { return analysis->chain_observer(c); };
+            opt.on_complete = [&](const std::string& dir) {
+                if (opt.resume && sc.output.configurations) {
+                    write_analysis(dir, analyze_run_directory(dir, def));
+                } else {
+                    if (opt.resume)
+                        std::fprintf(stderr, "arches: warning: resumed without saved configurations: analysis.json "
+                                             "covers only the taps recorded after the resume\n");
+                    analysis->write(dir);
+                }
+            };
         }
-        run_sweep(sc, opt);
-        if (analysis) {
-            if (opt.resume && sc.output.configurations) {
-                // Taps recorded before the resume are only in the saved frames.
-                write_analysis(a->out, analyze_run_directory(a->out, a->analysis));
-            } else {
-                if (opt.resume)
-                    std::fprintf(stderr, "arches: warning: resumed without saved configurations: analysis.json "
-                                         "covers only the taps recorded after the resume\n");
-                analysis->write(a->out);
-            }
+        catch_stop_signals();
+        try {
+            run_sweep(sc, opt);
+        } catch (const RunInterrupted& e) {
+            throw ExitWith(128 + e.signal(), std::string("arches: ") + e.what());
         }
     });
 }

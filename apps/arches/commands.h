@@ -2,6 +2,9 @@
 // itself on the CLI11 app from main.cpp.
 #pragma once
 
+#include <string>
+#include <utility>
+
 #include <CLI/CLI.hpp>
 
 namespace arches {
@@ -9,6 +12,14 @@ struct PointAnalysisDef;
 }
 
 namespace arches::cli {
+
+/// A command that ends with its own exit code and one line on stderr (e.g. a
+/// run stopped by SIGINT exits 130 after printing how to resume it).
+struct ExitWith {
+    int code;
+    std::string message;
+    ExitWith(int c, std::string m) : code(c), message(std::move(m)) {}
+};
 
 void add_model_command(CLI::App& app);
 void add_deposit_command(CLI::App& app);

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
+    } catch (const arches::cli::ExitWith& e) {
+        std::fprintf(stderr, "%s\n", e.message.c_str());
+        return e.code;
     } catch (const arches::InvalidParameter& e) {
         std::fprintf(stderr, "arches: error: %s\n", e.what());
         return 2;

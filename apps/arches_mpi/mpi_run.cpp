@@ -46,9 +46,9 @@ bool run_points(const Scenario& sc, const RankDirectories& dirs, const MpiRunArg
         opt.resume = a.resume;
         opt.quiet = a.quiet;
         opt.assignment = "mpi rank " + std::to_string(w.rank) + " of " + std::to_string(w.size);
-        const std::vector<size_t> started = started_points(opt.out_dir, sc.gammas.size());
+        const std::vector<size_t> started = started_chains(opt.out_dir, sc);
         std::deque<size_t> own(started.begin(), started.end());
-        opt.next_point = [&](size_t& k) {
+        opt.next_chain = [&](size_t& k) {
             if (!own.empty()) {
                 k = own.front();
                 own.pop_front();
@@ -94,7 +94,7 @@ int run_on_ranks(const MpiRunArgs& a) {
                            "\"fresh\" or run it with `arches run`");
         if (w.rank == 0) {
             prep = prepare_rank_directories(dirs, sc, a.resume);
-            if (prep == Preparation::Run) free_points = unstarted_points(dirs, sc.gammas.size());
+            if (prep == Preparation::Run) free_points = unstarted_chains(dirs, sc);
         }
     } catch (const InvalidParameter& e) {
         code = 2;
@@ -141,8 +141,8 @@ int run_on_ranks(const MpiRunArgs& a) {
     }
     if (const int c = agree_on_exit_code(code, message)) return c;
     if (w.rank == 0 && !a.quiet)
-        std::fprintf(stderr, "arches_mpi: %zu points on %d ranks merged into %s (rank directories kept in %s)\n",
-                     sc.gammas.size(), w.size, dirs.out.c_str(), dirs.ranks.c_str());
+        std::fprintf(stderr, "arches_mpi: %zu chains on %d ranks merged into %s (rank directories kept in %s)\n",
+                     sc.chain_count(), w.size, dirs.out.c_str(), dirs.ranks.c_str());
     return 0;
 }
 

@@ -102,21 +102,21 @@ Preparation prepare_rank_directories(const RankDirectories& dirs, const Scenario
     return Preparation::Run;
 }
 
-std::vector<size_t> started_points(const fs::path& run_dir, size_t points) {
+std::vector<size_t> started_chains(const fs::path& run_dir, const Scenario& sc) {
     std::vector<size_t> v;
     std::error_code ec;
-    for (size_t k = 0; k < points; ++k)
-        if (fs::is_directory(run_dir / point_directory_name(k), ec)) v.push_back(k);
+    for (size_t c = 0; c < sc.chain_count(); ++c)
+        if (fs::is_directory(run_dir / chain_directory_name(chain_at(c, sc.gammas.size())), ec)) v.push_back(c);
     return v;
 }
 
-std::vector<size_t> unstarted_points(const RankDirectories& dirs, size_t points) {
-    std::vector<bool> started(points, false);
+std::vector<size_t> unstarted_chains(const RankDirectories& dirs, const Scenario& sc) {
+    std::vector<bool> started(sc.chain_count(), false);
     for (int r = 0; r < dirs.count; ++r)
-        for (size_t k : started_points(dirs.rank_dir(r), points)) started[k] = true;
+        for (size_t c : started_chains(dirs.rank_dir(r), sc)) started[c] = true;
     std::vector<size_t> v;
-    for (size_t k = 0; k < points; ++k)
-        if (!started[k]) v.push_back(k);
+    for (size_t c = 0; c < sc.chain_count(); ++c)
+        if (!started[c]) v.push_back(c);
     return v;
 }
 

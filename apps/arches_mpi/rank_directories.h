@@ -4,8 +4,8 @@
 //   OUT/                  the merged run, written only when every point is done
 //   OUT.ranks/mpi.json    number of ranks and scenario hash (checked on --resume)
 //   OUT.ranks/rank_R/     rank R's run directory, a shard directory as written by
-//                         `arches run --shard` (summary.json, point_NNN/ of the
-//                         points rank R ran, "other shard" for the rest)
+//                         `arches run --shard` (summary.json, point_NNN/replica_RRR/ of the
+//                         chains rank R ran, "other shard" for the rest)
 //
 // OUT.ranks sits beside OUT, not inside it, so that OUT is exactly what a
 // single-process `arches run` writes. No MPI in here.
@@ -41,11 +41,12 @@ enum class Preparation {
 /// RunError naming the directory, what is wrong and what to do.
 Preparation prepare_rank_directories(const RankDirectories& dirs, const Scenario& scenario, bool resume);
 
-/// The sweep points that have a directory in `run_dir`: started there by an
-/// earlier session, so only the rank owning run_dir can continue them.
-std::vector<size_t> started_points(const std::filesystem::path& run_dir, size_t points);
+/// The chains (arches/chain.h: index c = r P + k) that have a directory in
+/// `run_dir`: started there by an earlier session, so only the rank owning
+/// run_dir can continue them.
+std::vector<size_t> started_chains(const std::filesystem::path& run_dir, const Scenario& scenario);
 
-/// The points started in none of the rank directories, in sweep order.
-std::vector<size_t> unstarted_points(const RankDirectories& dirs, size_t points);
+/// The chains started in none of the rank directories, in chain order.
+std::vector<size_t> unstarted_chains(const RankDirectories& dirs, const Scenario& scenario);
 
 }  // namespace arches::mpi

@@ -114,7 +114,17 @@ public:
     const std::vector<Block>& blocks() const { return blocks_; }
     int64_t taps_per_block() const { return block_taps_; }
     /// Summary of the per-tap means (taps with no value left out), as of now.
+    /// After merge() its tau_int is the largest of the merged populations' (the
+    /// bootstrap's block length must cover the slowest chain).
     SeriesSummary tap_mean_summary() const;
+
+    /// Pools another population of the same def into this one, as if its taps
+    /// followed this one's (the replicas of a Gamma point, in replica order):
+    /// counts, sums and bins add; bins below the pooled "tiny" cut turn tiny;
+    /// the blocks are concatenated after bringing both to the coarser block
+    /// length, then merged pairwise until at most max_blocks remain. Throws
+    /// InvalidParameter if the defs differ.
+    void merge(const BinnedSamples& other);
 
     /// Histogram of value / unit on [lo, hi) (make_pdf semantics). A log bin
     /// inside one PDF bin counts there; one that straddles a PDF edge is shared
@@ -130,6 +140,8 @@ public:
 private:
     void close_tap();
     void drop_low_bins(Block& b) const;
+    /// Merges blocks 2k and 2k+1 (k = 0, 1, ...) of `blocks` into one; an odd last block stays.
+    void merge_block_pairs(std::vector<Block>& blocks) const;
     BinnedSamplesDef def_;
     double log_r_;
     int32_t tiny_bin() const;
@@ -141,6 +153,7 @@ private:
     BoundedSeries tap_means_;
     int64_t block_taps_ = 1;
     std::vector<Block> blocks_;
+    double merged_tau_ = 0.0;  // largest tap-mean tau_int of the populations merged in [taps]
 };
 
 }  // namespace arches

@@ -46,6 +46,10 @@ public:
     int64_t taps() const { return taps_; }
     int64_t taps_per_entry() const { return entry_taps_; }
     SeriesSummary summary() const;
+    /// The series as kept: one value per tap up to the capacity, beyond it the
+    /// means of blocks of taps_per_entry() taps (the last block may be partial).
+    /// What convergence diagnostics (R-hat) read.
+    std::vector<double> entry_means() const;
     std::size_t memory_bytes() const;
 
 private:

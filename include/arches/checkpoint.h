@@ -1,4 +1,5 @@
-// Per-point checkpoints: everything needed to continue a Gamma point bit for bit.
+// Per-chain checkpoints: everything needed to continue a chain (a Gamma point's
+// replica) bit for bit.
 //
 // Binary file (little-endian): magic "ARCHCKPT", format version (uint32),
 // payload length (uint64), payload, FNV-1a 64 checksum of the payload. The
@@ -19,11 +20,14 @@
 namespace arches {
 
 // 2: PileState::storage_order appended (the engine re-sorts grains in memory).
-constexpr uint32_t kCheckpointVersion = 2;
+// 3: the replica index after the point index; TapRecord gained the bond order
+//    and the wall loads.
+constexpr uint32_t kCheckpointVersion = 3;
 
 struct PointCheckpoint {
     std::string scenario_hash;
-    int32_t point = 0;
+    int32_t point = 0;                    ///< Gamma point k of the chain
+    int32_t replica = 0;                  ///< replica r of the chain
     PointRunner::Position position;
     std::vector<TapRecord> records;       ///< every settled tap so far
     uint64_t taps_csv_bytes = 0;          ///< lengths of the append-only outputs

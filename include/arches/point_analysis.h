@@ -36,6 +36,7 @@
 #include "arches/configuration.h"
 #include "arches/force_statistics.h"
 #include "arches/packing_fraction.h"
+#include "arches/steady_state.h"
 #include "arches/supports.h"
 #include "arches/tail_fit.h"
 #include "arches/tap_series.h"
@@ -65,6 +66,9 @@ struct PointAnalysisDef {
     PackingFractionDef packing;
     SupportDef supports;
     TailFitDef tail;
+    /// When a pooled point counts as steady (R-hat and drift bounds; `arches run`
+    /// and `arches analyze` take it from the scenario's /convergence).
+    ConvergenceDef convergence;
 };
 /// Throws InvalidParameter naming the first bad field.
 void validate(const PointAnalysisDef& def);
@@ -79,11 +83,35 @@ struct Snapshot {
     double box_width = 0.0, box_z = 0.0, surface = 0.0;  ///< [d]
 };
 
+/// Whether a point's replicas have converged to one steady state (ConvergenceDef).
+struct ConvergenceReport {
+    /// Rank-normalised split-R-hat over the replicas, per quantity ("phi",
+    /// "coordination", "psi6", "in_arch_fraction"); NaN where undefined.
+    std::map<std::string, double> rhat;
+    SteadyStateReport drift;  ///< drift test of the replica-averaged phi series
+    bool steady = false;      ///< every R-hat below max_rhat and no drift
+    std::string reason;       ///< why not steady, with the numbers ("" if steady)
+};
+
+struct PointResult;
+/// The per-tap quantities a point summarises, by name (the keys of analysis.json).
+const std::vector<std::pair<const char*, SeriesSummary PointResult::*>>& point_scalar_fields();
+
 /// Everything a point reports (plain values; to_json / CSV writers read it).
+/// Summaries pool the point's replicas (SeriesSummary::replicas); per_replica
+/// holds each replica's own summaries of the same quantities.
 struct PointResult {
     double gamma = 0.0;
-    int64_t taps = 0;
+    int64_t taps = 0;          ///< recorded taps analysed, summed over replicas
     int32_t grains = 0;
+    int32_t replicas = 1;      ///< M replicas pooled
+    ConvergenceReport convergence;
+    struct Replica {
+        int32_t index = 0;     ///< replica number r
+        int64_t taps = 0;
+        std::map<std::string, SeriesSummary> scalars;  ///< keyed as point_scalar_fields()
+    };
+    std::vector<Replica> per_replica;
     SeriesSummary phi, in_arch_fraction, in_arch_fraction_history_free, rattler_fraction, history_free_difference_fraction,
         ambiguous_fraction, msc_fraction, coordination, column_height, arches_per_tap;
     /// n(s): arches of size s / all units (grains in no arch count as s = 1), pooled over taps.
@@ -120,8 +148,16 @@ public:
     double gamma() const { return gamma_; }
     const PointAnalysisDef& def() const { return def_; }
 
-    /// All per-point statistics (runs the tail fits and bootstraps: not free).
+    /// All per-point statistics of this chain alone (runs the tail fits and
+    /// bootstraps: not free); the same as pool({this}).
     PointResult summarize() const;
+    /// The replicas of one point pooled, in the order given (replica r at index r
+    /// if all are present): scalar summaries from the spread of the replica means
+    /// (arches/replica_statistics.h), n(s) and the PDFs and tail fits from the
+    /// pooled samples, <F_n>(depth) per bin over replicas, the Fig. 1 snapshot of
+    /// the first, and the convergence report with the first one's def.
+    /// Throws InvalidParameter if `replicas` is empty or the Gammas differ.
+    static PointResult pool(const std::vector<const PointAnalysis*>& replicas);
     nlohmann::json result() const { return to_json(summarize()); }
     /// The figure CSVs of this point alone (see write_figure_csvs).
     void write_csvs(const std::string& dir) const;
@@ -130,6 +166,8 @@ public:
     std::size_t memory_bytes() const;
 
 private:
+    /// The per-tap summaries, n(s) and the depth profile of this chain (no PDFs, fits or snapshot).
+    PointResult scalars() const;
     double gamma_;
     PointAnalysisDef def_;
     int32_t grains_ = 0;

@@ -1,15 +1,17 @@
-// The analysis of a whole Gamma sweep, pluggable into the tapping protocol as
-// its RecordedTapObserver (arches/tapping.h) and usable offline: one
-// PointAnalysis per sweep point, fed every recorded static configuration.
+// The analysis of a whole sweep, pluggable into the tapping protocol as its
+// RecordedTapObserver (arches/tapping.h) and usable offline: one PointAnalysis
+// per chain (Gamma point k, replica r; arches/chain.h), fed every recorded
+// static configuration of that chain, and per point the replicas pooled
+// (PointAnalysis::pool: errors from the spread between replicas, R-hat).
 //
-//   arches::RunAnalysis analysis(gammas);          // gammas[k] of sweep point k
-//   runner_observer = &analysis;                    // online, or offline:
-//   analysis.on_recorded_tap(k, tap, configuration);
-//   analysis.write(dir);                            // analysis.json + figure CSVs
+//   arches::RunAnalysis analysis(gammas, replicas);   // online, or offline:
+//   analysis.on_recorded_tap({k, r}, tap, configuration);
+//   analysis.write(dir);                               // analysis.json + figure CSVs
 //
-// With worker threads (arches/sweep.h: one observer per point, created and fed
-// on that point's thread), point_observer(k) gives point k its own forwarding
-// observer; points never share state, so no locking is needed.
+// With worker threads (arches/sweep.h: one observer per chain, created and fed
+// on that chain's thread), chain_observer(c) gives chain c its own forwarding
+// observer; chains never share state, so no locking is needed, and pooling
+// reads the chains in replica order, so the result is the same for any jobs.
 #pragma once
 
 #include <functional>
@@ -17,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "arches/chain.h"
 #include "arches/point_analysis.h"
 #include "arches/tapping.h"
 
@@ -24,25 +27,35 @@ namespace arches {
 
 class RunAnalysis : public RecordedTapObserver {
 public:
-    explicit RunAnalysis(std::vector<double> gammas, const PointAnalysisDef& def = {});
-    /// Throws InvalidParameter if `point` is not a sweep index.
-    void on_recorded_tap(int point, int tap, const Configuration& config) override;
-    /// An observer that feeds point k only (for RunOptions::observer_factory).
-    std::unique_ptr<RecordedTapObserver> point_observer(int point);
-    const std::vector<PointAnalysis>& points() const { return points_; }
-    /// Per-point results of the points that have at least one tap.
+    /// gammas[k] of point k; `replicas` chains per point.
+    explicit RunAnalysis(std::vector<double> gammas, int32_t replicas = 1, const PointAnalysisDef& def = {});
+    /// Throws InvalidParameter if `chain` is not a chain of the sweep.
+    void on_recorded_tap(const ChainId& chain, int tap, const Configuration& config) override;
+    /// An observer that feeds `chain` only (for RunOptions::observer_factory).
+    std::unique_ptr<RecordedTapObserver> chain_observer(const ChainId& chain);
+    const PointAnalysis& chain(const ChainId& chain) const;
+    size_t points() const { return chains_.size(); }
+    int32_t replicas() const { return replicas_; }
+    /// Pooled results of the points that have at least one recorded tap (their
+    /// replicas with taps pooled, in replica order).
     std::vector<PointResult> summarize() const;
     void write(const std::string& dir) const;
 
 private:
-    std::vector<PointAnalysis> points_;
+    PointAnalysis& at(const ChainId& chain);
+    int32_t replicas_;
+    std::vector<std::vector<PointAnalysis>> chains_;  // [point][replica]
 };
 
-/// Offline analysis of a run directory: every DIR/point_*/configurations.bin
-/// (in name order; a point without frames is skipped). `progress` (may be
-/// empty) is called after each point with its directory and frame count.
+/// Offline analysis of a run directory: reads its scenario.resolved.json (the
+/// Gamma list, the replicas, /convergence) and every
+/// point_*/replica_*/configurations.bin, checking each chain's frame count
+/// against its chain.json (a missing or extra frame is an error naming the
+/// file); chains without chain.json (unfinished) are analysed as far as they
+/// got. `def.convergence` is taken from the scenario. `progress` (may be
+/// empty) is called after each chain with its directory and frame count.
 std::vector<PointResult> analyze_run_directory(
     const std::string& dir, const PointAnalysisDef& def = {},
-    const std::function<void(const std::string& point_dir, int64_t frames)>& progress = {});
+    const std::function<void(const std::string& chain_dir, int64_t frames)>& progress = {});
 
 }  // namespace arches

@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arches/chain.h"
+#include "arches/steady_state.h"
 #include "arches/tapping.h"
 
 namespace arches {
@@ -44,13 +46,21 @@ struct Scenario {
     std::string description;
     PointDef point;               ///< everything but gamma (point.gamma unused)
     std::vector<double> gammas;   ///< the sweep, in order
+    int32_t replicas = 1;         ///< M independent chains per Gamma point [-]
     StartMode start = StartMode::Fresh;
+    ConvergenceDef convergence;   ///< when a point counts as steady
     OutputDef output;
     nlohmann::json resolved;      ///< every key with its value (defaults filled, gamma expanded)
     std::string source;           ///< file name used in error messages
 
-    /// PointDef of sweep point k (fresh depositions use seed + k).
-    PointDef point_def(size_t k) const;
+    /// Number of chains, points x replicas.
+    size_t chain_count() const { return gammas.size() * static_cast<size_t>(replicas); }
+    /// PointDef of chain (k, r): Gamma_k, and a fresh deposition with seed
+    /// deposition.seed + k + 2^32 r (distinct for every chain of a sweep; replica 0
+    /// keeps the seed + k of a run without replicas).
+    PointDef chain_def(const ChainId& chain) const;
+    /// PointDef of replica 0 of point k.
+    PointDef point_def(size_t k) const { return chain_def({k, 0}); }
     /// 64-bit FNV-1a hash of resolved.dump(2), as 16 hex digits.
     std::string hash() const;
 };

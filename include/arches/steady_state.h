@@ -9,12 +9,22 @@
 // series, so a smooth trend cannot hide in a long tau), and the least-squares
 // slope of the series against tap number with its standard error (residual
 // variance, inflated by the residuals' own autocorrelation time).
-// steady = |drift_sigma| < 3 and |slope_sigma| < 3.
+// steady = |drift_sigma| < max_sigma and |slope_sigma| < max_sigma (3 by default).
 #pragma once
 
 #include <vector>
 
 namespace arches {
+
+/// When a Gamma point counts as steady (scenario keys /convergence/...): its
+/// replicas agree (rank-normalised split-R-hat below max_rhat, for phi and the
+/// other convergence quantities) and the replica-averaged phi series does not
+/// drift (steady_state_report with max_drift_sigma).
+struct ConvergenceDef {
+    double max_rhat = 1.05;        ///< bound on split-R-hat [-] (Vehtari et al. 2021 recommend 1.01-1.05)
+    double max_drift_sigma = 3.0;  ///< bound on |drift_sigma| and |slope_sigma| [-]
+};
+void validate(const ConvergenceDef& def);
 
 struct SteadyStateReport {
     int n = 0;                     ///< samples
@@ -28,6 +38,6 @@ struct SteadyStateReport {
     bool steady = false;
 };
 
-SteadyStateReport steady_state_report(const std::vector<double>& series, int blocks = 4);
+SteadyStateReport steady_state_report(const std::vector<double>& series, int blocks = 4, double max_sigma = 3.0);
 
 }  // namespace arches

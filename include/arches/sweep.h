@@ -1,17 +1,21 @@
-// A sweep over Gamma points: the run directory, per-point workers, checkpoints,
-// resume, progress and summary.json (layout in docs/outputs.md).
+// A sweep over Gamma points and their replicas: the run directory, workers,
+// checkpoints, resume, progress and summary.json (layout in docs/outputs.md).
 //
-// Points that start from a fresh deposition are independent and run on
-// `jobs` worker threads; each point's results depend only on its own inputs, so
-// they are identical for any jobs. Points that start from the previous point's
-// pile run one after another.
+// The unit of work is a chain (arches/chain.h): replica r of Gamma point k.
+// Chains that start from a fresh deposition are independent and run on `jobs`
+// worker threads; each chain's results depend only on its own inputs, so they
+// are identical for any jobs, shard or assignment. With start = "previous",
+// chain (k, r) continues the pile of chain (k - 1, r): the replica sequences
+// are then the units (they run in parallel, each one point after another).
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "arches/chain.h"
 #include "arches/scenario.h"
 #include "arches/shard.h"
 #include "arches/tapping.h"
@@ -20,29 +24,35 @@ namespace arches {
 
 struct RunOptions {
     std::string out_dir;
-    int jobs = 1;             ///< worker threads for independent points
+    int jobs = 1;             ///< worker threads for independent chains
     bool resume = false;      ///< continue the run in out_dir
     bool quiet = false;       ///< no progress on stderr
     double progress_interval = 2.0;  ///< seconds between progress lines [s]
-    /// Run only the points k with k % shard.count == shard.index (arches/shard.h);
-    /// refused for start = "previous" unless whole. Recorded in summary.json.
+    /// Run only the units u with u % shard.count == shard.index (arches/shard.h):
+    /// chains c = r P + k for fresh starts, replica sequences r for start =
+    /// "previous". Recorded in summary.json.
     Shard shard;
-    /// Creates the analysis hook of point k (may return nullptr). Called once per
-    /// point, from that point's worker thread.
-    std::function<std::unique_ptr<RecordedTapObserver>(int point)> observer_factory;
+    /// Creates the analysis hook of a chain (may return nullptr). Called once per
+    /// chain, from that chain's worker thread.
+    std::function<std::unique_ptr<RecordedTapObserver>(const ChainId& chain)> observer_factory;
     /// Dynamic assignment instead of `shard` (apps/arches_mpi): when set, the
-    /// workers run the points that next_point(k) hands out (it returns false when
-    /// none is left; calls are serialised by the sweep) and every point never
-    /// handed out is recorded as "other shard", so the directory merges like a
-    /// shard's. Refused for start = "previous".
-    std::function<bool(size_t& point)> next_point;
-    /// With next_point: what summary.json records as "shard" (e.g. "mpi rank 1 of
+    /// workers run the chains whose indices next_chain(c) hands out (it returns
+    /// false when none is left; calls are serialised by the sweep) and every chain
+    /// never handed out is recorded as "other shard", so the directory merges like
+    /// a shard's. Refused for start = "previous".
+    std::function<bool(size_t& chain)> next_chain;
+    /// With next_chain: what summary.json records as "shard" (e.g. "mpi rank 1 of
     /// 2") and what a resume of the directory must give again.
     std::string assignment;
+    /// Set asynchronously (e.g. by a SIGINT/SIGTERM handler) to the signal number:
+    /// every chain finishes its current equilibrium check, writes a checkpoint and
+    /// stops; run_sweep then marks the run "interrupted" and throws RunInterrupted.
+    const std::atomic<int>* interrupt = nullptr;
+    /// Called after every chain is done and before the run is marked complete,
+    /// with the run directory (writes analysis.json); an exception from it marks
+    /// the run failed and is rethrown as a RunError.
+    std::function<void(const std::string& dir)> on_complete;
 };
-
-/// The directory of sweep point k inside a run directory ("point_007").
-std::string point_directory_name(size_t point);
 
 /// The run failed in a way the user must see (bad --out, fault, mismatch).
 class RunError : public std::runtime_error {
@@ -50,8 +60,19 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// The run stopped on RunOptions::interrupt; every chain has a checkpoint and
+/// `arches run ... --resume` continues it exactly.
+class RunInterrupted : public RunError {
+public:
+    RunInterrupted(const std::string& what, int signal) : RunError(what), signal_(signal) {}
+    int signal() const { return signal_; }
+
+private:
+    int signal_;
+};
+
 /// Runs (or continues) the sweep; throws RunError. On a SimulationFault the
-/// affected point keeps its last good checkpoint and summary.json says "failed".
+/// affected chain keeps its last good checkpoint and summary.json says "failed".
 void run_sweep(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace arches

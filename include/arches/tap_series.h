@@ -36,6 +36,16 @@ struct SeriesSummary {
     double tau_int = 0.5;  ///< integrated autocorrelation time [taps]
     int32_t window = 0;    ///< Sokal window W [taps]
     int64_t taps = 0;      ///< number of taps that contributed
+    /// Set when the summary pools the replicas of a point (arches/replica_statistics.h):
+    /// replicas > 0, mean = the mean of the replica means, sem from their spread.
+    struct Replicas {
+        int32_t count = 0;                 ///< M replicas with data (0: a single chain's summary)
+        double sem_between = 0.0;          ///< sd of the replica means / sqrt(M); NaN for M = 1
+        double sem_within = 0.0;           ///< sqrt(sum of the replicas' own sems^2) / M
+        double n_eff = 0.0;                ///< sum over replicas of taps / (2 tau_int)
+        bool sem_is_lower_bound = false;   ///< M = 1: the within-chain sem misses the deposit-to-deposit spread
+        std::vector<double> means;         ///< the replica means, in replica order
+    } replicas;
 };
 
 /// Integrated autocorrelation time of `values` (Sokal window with c = 5);
@@ -49,7 +59,9 @@ SeriesSummary summarize_series(const std::vector<double>& values);
 /// still count (they carry information on the denominator).
 SeriesSummary summarize_ratio(const std::vector<double>& numerators, const std::vector<double>& denominators);
 
-/// {"mean", "sem", "tau_int", "taps"} (NaN written as null).
+/// {"mean", "sem", "tau_int", "taps"} (NaN written as null), and for a pooled
+/// summary "replicas", "sem_between", "sem_within", "n_eff", "sem_is_lower_bound",
+/// "replica_means".
 nlohmann::json to_json(const SeriesSummary& s);
 
 }  // namespace arches

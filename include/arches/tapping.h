@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <memory>
 
+#include "arches/bond_order.h"
+#include "arches/chain.h"
 #include "arches/equilibrium.h"
 #include "arches/packing_fraction.h"
 #include "arches/pile.h"
@@ -24,6 +26,7 @@ struct PointDef {
     DepositionDef deposition;          ///< the fresh dilute start (grain count, seed)
     EquilibriumDef equilibrium;        ///< when a tap has settled
     PackingFractionDef packing;        ///< the phi slab
+    BondOrderDef bond_order;           ///< psi6 of the grains in the phi slab (per-tap table)
     double gamma = 5.0;                ///< tap intensity Gamma = A (2 pi nu)^2 / g [-]
     double frequency = M_PI / 2.0;     ///< nu [sqrt(g/d)]
     int32_t taps_discard = 500;        ///< taps before the steady state is sampled [-]
@@ -55,14 +58,25 @@ struct TapRecord {
     double max_speed = 0.0;           ///< over load-bearing grains [sqrt(gd)]
     double max_overlap = 0.0;         ///< [d]
     double mean_normal_force = 0.0;   ///< over all contacts [mg]
+    // Crystallization order in the phi slab (arches/bond_order.h).
+    double psi6 = 0.0;                ///< mean |psi6| of the grains in the phi slab [-]
+    double crystalline_fraction = 0.0;///< of those grains, |psi6| above the threshold [-]
+    // What the grains exert on the box (arches/wall_loads.h): normal loads are
+    // compressive positive, shears along +x (floor) and +z (side walls).
+    double floor_normal = 0.0;        ///< [mg]
+    double floor_shear = 0.0;         ///< [mg]
+    double left_wall_normal = 0.0;    ///< [mg]
+    double left_wall_shear = 0.0;     ///< [mg], < 0 when the wall holds grains up
+    double right_wall_normal = 0.0;   ///< [mg]
+    double right_wall_shear = 0.0;    ///< [mg], < 0 when the wall holds grains up
 };
 
 /// Receives every recorded static configuration (the arch analysis plugs in here).
 class RecordedTapObserver {
 public:
     virtual ~RecordedTapObserver() = default;
-    /// `point` is the sweep index, `tap` the tap number (1-based).
-    virtual void on_recorded_tap(int point, int tap, const Configuration& config) = 0;
+    /// `chain` is the sweep's chain (Gamma point and replica), `tap` the tap number (1-based).
+    virtual void on_recorded_tap(const ChainId& chain, int tap, const Configuration& config) = 0;
 };
 
 class PointRunner {

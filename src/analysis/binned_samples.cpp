@@ -80,26 +80,76 @@ void BinnedSamples::begin_tap() {
     }
     if (!blocks_.empty()) drop_low_bins(blocks_.back());  // it is complete
     if (blocks_.size() == static_cast<size_t>(def_.max_blocks)) {
-        for (size_t k = 0; 2 * k + 1 < blocks_.size(); ++k) {
-            Block merged = std::move(blocks_[2 * k]);
-            const Block& b = blocks_[2 * k + 1];
-            merged.taps += b.taps;
-            merged.count += b.count;
-            merged.sum += b.sum;
-            merged.floor_bin = std::max(merged.floor_bin, b.floor_bin);
-            merged.bins.drop_below(merged.floor_bin);
-            for (size_t i = 0; i < b.bins.counts.size(); ++i) {
-                const int32_t bin = b.bins.lo + static_cast<int32_t>(i);
-                if (b.bins.counts[i] > 0 && bin >= merged.floor_bin) merged.bins.add(bin, b.bins.counts[i]);
-            }
-            drop_low_bins(merged);
-            blocks_[k] = std::move(merged);
-        }
-        blocks_.resize(blocks_.size() / 2);
+        merge_block_pairs(blocks_);
         block_taps_ *= 2;
     }
     blocks_.emplace_back();
     blocks_.back().taps = 1;
+}
+
+void BinnedSamples::merge_block_pairs(std::vector<Block>& blocks) const {
+    for (size_t k = 0; 2 * k + 1 < blocks.size(); ++k) {
+        Block merged = std::move(blocks[2 * k]);
+        const Block& b = blocks[2 * k + 1];
+        merged.taps += b.taps;
+        merged.count += b.count;
+        merged.sum += b.sum;
+        merged.floor_bin = std::max(merged.floor_bin, b.floor_bin);
+        merged.bins.drop_below(merged.floor_bin);
+        for (size_t i = 0; i < b.bins.counts.size(); ++i) {
+            const int32_t bin = b.bins.lo + static_cast<int32_t>(i);
+            if (b.bins.counts[i] > 0 && bin >= merged.floor_bin) merged.bins.add(bin, b.bins.counts[i]);
+        }
+        drop_low_bins(merged);
+        blocks[k] = std::move(merged);
+    }
+    const size_t odd = blocks.size() % 2;
+    if (odd) blocks[blocks.size() / 2] = std::move(blocks.back());
+    blocks.resize(blocks.size() / 2 + odd);
+}
+
+void BinnedSamples::merge(const BinnedSamples& other) {
+    if (other.def_.relative_bin_width != def_.relative_bin_width || other.def_.max_blocks != def_.max_blocks ||
+        other.def_.block_floor != def_.block_floor)
+        throw InvalidParameter("merged samples' def", "a different bin width, block count or floor",
+                               "the same BinnedSamplesDef as the population merged into");
+    merged_tau_ = std::max({merged_tau_, tap_mean_summary().tau_int, other.tap_mean_summary().tau_int});
+    close_tap();
+    taps_ += other.taps_;
+    count_ += other.count_;
+    zeros_ += other.zeros_;
+    tiny_positive_ += other.tiny_positive_;
+    tiny_negative_ += other.tiny_negative_;
+    sum_ += other.sum_;
+    magnitude_sum_ += other.magnitude_sum_;
+    auto add_bins = [](DenseBins<uint64_t>& to, const DenseBins<uint64_t>& from) {
+        for (size_t i = 0; i < from.counts.size(); ++i)
+            if (from.counts[i] > 0) to.add(from.lo + static_cast<int32_t>(i), from.counts[i]);
+    };
+    add_bins(positive_, other.positive_);
+    add_bins(negative_, other.negative_);
+    if (count_ > 0) {
+        const int32_t tiny = tiny_bin();
+        if (!positive_.empty() && positive_.lo < tiny) make_tiny_below(positive_, tiny, tiny_positive_);
+        if (!negative_.empty() && negative_.lo < tiny) make_tiny_below(negative_, tiny, tiny_negative_);
+    }
+    if (def_.max_blocks == 0) return;
+    std::vector<Block> theirs = other.blocks_;
+    int64_t their_taps = other.block_taps_;
+    while (their_taps < block_taps_) {
+        merge_block_pairs(theirs);
+        their_taps *= 2;
+    }
+    while (block_taps_ < their_taps) {
+        merge_block_pairs(blocks_);
+        block_taps_ *= 2;
+    }
+    if (!blocks_.empty()) drop_low_bins(blocks_.back());
+    for (Block& b : theirs) blocks_.push_back(std::move(b));
+    while (blocks_.size() > static_cast<size_t>(def_.max_blocks)) {
+        merge_block_pairs(blocks_);
+        block_taps_ *= 2;
+    }
 }
 
 void BinnedSamples::add(double value) {
@@ -139,7 +189,9 @@ void BinnedSamples::add(double value) {
 SeriesSummary BinnedSamples::tap_mean_summary() const {
     BoundedSeries series = tap_means_;
     if (tap_count_ > 0) series.push(tap_sum_ / static_cast<double>(tap_count_));
-    return series.summary();
+    SeriesSummary s = series.summary();
+    s.tau_int = std::max(s.tau_int, merged_tau_);
+    return s;
 }
 
 Pdf BinnedSamples::pdf(double unit, double lo, double hi, double bin_width) const {

@@ -87,6 +87,15 @@ SeriesSummary BoundedSeries::summary() const {
     return s;
 }
 
+std::vector<double> BoundedSeries::entry_means() const {
+    std::vector<double> v(entries_.size());
+    for (size_t k = 0; k < v.size(); ++k) {
+        const int64_t taps = k + 1 == entries_.size() ? last_fill_ : entry_taps_;
+        v[k] = entries_[k] / static_cast<double>(std::max<int64_t>(taps, 1));
+    }
+    return v;
+}
+
 std::size_t BoundedSeries::memory_bytes() const { return sizeof(*this) + entries_.capacity() * sizeof(double); }
 
 BoundedRatioSeries::BoundedRatioSeries(int32_t capacity) : capacity_(checked_capacity(capacity)) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "arches/analysis_report.h"
@@ -10,6 +11,7 @@
 #include "arches/errors.h"
 #include "arches/fabric.h"
 #include "arches/pile_depth.h"
+#include "arches/replica_statistics.h"
 #include "arches/stress.h"
 
 namespace arches {
@@ -181,7 +183,36 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     }
 }
 
-PointResult PointAnalysis::summarize() const {
+const std::vector<std::pair<const char*, SeriesSummary PointResult::*>>& point_scalar_fields() {
+    static const std::vector<std::pair<const char*, SeriesSummary PointResult::*>> fields = {
+        {"phi", &PointResult::phi},
+        {"in_arch_fraction", &PointResult::in_arch_fraction},
+        {"in_arch_fraction_history_free", &PointResult::in_arch_fraction_history_free},
+        {"rattler_fraction", &PointResult::rattler_fraction},
+        {"history_free_difference_fraction", &PointResult::history_free_difference_fraction},
+        {"ambiguous_support_fraction", &PointResult::ambiguous_fraction},
+        {"msc_fraction", &PointResult::msc_fraction},
+        {"coordination", &PointResult::coordination},
+        {"column_height", &PointResult::column_height},
+        {"arches_per_tap", &PointResult::arches_per_tap},
+        {"fabric_deviator_fraction", &PointResult::fabric_deviator_fraction},
+        {"fabric_vertical_excess", &PointResult::fabric_vertical_excess},
+        {"all_fn", &PointResult::all_fn},
+        {"msc_fn", &PointResult::msc_fn},
+        {"non_msc_fn", &PointResult::non_msc_fn},
+        {"msc_ft", &PointResult::msc_ft},
+        {"non_msc_ft", &PointResult::non_msc_ft},
+        {"in_arch_trace", &PointResult::in_arch_trace},
+        {"out_arch_trace", &PointResult::out_arch_trace},
+        {"in_arch_dev", &PointResult::in_arch_dev},
+        {"out_arch_dev", &PointResult::out_arch_dev},
+        {"all_trace", &PointResult::all_trace},
+        {"sxz_over_trace", &PointResult::sxz_over_trace},
+    };
+    return fields;
+}
+
+PointResult PointAnalysis::scalars() const {
     PointResult r;
     r.gamma = gamma_;
     r.taps = taps();
@@ -198,28 +229,9 @@ PointResult PointAnalysis::summarize() const {
     r.arches_per_tap = arch_count_.summary();
     r.fabric_deviator_fraction = fabric_.summary();
     r.fabric_vertical_excess = fabric_excess_.summary();
-
-    int64_t units = 0, grains = 0;
-    for (const auto& [s, count] : units_by_size_) {
-        units += count;
-        grains += s * count;
-    }
-    for (const auto& [s, count] : units_by_size_) {
-        if (count == 0) continue;
-        r.arch_count_by_size[s] = count;
-        r.arch_size_distribution[s] = static_cast<double>(count) / static_cast<double>(units);
-        r.grain_fraction_by_size[s] = static_cast<double>(s * count) / static_cast<double>(grains);
-        if (s > 1) {
-            r.mean_span_by_size[s] = span_sum_by_size_.at(s) / static_cast<double>(count);
-            r.largest_arch = std::max(r.largest_arch, s);
-        }
-    }
-    if (r.largest_arch == 0 && grains > 0) r.largest_arch = 1;
-
     for (size_t b = 0; b < fn_depth_.bins(); ++b)
         r.fn_vs_depth.push_back({(static_cast<double>(b) + 0.5) * fn_depth_.bin_width(), fn_depth_.bin_summary(b),
                                  fn_depth_.bin_count(b)});
-
     r.all_fn = all_fn_.summary();
     r.msc_fn = msc_fn_.summary();
     r.non_msc_fn = non_msc_fn_.summary();
@@ -231,35 +243,163 @@ PointResult PointAnalysis::summarize() const {
     r.out_arch_dev = out_dev_.summary();
     r.all_trace = all_trace_.summary();
     r.sxz_over_trace = sxz_over_trace_.summary();
+    return r;
+}
 
-    const std::map<std::string, const BinnedSamples*> forces{{"all_fn", &s_all_fn_},     {"msc_fn", &s_msc_fn_},
-                                                          {"non_msc_fn", &s_non_msc_fn_}, {"msc_ft", &s_msc_ft_},
-                                                          {"non_msc_ft", &s_non_msc_ft_}};
-    uint64_t stream = 0;  // one bootstrap stream per population, fixed by its rank in the map
-    for (const auto& [name, samples] : forces) {
-        const double unit = samples->mean();
-        r.pdf_units[name] = unit;
-        r.force_pdfs[name] = samples->pdf(unit, 0.0, def_.force_pdf_max, def_.force_pdf_bin);
-        TailFitDef tail = def_.tail;
-        tail.seed = def_.tail.seed + 7919 * ++stream;
-        r.tail_fits[name] = fit_tail(*samples, tail);
+PointResult PointAnalysis::summarize() const { return pool({this}); }
+
+namespace {
+
+// The convergence report of pooled replicas: R-hat of the convergence
+// quantities over the replicas' per-tap series, drift of the averaged phi.
+ConvergenceReport convergence_report(const std::map<std::string, std::vector<std::vector<double>>>& series,
+                                     const ConvergenceDef& def) {
+    ConvergenceReport c;
+    std::string reason;
+    auto number = [](double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.4g", v);
+        return std::string(buf);
+    };
+    bool rhat_ok = true;
+    for (const auto& [name, chains] : series) {
+        const double r = split_rhat(chains).rhat;
+        c.rhat[name] = r;
+        if (!(r < def.max_rhat)) {
+            rhat_ok = false;
+            reason += (reason.empty() ? "" : "; ") + std::string("R-hat of ") + name + " " +
+                      (std::isfinite(r) ? number(r) : std::string("undefined")) + " >= " + number(def.max_rhat);
+        }
     }
-    // Both stress populations share one unit, the slab's mean trace, so in- and
+    const auto& phi = series.at("phi");
+    size_t n = std::numeric_limits<size_t>::max();
+    for (const auto& chain : phi) n = std::min(n, chain.size());
+    std::vector<double> average(phi.empty() ? 0 : n, 0.0);
+    for (const auto& chain : phi)
+        for (size_t t = 0; t < average.size(); ++t) average[t] += chain[t] / static_cast<double>(phi.size());
+    c.drift = steady_state_report(average, 4, def.max_drift_sigma);
+    if (!c.drift.steady)
+        reason += (reason.empty() ? "" : "; ") + std::string("the replica-averaged phi drifts by ") +
+                  number(c.drift.drift_sigma) + " sigma (slope " + number(c.drift.slope_sigma) + " sigma)";
+    c.steady = rhat_ok && c.drift.steady;
+    c.reason = reason;
+    return c;
+}
+
+}  // namespace
+
+PointResult PointAnalysis::pool(const std::vector<const PointAnalysis*>& replicas) {
+    if (replicas.empty()) throw InvalidParameter("replicas to pool", "none", "at least one PointAnalysis");
+    const PointAnalysis& first = *replicas.front();
+    for (const PointAnalysis* p : replicas)
+        if (p->gamma_ != first.gamma_)
+            throw InvalidParameter("pooled replica's gamma", format_value(p->gamma_),
+                                   format_value(first.gamma_) + " (the replicas of one point)");
+    std::vector<PointResult> rows;
+    for (const PointAnalysis* p : replicas) rows.push_back(p->scalars());
+    PointResult r;
+    r.gamma = first.gamma_;
+    r.grains = first.grains_;
+    r.replicas = static_cast<int32_t>(replicas.size());
+    for (const PointResult& row : rows) r.taps += row.taps;
+    for (const auto& [name, field] : point_scalar_fields()) {
+        std::vector<SeriesSummary> v;
+        for (const PointResult& row : rows) v.push_back(row.*field);
+        r.*field = pool_summaries(v);
+    }
+    for (size_t k = 0; k < rows.size(); ++k) {
+        PointResult::Replica rep;
+        rep.index = static_cast<int32_t>(k);
+        rep.taps = rows[k].taps;
+        for (const auto& [name, field] : point_scalar_fields()) rep.scalars[name] = rows[k].*field;
+        r.per_replica.push_back(std::move(rep));
+    }
+
+    // <F_n>(depth): each bin over the replicas that reach it.
+    size_t bins = 0;
+    for (const PointResult& row : rows) bins = std::max(bins, row.fn_vs_depth.size());
+    for (size_t b = 0; b < bins; ++b) {
+        std::vector<SeriesSummary> v;
+        int64_t contacts = 0;
+        for (const PointResult& row : rows)
+            if (b < row.fn_vs_depth.size()) {
+                v.push_back(row.fn_vs_depth[b].fn);
+                contacts += row.fn_vs_depth[b].contacts;
+            }
+        r.fn_vs_depth.push_back({(static_cast<double>(b) + 0.5) * first.fn_depth_.bin_width(), pool_summaries(v), contacts});
+    }
+
+    // n(s): units pooled over the replicas' taps.
+    std::map<int32_t, int64_t> units_by_size;
+    std::map<int32_t, double> span_sum_by_size;
+    for (const PointAnalysis* p : replicas) {
+        for (const auto& [size, count] : p->units_by_size_) units_by_size[size] += count;
+        for (const auto& [size, span] : p->span_sum_by_size_) span_sum_by_size[size] += span;
+    }
+    int64_t units = 0, grains = 0;
+    for (const auto& [size, count] : units_by_size) {
+        units += count;
+        grains += size * count;
+    }
+    for (const auto& [size, count] : units_by_size) {
+        if (count == 0) continue;
+        r.arch_count_by_size[size] = count;
+        r.arch_size_distribution[size] = static_cast<double>(count) / static_cast<double>(units);
+        r.grain_fraction_by_size[size] = static_cast<double>(size * count) / static_cast<double>(grains);
+        if (size > 1) {
+            r.mean_span_by_size[size] = span_sum_by_size.at(size) / static_cast<double>(count);
+            r.largest_arch = std::max(r.largest_arch, size);
+        }
+    }
+    if (r.largest_arch == 0 && grains > 0) r.largest_arch = 1;
+
+    // PDFs and tail fits of the pooled samples (replica order: deterministic).
+    auto pooled = [&](BinnedSamples PointAnalysis::*member) {
+        BinnedSamples s = first.*member;
+        for (size_t k = 1; k < replicas.size(); ++k) s.merge(replicas[k]->*member);
+        return s;
+    };
+    const PointAnalysisDef& def = first.def_;
+    const std::pair<const char*, BinnedSamples PointAnalysis::*> forces[] = {
+        {"all_fn", &PointAnalysis::s_all_fn_},     {"msc_fn", &PointAnalysis::s_msc_fn_},
+        {"msc_ft", &PointAnalysis::s_msc_ft_},     {"non_msc_fn", &PointAnalysis::s_non_msc_fn_},
+        {"non_msc_ft", &PointAnalysis::s_non_msc_ft_}};
+    uint64_t stream = 0;  // one bootstrap stream per population, fixed by its rank in name order
+    for (const auto& [name, member] : forces) {
+        const BinnedSamples samples = pooled(member);
+        const double unit = samples.mean();
+        r.pdf_units[name] = unit;
+        r.force_pdfs[name] = samples.pdf(unit, 0.0, def.force_pdf_max, def.force_pdf_bin);
+        TailFitDef tail = def.tail;
+        tail.seed = def.tail.seed + 7919 * ++stream;
+        r.tail_fits[name] = fit_tail(samples, tail);
+    }
+    // All four stress PDFs share one unit, the slab's mean trace, so in- and
     // out-of-arch PDFs sit on the same axis.
     const double trace_unit = r.all_trace.mean;
-    const std::map<std::string, const BinnedSamples*> traces{{"in_arch_trace", &s_in_trace_},
-                                                          {"out_arch_trace", &s_out_trace_}};
-    for (const auto& [name, samples] : traces) {
+    const std::pair<const char*, BinnedSamples PointAnalysis::*> traces[] = {
+        {"in_arch_trace", &PointAnalysis::s_in_trace_}, {"out_arch_trace", &PointAnalysis::s_out_trace_}};
+    for (const auto& [name, member] : traces) {
         r.pdf_units[name] = trace_unit;
-        r.stress_pdfs[name] = samples->pdf(trace_unit, 0.0, def_.trace_pdf_max, def_.stress_pdf_bin);
+        r.stress_pdfs[name] = pooled(member).pdf(trace_unit, 0.0, def.trace_pdf_max, def.stress_pdf_bin);
     }
-    const std::map<std::string, const BinnedSamples*> devs{{"in_arch_dev", &s_in_dev_}, {"out_arch_dev", &s_out_dev_}};
-    for (const auto& [name, samples] : devs) {
+    const std::pair<const char*, BinnedSamples PointAnalysis::*> devs[] = {
+        {"in_arch_dev", &PointAnalysis::s_in_dev_}, {"out_arch_dev", &PointAnalysis::s_out_dev_}};
+    for (const auto& [name, member] : devs) {
         r.pdf_units[name] = trace_unit;
         r.stress_pdfs[name] =
-            samples->pdf(trace_unit, def_.deviator_pdf_min, def_.deviator_pdf_max, def_.stress_pdf_bin);
+            pooled(member).pdf(trace_unit, def.deviator_pdf_min, def.deviator_pdf_max, def.stress_pdf_bin);
     }
-    r.snapshot = snapshot_;
+    r.snapshot = first.snapshot_;
+
+    // Convergence over the replicas.
+    std::map<std::string, std::vector<std::vector<double>>> series;
+    const std::pair<const char*, BoundedSeries PointAnalysis::*> converging[] = {
+        {"phi", &PointAnalysis::phi_}, {"coordination", &PointAnalysis::coordination_},
+        {"in_arch_fraction", &PointAnalysis::in_arch_}};
+    for (const auto& [name, member] : converging)
+        for (const PointAnalysis* p : replicas) series[name].push_back((p->*member).entry_means());
+    r.convergence = convergence_report(series, def.convergence);
     return r;
 }
 

@@ -100,7 +100,18 @@ SeriesSummary summarize_ratio(const std::vector<double>& numerators, const std::
 
 nlohmann::json to_json(const SeriesSummary& s) {
     auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-    return {{"mean", num(s.mean)}, {"sem", num(s.sem)}, {"tau_int", num(s.tau_int)}, {"taps", s.taps}};
+    nlohmann::json j = {{"mean", num(s.mean)}, {"sem", num(s.sem)}, {"tau_int", num(s.tau_int)}, {"taps", s.taps}};
+    if (s.replicas.count > 0) {
+        nlohmann::json means = nlohmann::json::array();
+        for (double m : s.replicas.means) means.push_back(num(m));
+        j["replicas"] = s.replicas.count;
+        j["sem_between"] = num(s.replicas.sem_between);
+        j["sem_within"] = num(s.replicas.sem_within);
+        j["n_eff"] = num(s.replicas.n_eff);
+        j["sem_is_lower_bound"] = s.replicas.sem_is_lower_bound;
+        j["replica_means"] = means;
+    }
+    return j;
 }
 
 }  // namespace arches

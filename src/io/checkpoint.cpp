@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -22,27 +23,35 @@ constexpr char kMagic[8] = {'A', 'R', 'C', 'H', 'C', 'K', 'P', 'T'};
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& text) {
+    // Errors name `path` (the file the user knows) and leave no temporary behind.
     const std::string tmp = path + ".tmp";
+    auto fail = [&](int fd, const std::string& what) {
+        const int err = errno;
+        if (fd >= 0) ::close(fd);
+        ::unlink(tmp.c_str());
+        throw std::runtime_error(path + ": " + what + ": " + std::strerror(err));
+    };
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0) throw std::runtime_error(tmp + ": cannot create file: " + std::strerror(errno));
+    if (fd < 0) fail(-1, "cannot create " + tmp);
     size_t done = 0;
     while (done < text.size()) {
         const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
         if (w < 0) {
-            ::close(fd);
-            throw std::runtime_error(tmp + ": write failed: " + std::strerror(errno));
+            if (errno == EINTR) continue;
+            fail(fd, "write failed");
         }
         done += static_cast<size_t>(w);
     }
-    if (::fsync(fd) != 0 || ::close(fd) != 0) throw std::runtime_error(tmp + ": fsync/close failed");
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-        throw std::runtime_error(path + ": rename failed: " + std::strerror(errno));
+    if (::fsync(fd) != 0) fail(fd, "fsync failed");
+    if (::close(fd) != 0) fail(-1, "close failed");
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) fail(-1, "rename failed");
 }
 
 void write_checkpoint(const std::string& path, const PointCheckpoint& ck) {
     detail::ByteWriter w;
     w.put_string(ck.scenario_hash);
     w.put(ck.point);
+    w.put(ck.replica);
     w.put(ck.position.tap);
     w.put<uint8_t>(ck.position.done ? 1 : 0);
     w.put(ck.position.births_at_start);
@@ -91,6 +100,7 @@ PointCheckpoint read_checkpoint(const std::string& path) {
     PointCheckpoint ck;
     ck.scenario_hash = r.get_string();
     ck.point = r.get<int32_t>();
+    ck.replica = r.get<int32_t>();
     ck.position.tap = r.get<int32_t>();
     ck.position.done = r.get<uint8_t>() != 0;
     ck.position.births_at_start = r.get<int64_t>();

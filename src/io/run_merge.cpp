@@ -6,11 +6,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "arches/checkpoint.h"
+#include "arches/point_result.h"
+#include "arches/run_lock.h"
+#include "arches/scenario.h"
 
 namespace arches {
 namespace fs = std::filesystem;
@@ -49,6 +53,13 @@ ShardDir load_input(const std::string& dir) {
     return in;
 }
 
+std::string chain_text(const json& point_entry, size_t replica) {
+    std::ostringstream os;
+    os << "point " << point_entry.value("index", -1) << " (Gamma = " << point_entry.value("gamma", 0.0)
+       << "), replica " << replica;
+    return os.str();
+}
+
 std::string point_label(const json& entry) {
     std::ostringstream os;
     os << "point " << entry.value("index", -1) << " (Gamma = " << entry.value("gamma", 0.0) << ", "
@@ -76,7 +87,15 @@ void merge_runs(const std::vector<std::string>& inputs, const std::string& out_n
 
     // 1. Same resolved scenario everywhere.
     std::vector<ShardDir> shards;
-    for (const std::string& d : inputs) shards.push_back(load_input(d));
+    std::vector<std::unique_ptr<RunDirectoryLock>> locks;  // no input may change while it is merged
+    for (const std::string& d : inputs) {
+        shards.push_back(load_input(d));
+        try {
+            locks.push_back(std::make_unique<RunDirectoryLock>(d, "arches merge", RunDirectoryLock::Mode::Shared));
+        } catch (const RunLockError& e) {
+            throw MergeError(e.what());
+        }
+    }
     const ShardDir& first = shards.front();
     const std::string hash = first.summary["scenario_hash"].get<std::string>();
     const size_t n_points = first.summary["points"].size();
@@ -88,32 +107,43 @@ void merge_runs(const std::vector<std::string>& inputs, const std::string& out_n
                              "); merge needs shards of one scenario run with the same --set values");
     }
 
-    // 2. Every point finished in exactly one input.
-    std::vector<int> owner(n_points, -1);
+    // 2. Every chain (point, replica) finished in exactly one input.
+    const size_t n_replicas = first.summary.value("replicas", 1);
+    std::vector<std::vector<int>> owner(n_points, std::vector<int>(n_replicas, -1));
+    auto replica_entry = [&](const ShardDir& s, size_t k, size_t r) -> const json& {
+        const json& reps = s.summary["points"][k]["replicas"];
+        if (!reps.is_array() || reps.size() != n_replicas)
+            throw MergeError((s.dir / "summary.json").string() + ": " + point_label(s.summary["points"][k]) +
+                             " does not list its " + std::to_string(n_replicas) + " replicas");
+        return reps[r];
+    };
     for (size_t s = 0; s < shards.size(); ++s) {
         const json& pts = shards[s].summary["points"];
-        for (size_t k = 0; k < n_points; ++k) {
-            if (pts[k].value("status", std::string()) != "done") continue;
-            const fs::path pdir = shards[s].dir / pts[k].value("directory", std::string());
-            if (!fs::exists(pdir / "point.json", ec))
-                throw MergeError(pdir.string() + ": summary.json says " + point_label(pts[k]) +
-                                 " is done, but its point.json is missing");
-            if (owner[k] >= 0)
-                throw MergeError(point_label(pts[k]) + " is in both " + shards[owner[k]].dir.string() + " and " +
-                                 shards[s].dir.string() + "; each point must come from exactly one input");
-            owner[k] = static_cast<int>(s);
-        }
+        for (size_t k = 0; k < n_points; ++k)
+            for (size_t r = 0; r < n_replicas; ++r) {
+                const json& e = replica_entry(shards[s], k, r);
+                if (e.value("status", std::string()) != "done") continue;
+                const fs::path cdir = shards[s].dir / e.value("directory", std::string());
+                if (!fs::exists(cdir / "chain.json", ec) || !fs::exists(cdir / "checkpoint.bin", ec))
+                    throw MergeError(cdir.string() + ": summary.json says " + chain_text(pts[k], r) +
+                                     " is done, but its chain.json or checkpoint.bin is missing");
+                if (owner[k][r] >= 0)
+                    throw MergeError(chain_text(pts[k], r) + " is in both " + shards[owner[k][r]].dir.string() +
+                                     " and " + shards[s].dir.string() + "; each chain must come from exactly one input");
+                owner[k][r] = static_cast<int>(s);
+            }
     }
-    for (size_t k = 0; k < n_points; ++k) {
-        if (owner[k] >= 0) continue;
-        std::string where;
-        for (const ShardDir& s : shards) {
-            const std::string st = s.summary["points"][k].value("status", std::string());
-            if (st != "other shard" && st != "pending")
-                where += "; " + s.dir.string() + " has it " + st + " (finish it with `arches run ... --resume`)";
+    for (size_t k = 0; k < n_points; ++k)
+        for (size_t r = 0; r < n_replicas; ++r) {
+            if (owner[k][r] >= 0) continue;
+            std::string where;
+            for (const ShardDir& s : shards) {
+                const std::string st = replica_entry(s, k, r).value("status", std::string());
+                if (st != "other shard" && st != "pending")
+                    where += "; " + s.dir.string() + " has it " + st + " (finish it with `arches run ... --resume`)";
+            }
+            throw MergeError(chain_text(first.summary["points"][k], r) + " is finished in none of the inputs" + where);
         }
-        throw MergeError(point_label(first.summary["points"][k]) + " is finished in none of the inputs" + where);
-    }
 
     // 3. Assemble in a staging directory, then publish by rename.
     const fs::path stage = staging_path(out);
@@ -121,6 +151,7 @@ void merge_runs(const std::vector<std::string>& inputs, const std::string& out_n
     try {
         fs::create_directories(stage);
         write_file_atomically((stage / kResolvedName).string(), first.resolved);
+        const Scenario sc = parse_scenario(json::parse(first.resolved), (first.dir / kResolvedName).string());
         json points = json::array();
         double wall = 0.0;
         json from = json::array();
@@ -129,10 +160,25 @@ void merge_runs(const std::vector<std::string>& inputs, const std::string& out_n
             wall += s.summary.value("session_wall_seconds", 0.0);
         }
         for (size_t k = 0; k < n_points; ++k) {
-            const ShardDir& s = shards[static_cast<size_t>(owner[k])];
-            const json& entry = s.summary["points"][k];
-            const std::string name = entry.value("directory", std::string());
-            fs::copy(s.dir / name, stage / name, fs::copy_options::recursive);
+            json entry = first.summary["points"][k];
+            json reps = json::array();
+            std::vector<std::vector<TapRecord>> records;
+            for (size_t r = 0; r < n_replicas; ++r) {
+                const ShardDir& s = shards[static_cast<size_t>(owner[k][r])];
+                const json& e = replica_entry(s, k, r);
+                const std::string name = e.value("directory", std::string());
+                fs::create_directories((stage / name).parent_path());
+                fs::copy(s.dir / name, stage / name, fs::copy_options::recursive);
+                fs::remove(stage / name / RunDirectoryLock::kFileName, ec);
+                records.push_back(read_checkpoint((stage / name / "checkpoint.bin").string()).records);
+                reps.push_back(e);
+            }
+            const json pooled = pooled_point_result(sc, k, records);
+            write_file_atomically((stage / entry.value("directory", std::string()) / "point.json").string(),
+                                  pooled.dump(2) + "\n");
+            entry["status"] = "done";
+            entry["replicas"] = reps;
+            entry["result"] = pooled;
             points.push_back(entry);
         }
         json summary = first.summary;

@@ -23,7 +23,8 @@ std::string g17(double v) {
 std::string tap_table_header() {
     return "tap,recorded,capped,start_step,settle_steps,settle_time,phi,kinetic_energy,centre_of_mass_z,"
            "column_height,contacts,wall_contacts,mean_coordination,rattlers,sliding_contacts,births,deaths,"
-           "contacts_kept,max_net_force,max_speed,max_overlap,mean_normal_force\n";
+           "contacts_kept,max_net_force,max_speed,max_overlap,mean_normal_force,psi6,crystalline_fraction,floor_normal,"
+           "floor_shear,left_wall_normal,left_wall_shear,right_wall_normal,right_wall_shear\n";
 }
 
 std::string tap_table_row(const TapRecord& r) {
@@ -33,7 +34,10 @@ std::string tap_table_row(const TapRecord& r) {
        << g17(r.centre_of_mass_z) << ',' << g17(r.column_height) << ',' << r.contacts << ',' << r.wall_contacts
        << ',' << g17(r.mean_coordination) << ',' << r.rattlers << ',' << r.sliding_contacts << ',' << r.births
        << ',' << r.deaths << ',' << r.contacts_kept << ',' << g17(r.max_net_force) << ',' << g17(r.max_speed)
-       << ',' << g17(r.max_overlap) << ',' << g17(r.mean_normal_force) << '\n';
+       << ',' << g17(r.max_overlap) << ',' << g17(r.mean_normal_force) << ',' << g17(r.psi6) << ','
+       << g17(r.crystalline_fraction) << ',' << g17(r.floor_normal) << ',' << g17(r.floor_shear) << ','
+       << g17(r.left_wall_normal) << ',' << g17(r.left_wall_shear) << ',' << g17(r.right_wall_normal) << ','
+       << g17(r.right_wall_shear) << '\n';
     return os.str();
 }
 

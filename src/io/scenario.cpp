@@ -125,8 +125,11 @@ const std::vector<Spec>& specs() {
                            "nu, the tap is one half sine of duration 1/(2 nu)"));
         t.push_back(integer("/protocol/taps_discard", d.taps_discard, 0, 1e7, "taps before sampling (paper: 500)"));
         t.push_back(integer("/protocol/taps_record", d.taps_record, 1, 1e7, "sampled taps (paper: 500)"));
+        t.push_back(integer("/protocol/replicas", 1, 1, 10000,
+                            "M independent chains per Gamma point, each from its own deposition (seed + k + 2^32 r)"));
         t.push_back(choice("/protocol/start", "fresh", {"fresh", "previous"},
-                           "each point starts from a fresh deposition, or from the previous point's last pile"));
+                           "each chain starts from a fresh deposition, or from the same replica's chain at the "
+                           "previous point"));
         t.push_back(number("/equilibrium/window", e.window, "sqrt(d/g)", 0.0, true, 1e4, false,
                            "the criterion must hold this long"));
         t.push_back(number("/equilibrium/check_interval", e.check_interval, "sqrt(d/g)", 0.0, true, 10.0, false,
@@ -145,6 +148,13 @@ const std::vector<Spec>& specs() {
                            false, "rattlers / N allowed at equilibrium (rejects a pile in free flight)"));
         t.push_back(number("/equilibrium/max_settle_time", e.max_settle_time, "sqrt(d/g)", 0.0, true, 1e6, false,
                            "cap on one settle, from the tap's start; capped taps are flagged"));
+        {
+            const ConvergenceDef c;
+            t.push_back(number("/convergence/max_rhat", c.max_rhat, "-", 1.0, true, 10.0, false,
+                               "a point is steady only if the rank-normalised split-R-hat of its replicas is below this"));
+            t.push_back(number("/convergence/max_drift_sigma", c.max_drift_sigma, "-", 0.0, true, 1e3, false,
+                               "and the replica-averaged phi drifts by less than this many standard errors"));
+        }
         t.push_back(number("/packing_fraction/slab_fraction", d.packing.slab_fraction, "-", 0.0, true, 1.0, false,
                            "height of the phi slab / column height (paper: 0.5)"));
         t.push_back(boolean("/output/configurations", o.configurations,
@@ -327,7 +337,10 @@ Scenario parse_scenario(const json& raw, const std::string& source) {
     d.frequency = num("/protocol/frequency");
     d.taps_discard = static_cast<int32_t>(intg("/protocol/taps_discard"));
     d.taps_record = static_cast<int32_t>(intg("/protocol/taps_record"));
+    sc.replicas = static_cast<int32_t>(intg("/protocol/replicas"));
     sc.start = str("/protocol/start") == "previous" ? StartMode::Previous : StartMode::Fresh;
+    sc.convergence.max_rhat = num("/convergence/max_rhat");
+    sc.convergence.max_drift_sigma = num("/convergence/max_drift_sigma");
     EquilibriumDef& e = d.equilibrium;
     e.window = num("/equilibrium/window");
     e.check_interval = num("/equilibrium/check_interval");
@@ -358,10 +371,12 @@ Scenario parse_scenario(const json& raw, const std::string& source) {
     return sc;
 }
 
-PointDef Scenario::point_def(size_t k) const {
+PointDef Scenario::chain_def(const ChainId& chain) const {
+    if (chain.replica < 0 || chain.replica >= replicas)
+        throw InvalidParameter("replica", std::to_string(chain.replica), "0 <= replica < " + std::to_string(replicas));
     PointDef d = point;
-    d.gamma = gammas.at(k);
-    d.deposition.seed = point.deposition.seed + k;
+    d.gamma = gammas.at(chain.point);
+    d.deposition.seed = point.deposition.seed + chain.point + (static_cast<uint64_t>(chain.replica) << 32);
     return d;
 }
 

@@ -2,9 +2,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "arches/bond_order.h"
 #include "arches/box_motion.h"
 #include "arches/errors.h"
 #include "arches/tapping.h"
+#include "arches/wall_loads.h"
 
 namespace arches {
 
@@ -12,6 +14,7 @@ void validate(const PointDef& def) {
     validate(def.pile);
     validate(def.deposition);
     validate(def.equilibrium);
+    validate(def.bond_order);
     if (!(def.gamma >= 0.0 && std::isfinite(def.gamma)))
         throw InvalidParameter("protocol.gamma", format_value(def.gamma), "a finite Gamma >= 0");
     if (!(def.frequency > 0.0 && std::isfinite(def.frequency)))
@@ -102,6 +105,16 @@ void PointRunner::finish_tap(bool capped) {
     r.max_net_force = c.max_net_force;
     r.max_speed = c.max_speed;
     r.max_overlap = s.max_overlap;
+    const BondOrderSummary order = measure_bond_order(last_config_, def_.bond_order, p.slab_bottom, p.slab_top);
+    r.psi6 = order.mean_modulus;
+    r.crystalline_fraction = order.crystalline_fraction;
+    const WallLoads loads = measure_wall_loads(last_config_);
+    r.floor_normal = loads.floor.normal;
+    r.floor_shear = loads.floor.shear;
+    r.left_wall_normal = loads.left.normal;
+    r.left_wall_shear = loads.left.shear;
+    r.right_wall_normal = loads.right.normal;
+    r.right_wall_shear = loads.right.shear;
     last_record_ = r;
     if (position_.tap >= total_taps()) {
         position_.done = true;

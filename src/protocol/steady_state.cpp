@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "arches/errors.h"
+
 namespace arches {
 
 namespace {
@@ -26,7 +28,14 @@ double autocorrelation_time(const std::vector<double>& x, double m, double var) 
 
 }  // namespace
 
-SteadyStateReport steady_state_report(const std::vector<double>& x, int blocks) {
+void validate(const ConvergenceDef& def) {
+    if (!(def.max_rhat > 1.0 && def.max_rhat <= 10.0))
+        throw InvalidParameter("convergence.max_rhat", format_value(def.max_rhat), "1 < max_rhat <= 10");
+    if (!(def.max_drift_sigma > 0.0 && std::isfinite(def.max_drift_sigma)))
+        throw InvalidParameter("convergence.max_drift_sigma", format_value(def.max_drift_sigma), "a finite number > 0");
+}
+
+SteadyStateReport steady_state_report(const std::vector<double>& x, int blocks, double max_sigma) {
     SteadyStateReport r;
     r.n = static_cast<int>(x.size());
     if (r.n == 0) return r;
@@ -70,7 +79,7 @@ SteadyStateReport steady_state_report(const std::vector<double>& x, int blocks) 
     // and hide itself.
     const double se = std::sqrt(2.0 * (2.0 * tau_resid * var / size));
     r.drift_sigma = se > 0.0 ? (r.block_means.back() - r.block_means.front()) / se : 0.0;
-    r.steady = blocks >= 2 && std::fabs(r.drift_sigma) < 3.0 && std::fabs(r.slope_sigma) < 3.0;
+    r.steady = blocks >= 2 && std::fabs(r.drift_sigma) < max_sigma && std::fabs(r.slope_sigma) < max_sigma;
     return r;
 }
 

@@ -1,0 +1,45 @@
+// An exclusive lock on a run directory, so that two processes never write the
+// same run: `arches run` (new or --resume), `arches merge` (on its inputs) and
+// `arches analyze` writing into a run all take it, and a second process gets a
+// one-line error naming the holder instead of interleaving its taps with the
+// first one's.
+//
+// The lock is flock(2) on DIR/.arches.lock, held while the RunDirectoryLock
+// lives; the kernel releases it when the process dies, so a killed run never
+// leaves a stale lock. The holder writes "PID command" into the file so that a
+// loser can name it; the file is emptied (not removed: removing a lock file
+// races with a process that has just opened it) when the lock is released, so
+// a finished run directory holds an empty .arches.lock.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace arches {
+
+/// Another process holds the directory.
+class RunLockError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class RunDirectoryLock {
+public:
+    static constexpr const char* kFileName = ".arches.lock";
+    enum class Mode { Exclusive, Shared };
+
+    /// Locks the existing directory `dir` for `command` (e.g. "arches run"); a
+    /// Shared lock (readers such as merge's inputs) excludes only exclusive
+    /// holders. Throws RunLockError naming the holder if it is taken, or
+    /// std::runtime_error if the lock file cannot be created.
+    RunDirectoryLock(const std::string& dir, const std::string& command, Mode mode = Mode::Exclusive);
+    ~RunDirectoryLock();
+    RunDirectoryLock(const RunDirectoryLock&) = delete;
+    RunDirectoryLock& operator=(const RunDirectoryLock&) = delete;
+
+private:
+    int fd_ = -1;
+    bool exclusive_ = true;
+};
+
+}  // namespace arches
