@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "arches/analysis_report.h"
+#include "arches/normal_distribution.h"
 #include "arches/rng.h"
 
 namespace arches {
@@ -36,12 +37,6 @@ bool fit_parabola(const std::vector<double>& u, const std::vector<double>& y, co
     }
     for (int r = 0; r < 3; ++r) coef[static_cast<size_t>(r)] = m[r][3] / m[r][r];
     return std::isfinite(coef[0]) && std::isfinite(coef[1]) && std::isfinite(coef[2]);
-}
-
-double standard_normal(Rng& rng) {
-    double u1 = rng.uniform();
-    while (u1 <= 0.0) u1 = rng.uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * rng.uniform());
 }
 
 }  // namespace
@@ -99,7 +94,7 @@ GammaMin locate_gamma_min(const std::vector<PointResult>& points, int32_t half_w
         std::vector<double> yr(y.size());
         std::array<double, 3> cr{};
         for (int32_t r = 0; r < replicates; ++r) {
-            for (size_t k = 0; k < y.size(); ++k) yr[k] = y[k] + sem[k] * standard_normal(rng);
+            for (size_t k = 0; k < y.size(); ++k) yr[k] = y[k] + sem[k] * standard_normal_deviate(rng);
             if (fit_parabola(u, yr, w, cr) && cr[2] > 0.0) values.push_back(std::exp(-cr[1] / (2.0 * cr[2])));
         }
         if (values.size() > 1) {
