@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "arches/point_analysis.h"
+#include "arches/tap_series.h"
 #include "nlohmann/json.hpp"
 
 namespace arches {
@@ -32,6 +33,53 @@ struct GammaMin {
 };
 GammaMin locate_gamma_min(const std::vector<PointResult>& points, int32_t half_window = 2,
                           int32_t replicates = 1000, uint64_t seed = 1);
+
+/// Position of the minimum of phi(Gamma) from M_k independent replicas (chains
+/// from independent depositions) at every Gamma point k (see
+/// arches/replica_statistics.h for why one chain is not enough).
+///
+/// phi_replicas[k] holds one SeriesSummary of phi per replica of the point at
+/// gamma[k] (any order of the points; replicas with no data are skipped, points
+/// with none are left out). Every point is reduced by summarize_replicas to the
+/// equal-weight mean of its replica means and its reported sem (max of the
+/// between- and within-replica sems for M_k >= 2: the floor keeps a point whose
+/// few replica means agree by chance from taking all the weight); the estimate
+/// is then locate_gamma_min's: the same 1/sem^2-weighted parabola in ln Gamma
+/// around the lowest mean, or "grid".
+///
+/// Uncertainty: a bootstrap of `replicates` replicates with a fixed seed. In each,
+/// a point with M_k >= 2 replicas gets the mean of M_k replica means drawn from
+/// its own with replacement (nonparametric: the spread of the levels between
+/// depositions, whatever its shape); a point with one replica gets
+/// N(mean, sem_within) (today's parametric bootstrap; with one replica at every
+/// point the value and uncertainty are exactly locate_gamma_min's); a point with
+/// one replica and no sem is held at its mean. The parabola is refitted on the
+/// same points with the same weights; uncertainty = half the central 68% range of
+/// the minima of the replicates whose parabola opens upwards, NaN if a fitted
+/// point has no spread or fewer than 2 replicates gave a minimum. Note that the
+/// bootstrap variance of a mean of M values is (M - 1) / M times the usual
+/// sem^2, so with M = 4 replicas the uncertainty is about 13% low.
+///
+/// interior_fraction: the fraction of the replicates in which the whole procedure
+/// finds an interior minimum, i.e. the replicate's own lowest point is neither
+/// end of the Gamma range and the parabola fitted around it opens upwards. It is
+/// computed also when the estimate itself is "grid": near 1, the data have a
+/// minimum inside the range; near 0, phi(Gamma) is monotonic over it as far as
+/// the replicas can tell. It is 0 with fewer than 3 points and NaN if no
+/// bootstrap was run (replicates < 2).
+struct GammaMinReplicas {
+    GammaMin estimate;               ///< value, uncertainty, method, nearest_point (index into gamma), points_used
+    double interior_fraction = 0.0;  ///< see above
+    int32_t replicates_used = 0;     ///< replicates whose refitted parabola gave a minimum
+    /// "replicas" (every point has M_k >= 2), "within_chain" (every point M_k = 1), "mixed", "none"
+    std::string bootstrap;
+};
+/// Throws InvalidParameter if the sizes of gamma and phi_replicas differ, a Gamma
+/// is not finite and > 0, or half_window < 1 or replicates < 0.
+GammaMinReplicas locate_gamma_min_from_replicas(const std::vector<double>& gamma,
+                                                const std::vector<std::vector<SeriesSummary>>& phi_replicas,
+                                                int32_t half_window = 2, int32_t replicates = 1000,
+                                                uint64_t seed = 1);
 
 /// The whole analysis.json document.
 nlohmann::json analysis_json(const std::vector<PointResult>& points);
