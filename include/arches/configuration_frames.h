@@ -25,4 +25,15 @@ struct ConfigurationFrame {
 /// was expected (bad magic, truncated frame, implausible counts).
 int64_t read_configuration_frames(const std::string& path, const std::function<void(const ConfigurationFrame&)>& frame);
 
+/// read_configuration_frame(path, kLastTap) returns the file's last frame.
+constexpr int32_t kLastTap = -1;
+
+/// The frame of tap number `tap` (ConfigurationFrame::tap), or the last frame for
+/// kLastTap, streaming the file with read_configuration_frames (the whole file is
+/// read, so damage anywhere in it is reported). Throws std::runtime_error naming
+/// the file: missing or truncated (the reader's messages), no frames, a tap that
+/// is not in the file (the message lists the taps it holds, as ranges, abbreviated
+/// beyond a dozen), a tap that appears twice, a tap below -1.
+ConfigurationFrame read_configuration_frame(const std::string& path, int32_t tap);
+
 }  // namespace arches

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "arches/pile.h"
 
@@ -37,6 +38,29 @@ struct TilingDef {
     double row_gap = 0.05;      ///< gap between a copy's top grain and the next row's bottom [d]
 };
 void deposit_tiled(Pile& pile, const Configuration& tile, const TilingDef& def);
+
+/// An external start (arches/start_configuration.h): puts `start`'s grains into
+/// the empty `pile` at their positions, velocities, angular velocities and
+/// angles, after validate_start_configuration(start, pile.def(), N, source). Grain
+/// i of `start` becomes grain i of the pile, with the floor of `start` (box_z) on
+/// the pile's floor (z - box_z; exact for box_z = 0, every static configuration).
+/// The pile then holds exactly the state that Pile::add_grain would build (forces
+/// = gravity, no contacts), except that grains pressed into a wall or the floor by
+/// up to max_overlap keep that overlap (add_grain refuses a centre closer than d/2
+/// to a wall, and every settled pile has such grains on its floor).
+///
+/// `start`'s contacts are not used: the contacts form afresh in the first step,
+/// with zero tangential springs (zeta = 0), from the overlaps, as in LAMMPS after
+/// read_data (shear history starts at zero). A data file cannot hold that
+/// history, and a frame's history (zeta, formation order) is deliberately not
+/// carried over either, so both starts are alike. Consequences: the chronology
+/// of the supports (arches/supports.h) starts at the first step, where every
+/// contact of the start is born at once, in the engine's pair order rather than
+/// in a physical order; supports taken from it are not the history of the start,
+/// until the taps have replaced those contacts. Also, the first half kick uses
+/// gravity alone (as after add_grain), where LAMMPS' setup computes the contact
+/// forces before its first step.
+void place_configuration(Pile& pile, const Configuration& start, const std::string& source);
 
 /// A basic "at rest" test used by the deposition and the tests; the protocol's
 /// full mechanical-equilibrium criterion lives in arches/equilibrium.h.

@@ -3,6 +3,7 @@
 #include "io/byte_codec.h"
 
 #include <cstring>
+#include <string>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
@@ -15,6 +16,26 @@ constexpr size_t kGrainBytes = 48;    // x, z, theta, vx, vz, omega
 constexpr size_t kContactBytes = 96;  // i, j, 8 doubles, formed_step, formed_order, sliding + 7 pad
 constexpr int32_t kMaxCount = 100000000;
 
+// "1-3, 5, 7-10": the taps as ranges of consecutive numbers, in file order; beyond
+// 12 ranges the first 8 and the last 3 with "..." between.
+std::string tap_ranges(const std::vector<int32_t>& taps) {
+    std::vector<std::string> ranges;
+    for (size_t a = 0; a < taps.size();) {
+        size_t b = a;
+        while (b + 1 < taps.size() && taps[b + 1] == taps[b] + 1) ++b;
+        ranges.push_back(b == a ? std::to_string(taps[a]) : std::to_string(taps[a]) + "-" + std::to_string(taps[b]));
+        a = b + 1;
+    }
+    std::string out;
+    for (size_t k = 0; k < ranges.size(); ++k) {
+        if (ranges.size() > 12 && k == 8) {
+            out += ", ...";
+            k = ranges.size() - 3;
+        }
+        out += (out.empty() ? "" : ", ") + ranges[k];
+    }
+    return out;
+}
 
 }  // namespace
 
@@ -89,6 +110,30 @@ int64_t read_configuration_frames(const std::string& path, const std::function<v
         ++frames;
     }
     return frames;
+}
+
+ConfigurationFrame read_configuration_frame(const std::string& path, int32_t tap) {
+    if (tap < kLastTap)
+        throw std::runtime_error(path + ": tap " + std::to_string(tap) + ": expected a tap number >= 0 or -1 (the last frame)");
+    ConfigurationFrame found;
+    int64_t found_at = -1;  // frame index of the match
+    std::vector<int32_t> taps;
+    read_configuration_frames(path, [&](const ConfigurationFrame& f) {
+        if (f.tap == tap && found_at >= 0)
+            throw std::runtime_error(path + ": tap " + std::to_string(tap) + " appears twice (frames " +
+                                     std::to_string(found_at) + " and " + std::to_string(taps.size()) +
+                                     "): expected one frame per tap");
+        if (tap == kLastTap || f.tap == tap) {
+            found = f;
+            found_at = static_cast<int64_t>(taps.size());
+        }
+        taps.push_back(f.tap);
+    });
+    if (taps.empty()) throw std::runtime_error(path + ": no frames (empty file): expected at least one configuration");
+    if (found_at < 0)
+        throw std::runtime_error(path + ": no frame of tap " + std::to_string(tap) + ": the file holds " +
+                                 std::to_string(taps.size()) + " frames, taps " + tap_ranges(taps));
+    return found;
 }
 
 }  // namespace arches

@@ -1,0 +1,47 @@
+// place_configuration(): an external start put into an empty pile.
+//
+// The grains go in through Pile::restore_state with the state add_grain builds
+// (positions, velocities, angles; forces = gravity; the broadphase anchor = the
+// tight box; no contacts, formation counters at 0), because add_grain refuses a
+// centre closer than d/2 to a wall: a settled grain on the floor sits inside it by
+// its contact's overlap (~1e-4 to 1e-3 d). tests/test_start_configuration.cpp
+// checks that, for grains inside the box, this is bit for bit the pile that
+// add_grain builds, also after steps.
+#include <string>
+
+#include "arches/errors.h"
+#include "arches/scene.h"
+#include "arches/start_configuration.h"
+#include "engine/broadphase.h"
+
+namespace arches {
+
+void place_configuration(Pile& pile, const Configuration& start, const std::string& source) {
+    if (pile.grain_count() != 0)
+        throw InvalidParameter("pile", std::to_string(pile.grain_count()) + " grains", "an empty pile to place " + source + " into");
+    const PileDef& def = pile.def();
+    validate_start_configuration(start, def, static_cast<int32_t>(start.grains.size()), source);
+    const size_t n = start.grains.size();
+    const double R = 0.5 * def.grain_diameter;
+    PileState st;  // step 0, no pulse, no contacts, formation counters at 0
+    for (auto* v : {&st.x, &st.z, &st.theta, &st.vx, &st.vz, &st.omega, &st.fx, &st.fz, &st.torque}) v->reserve(n);
+    st.anchors.reserve(n);
+    for (const GrainState& g : start.grains) {
+        const double z = g.z - start.box_z;  // onto the pile's floor, z = 0 at step 0
+        st.x.push_back(g.x);
+        st.z.push_back(z);
+        st.theta.push_back(g.theta);
+        st.vx.push_back(g.vx);
+        st.vz.push_back(g.vz);
+        st.omega.push_back(g.omega);
+        // As Pile::add_grain: the force of the first half kick is gravity alone.
+        st.fx.push_back(def.gravity_x * def.grain_mass);
+        st.fz.push_back(def.gravity_z * def.grain_mass);
+        st.torque.push_back(0.0);
+        const detail::FloatBox a = detail::tight_box(g.x, z, R);
+        st.anchors.push_back({a.lo_x, a.lo_z, a.hi_x, a.hi_z});
+    }
+    pile.restore_state(st);
+}
+
+}  // namespace arches
