@@ -37,7 +37,7 @@ TEST(LammpsDataCli, ExportWritesTheFrameAndRefusesToOverwrite) {
     const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[3.0]", 0, 2));
     const CliResult run = run_cli({"run", sc.string(), "--out", (dir / "run").string(), "--quiet"});
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    const std::string bin = (dir / "run" / "point_000" / "configurations.bin").string();
+    const std::string bin = (dir / "run" / "point_000" / "replica_000" / "configurations.bin").string();
     std::vector<ConfigurationFrame> frames;
     read_configuration_frames(bin, [&](const ConfigurationFrame& f) { frames.push_back(f); });
     ASSERT_EQ(frames.size(), 2u);

@@ -75,11 +75,14 @@ TEST(ReplicaStatistics, OneReplicaIsALowerBound) {
 }
 
 TEST(ReplicaStatistics, RejectsMalformedSummaries) {
+    // tau_int = 0 is the blocked estimate of a constant series: accepted, and its
+    // n_eff is capped at the taps (tau floored at 1/2).
+    EXPECT_DOUBLE_EQ(summarize_replicas({replica(0.8, 0.0, 0.0, 10)}).n_eff, 10.0);
     EXPECT_THROW(summarize_replicas({replica(INFINITY, 1e-3, 1.0, 10)}), InvalidParameter);
     EXPECT_THROW(summarize_replicas({replica(0.8, -1e-3, 1.0, 10)}), InvalidParameter);
     EXPECT_THROW(summarize_replicas({replica(0.8, 1e-3, 1.0, -1)}), InvalidParameter);
     try {
-        summarize_replicas({replica(0.8, 1e-3, 1.0, 10), replica(0.8, 1e-3, 0.0, 10)});
+        summarize_replicas({replica(0.8, 1e-3, 1.0, 10), replica(0.8, 1e-3, -1.0, 10)});
         FAIL() << "no exception";
     } catch (const InvalidParameter& e) {
         EXPECT_EQ(e.parameter(), "summarize_replicas replicas[1].tau_int");

@@ -82,11 +82,11 @@ TEST(ShardMerge, TwoShardsMergeToTheWholeRunByteForByte) {
     EXPECT_EQ(again.exit_code, 0) << again.err;
     EXPECT_EQ(tree(dir / "merged", kTimed), ref);
 
-    // A missing point: named, and OUT is not created.
+    // A missing chain: named, and OUT is not created (shard 0/2 lacks replica 1 of point 0 first).
     CliResult r = run_cli({"merge", "--out", (dir / "m1").string(), (dir / "shard0").string(), "--quiet"});
     EXPECT_NE(r.exit_code, 0);
     EXPECT_TRUE(one_line_error(r)) << r.err;
-    EXPECT_TRUE(has(r.err, "point 1 (Gamma = 5), replica 0")) << r.err;
+    EXPECT_TRUE(has(r.err, "point 0 (Gamma = 3), replica 1 is finished in none of the inputs")) << r.err;
     EXPECT_FALSE(fs::exists(dir / "m1"));
     // The same chain twice.
     r = run_cli({"merge", "--out", (dir / "m2").string(), (dir / "shard0").string(), (dir / "shard1").string(),

@@ -66,9 +66,9 @@ void add_run_command(CLI::App& app) {
         // is marked complete; a resumed run recomputes it from the saved frames,
         // which hold the taps recorded before the resume too.
         std::unique_ptr<RunAnalysis> analysis;
+        PointAnalysisDef def = a->analysis;
+        def.convergence = sc.convergence;
         if (!a->no_analysis) {
-            PointAnalysisDef def = a->analysis;
-            def.convergence = sc.convergence;
             validate(def);
             analysis = std::make_unique<RunAnalysis>(sc.gammas, sc.replicas, def);
             opt.observer_factory = [&analysis](const ChainId& c) { return analysis->chain_observer(c); };

@@ -18,7 +18,8 @@
 //                                                          mean if the replicas shared one level)
 //     sem         = max(sem_between, sem_within)          (M >= 2)
 //                 = sem_within, flagged as a lower bound  (M = 1)
-//     n_eff       = sum_r n_r / (2 tau_r)                 (effectively independent taps)
+//     n_eff       = sum_r n_r / (2 max(tau_r, 1/2))       (effectively independent taps,
+//                                                          never more than the taps)
 //     dof         = M - 1                                 (Student-t, for intervals mean +- t sem)
 // Equal weights, not 1/s_r^2: when the levels differ between replicas, a
 // replica whose chain happens to be quiet is not a better sample of the level.
@@ -61,7 +62,8 @@ struct ReplicaSummary {
 
 /// Between-replica summary of one SeriesSummary per replica. Throws
 /// InvalidParameter for an infinite mean, a negative sem, a negative taps or,
-/// for a replica with data, a tau_int that is not finite and > 0.
+/// for a replica with data, a tau_int that is not finite and >= 0 (a constant
+/// series has tau_int 0 in the blocked estimate).
 ReplicaSummary summarize_replicas(const std::vector<SeriesSummary>& replicas);
 
 /// The same from the raw per-tap series of every replica (series[r][t]), each
@@ -71,5 +73,11 @@ ReplicaSummary summarize_replica_series(const std::vector<std::vector<double>>& 
 /// {"mean", "sem", "sem_between", "sem_within", "sem_is_lower_bound", "replicas",
 ///  "empty_replicas", "dof", "n_eff", "taps"} (NaN written as null).
 nlohmann::json to_json(const ReplicaSummary& s);
+
+/// The replicas of a point pooled into one SeriesSummary (what analysis.json
+/// reports): mean and sem of summarize_replicas, std and tau_int the means of
+/// the replicas', taps their sum, and SeriesSummary::replicas filled in. One
+/// replica gives back its own summary exactly, flagged as a lower bound.
+SeriesSummary pool_summaries(const std::vector<SeriesSummary>& replicas);
 
 }  // namespace arches

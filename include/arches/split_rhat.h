@@ -47,6 +47,9 @@ struct RhatDiagnostic {
 /// Rank-normalised split-R-hat of `chains` (M >= 1 chains, the shortest with at
 /// least 4 draws, every draw finite). Throws InvalidParameter otherwise.
 RhatDiagnostic split_rhat(const std::vector<std::vector<double>>& chains);
+/// split_rhat(chains).rhat, or NaN where it is undefined (no chain, a chain
+/// shorter than 4 draws, a non-finite draw): what the reports print.
+double split_rhat_or_nan(const std::vector<std::vector<double>>& chains);
 
 /// Normal scores z_i = Phi^{-1}((r_i - 3/8) / (S + 1/4)) of the S `draws`, r_i the
 /// rank of draw i (1..S, the mean rank for tied draws); in the input order.

@@ -43,6 +43,7 @@ struct SeriesSummary {
         double sem_between = 0.0;          ///< sd of the replica means / sqrt(M); NaN for M = 1
         double sem_within = 0.0;           ///< sqrt(sum of the replicas' own sems^2) / M
         double n_eff = 0.0;                ///< sum over replicas of taps / (2 tau_int)
+        int32_t dof = 0;                   ///< Student-t degrees of freedom of sem, M - 1
         bool sem_is_lower_bound = false;   ///< M = 1: the within-chain sem misses the deposit-to-deposit spread
         std::vector<double> means;         ///< the replica means, in replica order
     } replicas;

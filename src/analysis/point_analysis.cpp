@@ -12,6 +12,7 @@
 #include "arches/fabric.h"
 #include "arches/pile_depth.h"
 #include "arches/replica_statistics.h"
+#include "arches/split_rhat.h"
 #include "arches/stress.h"
 
 namespace arches {
@@ -263,7 +264,7 @@ ConvergenceReport convergence_report(const std::map<std::string, std::vector<std
     };
     bool rhat_ok = true;
     for (const auto& [name, chains] : series) {
-        const double r = split_rhat(chains).rhat;
+        const double r = split_rhat_or_nan(chains);
         c.rhat[name] = r;
         if (!(r < def.max_rhat)) {
             rhat_ok = false;

@@ -19,8 +19,8 @@ void validate(const SeriesSummary& s, size_t r) {
         throw InvalidParameter(p + "mean", format_value(s.mean), "a finite number, or NaN for no data");
     if (s.sem < 0.0) throw InvalidParameter(p + "sem", format_value(s.sem), ">= 0, or NaN for fewer than 2 taps");
     if (s.taps < 0) throw InvalidParameter(p + "taps", std::to_string(s.taps), ">= 0");
-    if (!std::isnan(s.mean) && !(std::isfinite(s.tau_int) && s.tau_int > 0.0))
-        throw InvalidParameter(p + "tau_int", format_value(s.tau_int), "a finite number > 0 [taps]");
+    if (!std::isnan(s.mean) && !(std::isfinite(s.tau_int) && s.tau_int >= 0.0))
+        throw InvalidParameter(p + "tau_int", format_value(s.tau_int), "a finite number >= 0 [taps]");
 }
 
 }  // namespace
@@ -39,7 +39,9 @@ ReplicaSummary summarize_replicas(const std::vector<SeriesSummary>& replicas) {
         sum += s.mean;
         sum_sem2 += s.sem * s.sem;  // NaN propagates: sem_within unknown
         out.taps += s.taps;
-        out.n_eff += static_cast<double>(s.taps) / (2.0 * s.tau_int);
+        // tau below 1/2 (anticorrelated taps, or 0 for a constant series) would count
+        // more independent taps than there are: n_eff never exceeds the taps.
+        out.n_eff += static_cast<double>(s.taps) / (2.0 * std::max(s.tau_int, 0.5));
     }
     const int32_t m = out.replicas;
     out.dof = m > 0 ? m - 1 : 0;
@@ -84,6 +86,46 @@ nlohmann::json to_json(const ReplicaSummary& s) {
             {"dof", s.dof},
             {"n_eff", num(s.n_eff)},
             {"taps", s.taps}};
+}
+
+SeriesSummary pool_summaries(const std::vector<SeriesSummary>& replicas) {
+    const ReplicaSummary rs = summarize_replicas(replicas);
+    SeriesSummary out;
+    for (const SeriesSummary& r : replicas) out.replicas.means.push_back(r.mean);
+    out.replicas.count = rs.replicas;
+    out.replicas.sem_is_lower_bound = rs.sem_is_lower_bound;
+    out.replicas.sem_between = rs.sem_between;
+    out.replicas.sem_within = rs.sem_within;
+    out.replicas.n_eff = rs.n_eff;
+    out.replicas.dof = rs.dof;
+    if (rs.replicas == 0) {
+        out.mean = out.sem = out.std = std::numeric_limits<double>::quiet_NaN();
+        return out;
+    }
+    if (rs.replicas == 1) {  // the chain's own summary, bit for bit
+        for (const SeriesSummary& r : replicas)
+            if (std::isfinite(r.mean)) {
+                const SeriesSummary::Replicas keep = out.replicas;
+                out = r;
+                out.replicas = keep;
+            }
+        return out;
+    }
+    out.mean = rs.mean;
+    out.sem = rs.sem;
+    out.taps = rs.taps;
+    double std_sum = 0.0, tau_sum = 0.0;
+    int32_t window = 0;
+    for (const SeriesSummary& r : replicas)
+        if (std::isfinite(r.mean)) {
+            std_sum += r.std;
+            tau_sum += r.tau_int;
+            window = std::max(window, r.window);
+        }
+    out.std = std_sum / rs.replicas;
+    out.tau_int = tau_sum / rs.replicas;
+    out.window = window;
+    return out;
 }
 
 }  // namespace arches

@@ -108,4 +108,14 @@ RhatDiagnostic split_rhat(const std::vector<std::vector<double>>& chains) {
     return out;
 }
 
+double split_rhat_or_nan(const std::vector<std::vector<double>>& chains) {
+    if (chains.empty()) return std::numeric_limits<double>::quiet_NaN();
+    for (const auto& chain : chains) {
+        if (chain.size() < 4) return std::numeric_limits<double>::quiet_NaN();
+        for (double x : chain)
+            if (!std::isfinite(x)) return std::numeric_limits<double>::quiet_NaN();
+    }
+    return split_rhat(chains).rhat;
+}
+
 }  // namespace arches

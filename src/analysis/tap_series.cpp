@@ -108,6 +108,7 @@ nlohmann::json to_json(const SeriesSummary& s) {
         j["sem_between"] = num(s.replicas.sem_between);
         j["sem_within"] = num(s.replicas.sem_within);
         j["n_eff"] = num(s.replicas.n_eff);
+        j["dof"] = s.replicas.dof;
         j["sem_is_lower_bound"] = s.replicas.sem_is_lower_bound;
         j["replica_means"] = means;
     }

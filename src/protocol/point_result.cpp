@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "arches/replica_statistics.h"
+#include "arches/split_rhat.h"
 #include "arches/steady_state.h"
 #include "arches/tap_series.h"
 
@@ -94,7 +95,7 @@ json pooled_point_result(const Scenario& sc, size_t point, const std::vector<std
         std::vector<std::vector<double>> chains;
         for (const auto& chain : replicas) chains.push_back(recorded(chain, q.field));
         j[q.name] = to_json(summarize_replica_series(chains));
-        const double r = split_rhat(chains).rhat;
+        const double r = split_rhat_or_nan(chains);
         rhat[q.name] = num(r);
         if (q.field == &TapRecord::phi) phi_rhat = r;
     }

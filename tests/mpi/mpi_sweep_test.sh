@@ -21,13 +21,13 @@ if [ "$(id -u)" -eq 0 ]; then flags+=(--allow-run-as-root); fi
 mpi_run() { "$MPIEXEC" "${flags[@]}" -n 2 "$MPI_APP" run "$@"; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
 # diff -r also reports a file present on one side only.
-same_tree() { diff -r -x summary.json -x checkpoint.bin "$1" "$2" > /dev/null; }
-checksums() { (cd "$1" && find . -type f | sort | xargs md5sum); }
+same_tree() { diff -r -x summary.json -x checkpoint.bin -x .arches.lock "$1" "$2" > /dev/null; }
+checksums() { (cd "$1" && find . -type f ! -name .arches.lock | sort | xargs md5sum); }
 
-# The 3-point scenario of tests/test_shard_merge.cpp (40 grains, 2 recorded taps).
+# The 3-point, 2-replica scenario of tests/test_shard_merge.cpp (40 grains, 2 recorded taps).
 cat > tiny.json <<'JSON'
 {"name": "tiny", "system": {"grains": 40, "box_width": 5.0},
- "protocol": {"gamma": [3.0, 5.0, 8.0], "taps_discard": 0, "taps_record": 2},
+ "protocol": {"gamma": [3.0, 5.0, 8.0], "taps_discard": 0, "taps_record": 2, "replicas": 2},
  "output": {"dump": "lammps"}}
 JSON
 
@@ -36,36 +36,38 @@ mpi_run tiny.json --out merged --quiet || fail "arches_mpi run exited with $?"
 
 # 1. Byte for byte equal to the single-process run, and not vacuously: the 3
 # point directories with their taps, frames and dump, and the analysis.
-same_tree whole merged || { diff -rq -x summary.json -x checkpoint.bin whole merged >&2; fail "merged != whole"; }
-for f in analysis.json fig2_phi_arches.csv scenario.resolved.json point_000/taps.csv point_001/configurations.bin \
-         point_002/dump.lammpstrj point_002/point.json; do
+same_tree whole merged || { diff -rq -x summary.json -x checkpoint.bin -x .arches.lock whole merged >&2; fail "merged != whole"; }
+for f in analysis.json fig2_phi_arches.csv scenario.resolved.json point_000/replica_000/taps.csv \
+         point_001/replica_001/configurations.bin point_002/replica_000/dump.lammpstrj point_002/point.json \
+         point_002/replica_001/chain.json; do
   [ -s "merged/$f" ] || fail "merged/$f missing or empty"
 done
-n_files=$(find whole -type f ! -name summary.json ! -name checkpoint.bin | wc -l)
-[ "$n_files" -ge 20 ] || fail "only $n_files files compared"
+n_files=$(find whole -type f ! -name summary.json ! -name checkpoint.bin ! -name .arches.lock | wc -l)
+[ "$n_files" -ge 35 ] || fail "only $n_files files compared"
 
-# 2. Point counts: 3 points done in the merged summary with the whole run's
-# results; each point done in exactly one rank directory.
+# 2. Chain counts: 3 points done in the merged summary with the whole run's
+# results; each chain (point, replica) done in exactly one rank directory.
 python3 - <<'PY' || fail "point counts"
 import json
 m = json.load(open("merged/summary.json")); w = json.load(open("whole/summary.json"))
 assert m["status"] == "complete" and m["shard"] == "0/1", (m["status"], m["shard"])
 assert len(m["points"]) == 3 and all(p["status"] == "done" for p in m["points"])
 assert [p["result"] for p in m["points"]] == [p["result"] for p in w["points"]]
-owners = {k: [] for k in range(3)}
+owners = {(k, c): [] for k in range(3) for c in range(2)}
 for r in range(2):
     s = json.load(open(f"merged.ranks/rank_{r}/summary.json"))
     assert s["shard"] == f"mpi rank {r} of 2" and s["status"] == "complete", (s["shard"], s["status"])
     for p in s["points"]:
-        assert p["status"] in ("done", "other shard"), p["status"]
-        if p["status"] == "done": owners[p["index"]].append(r)
+        for c in p["replicas"]:
+            assert c["status"] in ("done", "other shard"), c["status"]
+            if c["status"] == "done": owners[(p["index"], c["replica"])].append(r)
 assert all(len(v) == 1 for v in owners.values()), owners
-print("points per rank:", {r: [k for k, v in owners.items() if v == [r]] for r in range(2)})
+print("chains per rank:", {r: [k for k, v in owners.items() if v == [r]] for r in range(2)})
 PY
 
 # 3. The comparison can fail: one changed byte, or one missing file.
 cp -r merged tampered
-printf 'x' >> tampered/point_001/taps.csv
+printf 'x' >> tampered/point_001/replica_000/taps.csv
 if same_tree whole tampered; then fail "a changed taps.csv was not detected"; fi
 rm -rf tampered && cp -r merged tampered && rm tampered/point_002/point.json
 if same_tree whole tampered; then fail "a missing point.json was not detected"; fi
@@ -106,7 +108,8 @@ grep -q '/protocol/start is "previous"' <<<"$out" || fail "no /protocol/start in
 if out=$(mpi_run tiny.json --out soft --set contact_law.normal_stiffness=50 --set system.max_overlap=0.05 2>&1); then
   fail "a failing point gave exit 0"
 fi
-grep -q "arches_mpi: error: rank [01]: point [012] (Gamma = [358]): .*tap 0, step" <<<"$out" || fail "no point error: $out"
+grep -q "arches_mpi: error: rank [01]: point [012] (Gamma = [358]), replica [01]: .*tap 0, step" <<<"$out" ||
+  fail "no chain error: $out"
 grep -q "the sweep failed on [12] of 2 ranks" <<<"$out" || fail "no summary of the failure: $out"
 [ ! -e soft ] || fail "soft/ merged although points failed"
 
@@ -120,14 +123,14 @@ longer=(--set protocol.taps_record=20 --set output.checkpoint_interval=0.1)
 "$MPIEXEC" "${flags[@]}" -n 2 "$MPI_APP" run tiny.json --out cut --quiet "${longer[@]}" &
 mpirun_pid=$!
 for _ in $(seq 400); do
-  compgen -G "cut.ranks/rank_*/point_*/checkpoint.bin" > /dev/null && break
+  compgen -G "cut.ranks/rank_*/point_*/replica_*/checkpoint.bin" > /dev/null && break
   sleep 0.025
 done
 kill -INT "$mpirun_pid"
 wait "$mpirun_pid" && fail "the interrupted run exited 0"
 [ ! -e cut ] || fail "the run finished before it was interrupted; the resume check would be vacuous"
 mpi_run tiny.json --out cut --resume --quiet "${longer[@]}" || fail "--resume after the interruption exited with $?"
-same_tree whole4 cut || { diff -rq -x summary.json -x checkpoint.bin whole4 cut >&2; fail "resumed != whole"; }
+same_tree whole4 cut || { diff -rq -x summary.json -x checkpoint.bin -x .arches.lock whole4 cut >&2; fail "resumed != whole"; }
 
 cd / && rm -rf "$WORK"
 echo "mpi_sweep_test: all checks passed"
