@@ -81,13 +81,20 @@ GammaMinReplicas locate_gamma_min_from_replicas(const std::vector<double>& gamma
                                                 int32_t half_window = 2, int32_t replicates = 1000,
                                                 uint64_t seed = 1);
 
+/// Gamma_min from the points' replica means of phi (locate_gamma_min_from_replicas).
+GammaMinReplicas locate_gamma_min_of(const std::vector<PointResult>& points);
+
+/// The analysis parameters the figures and claims depend on (analysis.json "parameters").
+nlohmann::json to_json(const PointAnalysisDef& def);
+
 /// The whole analysis.json document.
 nlohmann::json analysis_json(const std::vector<PointResult>& points);
 
 /// Writes fig1_snapshot_grains.csv, fig1_snapshot_arches.csv, fig2_phi_arches.csv,
 /// fig2c_arch_sizes.csv, fig3a_fn_vs_depth.csv, fig3b_fn_pdf.csv, fig4_msc_forces.csv,
-/// fig5_force_pdfs.csv, fig6_stress_means.csv, fig7_stress_pdfs.csv and tail_fits.csv
-/// into `dir` (created if missing). Throws std::runtime_error naming a file it cannot write.
+/// fig5_force_pdfs.csv, fig6_stress_means.csv, fig7_stress_pdfs.csv, tail_fits.csv,
+/// wall_loads.csv, bounds.csv (fabric and shear per packing) and tap_series.csv
+/// (every replica's per-tap series) into `dir` (created if missing). Throws std::runtime_error naming a file it cannot write.
 void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& points);
 
 /// analysis.json + write_figure_csvs.

@@ -25,6 +25,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "arches/tap_series.h"
@@ -57,6 +58,7 @@ private:
     int64_t taps_ = 0, entry_taps_ = 1, last_fill_ = 0;
     double sum_ = 0.0;
     double shift_ = 0.0, shifted_sum_ = 0.0, shifted_squares_ = 0.0;  // moments about the first value
+    double min_ = std::numeric_limits<double>::quiet_NaN(), max_ = min_;  // exact per-tap extremes
     std::vector<double> entries_;
 };
 
@@ -79,6 +81,7 @@ private:
     int32_t capacity_;
     int64_t taps_ = 0, entry_taps_ = 1, last_fill_ = 0;
     bool open_ = false;
+    double min_ = std::numeric_limits<double>::quiet_NaN(), max_ = min_;  // exact per-tap ratio extremes
     double open_num_ = 0.0, open_den_ = 0.0;
     double num_sum_ = 0.0, den_sum_ = 0.0;
     // Moments about the first tap (a0, b0) of a = num - a0, b = den - b0.

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "arches/binned_samples.h"
+#include "arches/bond_order.h"
 #include "arches/bounded_series.h"
 #include "arches/configuration.h"
 #include "arches/force_statistics.h"
@@ -64,7 +65,13 @@ struct PointAnalysisDef {
     /// Entries kept per tap series (even >= 2): up to this many taps every series is kept per tap.
     int32_t series_capacity = kDefaultSeriesCapacity;
     PackingFractionDef packing;
-    SupportDef supports;
+    SupportDef supports;   ///< its margin is set per configuration from support_margin_overlaps
+    /// Near-tie margin of the supports in units of the configuration's mean
+    /// grain-grain overlap (SupportDef::margin): epsilon = this x <xi>. 0 is the
+    /// literal rule; the in-arch fraction without the margin is reported beside
+    /// the one with it, and so is the fraction of grains whose supports differ [-].
+    double support_margin_overlaps = 1.0;
+    BondOrderDef bond_order;  ///< psi6 of the grains in the phi slab
     TailFitDef tail;
     /// When a pooled point counts as steady (R-hat and drift bounds; `arches run`
     /// and `arches analyze` take it from the scenario's /convergence).
@@ -76,7 +83,7 @@ void validate(const PointAnalysisDef& def);
 /// The Fig. 1 picture of one tap.
 struct Snapshot {
     int64_t tap = -1;
-    struct Grain { double x, z, trace; int32_t arch; };  ///< [d], [d], [mg/d], arch id or -1
+    struct Grain { double x, z, trace; int32_t arch; double psi6; };  ///< [d], [d], [mg/d], arch id or -1, |psi6|
     struct Segment { int32_t arch, i, j; double xi, zi, xj, zj; };  ///< one MSC [d]
     std::vector<Grain> grains;
     std::vector<Segment> segments;
@@ -105,11 +112,16 @@ struct PointResult {
     int64_t taps = 0;          ///< recorded taps analysed, summed over replicas
     int32_t grains = 0;
     int32_t replicas = 1;      ///< M replicas pooled
+    PointAnalysisDef def;      ///< the analysis parameters (analysis.json "parameters")
     ConvergenceReport convergence;
     struct Replica {
         int32_t index = 0;     ///< replica number r
         int64_t taps = 0;
-        std::map<std::string, SeriesSummary> scalars;  ///< keyed as point_scalar_fields()
+        int64_t first_tap = 0; ///< tap number of the first recorded tap analysed
+        std::map<std::string, SeriesSummary> scalars;  ///< point_scalar_fields() and the measures
+        /// The per-tap series as kept (BoundedSeries::entry_means), of the tap-series table.
+        int64_t taps_per_entry = 1;
+        std::map<std::string, std::vector<double>> series;
     };
     std::vector<Replica> per_replica;
     SeriesSummary phi, in_arch_fraction, in_arch_fraction_history_free, rattler_fraction, history_free_difference_fraction,
@@ -129,6 +141,11 @@ struct PointResult {
     SeriesSummary sxz_over_trace;                     ///< sum sigma_xz / sum Tr over slab grains [-]
     SeriesSummary fabric_deviator_fraction;           ///< arches/fabric.h, all grain-grain contacts [-]
     SeriesSummary fabric_vertical_excess;             ///< (F_zz - F_xx) / Tr F, same contacts [-]
+    /// Further per-tap quantities by name (docs/outputs.md): psi6, crystalline_fraction,
+    /// fabric_{deviator_fraction,vertical_excess}_walls, fabric_noise_floor(_walls),
+    /// sxz_over_trace_pile, the wall loads, in_arch_fraction_no_margin,
+    /// near_tied_fraction, support_margin.
+    std::map<std::string, SeriesSummary> measures;
     /// PDFs on normalised axes (value / population mean), keyed by population name.
     std::map<std::string, Pdf> force_pdfs, stress_pdfs;
     std::map<std::string, double> pdf_units;          ///< the mean each PDF axis is normalised by
@@ -177,6 +194,10 @@ private:
     // Ratio series: numerator and denominator per tap.
     BoundedRatioSeries all_fn_, msc_fn_, non_msc_fn_, msc_ft_, non_msc_ft_;
     BoundedRatioSeries in_trace_, out_trace_, in_dev_, out_dev_, all_trace_, sxz_over_trace_;
+    /// The per-tap quantities without a member of their own (PointResult::measures).
+    std::map<std::string, BoundedSeries> measures_;
+    void measure(const char* name, double value);
+    int64_t first_tap_ = -1;
     std::map<int32_t, int64_t> units_by_size_;
     std::map<int32_t, double> span_sum_by_size_;
     DepthProfile fn_depth_;

@@ -50,6 +50,16 @@ struct SupportDef {
     /// Heights within this of the centre count as level (below), and points within
     /// this horizontally as directly below [d].
     double tolerance = 1.0e-9;
+    /// Near-tie margin epsilon [d]: a pair counts as stable only if it stays stable
+    /// when its contact points move by up to epsilon: the centre lies at least
+    /// epsilon inside the pair's horizontal extent and at least epsilon above the
+    /// segment (a single support directly below is not affected; its partner in a
+    /// pair must lie epsilon below the centre). The contact points of a settled
+    /// pile sit in overlaps of ~1e-4 d, so a pair stable by less than that is
+    /// decided by the elasticity of the contacts, not by the packing's geometry;
+    /// the analysis sets epsilon from the configuration's mean overlap
+    /// (PointAnalysisDef::support_margin_overlaps). 0 is the literal geometric rule.
+    double margin = 0.0;
 };
 
 struct GrainSupport {
@@ -78,7 +88,7 @@ struct Supports {
 
 /// The stability test above for a grain centred at (x, z) and contact points a, b.
 bool is_stable_pair(double x, double z, double ax, double az, double bx, double bz,
-                    double tolerance = SupportDef{}.tolerance);
+                    double tolerance = SupportDef{}.tolerance, double margin = 0.0);
 /// A contact point directly below the centre (within tolerance).
 bool is_directly_below(double x, double z, double cx, double cz, double tolerance = SupportDef{}.tolerance);
 

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "nlohmann/json.hpp"
@@ -36,6 +37,10 @@ struct SeriesSummary {
     double tau_int = 0.5;  ///< integrated autocorrelation time [taps]
     int32_t window = 0;    ///< Sokal window W [taps]
     int64_t taps = 0;      ///< number of taps that contributed
+    /// Extremes of the per-tap values (for a ratio, of num_t / den_t over taps with
+    /// den_t != 0): what "in all packings" is judged on. NaN if there are no data.
+    double min = std::numeric_limits<double>::quiet_NaN();
+    double max = std::numeric_limits<double>::quiet_NaN();
     /// Set when the summary pools the replicas of a point (arches/replica_statistics.h):
     /// replicas > 0, mean = the mean of the replica means, sem from their spread.
     struct Replicas {
@@ -60,7 +65,7 @@ SeriesSummary summarize_series(const std::vector<double>& values);
 /// still count (they carry information on the denominator).
 SeriesSummary summarize_ratio(const std::vector<double>& numerators, const std::vector<double>& denominators);
 
-/// {"mean", "sem", "tau_int", "taps"} (NaN written as null), and for a pooled
+/// {"mean", "sem", "tau_int", "taps", "min", "max"} (NaN written as null), and for a pooled
 /// summary "replicas", "sem_between", "sem_within", "n_eff", "sem_is_lower_bound",
 /// "replica_means".
 nlohmann::json to_json(const SeriesSummary& s);

@@ -101,25 +101,106 @@ nlohmann::json to_json(const PointResult& r) {
     for (const auto& [name, u] : r.pdf_units) units[name] = num(u);
     j["pdf_units"] = units;
     j["snapshot_tap"] = r.snapshot.tap;
+    for (const auto& [name, m] : r.measures) j[name] = to_json(m);
+    j["replicas"] = r.replicas;
+    nlohmann::json rhat = nlohmann::json::object();
+    for (const auto& [name, v] : r.convergence.rhat) rhat[name] = num(v);
+    const SteadyStateReport& d = r.convergence.drift;
+    j["convergence"] = {{"rhat", rhat},
+                        {"max_rhat", r.def.convergence.max_rhat},
+                        {"max_drift_sigma", r.def.convergence.max_drift_sigma},
+                        {"replica_averaged_phi",
+                         {{"block_means", d.block_means}, {"drift_sigma", num(d.drift_sigma)},
+                          {"slope_per_tap", num(d.slope)}, {"slope_sigma", num(d.slope_sigma)}, {"steady", d.steady}}},
+                        {"steady", r.convergence.steady},
+                        {"reason", r.convergence.reason}};
+    nlohmann::json reps = nlohmann::json::array();
+    for (const PointResult::Replica& rep : r.per_replica) {
+        nlohmann::json q = {{"replica", rep.index}, {"taps", rep.taps}, {"first_tap", rep.first_tap}};
+        for (const auto& [name, m] : rep.scalars)
+            q[name] = {{"mean", num(m.mean)}, {"sem", num(m.sem)}, {"tau_int", num(m.tau_int)}};
+        reps.push_back(q);
+    }
+    j["per_replica"] = reps;
     return j;
+}
+
+nlohmann::json to_json(const PointAnalysisDef& d) {
+    return {{"slab_depth", d.slab_depth},
+            {"slab_width", d.slab_width},
+            {"depth_bin", d.depth_bin},
+            {"surface_column_width", d.surface_column_width},
+            {"force_pdf_bin", d.force_pdf_bin},
+            {"force_pdf_max", d.force_pdf_max},
+            {"stress_pdf_bin", d.stress_pdf_bin},
+            {"trace_pdf_max", d.trace_pdf_max},
+            {"deviator_pdf_min", d.deviator_pdf_min},
+            {"deviator_pdf_max", d.deviator_pdf_max},
+            {"phi_slab_fraction", d.packing.slab_fraction},
+            {"support_tolerance", d.supports.tolerance},
+            {"support_margin_overlaps", d.support_margin_overlaps},
+            {"bond_order", {{"neighbour_cutoff", d.bond_order.neighbour_cutoff},
+                            {"crystalline_threshold", d.bond_order.crystalline_threshold}}},
+            {"tail", {{"threshold", d.tail.threshold}, {"min_tail_samples", d.tail.min_tail_samples},
+                      {"bootstrap_replicates", d.tail.bootstrap_replicates}, {"block_length", d.tail.block_length},
+                      {"confidence", d.tail.confidence}}},
+            {"convergence", {{"max_rhat", d.convergence.max_rhat}, {"max_drift_sigma", d.convergence.max_drift_sigma}}},
+            {"sample_bin_width", d.sample_bin_width},
+            {"sample_blocks", d.sample_blocks},
+            {"series_capacity", d.series_capacity}};
+}
+
+GammaMinReplicas locate_gamma_min_of(const std::vector<PointResult>& points) {
+    std::vector<double> gammas;
+    std::vector<std::vector<SeriesSummary>> phi;
+    for (const PointResult& p : points) {
+        gammas.push_back(p.gamma);
+        std::vector<SeriesSummary> reps;
+        for (const PointResult::Replica& r : p.per_replica) reps.push_back(r.scalars.at("phi"));
+        phi.push_back(reps);
+    }
+    return locate_gamma_min_from_replicas(gammas, phi);
 }
 
 nlohmann::json analysis_json(const std::vector<PointResult>& points) {
     nlohmann::json j;
     j["format"] = "arches-analysis";
-    j["version"] = 1;
+    j["version"] = 2;  // 2: replicas pooled, convergence, measures, parameters
     j["units"] = {{"length", "d"}, {"force", "mg"}, {"stress", "mg/d"}, {"gamma", "g"}};
-    const GammaMin gm = locate_gamma_min(points);
+    const GammaMinReplicas g = locate_gamma_min_of(points);
+    const GammaMin& gm = g.estimate;
     j["gamma_min"] = {{"value", num(gm.value)},
                       {"uncertainty", num(gm.uncertainty)},
                       {"method", gm.method},
                       {"nearest_point", gm.nearest_point},
-                      {"points_used", gm.points_used}};
+                      {"points_used", gm.points_used},
+                      {"interior_fraction", num(g.interior_fraction)},
+                      {"replicates_used", g.replicates_used},
+                      {"bootstrap", g.bootstrap}};
+    if (!points.empty()) j["parameters"] = to_json(points.front().def);
     nlohmann::json list = nlohmann::json::array();
     for (const PointResult& p : points) list.push_back(to_json(p));
     j["points"] = list;
     return j;
 }
+
+namespace {
+
+// A named measure of a point, or an empty summary (NaN) if the point has none.
+SeriesSummary measure_of(const PointResult& p, const std::string& name) {
+    const auto it = p.measures.find(name);
+    if (it != p.measures.end()) return it->second;
+    SeriesSummary none;
+    none.mean = none.sem = none.std = std::nan("");
+    return none;
+}
+
+double rhat_of(const PointResult& p, const std::string& name) {
+    const auto it = p.convergence.rhat.find(name);
+    return it != p.convergence.rhat.end() ? it->second : std::nan("");
+}
+
+}  // namespace
 
 void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& points) {
     namespace fs = std::filesystem;
@@ -132,11 +213,17 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
               "history_free_difference_fraction,history_free_difference_fraction_sem,msc_fraction,msc_fraction_sem,"
               "coordination,coordination_sem,arches_per_tap,arches_per_tap_sem,largest_arch,"
               "fabric_deviator_fraction,fabric_deviator_fraction_sem,column_height,column_height_sem,"
-              "fabric_vertical_excess,fabric_vertical_excess_sem");
+              "fabric_vertical_excess,fabric_vertical_excess_sem,replicas,psi6,psi6_sem,crystalline_fraction,"
+              "crystalline_fraction_sem,in_arch_fraction_no_margin,in_arch_fraction_no_margin_sem,near_tied_fraction,"
+              "near_tied_fraction_sem,rhat_phi,rhat_coordination,rhat_psi6,rhat_in_arch_fraction,steady");
         for (const PointResult& p : points) {
             c << p.gamma << p.taps << p.phi << p.in_arch_fraction << p.in_arch_fraction_history_free << p.rattler_fraction
               << p.history_free_difference_fraction << p.msc_fraction << p.coordination << p.arches_per_tap
-              << p.largest_arch << p.fabric_deviator_fraction << p.column_height << p.fabric_vertical_excess;
+              << p.largest_arch << p.fabric_deviator_fraction << p.column_height << p.fabric_vertical_excess
+              << p.replicas << measure_of(p, "psi6") << measure_of(p, "crystalline_fraction")
+              << measure_of(p, "in_arch_fraction_no_margin") << measure_of(p, "near_tied_fraction")
+              << rhat_of(p, "phi") << rhat_of(p, "coordination") << rhat_of(p, "psi6")
+              << rhat_of(p, "in_arch_fraction") << static_cast<int32_t>(p.convergence.steady);
             c.end();
         }
     }
@@ -203,12 +290,12 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
                 pdf_rows(c, p, name, p.stress_pdfs.at(name), true);
     }
     {
-        Csv c(d / "fig1_snapshot_grains.csv", "gamma,tap,grain,x,z,trace,in_arch,arch");
+        Csv c(d / "fig1_snapshot_grains.csv", "gamma,tap,grain,x,z,trace,in_arch,arch,psi6");
         for (const PointResult& p : points)
             for (size_t g = 0; g < p.snapshot.grains.size(); ++g) {
                 const auto& s = p.snapshot.grains[g];
                 c << p.gamma << p.snapshot.tap << static_cast<int64_t>(g) << s.x << s.z << s.trace
-                  << static_cast<int32_t>(s.arch >= 0) << s.arch;
+                  << static_cast<int32_t>(s.arch >= 0) << s.arch << s.psi6;
                 c.end();
             }
     }
@@ -218,6 +305,68 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
             for (const auto& s : p.snapshot.segments) {
                 c << p.gamma << p.snapshot.tap << s.arch << s.i << s.j << s.xi << s.zi << s.xj << s.zj;
                 c.end();
+            }
+    }
+    {
+        const char* loads[] = {"floor_normal", "floor_shear", "left_wall_normal", "left_wall_shear",
+                               "right_wall_normal", "right_wall_shear"};
+        std::string header = "gamma,grains";
+        for (const char* l : loads) header += std::string(",") + l + "," + l + "_sem," + l + "_min," + l + "_max";
+        Csv c(d / "wall_loads.csv", header);
+        for (const PointResult& p : points) {
+            c << p.gamma << p.grains;
+            for (const char* l : loads) {
+                const SeriesSummary m = measure_of(p, l);
+                c << m << m.min << m.max;
+            }
+            c.end();
+        }
+    }
+    {
+        // "In all packings" bounds: per-packing extremes beside the means.
+        const char* bounded[] = {"fabric_deviator_fraction", "fabric_vertical_excess",
+                                 "fabric_deviator_fraction_walls", "fabric_vertical_excess_walls",
+                                 "sxz_over_trace", "sxz_over_trace_pile"};
+        std::string header = "gamma";
+        for (const char* b : bounded) header += std::string(",") + b + "," + b + "_sem," + b + "_min," + b + "_max";
+        header += ",fabric_noise_floor,fabric_noise_floor_walls";
+        Csv c(d / "bounds.csv", header);
+        for (const PointResult& p : points) {
+            c << p.gamma;
+            for (const char* b : bounded) {
+                const std::string name(b);
+                const SeriesSummary m = name == "fabric_deviator_fraction"   ? p.fabric_deviator_fraction
+                                        : name == "fabric_vertical_excess" ? p.fabric_vertical_excess
+                                        : name == "sxz_over_trace"         ? p.sxz_over_trace
+                                                                           : measure_of(p, name);
+                c << m << m.min << m.max;
+            }
+            c << measure_of(p, "fabric_noise_floor").mean << measure_of(p, "fabric_noise_floor_walls").mean;
+            c.end();
+        }
+    }
+    {
+        // Every replica's per-tap series as the analysis keeps them: one row per
+        // entry (a tap, or a block of taps_per_entry taps beyond series_capacity).
+        const char* cols[] = {"phi", "psi6", "crystalline_fraction", "coordination", "in_arch_fraction",
+                              "floor_normal", "left_wall_normal", "right_wall_normal", "left_wall_shear",
+                              "right_wall_shear"};
+        std::string header = "gamma,replica,entry,first_tap,taps_per_entry";
+        for (const char* col : cols) header += std::string(",") + col;
+        Csv c(d / "tap_series.csv", header);
+        for (const PointResult& p : points)
+            for (const PointResult::Replica& rep : p.per_replica) {
+                const auto phi = rep.series.find("phi");
+                const size_t entries = phi == rep.series.end() ? 0 : phi->second.size();
+                for (size_t e = 0; e < entries; ++e) {
+                    c << p.gamma << rep.index << static_cast<int64_t>(e)
+                      << rep.first_tap + static_cast<int64_t>(e) * rep.taps_per_entry << rep.taps_per_entry;
+                    for (const char* col : cols) {
+                        const auto it = rep.series.find(col);
+                        c << (it != rep.series.end() && e < it->second.size() ? it->second[e] : std::nan(""));
+                    }
+                    c.end();
+                }
             }
     }
     {

@@ -58,6 +58,8 @@ BoundedSeries::BoundedSeries(int32_t capacity) : capacity_(checked_capacity(capa
 
 void BoundedSeries::push(double value) {
     if (taps_ == 0) shift_ = value;
+    if (!(value >= min_)) min_ = value;  // also replaces the initial NaN
+    if (!(value <= max_)) max_ = value;
     ++taps_;
     sum_ += value;
     const double a = value - shift_;
@@ -84,6 +86,8 @@ SeriesSummary BoundedSeries::summary() const {
     for (size_t k = 0; k < means.size(); ++k) means[k] = entries_[k] / static_cast<double>(entry_taps_);
     SeriesSummary s = from_blocks(means, entry_taps_, taps_, var);
     s.mean = sum_ / n;
+    s.min = min_;
+    s.max = max_;
     return s;
 }
 
@@ -116,6 +120,11 @@ void BoundedRatioSeries::add(double numerator, double denominator) {
 }
 
 void BoundedRatioSeries::commit(double num, double den) {
+    if (den != 0.0) {
+        const double r = num / den;
+        if (!(r >= min_)) min_ = r;
+        if (!(r <= max_)) max_ = r;
+    }
     if (taps_ == 0) {
         shift_num_ = num;
         shift_den_ = den;
@@ -170,6 +179,8 @@ SeriesSummary BoundedRatioSeries::summary() const {
         means[k] = (num_[k] - ratio * den_[k]) / static_cast<double>(entry_taps_);
     s = from_blocks(means, entry_taps_, taps_, var_y);
     const double mean_den = den_sum_ / n;
+    s.min = min_;
+    s.max = max_;
     s.mean = ratio;
     s.sem /= mean_den;
     s.std /= mean_den;

@@ -11,6 +11,7 @@
 #include "arches/errors.h"
 #include "arches/fabric.h"
 #include "arches/pile_depth.h"
+#include "arches/wall_loads.h"
 #include "arches/replica_statistics.h"
 #include "arches/split_rhat.h"
 #include "arches/stress.h"
@@ -58,6 +59,11 @@ void validate(const PointAnalysisDef& def) {
                                "> deviator_pdf_min = " + format_value(def.deviator_pdf_min));
     validate(force_samples(def));
     validate_series_capacity(def.series_capacity);
+    if (!(def.support_margin_overlaps >= 0.0 && std::isfinite(def.support_margin_overlaps)))
+        throw InvalidParameter("analysis.support_margin_overlaps", format_value(def.support_margin_overlaps),
+                               "a finite number >= 0 (the near-tie margin in mean overlaps)");
+    validate(def.bond_order);
+    validate(def.convergence);
 }
 
 PointAnalysis::PointAnalysis(double gamma, const PointAnalysisDef& def)
@@ -86,17 +92,39 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     grains_ = n;
     const double inv_n = n > 0 ? 1.0 / n : kNaN;
 
-    // Structure.
-    const Supports supports = find_supports(config, def_.supports);
+    if (first_tap_ < 0) first_tap_ = tap_index;
+
+    // Structure. The supports with the near-tie margin (a multiple of the mean
+    // grain-grain overlap) and without it, the literal rule, for comparison.
+    double overlap_sum = 0.0;
+    int32_t grain_contacts = 0;
+    for (const ContactState& c : config.contacts)
+        if (!is_wall(c.j)) {
+            overlap_sum += c.overlap;
+            ++grain_contacts;
+        }
+    SupportDef literal = def_.supports, with_margin = def_.supports;
+    literal.margin = 0.0;
+    with_margin.margin = grain_contacts > 0 ? def_.support_margin_overlaps * overlap_sum / grain_contacts : 0.0;
+    const Supports supports_literal = find_supports(config, literal);
+    const Supports supports = with_margin.margin > 0.0 ? find_supports(config, with_margin) : supports_literal;
     const ArchStructure arches = find_arches(config, supports);
+    int32_t near_tied = 0;
+    for (size_t g = 0; g < supports.grains.size(); ++g) {
+        const GrainSupport &a = supports.grains[g], &b = supports_literal.grains[g];
+        near_tied += a.stable != b.stable || a.contact[0] != b.contact[0] || a.contact[1] != b.contact[1];
+    }
+    measure("support_margin", with_margin.margin);
+    measure("near_tied_fraction", near_tied * inv_n);
+    measure("in_arch_fraction_no_margin",
+            with_margin.margin > 0.0 ? find_arches(config, supports_literal).grains_in_arches * inv_n
+                                     : arches.grains_in_arches * inv_n);
     in_arch_.push(arches.grains_in_arches * inv_n);
     in_arch_free_.push(find_arches(config, supports, SupportRule::HistoryFree).grains_in_arches * inv_n);
     rattlers_.push(supports.rattlers * inv_n);
     const int32_t stable = n - supports.rattlers;
     history_free_.push(stable > 0 ? static_cast<double>(supports.differs_from_history_free) / stable : 0.0);
     ambiguous_.push(stable > 0 ? static_cast<double>(supports.ambiguous) / stable : 0.0);
-    int32_t grain_contacts = 0;
-    for (const ContactState& c : config.contacts) grain_contacts += !is_wall(c.j);
     msc_fraction_.push(grain_contacts > 0 ? static_cast<double>(arches.msc_count) / grain_contacts : 0.0);
     coordination_.push(2.0 * grain_contacts * inv_n);
     arch_count_.push(static_cast<double>(arches.arches.size()));
@@ -106,8 +134,18 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
         span_sum_by_size_[a.size()] += a.span;
     }
 
-    // Geometry: packing fraction, surface and depth.
-    phi_.push(measure_packing_fraction(config, def_.packing).phi);
+    // Geometry: packing fraction, crystallization order in the phi slab, surface and depth.
+    const PackingFraction packing = measure_packing_fraction(config, def_.packing);
+    phi_.push(packing.phi);
+    const std::vector<GrainBondOrder> order = grain_bond_order(config, def_.bond_order);
+    std::vector<int32_t> in_phi_slab;
+    for (int32_t g = 0; g < n; ++g) {
+        const double z = config.grains[static_cast<size_t>(g)].z;
+        if (z >= packing.slab_bottom && z <= packing.slab_top) in_phi_slab.push_back(g);
+    }
+    const BondOrderSummary psi6 = summarize_bond_order(order, in_phi_slab, def_.bond_order);
+    measure("psi6", psi6.mean_modulus);
+    measure("crystalline_fraction", psi6.crystalline_fraction);
     const double surface = free_surface_height(config, def_.surface_column_width);
     column_height_.push(surface - config.box_z);
     auto in_slab = [&](double z) { return std::fabs((surface - z) - def_.slab_depth) <= 0.5 * def_.slab_width; };
@@ -115,6 +153,20 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     // Non-finite fabric values (no grain-grain contact) are left out of their series.
     if (std::isfinite(fabric.deviator_fraction())) fabric_.push(fabric.deviator_fraction());
     if (std::isfinite(fabric.vertical_excess())) fabric_excess_.push(fabric.vertical_excess());
+    const FabricTensor fabric_walls = contact_fabric(config, FabricContacts::WithWalls);
+    if (std::isfinite(fabric_walls.deviator_fraction())) {
+        measure("fabric_deviator_fraction_walls", fabric_walls.deviator_fraction());
+        measure("fabric_vertical_excess_walls", fabric_walls.vertical_excess());
+        measure("fabric_noise_floor_walls", fabric_noise_floor(fabric_walls.contacts + fabric_walls.wall_contacts));
+    }
+    if (fabric.contacts > 0) measure("fabric_noise_floor", fabric_noise_floor(fabric.contacts));
+    const WallLoads loads = measure_wall_loads(config);
+    measure("floor_normal", loads.floor.normal);
+    measure("floor_shear", loads.floor.shear);
+    measure("left_wall_normal", loads.left.normal);
+    measure("left_wall_shear", loads.left.shear);
+    measure("right_wall_normal", loads.right.normal);
+    measure("right_wall_shear", loads.right.shear);
 
     // Contact forces.
     for (BoundedRatioSeries* r : {&all_fn_, &msc_fn_, &non_msc_fn_, &msc_ft_, &non_msc_ft_}) r->begin_tap();
@@ -146,10 +198,12 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     for (BoundedRatioSeries* r : {&in_trace_, &out_trace_, &in_dev_, &out_dev_, &all_trace_, &sxz_over_trace_})
         r->begin_tap();
     for (BinnedSamples* s : {&s_in_trace_, &s_out_trace_, &s_in_dev_, &s_out_dev_}) s->begin_tap();
-    double sxz = 0.0, trace = 0.0;
+    double sxz = 0.0, trace = 0.0, sxz_pile = 0.0, trace_pile = 0.0;
     for (int32_t g = 0; g < n; ++g) {
-        if (!in_slab(config.grains[static_cast<size_t>(g)].z)) continue;
         const StressTensor& s = stress[static_cast<size_t>(g)];
+        sxz_pile += s.shear();
+        trace_pile += s.trace();
+        if (!in_slab(config.grains[static_cast<size_t>(g)].z)) continue;
         const bool in_arch = arches.arch_of_grain[static_cast<size_t>(g)] >= 0;
         (in_arch ? in_trace_ : out_trace_).add(s.trace());
         (in_arch ? in_dev_ : out_dev_).add(s.deviator());
@@ -160,6 +214,7 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
         trace += s.trace();
     }
     sxz_over_trace_.add(sxz, trace);
+    if (trace_pile != 0.0) measure("sxz_over_trace_pile", sxz_pile / trace_pile);
 
     // Fig. 1 snapshot.
     if (def_.snapshot_tap < 0 || def_.snapshot_tap == tap_index) {
@@ -171,7 +226,8 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
         for (int32_t g = 0; g < n; ++g) {
             const GrainState& gs = config.grains[static_cast<size_t>(g)];
             snap.grains.push_back({gs.x, gs.z, stress[static_cast<size_t>(g)].trace(),
-                                   arches.arch_of_grain[static_cast<size_t>(g)]});
+                                   arches.arch_of_grain[static_cast<size_t>(g)],
+                                   order[static_cast<size_t>(g)].modulus()});
         }
         for (size_t a = 0; a < arches.arches.size(); ++a)
             for (int32_t k : arches.arches[a].msc_contacts) {
@@ -213,8 +269,13 @@ const std::vector<std::pair<const char*, SeriesSummary PointResult::*>>& point_s
     return fields;
 }
 
+void PointAnalysis::measure(const char* name, double value) {
+    measures_.try_emplace(name, def_.series_capacity).first->second.push(value);
+}
+
 PointResult PointAnalysis::scalars() const {
     PointResult r;
+    for (const auto& [name, series] : measures_) r.measures[name] = series.summary();
     r.gamma = gamma_;
     r.taps = taps();
     r.grains = grains_;
@@ -301,6 +362,7 @@ PointResult PointAnalysis::pool(const std::vector<const PointAnalysis*>& replica
     PointResult r;
     r.gamma = first.gamma_;
     r.grains = first.grains_;
+    r.def = first.def_;
     r.replicas = static_cast<int32_t>(replicas.size());
     for (const PointResult& row : rows) r.taps += row.taps;
     for (const auto& [name, field] : point_scalar_fields()) {
@@ -308,11 +370,28 @@ PointResult PointAnalysis::pool(const std::vector<const PointAnalysis*>& replica
         for (const PointResult& row : rows) v.push_back(row.*field);
         r.*field = pool_summaries(v);
     }
+    std::map<std::string, std::vector<SeriesSummary>> measures;
+    for (const PointResult& row : rows)
+        for (const auto& [name, m] : row.measures) measures[name];
+    for (auto& [name, v] : measures)
+        for (const PointResult& row : rows) {
+            const auto it = row.measures.find(name);
+            v.push_back(it != row.measures.end() ? it->second : summarize_series({}));
+        }
+    for (const auto& [name, v] : measures) r.measures[name] = pool_summaries(v);
     for (size_t k = 0; k < rows.size(); ++k) {
+        const PointAnalysis& p = *replicas[k];
         PointResult::Replica rep;
         rep.index = static_cast<int32_t>(k);
         rep.taps = rows[k].taps;
+        rep.first_tap = p.first_tap_;
         for (const auto& [name, field] : point_scalar_fields()) rep.scalars[name] = rows[k].*field;
+        for (const auto& [name, m] : rows[k].measures) rep.scalars[name] = m;
+        rep.taps_per_entry = p.phi_.taps_per_entry();
+        rep.series["phi"] = p.phi_.entry_means();
+        rep.series["coordination"] = p.coordination_.entry_means();
+        rep.series["in_arch_fraction"] = p.in_arch_.entry_means();
+        for (const auto& [name, series] : p.measures_) rep.series[name] = series.entry_means();
         r.per_replica.push_back(std::move(rep));
     }
 
@@ -400,6 +479,10 @@ PointResult PointAnalysis::pool(const std::vector<const PointAnalysis*>& replica
         {"in_arch_fraction", &PointAnalysis::in_arch_}};
     for (const auto& [name, member] : converging)
         for (const PointAnalysis* p : replicas) series[name].push_back((p->*member).entry_means());
+    for (const PointAnalysis* p : replicas) {
+        const auto it = p->measures_.find("psi6");
+        series["psi6"].push_back(it != p->measures_.end() ? it->second.entry_means() : std::vector<double>{});
+    }
     r.convergence = convergence_report(series, def.convergence);
     return r;
 }
@@ -420,6 +503,9 @@ std::size_t PointAnalysis::memory_bytes() const {
                                    &s_out_trace_, &s_in_dev_, &s_out_dev_})
         bytes += heap(*s);
     bytes += heap(fn_depth_);
+    // std::map nodes: a red-black node header (4 words), the key string and the series.
+    for (const auto& [name, series] : measures_)
+        bytes += 4 * sizeof(void*) + sizeof(std::pair<const std::string, BoundedSeries>) + name.capacity() + heap(series);
     // std::map nodes: a red-black node header (4 words) plus the pair; N bounds the number of sizes.
     bytes += units_by_size_.size() * (4 * sizeof(void*) + sizeof(std::pair<const int32_t, int64_t>));
     bytes += span_sum_by_size_.size() * (4 * sizeof(void*) + sizeof(std::pair<const int32_t, double>));

@@ -91,7 +91,12 @@ nlohmann::json to_json(const ReplicaSummary& s) {
 SeriesSummary pool_summaries(const std::vector<SeriesSummary>& replicas) {
     const ReplicaSummary rs = summarize_replicas(replicas);
     SeriesSummary out;
-    for (const SeriesSummary& r : replicas) out.replicas.means.push_back(r.mean);
+    for (const SeriesSummary& r : replicas) {
+        out.replicas.means.push_back(r.mean);
+        // An extreme replaces the initial NaN or a larger (smaller) one; a NaN extreme never counts.
+        if (std::isfinite(r.min) && !(r.min >= out.min)) out.min = r.min;
+        if (std::isfinite(r.max) && !(r.max <= out.max)) out.max = r.max;
+    }
     out.replicas.count = rs.replicas;
     out.replicas.sem_is_lower_bound = rs.sem_is_lower_bound;
     out.replicas.sem_between = rs.sem_between;
@@ -107,7 +112,7 @@ SeriesSummary pool_summaries(const std::vector<SeriesSummary>& replicas) {
             if (std::isfinite(r.mean)) {
                 const SeriesSummary::Replicas keep = out.replicas;
                 out = r;
-                out.replicas = keep;
+                out.replicas = keep;  // min and max are this replica's own
             }
         return out;
     }

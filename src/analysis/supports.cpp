@@ -13,16 +13,18 @@ bool is_directly_below(double x, double z, double cx, double cz, double toleranc
     return std::fabs(cx - x) <= tolerance && cz < z;
 }
 
-bool is_stable_pair(double x, double z, double ax, double az, double bx, double bz, double tolerance) {
+bool is_stable_pair(double x, double z, double ax, double az, double bx, double bz, double tolerance,
+                    double margin) {
     const bool a_below = is_directly_below(x, z, ax, az, tolerance);
     const bool b_below = is_directly_below(x, z, bx, bz, tolerance);
-    if (a_below || b_below) return (a_below || az < z - tolerance) && (b_below || bz < z - tolerance);
-    if (!(std::min(ax, bx) <= x && x <= std::max(ax, bx))) return false;
+    if (a_below || b_below)
+        return (a_below || az < z - tolerance - margin) && (b_below || bz < z - tolerance - margin);
+    if (!(std::min(ax, bx) + margin <= x && x <= std::max(ax, bx) - margin)) return false;
     // Both points are off the vertical, on opposite sides (or one on it above the
     // centre, which makes the crossing that point itself).
     const double dx = bx - ax;
     const double crossing = std::fabs(dx) > 0.0 ? az + (bz - az) * (x - ax) / dx : std::min(az, bz);
-    return crossing <= z + tolerance;
+    return crossing + margin <= z + tolerance;
 }
 
 Supports find_supports(const Configuration& config, const SupportDef& def) {
@@ -61,7 +63,7 @@ Supports find_supports(const Configuration& config, const SupportDef& def) {
             const ContactState& cb = config.contacts[static_cast<size_t>(list[b])];
             for (size_t a = 0; a < b; ++a) {
                 const ContactState& ca = config.contacts[static_cast<size_t>(list[a])];
-                if (!is_stable_pair(gs.x, gs.z, ca.px, ca.pz, cb.px, cb.pz, def.tolerance)) continue;
+                if (!is_stable_pair(gs.x, gs.z, ca.px, ca.pz, cb.px, cb.pz, def.tolerance, def.margin)) continue;
                 ++s.stable_pairs;
                 if (!s.stable) {
                     s.stable = true;

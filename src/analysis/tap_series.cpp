@@ -1,6 +1,7 @@
 // Tap-to-tap statistics with autocorrelation (see arches/tap_series.h).
 #include "arches/tap_series.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -69,7 +70,10 @@ SeriesSummary summarize_series(const std::vector<double>& values) {
         s.mean = s.sem = s.std = kNaN;
         return s;
     }
-    return summarize_about(values, mean_of(values));
+    SeriesSummary s = summarize_about(values, mean_of(values));
+    s.min = *std::min_element(values.begin(), values.end());
+    s.max = *std::max_element(values.begin(), values.end());
+    return s;
 }
 
 SeriesSummary summarize_ratio(const std::vector<double>& numerators, const std::vector<double>& denominators) {
@@ -91,6 +95,12 @@ SeriesSummary summarize_ratio(const std::vector<double>& numerators, const std::
     std::vector<double> y(numerators.size());
     for (size_t t = 0; t < y.size(); ++t) y[t] = numerators[t] - ratio * denominators[t];
     SeriesSummary s = summarize_about(y, 0.0);
+    for (size_t t = 0; t < y.size(); ++t)
+        if (denominators[t] != 0.0) {
+            const double r = numerators[t] / denominators[t];
+            if (!(r >= s.min)) s.min = r;  // also replaces the initial NaN
+            if (!(r <= s.max)) s.max = r;
+        }
     const double mean_den = sd / static_cast<double>(denominators.size());
     s.mean = ratio;
     s.sem /= mean_den;
@@ -100,7 +110,8 @@ SeriesSummary summarize_ratio(const std::vector<double>& numerators, const std::
 
 nlohmann::json to_json(const SeriesSummary& s) {
     auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-    nlohmann::json j = {{"mean", num(s.mean)}, {"sem", num(s.sem)}, {"tau_int", num(s.tau_int)}, {"taps", s.taps}};
+    nlohmann::json j = {{"mean", num(s.mean)}, {"sem", num(s.sem)}, {"tau_int", num(s.tau_int)}, {"taps", s.taps},
+                        {"min", num(s.min)}, {"max", num(s.max)}};
     if (s.replicas.count > 0) {
         nlohmann::json means = nlohmann::json::array();
         for (double m : s.replicas.means) means.push_back(num(m));
