@@ -23,12 +23,30 @@ namespace arches {
 
 class ScenarioError : public std::runtime_error {
 public:
+    /// The message is one line: control characters (a key or a --set value may hold
+    /// a newline) are shown escaped, as \n or \u001b; pointer() is exact.
     ScenarioError(const std::string& source, const std::string& pointer, const std::string& problem)
-        : std::runtime_error(source + ": " + (pointer.empty() ? std::string("/") : pointer) + ": " + problem),
+        : std::runtime_error(one_line(source + ": " + (pointer.empty() ? std::string("/") : pointer) + ": " + problem)),
           pointer_(pointer) {}
     const std::string& pointer() const { return pointer_; }
 
 private:
+    static std::string one_line(const std::string& text) {
+        std::string out;
+        for (const char c : text) {
+            const unsigned char u = static_cast<unsigned char>(c);
+            if (c == '\n') out += "\\n";
+            else if (c == '\r') out += "\\r";
+            else if (c == '\t') out += "\\t";
+            else if (u < 0x20 || u == 0x7f) {
+                const char* hex = "0123456789abcdef";
+                out += "\\u00";
+                out += hex[u >> 4];
+                out += hex[u & 15];
+            } else out += c;
+        }
+        return out;
+    }
     std::string pointer_;
 };
 
@@ -78,11 +96,18 @@ const std::vector<ScenarioKey>& scenario_keys();
 
 /// Parses and validates; `source` names the input in messages.
 Scenario parse_scenario(const nlohmann::json& raw, const std::string& source);
-/// Reads a file (missing file, malformed JSON -> ScenarioError) and applies
-/// overrides "key=value" (key dotted, a.b.c, or a JSON pointer /a/b/c; value is
-/// JSON, or a bare string).
+/// Parses the text of a scenario file into raw JSON within the parsing limits of
+/// docs/scenario.md (nesting depth, key length, number range, no bytes after the
+/// document, no duplicate keys); malformed JSON and a broken limit are
+/// ScenarioErrors naming `source` and the JSON pointer.
+nlohmann::json parse_scenario_json(const std::string& text, const std::string& source);
+/// Reads a file (missing, unreadable, larger than 1 MiB, malformed JSON ->
+/// ScenarioError), parses it with parse_scenario_json and applies overrides
+/// "key=value" (key dotted, a.b.c, or a JSON pointer /a/b/c; value is JSON, or a
+/// bare string).
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
-/// Applies one override to raw JSON (throws ScenarioError naming the override).
+/// Applies one override to raw JSON (throws ScenarioError naming the override). The
+/// value is parsed within the same limits, counted from the key's depth.
 void apply_override(nlohmann::json& raw, const std::string& assignment);
 
 /// The JSON Schema (draft 2020-12) generated from scenario_keys().

@@ -1,8 +1,11 @@
 // Scenario parsing and validation driven by one key table.
 #include "arches/scenario.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -18,6 +21,15 @@ namespace {
 
 using nlohmann::json;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Parsing limits (docs/scenario.md, "Parsing limits"). Every one is far above what a
+// scenario needs and bounds the memory, the time and the recursion that a bad file
+// can cost.
+constexpr size_t kMaxFileBytes = size_t{1} << 20;  // a scenario file: 1 MiB
+constexpr int kMaxDepth = 64;                      // arrays and objects nested; a scenario needs 3
+constexpr size_t kMaxKeyBytes = 256;               // an object member name; known keys are a few dozen
+constexpr size_t kMaxTextBytes = 65536;            // a string value (/name, /description)
+constexpr size_t kMaxGammaPoints = 1000;           // a Gamma list, or the points of a range
 
 struct Spec {
     ScenarioKey key;
@@ -169,15 +181,51 @@ const std::vector<Spec>& specs() {
     return table;
 }
 
+// Appends the compact serialization of `v` (what v.dump() gives) to `out`, stopping
+// once `out` is longer than `limit`: a bad value may be megabytes long or nested
+// deeply (an in-process caller's JSON has no depth limit), and only its first
+// characters are shown. Each level appends at least one character, so the recursion
+// is at most `limit` deep.
+void append_preview(const json& v, std::string& out, size_t limit) {
+    if (out.size() > limit) return;
+    if (v.is_array() || v.is_object()) {
+        const bool object = v.is_object();
+        out += object ? '{' : '[';
+        for (auto it = v.begin(); it != v.end() && out.size() <= limit; ++it) {
+            if (it != v.begin()) out += ',';
+            if (object) {
+                append_preview(json(it.key()), out, limit);
+                out += ':';
+            }
+            append_preview(*it, out, limit);
+        }
+        out += object ? '}' : ']';
+    } else if (v.is_string()) {
+        // Only the first limit + 1 bytes can be shown; cut there, on a UTF-8 boundary.
+        const std::string& text = v.get_ref<const std::string&>();
+        size_t cut = std::min(text.size(), limit + 1);
+        while (cut < text.size() && cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+        out += json(text.substr(0, cut)).dump(-1, ' ', false, json::error_handler_t::replace);
+    } else {
+        out += v.dump();
+    }
+}
+
 std::string describe(const json& v) {
-    std::string s = v.dump();
-    if (s.size() > 60) s = s.substr(0, 57) + "...";
+    std::string s;
+    append_preview(v, s, 60);
+    if (s.size() > 60) {
+        size_t cut = 57;  // not inside a UTF-8 sequence
+        while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+        s = s.substr(0, cut) + "...";
+    }
     return s;
 }
 
 std::string type_name(const json& v) {
     if (v.is_number_integer() || v.is_number_unsigned()) return "an integer";
     if (v.is_number()) return "a number";
+    if (v.is_array() || v.is_object()) return std::string("an ") + v.type_name();
     return std::string("a ") + v.type_name();
 }
 
@@ -209,6 +257,21 @@ json checked_value(const json& v, const Spec& s, const std::string& src) {
     }
     if (type == "string") {
         if (!v.is_string()) throw ScenarioError(src, ptr, "expected a string, got " + type_name(v) + " " + describe(v));
+        const size_t bytes = v.get_ref<const std::string&>().size();
+        if (bytes > kMaxTextBytes)
+            throw ScenarioError(src, ptr, describe(v) + " is " + std::to_string(bytes) + " bytes long: expected at most " +
+                                              std::to_string(kMaxTextBytes) + " bytes");
+        // The parser checks a file's strings; a --set bare word or an in-process value
+        // is checked here, before the resolved scenario is dumped.
+        std::string not_utf8;
+        try {
+            (void)v.dump();
+        } catch (const json::type_error& e) {
+            not_utf8 = e.what();
+            not_utf8 = not_utf8.substr(not_utf8.find("] ") + 2);
+        }
+        if (!not_utf8.empty())
+            throw ScenarioError(src, ptr, describe(v) + " is not UTF-8 text: " + not_utf8);
         if (!s.choices.empty()) {
             bool found = false;
             for (const auto& c : s.choices) found = found || c == v.get<std::string>();
@@ -220,6 +283,9 @@ json checked_value(const json& v, const Spec& s, const std::string& src) {
     json list = json::array();
     if (v.is_array()) {
         if (v.empty()) throw ScenarioError(src, ptr, "expected at least one Gamma value");
+        if (v.size() > kMaxGammaPoints)
+            throw ScenarioError(src, ptr, "a list of " + std::to_string(v.size()) + " Gamma values: expected at most " +
+                                              std::to_string(kMaxGammaPoints) + " (as for a range)");
         for (size_t k = 0; k < v.size(); ++k) list.push_back(checked_number(v[k], s, ptr + "/" + std::to_string(k), src));
     } else if (v.is_object()) {
         for (auto it = v.begin(); it != v.end(); ++it)
@@ -234,15 +300,17 @@ json checked_value(const json& v, const Spec& s, const std::string& src) {
         if (!(to >= from)) throw ScenarioError(src, ptr + "/to", describe(v["to"]) + " is below from = " + describe(v["from"]));
         if (v.contains("count")) {
             const json& c = v["count"];
-            if (!c.is_number_integer() || c.get<int64_t>() < 1 || c.get<int64_t>() > 1000)
-                throw ScenarioError(src, ptr + "/count", describe(c) + ": expected an integer 1 <= count <= 1000");
+            if (!c.is_number_integer() || c.get<int64_t>() < 1 || c.get<int64_t>() > static_cast<int64_t>(kMaxGammaPoints))
+                throw ScenarioError(src, ptr + "/count", describe(c) + ": expected an integer 1 <= count <= " +
+                                                             std::to_string(kMaxGammaPoints));
             const int64_t n = c.get<int64_t>();
             for (int64_t k = 0; k < n; ++k)
                 list.push_back(n == 1 ? from : from + (to - from) * static_cast<double>(k) / static_cast<double>(n - 1));
         } else {
             const json& st = v["step"];
-            if (!st.is_number() || !(st.get<double>() > 0.0) || (to - from) / st.get<double>() > 1000)
-                throw ScenarioError(src, ptr + "/step", describe(st) + ": expected a step > 0 giving at most 1000 points");
+            if (!st.is_number() || !(st.get<double>() > 0.0) || (to - from) / st.get<double>() > kMaxGammaPoints)
+                throw ScenarioError(src, ptr + "/step", describe(st) + ": expected a step > 0 giving at most " +
+                                                            std::to_string(kMaxGammaPoints) + " points");
             const double step = st.get<double>();
             // Points from + k step up to `to`, tolerating rounding at the end.
             for (int64_t k = 0; from + k * step <= to + 1e-9 * step; ++k) list.push_back(from + k * step);
@@ -287,6 +355,218 @@ void reject_unknown(const json& node, const std::string& ptr, const std::string&
         }
         if (allowed.count(child)) reject_unknown(it.value(), child, src, allowed);
     }
+}
+
+// JSON text that is not JSON (a syntax error, bytes after the document); the
+// message says where. load_scenario reports it as "malformed JSON", apply_override
+// takes such a value as a bare word.
+class MalformedJson : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// `text` shortened to about `keep` bytes for a message (the middle replaced by "...").
+std::string shortened(const std::string& text, size_t keep = 60) {
+    if (text.size() <= keep) return text;
+    size_t head = keep - 20, tail = text.size() - 17;  // cut between UTF-8 sequences
+    auto continuation = [&](size_t i) { return (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80; };
+    while (head > 0 && continuation(head)) --head;
+    while (tail < text.size() && continuation(tail)) ++tail;
+    return text.substr(0, head) + "..." + text.substr(tail);
+}
+
+// "0x00", or "0x67 'g'" for a printable byte.
+std::string byte_text(unsigned char c) {
+    char buf[16];
+    if (c > 0x20 && c < 0x7f)
+        std::snprintf(buf, sizeof buf, "0x%02x '%c'", c, c);
+    else
+        std::snprintf(buf, sizeof buf, "0x%02x", c);
+    return buf;
+}
+
+// The offset just past the top-level value of `text`, which the parser has accepted
+// as one complete JSON value (so brackets balance and strings close).
+size_t end_of_value(const std::string& text) {
+    size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // the parser skips a UTF-8 byte order mark
+    i = text.find_first_not_of(" \t\n\r", i);
+    if (i == std::string::npos) return text.size();
+    const char first = text[i];
+    if (first == '{' || first == '[' || first == '"') {
+        int depth = 0;
+        for (bool in_string = false; i < text.size(); ++i) {
+            const char c = text[i];
+            if (in_string) {
+                if (c == '\\') ++i;
+                else if (c == '"') in_string = false;
+            } else if (c == '"') {
+                in_string = true;
+            } else if (c == '{' || c == '[') {
+                ++depth;
+            } else if (c == '}' || c == ']') {
+                --depth;
+            }
+            if (!in_string && depth == 0) return i + 1;
+        }
+        return text.size();
+    }
+    // A number or a literal.
+    while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '.' ||
+                               text[i] == '+' || text[i] == '-'))
+        ++i;
+    return i;
+}
+
+// Builds the DOM of one JSON text as json::parse does, and enforces the parsing
+// limits as it goes, naming the JSON pointer of the offending value. It never
+// recurses (nor does nlohmann's parser); nesting is bounded before a value deeper
+// than kMaxDepth exists, so nothing downstream (dump, copies, comparisons) recurses
+// deeply either. `base` and `base_depth` place the text inside a document (a --set
+// value at its key).
+class LimitedReader final : public json::json_sax_t {
+public:
+    LimitedReader(const std::string& source, const std::string& base, int base_depth)
+        : source_(source), pointer_(base), depth_(base_depth) {}
+
+    json take() { return std::move(root_); }
+
+    bool null() override { return put(nullptr); }
+    bool boolean(bool b) override { return put(b); }
+    bool number_integer(number_integer_t x) override { return put(x); }
+    bool number_unsigned(number_unsigned_t x) override { return put(x); }
+    bool number_float(number_float_t x, const string_t& text) override {
+        // A number too large is reported by the parser (parse_error below); one too
+        // small for a double would silently become 0.
+        if (x == 0.0 && text.find_first_of("123456789") < text.find_first_of("eE"))
+            throw ScenarioError(source_, child_pointer(),
+                                shortened(text) + " is outside the range of a double (it is not 0 but would be read as 0)");
+        return put(x);
+    }
+    bool string(string_t& s) override { return put(std::move(s)); }
+    bool binary(binary_t& b) override { return put(json::binary(std::move(b))); }  // not in JSON text
+    bool start_object(std::size_t) override { return open(json::object()); }
+    bool start_array(std::size_t) override { return open(json::array()); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+    bool key(string_t& k) override {
+        if (k.size() > kMaxKeyBytes)
+            throw ScenarioError(source_, pointer_,
+                                "a key of " + std::to_string(k.size()) + " bytes (" + json(shortened(k, 40)).dump() +
+                                    "): expected at most " + std::to_string(kMaxKeyBytes) + " bytes");
+        key_ = std::move(k);
+        if (stack_.back()->contains(key_))
+            throw ScenarioError(source_, child_pointer(),
+                                "duplicate key: the object already has " + json(key_).dump() +
+                                    " (only one of the two values could be used)");
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string& token, const json::exception& e) override {
+        if (e.id == 406)  // number overflow
+            throw ScenarioError(source_, child_pointer(), shortened(token) + " is outside the range of a double");
+        // The parser quotes the token it stopped at, which may be a whole long string.
+        std::string what = e.what();
+        const std::string quoted = "last read: '" + token + "'";
+        const size_t at = what.find(quoted);
+        if (at != std::string::npos && token.size() > 60)
+            what.replace(at, quoted.size(), "last read: '" + shortened(token) + "'");
+        throw MalformedJson(what);
+    }
+
+private:
+    // The pointer of the value the parser reads next.
+    std::string child_pointer() const {
+        if (stack_.empty()) return pointer_;
+        const json& top = *stack_.back();
+        return pointer_ + "/" + (top.is_array() ? std::to_string(top.size()) : escape_pointer_token(key_));
+    }
+    json* place(json&& v) {
+        if (stack_.empty()) {
+            root_ = std::move(v);
+            return &root_;
+        }
+        json& top = *stack_.back();
+        if (top.is_array()) {
+            top.push_back(std::move(v));
+            return &top.back();
+        }
+        json& slot = top[key_];
+        slot = std::move(v);
+        return &slot;
+    }
+    bool put(json&& v) {
+        place(std::move(v));
+        return true;
+    }
+    bool open(json&& container) {
+        const std::string ptr = child_pointer();
+        if (depth_ + 1 > kMaxDepth)
+            throw ScenarioError(source_, ptr,
+                                "arrays and objects nested deeper than " + std::to_string(kMaxDepth) +
+                                    " levels: expected at most " + std::to_string(kMaxDepth) + " (a scenario needs 3)");
+        stack_.push_back(place(std::move(container)));
+        cut_.push_back(pointer_.size());
+        pointer_ = ptr;
+        ++depth_;
+        return true;
+    }
+    bool close() {
+        stack_.pop_back();
+        pointer_.resize(cut_.back());
+        cut_.pop_back();
+        --depth_;
+        return true;
+    }
+
+    const std::string& source_;
+    std::string pointer_;        // of the innermost open array or object
+    int depth_;                  // arrays and objects open, the base included
+    std::vector<json*> stack_;   // the open arrays and objects, innermost last
+    std::vector<size_t> cut_;    // pointer_.size() before each was opened
+    std::string key_;            // the member being read in the innermost object
+    json root_;
+};
+
+// Parses one JSON text within the limits; throws ScenarioError (a limit) or
+// MalformedJson (not JSON).
+json read_json(const std::string& text, const std::string& source, const std::string& base = "", int base_depth = 0) {
+    LimitedReader reader(source, base, base_depth);
+    // Not strict: the parser stops after the value, and the test below finds any
+    // bytes after it. (Strict parsing treats a NUL byte as the end of the input.)
+    json::sax_parse(text, &reader, json::input_format_t::json, false);
+    const size_t end = end_of_value(text);
+    const size_t extra = text.find_first_not_of(" \t\n\r", end);
+    if (extra != std::string::npos)
+        throw MalformedJson(std::to_string(text.size() - extra) + " byte(s) after the end of the document, from byte offset " +
+                            std::to_string(extra) + " (" + byte_text(static_cast<unsigned char>(text[extra])) +
+                            "): expected nothing but whitespace after the top-level value (bytes 0 to " +
+                            std::to_string(end - 1) + ")");
+    return reader.take();
+}
+
+// The whole file, at most kMaxFileBytes, read before parsing (so the checks do not
+// depend on how a stream delivers bytes, and /dev/zero is refused, not read for ever).
+std::string read_scenario_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::error_code ec;
+    if (!in) throw ScenarioError(path, "", "cannot open the scenario file");
+    if (std::filesystem::is_directory(path, ec))
+        throw ScenarioError(path, "", "cannot read the scenario file: it is a directory");
+    std::string text;
+    char buf[65536];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        text.append(buf, static_cast<size_t>(in.gcount()));
+        if (text.size() > kMaxFileBytes) {
+            // The size if it is known (not for a pipe or /dev/zero): nothing more is read.
+            std::string size = "more than " + std::to_string(kMaxFileBytes);
+            const auto bytes = std::filesystem::file_size(path, ec);
+            if (!ec && bytes > kMaxFileBytes) size = std::to_string(bytes);
+            throw ScenarioError(path, "",
+                                "the file is " + size + " bytes long: expected a scenario file of at most " +
+                                    std::to_string(kMaxFileBytes) + " bytes (1 MiB)");
+        }
+    }
+    if (in.bad()) throw ScenarioError(path, "", "cannot read the scenario file");
+    return text;
 }
 
 }  // namespace
@@ -388,7 +668,7 @@ std::string Scenario::hash() const {
 }
 
 void apply_override(json& raw, const std::string& assignment) {
-    const std::string src = "--set " + assignment;
+    const std::string src = "--set " + shortened(assignment, 120);  // a value may be 100 kB long
     const size_t eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0) throw ScenarioError(src, "", "expected key=value, e.g. protocol.taps_record=20");
     std::string key = assignment.substr(0, eq);
@@ -398,28 +678,78 @@ void apply_override(json& raw, const std::string& assignment) {
             if (c == '.') c = '/';
         key = "/" + key;
     }
+    json::json_pointer ptr;
+    try {
+        ptr = json::json_pointer(key);
+    } catch (const json::exception& e) {
+        throw ScenarioError(src, key, std::string("cannot set this key: ") + e.what());
+    }
+    // The key's tokens (RFC 6901 escapes undone), checked as the reader checks a
+    // file: nesting, key length, and array indices at most one past the end (the
+    // library would pad the list with nulls up to any index, 4e9 included).
+    std::vector<std::string> tokens;
+    for (size_t at = 1; at <= key.size();) {
+        const size_t next = std::min(key.find('/', at), key.size());
+        std::string t = key.substr(at, next - at);
+        for (size_t k = 0; (k = t.find("~1", k)) != std::string::npos; ++k) t.replace(k, 2, "/");
+        for (size_t k = 0; (k = t.find("~0", k)) != std::string::npos; ++k) t.replace(k, 2, "~");
+        tokens.push_back(t);
+        at = next + 1;
+    }
+    if (tokens.size() > static_cast<size_t>(kMaxDepth))
+        throw ScenarioError(src, "", "the key is " + std::to_string(tokens.size()) + " levels deep: expected at most " +
+                                         std::to_string(kMaxDepth));
+    const json* node = &raw;  // the existing value at the key's prefix, nullptr past it
+    std::string at;
+    for (const std::string& t : tokens) {
+        if (t.size() > kMaxKeyBytes)
+            throw ScenarioError(src, at, "a key of " + std::to_string(t.size()) + " bytes: expected at most " +
+                                             std::to_string(kMaxKeyBytes) + " bytes");
+        const std::string parent = at;
+        at += "/" + escape_pointer_token(t);
+        const bool digits = !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+        const bool index = digits && (t.size() == 1 || t[0] != '0');  // else the library refuses it
+        // A missing value or null becomes a list if the token is an index.
+        const bool list = node ? node->is_array() || (node->is_null() && index) : index;
+        if (list && index) {
+            const size_t size = node && node->is_array() ? node->size() : 0;
+            if (t.size() > 18 || std::stoull(t) > size)
+                throw ScenarioError(src, at, "index " + shortened(t, 40) + " is past the end of " +
+                                                 (parent.empty() ? "/" : parent) + ", a list of " + std::to_string(size) +
+                                                 " values: expected an index 0 to " + std::to_string(size) + " (" +
+                                                 std::to_string(size) + " appends a value)");
+            const size_t k = std::stoull(t);
+            node = k < size ? &(*node)[k] : nullptr;
+        } else if (node && node->is_object()) {
+            const auto it = node->find(t);
+            node = it != node->end() ? &*it : nullptr;
+        } else {
+            node = nullptr;
+        }
+    }
     json v;
     try {
-        v = json::parse(value);
-    } catch (const json::parse_error&) {
+        v = read_json(value, src, key, static_cast<int>(tokens.size()));
+    } catch (const MalformedJson&) {
         v = value;  // a bare word is a string: --set protocol.start=previous
     }
     try {
-        raw[json::json_pointer(key)] = v;
+        raw[ptr] = std::move(v);  // moved: no copy of the value
     } catch (const json::exception& e) {
         throw ScenarioError(src, key, std::string("cannot set this key: ") + e.what());
     }
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ScenarioError(path, "", "cannot open the scenario file");
-    json raw;
+json parse_scenario_json(const std::string& text, const std::string& source) {
     try {
-        raw = json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw ScenarioError(path, "", std::string("malformed JSON: ") + e.what());
+        return read_json(text, source);
+    } catch (const MalformedJson& e) {
+        throw ScenarioError(source, "", std::string("malformed JSON: ") + e.what());
     }
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+    json raw = parse_scenario_json(read_scenario_file(path), path);
     for (const std::string& o : overrides) apply_override(raw, o);
     return parse_scenario(raw, overrides.empty() ? path : path + " (with --set)");
 }
