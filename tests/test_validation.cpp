@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "arches/errors.h"
+#include "arches/scenario.h"
+#include "arches/tapping.h"
 #include "cli_runner.h"
 #include "pile_fixture.h"
 
@@ -190,4 +192,88 @@ TEST(Validation, DepositCommandRejectsBadInputAndSummarizesGoodInput) {
     EXPECT_GT(z, 1.0);
     EXPECT_LE(z, 6.0);
     EXPECT_EQ(j["state_hash"].get<std::string>().size(), 16u);
+}
+
+// dt = 1e-25 "completed" with every tap one step long (the settle's step counts
+// overflowed) and 1e-18 ran for ever: a grain-grain contact may span at most 1e4
+// steps, i.e. dt >= t_c / 1e4 = 9.47e-7 for the paper's contact.
+TEST(Validation, TimeStepMustNotBeUselesslySmall) {
+    expect_pile_rejected([](PileDef& d) { d.time_step = 1e-25; }, "time_step", "1e-25",
+                         ">= 9.4722582509948284e-07 so that a grain-grain contact (duration 0.0094722582509948281) "
+                         "spans at most 10000 steps");
+    expect_pile_rejected([](PileDef& d) { d.time_step = 1e-18; }, "time_step", "1.0000000000000001e-18",
+                         ">= 9.4722582509948284e-07");
+    PileDef fine;
+    fine.time_step = 9.5e-7;  // 9971 steps per contact
+    EXPECT_NO_THROW(validate(fine));
+    // An overdamped contact (k_n = 50, gamma_n = 300) has no duration: its undamped
+    // half period pi sqrt(m_eff / k_n) = 0.314 sets the bound.
+    PileDef soft;
+    soft.contact_law.normal_stiffness = 50.0;
+    EXPECT_NO_THROW(validate(soft));
+    soft.time_step = 1e-9;
+    expect_rejected([&] { validate(soft); }, "time_step", "1.0000000000000001e-09",
+                    "(overdamped, undamped half period 0.3141592653589");
+}
+
+// protocol.frequency = 1e-300 passed validation, then failed at the first tap with
+// "invalid box pulse = inf". The pulse 1/(2 nu) must span 10 steps, and the pulse
+// and the window must fit in the settle cap, or no tap can ever settle.
+TEST(Validation, TapPulseMustBeResolvedAndEndBeforeTheSettleCap) {
+    auto point_rejected = [](const std::function<void(PointDef&)>& edit, const std::string& parameter,
+                             const std::string& value, const std::string& fragment) {
+        PointDef def;
+        edit(def);
+        expect_rejected([&] { validate(def); }, parameter, value, fragment);
+        expect_rejected([&] { PointRunner runner(def); }, parameter, value, fragment);
+    };
+    point_rejected([](PointDef& d) { d.frequency = 1e-300; }, "protocol.frequency", "1e-300",
+                   ">= 0.0050505050505050509 so that the tap's pulse 1/(2 nu) = 5.0000000000000003e+299 and "
+                   "equilibrium.window = 1 fit in equilibrium.max_settle_time = 100 (a tap that outlasts it can never "
+                   "settle)");
+    point_rejected([](PointDef& d) { d.frequency = 600.0; }, "protocol.frequency", "600",
+                   "so that the tap's pulse 1/(2 nu) = 0.00083333333333333");
+    point_rejected([](PointDef& d) { d.equilibrium.max_settle_time = 1.25; }, "equilibrium.max_settle_time", "1.25",
+                   ">= 1.3183098861837907 = the tap's pulse 1/(2 nu) = 0.31830988618379069 + equilibrium.window = 1, "
+                   "so that a tap can settle");
+    // A stiff contact (k_n = 1e30, t_c = 2.2e-15) allows dt = 1e-16, but a settle of
+    // 100 would take 1e18 steps: the step counts must stay exact (2^53).
+    point_rejected(
+        [](PointDef& d) {
+            d.pile.contact_law.normal_stiffness = 1e30;
+            d.pile.time_step = 1e-16;
+        },
+        "equilibrium.max_settle_time", "100", "<= 0.90071992547409918 so that a settle takes at most 2^53 steps of system.time_step = "
+        "9.9999999999999998e-17");
+    PointDef ok;
+    ok.frequency = 100.0;  // the scenario's largest: a pulse of 50 steps
+    ok.equilibrium.max_settle_time = 1.5;
+    EXPECT_NO_THROW(validate(ok));
+}
+
+// In a scenario these are reported at the key a user would change.
+TEST(Validation, ScenarioReportsPhysicalBoundsAtTheKey) {
+    auto scenario_error = [](const char* text) {
+        try {
+            parse_scenario(nlohmann::json::parse(text), "test.json");
+        } catch (const ScenarioError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_EQ(scenario_error(R"({"system": {"time_step": 1e-25}})"),
+              "test.json: /system/time_step: invalid time_step = 1e-25: expected >= 9.4722582509948284e-07 so that a "
+              "grain-grain contact (duration 0.0094722582509948281) spans at most 10000 steps");
+    EXPECT_EQ(scenario_error(R"({"protocol": {"frequency": 1e-300}})")
+                  .rfind("test.json: /protocol/frequency: invalid protocol.frequency = 1e-300: "
+                         "expected >= 0.0050505050505050509",
+                         0),
+              0u);
+    EXPECT_EQ(scenario_error(R"({"equilibrium": {"max_settle_time": 1.25}})")
+                  .rfind("test.json: /equilibrium/max_settle_time: invalid equilibrium.max_settle_time = 1.25", 0),
+              0u);
+    // The existing upper bound too (it was reported at "/").
+    EXPECT_EQ(scenario_error(R"({"system": {"time_step": 0.002}})")
+                  .rfind("test.json: /system/time_step: invalid time_step = 0.002: expected <= 0.00094722582", 0),
+              0u);
 }

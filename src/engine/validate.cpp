@@ -6,6 +6,12 @@
 #include "arches/pile.h"
 
 namespace arches {
+namespace {
+
+// Steps per grain-grain contact above which dt is refused as uselessly small [-].
+constexpr double kMaxStepsPerContact = 1.0e4;
+
+}  // namespace
 
 std::string format_value(double value) {
     char buf[64];
@@ -51,6 +57,18 @@ void validate(const PileDef& def) {
                                "<= " + format_value(c.duration / def.min_steps_per_contact) +
                                    " so that a grain-grain contact (duration " + format_value(c.duration) +
                                    ") spans at least " + format_value(def.min_steps_per_contact) + " steps");
+    // Nor so small that a tap takes for ever: a contact of more than kMaxStepsPerContact
+    // steps resolves nothing more, and dt = 1e-25 made the settle's step counts
+    // overflow (every tap one step long). An overdamped contact has no duration; its
+    // time scale is then the undamped half period pi sqrt(m_eff / k_n).
+    const bool overdamped = !std::isfinite(c.duration);
+    const double t_contact = overdamped ? M_PI * std::sqrt(m_normal / law.normal_stiffness) : c.duration;
+    if (!(t_contact / def.time_step <= kMaxStepsPerContact))
+        throw InvalidParameter("time_step", format_value(def.time_step),
+                               ">= " + format_value(t_contact / kMaxStepsPerContact) + " so that a grain-grain contact (" +
+                                   (overdamped ? "overdamped, undamped half period " : "duration ") +
+                                   format_value(t_contact) + ") spans at most " + format_value(kMaxStepsPerContact) +
+                                   " steps");
     // The tangential spring of a grain-grain contact, with rotation: dv_t/dt = F_t (2/m +
     // 2 R^2/I) = 6 F_t / m, so its effective mass is m/6; its half period must span as
     // many steps as a normal contact.

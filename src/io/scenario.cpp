@@ -569,6 +569,26 @@ std::string read_scenario_file(const std::string& path) {
     return text;
 }
 
+// The scenario key of a parameter named by validate(): "protocol.frequency" ->
+// "/protocol/frequency", "time_step" (a PileDef field) -> "/system/time_step"; ""
+// if no key matches.
+std::string pointer_of_parameter(const std::string& parameter) {
+    std::string dotted = "/" + parameter;
+    std::replace(dotted.begin(), dotted.end(), '.', '/');
+    std::string match;
+    int matches = 0;
+    for (const Spec& s : specs()) {
+        const std::string& p = s.key.pointer;
+        if (p == dotted) return p;
+        if (p.size() > parameter.size() && p.compare(p.size() - parameter.size(), parameter.size(), parameter) == 0 &&
+            p[p.size() - parameter.size() - 1] == '/') {
+            match = p;
+            ++matches;
+        }
+    }
+    return matches == 1 ? match : "";
+}
+
 }  // namespace
 
 const std::vector<ScenarioKey>& scenario_keys() {
@@ -646,7 +666,7 @@ Scenario parse_scenario(const json& raw, const std::string& source) {
     try {
         for (size_t k = 0; k < sc.gammas.size(); ++k) validate(sc.point_def(k));
     } catch (const InvalidParameter& ex) {
-        throw ScenarioError(source, "", ex.what());
+        throw ScenarioError(source, pointer_of_parameter(ex.parameter()), ex.what());
     }
     return sc;
 }

@@ -9,6 +9,14 @@
 #include "arches/wall_loads.h"
 
 namespace arches {
+namespace {
+
+// Steps the tap's pulse must span at least [-].
+constexpr double kMinStepsPerPulse = 10.0;
+// Steps of the longest settle: 2^53, so that step counts are exact in a double [-].
+constexpr double kMaxSettleSteps = 9007199254740992.0;
+
+}  // namespace
 
 void validate(const PointDef& def) {
     validate(def.pile);
@@ -23,6 +31,40 @@ void validate(const PointDef& def) {
         throw InvalidParameter("protocol.taps_discard", std::to_string(def.taps_discard), "an integer >= 0");
     if (def.taps_record < 1)
         throw InvalidParameter("protocol.taps_record", std::to_string(def.taps_record), "an integer >= 1");
+    // The tap, a half sine of 1/(2 nu) (begin_tap), must end early enough for the
+    // pile to settle before the cap: checks begin once the box is at rest, and the
+    // criterion must then hold for a window.
+    const EquilibriumDef& eq = def.equilibrium;
+    const double dt = def.pile.time_step;
+    const BoxPulse pulse = BoxPulse::tap(def.gamma, 0.0, def.frequency);
+    const double t_pulse = pulse.duration();
+    if (!(t_pulse + eq.window <= eq.max_settle_time)) {
+        const double room = eq.max_settle_time - eq.window;  // >= 0 (validate(EquilibriumDef))
+        if (!(t_pulse <= eq.max_settle_time) && room > 0.0)
+            throw InvalidParameter("protocol.frequency", format_value(def.frequency),
+                                   ">= " + format_value(1.0 / (2.0 * room)) + " so that the tap's pulse 1/(2 nu) = " +
+                                       format_value(t_pulse) + " and equilibrium.window = " + format_value(eq.window) +
+                                       " fit in equilibrium.max_settle_time = " + format_value(eq.max_settle_time) +
+                                       " (a tap that outlasts it can never settle)");
+        throw InvalidParameter("equilibrium.max_settle_time", format_value(eq.max_settle_time),
+                               ">= " + format_value(t_pulse + eq.window) + " = the tap's pulse 1/(2 nu) = " +
+                                   format_value(t_pulse) + " + equilibrium.window = " + format_value(eq.window) +
+                                   ", so that a tap can settle");
+    }
+    if (!(t_pulse >= kMinStepsPerPulse * dt))
+        throw InvalidParameter("protocol.frequency", format_value(def.frequency),
+                               "<= " + format_value(1.0 / (2.0 * kMinStepsPerPulse * dt)) +
+                                   " so that the tap's pulse 1/(2 nu) = " + format_value(t_pulse) + " spans at least " +
+                                   format_value(kMinStepsPerPulse) + " steps of system.time_step = " + format_value(dt));
+    if (!std::isfinite(pulse.amplitude))
+        throw InvalidParameter("protocol.gamma", format_value(def.gamma),
+                               "a Gamma whose tap amplitude Gamma g / (2 pi nu)^2 is finite (nu = " +
+                                   format_value(def.frequency) + ")");
+    // The settle's step counts (EquilibriumDetector) must be exact integers.
+    if (!(eq.max_settle_time / dt <= kMaxSettleSteps))
+        throw InvalidParameter("equilibrium.max_settle_time", format_value(eq.max_settle_time),
+                               "<= " + format_value(kMaxSettleSteps * dt) + " so that a settle takes at most 2^53 steps of "
+                                   "system.time_step = " + format_value(dt));
 }
 
 PointRunner::PointRunner(const PointDef& def)
