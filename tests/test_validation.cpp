@@ -277,3 +277,23 @@ TEST(Validation, ScenarioReportsPhysicalBoundsAtTheKey) {
                   .rfind("test.json: /system/time_step: invalid time_step = 0.002: expected <= 0.00094722582", 0),
               0u);
 }
+
+// `arches run --jobs -1` was accepted (as "all cores"); 0 means all cores, 4096 is the
+// most.
+TEST(Validation, RunRefusesAJobCountOutsideItsRange) {
+    using arches_test::run_cli;
+    const arches_test::fs::path dir = arches_test::fresh_dir("jobs");
+    const std::string sc = arches_test::write_file(dir / "tiny.json", arches_test::tiny_scenario("[3.0]", 0, 1)).string();
+    for (const std::vector<std::string>& jobs : std::vector<std::vector<std::string>>{
+             {"--jobs", "-1"}, {"--jobs=-8"}, {"-j", "-2"}, {"--jobs", "4097"}}) {
+        std::vector<std::string> args = {"run", sc, "--out", (dir / "o").string(), "--quiet"};
+        args.insert(args.end(), jobs.begin(), jobs.end());
+        const arches_test::CliResult r = run_cli(args);
+        const std::string n = jobs.size() == 1 ? "-8" : jobs[1];
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_EQ(r.err, "arches: error: invalid --jobs = " + n + ": expected an integer 0 <= jobs <= 4096 (0: all "
+                         "cores)\n");
+        EXPECT_FALSE(arches_test::fs::exists(dir / "o"));  // nothing was written
+    }
+    arches_test::fs::remove_all(dir);
+}

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "arches/analysis_report.h"
+#include "arches/errors.h"
 #include "arches/run_analysis.h"
 #include "arches/scenario.h"
 #include "arches/sweep.h"
@@ -44,8 +45,7 @@ void add_run_command(CLI::App& app) {
     auto a = std::make_shared<Args>();
     cmd->add_option("scenario", a->scenario, "scenario file (JSON, docs/scenario.md)")->required();
     cmd->add_option("--out", a->out, "output directory (must be new or empty, unless --resume)")->required();
-    cmd->add_option("--jobs,-j", a->jobs, "worker threads for independent chains (0: all cores)")
-        ->check(CLI::Range(0, 4096));
+    cmd->add_option("--jobs,-j", a->jobs, "worker threads for independent chains (0: all cores, at most 4096)");
     cmd->add_option("--shard", a->shard, "i/n: run only the chains c with c % n == i (then `arches merge`)");
     cmd->add_flag("--resume", a->resume, "continue the run in --out (a new run if --out is empty)");
     cmd->add_option("--set", a->sets, "override a scenario key: --set protocol.taps_record=20 (repeatable)");
@@ -53,6 +53,11 @@ void add_run_command(CLI::App& app) {
     cmd->add_flag("--no-analysis", a->no_analysis, "do not write analysis.json and the figure CSVs");
     add_analysis_options(cmd, a->analysis);
     cmd->callback([a]() {
+        // Before anything is read or written, and in one line like every option error
+        // (CLI11's check printed two, with its own exit code); RunOptions::jobs is the
+        // count itself.
+        if (a->jobs < 0 || a->jobs > 4096)
+            throw InvalidParameter("--jobs", std::to_string(a->jobs), "an integer 0 <= jobs <= 4096 (0: all cores)");
         const Scenario sc = load_scenario(a->scenario, a->sets);
         RunOptions opt;
         opt.shard = parse_shard(a->shard);
