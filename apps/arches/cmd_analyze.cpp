@@ -28,6 +28,9 @@ void add_analysis_options(CLI::App* cmd, PointAnalysisDef& def) {
         ->capture_default_str();
     cmd->add_option("--phi-slab-fraction", def.packing.slab_fraction, "phi slab height / column height")
         ->capture_default_str();
+    cmd->add_option("--support-margin", def.support_margin_overlaps,
+                    "near-tie margin of the supports, in mean grain-grain overlaps (0: the literal rule)")
+        ->capture_default_str();
     cmd->add_option("--sample-bin-width", def.sample_bin_width,
                     "relative width of the log bins of the force/stress samples (a value moves by <= half of it)")
         ->capture_default_str();

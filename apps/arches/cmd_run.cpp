@@ -72,7 +72,8 @@ void add_run_command(CLI::App& app) {
         // which hold the taps recorded before the resume too.
         std::unique_ptr<RunAnalysis> analysis;
         PointAnalysisDef def = a->analysis;
-        def.convergence = sc.convergence;
+        def.convergence = sc.convergence;  // the scenario's, like the per-tap table's psi6
+        def.bond_order = sc.point.bond_order;
         if (!a->no_analysis) {
             validate(def);
             analysis = std::make_unique<RunAnalysis>(sc.gammas, sc.replicas, def);

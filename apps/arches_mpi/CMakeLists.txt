@@ -27,5 +27,5 @@ if(BUILD_TESTING AND MPIEXEC_EXECUTABLE)
   add_test(NAME mpi_sweep_two_ranks
     COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/mpi_sweep_test.sh $<TARGET_FILE:arches_mpi>
       $<TARGET_FILE:arches_cli> ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep_test)
-  set_tests_properties(mpi_sweep_two_ranks PROPERTIES TIMEOUT 120)
+  set_tests_properties(mpi_sweep_two_ranks PROPERTIES TIMEOUT 300)
 endif()

@@ -52,7 +52,7 @@ private:
 /// point_*/replica_*/configurations.bin, checking each chain's frame count
 /// against its chain.json (a missing or extra frame is an error naming the
 /// file); chains without chain.json (unfinished) are analysed as far as they
-/// got. `def.convergence` is taken from the scenario. `progress` (may be
+/// got. `def.convergence` and `def.bond_order` are taken from the scenario. `progress` (may be
 /// empty) is called after each chain with its directory and frame count.
 std::vector<PointResult> analyze_run_directory(
     const std::string& dir, const PointAnalysisDef& def = {},

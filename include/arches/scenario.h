@@ -70,6 +70,8 @@ struct Scenario {
     OutputDef output;
     nlohmann::json resolved;      ///< every key with its value (defaults filled, gamma expanded)
     std::string source;           ///< file name used in error messages
+    std::string start_source;     ///< the external start's file (/deposition/start = "file"), or ""
+    uint64_t start_hash = 0;      ///< FNV-1a 64 of its bytes (part of hash())
 
     /// Number of chains, points x replicas.
     size_t chain_count() const { return gammas.size() * static_cast<size_t>(replicas); }
@@ -79,7 +81,7 @@ struct Scenario {
     PointDef chain_def(const ChainId& chain) const;
     /// PointDef of replica 0 of point k.
     PointDef point_def(size_t k) const { return chain_def({k, 0}); }
-    /// 64-bit FNV-1a hash of resolved.dump(2), as 16 hex digits.
+    /// 64-bit FNV-1a hash of resolved.dump(2) (and of an external start's bytes), as 16 hex digits.
     std::string hash() const;
 };
 

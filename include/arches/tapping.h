@@ -24,6 +24,9 @@ namespace arches {
 struct PointDef {
     PileDef pile;                      ///< model and box (paper defaults, N = 512 width)
     DepositionDef deposition;          ///< the fresh dilute start (grain count, seed)
+    /// An external static start instead of the dilute deposition (scenario
+    /// /deposition/start = "file"), validated against the pile; nullptr: deposit.
+    std::shared_ptr<const Configuration> start_configuration;
     EquilibriumDef equilibrium;        ///< when a tap has settled
     PackingFractionDef packing;        ///< the phi slab
     BondOrderDef bond_order;           ///< psi6 of the grains in the phi slab (per-tap table)
@@ -95,7 +98,8 @@ public:
     PointRunner(const PointRunner&) = delete;
     PointRunner& operator=(const PointRunner&) = delete;
 
-    /// Fresh dilute deposition; tap 0 (the deposition's settle) begins.
+    /// Fresh dilute deposition, or the external start configuration placed in
+    /// the box; tap 0 (its settle) begins.
     void start_fresh();
     /// Continues an existing pile (e.g. the previous Gamma point's); tap 1 begins.
     void start_from(const PileState& state);

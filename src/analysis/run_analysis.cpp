@@ -99,6 +99,11 @@ std::vector<PointResult> analyze_run_directory(
         def.convergence.max_rhat = sc["convergence"].value("max_rhat", def.convergence.max_rhat);
         def.convergence.max_drift_sigma = sc["convergence"].value("max_drift_sigma", def.convergence.max_drift_sigma);
     }
+    if (sc.contains("bond_order")) {
+        def.bond_order.neighbour_cutoff = sc["bond_order"].value("neighbour_cutoff", def.bond_order.neighbour_cutoff);
+        def.bond_order.crystalline_threshold =
+            sc["bond_order"].value("crystalline_threshold", def.bond_order.crystalline_threshold);
+    }
     if (sc.contains("output") && sc["output"].value("configurations", true) == false)
         throw std::runtime_error(dir + ": the run saved no configurations (output.configurations = false), so they "
                                        "cannot be analysed again");

@@ -9,11 +9,13 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
 #include "arches/contact_law.h"
 #include "arches/errors.h"
+#include "arches/start_configuration.h"
 #include "engine/state_hash.h"
 
 namespace arches {
@@ -124,7 +126,14 @@ const std::vector<Spec>& specs() {
         t.push_back(number("/deposition/max_speed", d.deposition.max_speed, "sqrt(gd)", 0.0, false, 10.0, false,
                            "initial velocity components uniform in +-max_speed"));
         t.push_back(integer("/deposition/seed", 1, 0, 9007199254740991.0,
-                            "random seed; sweep point k deposits with seed + k"));
+                            "random seed; chain (k, r) deposits with seed + k + 2^32 r"));
+        t.push_back(choice("/deposition/start", "dilute", {"dilute", "file"},
+                           "a fresh dilute deposition, or the static configuration in /deposition/file"));
+        t.push_back(text("/deposition/file", "",
+                         "with start = \"file\": a LAMMPS data file (atom_style sphere, 2D) or a run's "
+                         "configurations.bin; a relative path is taken from the scenario file's directory"));
+        t.push_back(integer("/deposition/tap", -1, -1, 1e7,
+                            "with a configurations.bin: the recorded tap to start from (-1: the last)"));
         {
             Spec g;
             g.key = {"/protocol/gamma", "gamma", json::array({4.93}), "-",
@@ -166,6 +175,14 @@ const std::vector<Spec>& specs() {
                                "a point is steady only if the rank-normalised split-R-hat of its replicas is below this"));
             t.push_back(number("/convergence/max_drift_sigma", c.max_drift_sigma, "-", 0.0, true, 1e3, false,
                                "and the replica-averaged phi drifts by less than this many standard errors"));
+        }
+        {
+            const BondOrderDef b;
+            t.push_back(number("/bond_order/neighbour_cutoff", b.neighbour_cutoff, "d", 0.0, true, 10.0, false,
+                               "psi6 neighbours: centres closer than this (between the first and second "
+                               "neighbour shells of a hexagonal crystal)"));
+            t.push_back(number("/bond_order/crystalline_threshold", b.crystalline_threshold, "-", 0.0, false, 1.0,
+                               true, "a grain with |psi6| above this counts as crystalline"));
         }
         t.push_back(number("/packing_fraction/slab_fraction", d.packing.slab_fraction, "-", 0.0, true, 1.0, false,
                            "height of the phi slab / column height (paper: 0.5)"));
@@ -600,6 +617,8 @@ const std::vector<ScenarioKey>& scenario_keys() {
     return keys;
 }
 
+void load_external_start(Scenario& sc, const std::string& start, const std::string& file, int32_t tap);
+
 Scenario parse_scenario(const json& raw, const std::string& source) {
     reject_unknown(raw, "", source, allowed_children());
     json resolved = json::object();
@@ -652,6 +671,8 @@ Scenario parse_scenario(const json& raw, const std::string& source) {
     e.max_rattler_fraction = num("/equilibrium/max_rattler_fraction");
     e.max_settle_time = num("/equilibrium/max_settle_time");
     d.packing.slab_fraction = num("/packing_fraction/slab_fraction");
+    d.bond_order.neighbour_cutoff = num("/bond_order/neighbour_cutoff");
+    d.bond_order.crystalline_threshold = num("/bond_order/crystalline_threshold");
     sc.output.configurations = flag("/output/configurations");
     sc.output.dump = str("/output/dump");
     sc.output.dump_every = static_cast<int32_t>(intg("/output/dump_every"));
@@ -668,7 +689,40 @@ Scenario parse_scenario(const json& raw, const std::string& source) {
     } catch (const InvalidParameter& ex) {
         throw ScenarioError(source, pointer_of_parameter(ex.parameter()), ex.what());
     }
+    load_external_start(sc, str("/deposition/start"), str("/deposition/file"),
+                        static_cast<int32_t>(intg("/deposition/tap")));
     return sc;
+}
+
+void load_external_start(Scenario& sc, const std::string& start, const std::string& file, int32_t tap) {
+    const std::string& src = sc.source;
+    if (start != "file") {
+        if (!file.empty())
+            throw ScenarioError(src, "/deposition/file", "is set, but /deposition/start is \"" + start +
+                                                             "\": expected start = \"file\" to start from it");
+        return;
+    }
+    if (file.empty()) throw ScenarioError(src, "/deposition/file", "expected the path of the start configuration");
+    if (sc.replicas > 1)
+        throw ScenarioError(src, "/protocol/replicas",
+                            std::to_string(sc.replicas) + " replicas from one external start would be identical "
+                            "chains (the run is deterministic): expected 1 with /deposition/start = \"file\"");
+    if (sc.start == StartMode::Previous && sc.gammas.size() > 1)
+        throw ScenarioError(src, "/protocol/start", "\"previous\" with an external start: expected \"fresh\" (every "
+                            "point starts from the file)");
+    std::shared_ptr<Configuration> c;
+    try {
+        c = std::make_shared<Configuration>(load_start_configuration(file, tap, sc.point.pile));
+        validate_start_configuration(*c, sc.point.pile, sc.point.deposition.grain_count, file);
+    } catch (const std::exception& e) {
+        throw ScenarioError(src, "/deposition/file", e.what());
+    }
+    sc.point.start_configuration = c;
+    sc.start_source = file;
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    sc.start_hash = detail::StateHasher::of_text(bytes.str());
 }
 
 PointDef Scenario::chain_def(const ChainId& chain) const {
@@ -681,7 +735,9 @@ PointDef Scenario::chain_def(const ChainId& chain) const {
 }
 
 std::string Scenario::hash() const {
-    const uint64_t h = detail::StateHasher::of_text(resolved.dump(2));
+    // An external start's bytes count too: a changed file is another scenario.
+    const std::string start = start_source.empty() ? std::string() : "\nstart " + std::to_string(start_hash);
+    const uint64_t h = detail::StateHasher::of_text(resolved.dump(2) + start);
     char buf[17];
     std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
     return buf;
@@ -768,9 +824,26 @@ json parse_scenario_json(const std::string& text, const std::string& source) {
     }
 }
 
+namespace {
+
+// /deposition/file made absolute: a relative path in the file is taken from the
+// scenario file's directory, one given with --set from the working directory, so
+// that scenario.resolved.json names the same file wherever a resume starts.
+void absolute_start_file(json& raw, const std::filesystem::path& base) {
+    const json::json_pointer key("/deposition/file");
+    if (!raw.is_object() || !raw.contains(key) || !raw[key].is_string()) return;
+    const std::filesystem::path p(raw[key].get<std::string>());
+    if (p.empty() || p.is_absolute()) return;
+    raw[key] = (std::filesystem::absolute(base) / p).lexically_normal().string();
+}
+
+}  // namespace
+
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
     json raw = parse_scenario_json(read_scenario_file(path), path);
+    absolute_start_file(raw, std::filesystem::path(path).parent_path());
     for (const std::string& o : overrides) apply_override(raw, o);
+    absolute_start_file(raw, std::filesystem::current_path());
     return parse_scenario(raw, overrides.empty() ? path : path + " (with --set)");
 }
 

@@ -78,7 +78,10 @@ PointRunner::~PointRunner() {
 }
 
 void PointRunner::start_fresh() {
-    deposit_dilute(*pile_, def_.deposition);
+    if (def_.start_configuration)
+        place_configuration(*pile_, *def_.start_configuration, "the external start");
+    else
+        deposit_dilute(*pile_, def_.deposition);
     position_ = Position{};
     position_.births_at_start = pile_->stats().births_total;
     position_.deaths_at_start = pile_->stats().deaths_total;

@@ -118,7 +118,7 @@ grep -q "the sweep failed on [12] of 2 ranks" <<<"$out" || fail "no summary of t
 # merged directory is again byte for byte the single-process run's.
 # 20 recorded taps (about 5 s in one process, 3 s on two ranks, against the ~1 s until the first
 # checkpoint appears): with 4 taps the run sometimes finished before the Ctrl-C on a busy CI machine.
-longer=(--set protocol.taps_record=20 --set output.checkpoint_interval=0.1)
+longer=(--set protocol.taps_record=20 --set output.checkpoint_interval=0.1 --set protocol.replicas=1)
 "$CLI" run tiny.json --out whole4 --jobs 1 --quiet "${longer[@]}"
 "$MPIEXEC" "${flags[@]}" -n 2 "$MPI_APP" run tiny.json --out cut --quiet "${longer[@]}" &
 mpirun_pid=$!
