@@ -2,11 +2,12 @@
 """Read arches run outputs with numpy (format: docs/outputs.md).
 
     import read_arches as ra
-    taps = ra.read_taps("results/quick/point_002/taps.csv")       # structured array
-    for frame in ra.read_configurations("results/quick/point_002/configurations.bin"):
+    taps = ra.read_taps("results/quick/point_002/replica_000/taps.csv")     # structured array
+    for frame in ra.read_configurations("results/quick/point_002/replica_000/configurations.bin"):
         frame["tap"], frame["grains"]["x"], frame["contacts"]["fn"]
 
-Command line: python3 tools/read_arches.py DIR/point_000   (prints a short summary)
+Every chain (Gamma point k, replica r) has its own directory DIR/point_k/replica_r.
+Command line: python3 tools/read_arches.py DIR/point_000/replica_000   (prints a short summary)
 """
 import sys
 
@@ -51,7 +52,8 @@ def read_taps(path):
     return np.genfromtxt(path, delimiter=",", names=True, dtype=None, encoding="ascii")
 
 
-def main(point_dir):
+def main(chain_dir):
+    point_dir = chain_dir
     taps = read_taps(f"{point_dir}/taps.csv")
     rec = taps[taps["recorded"] == 1]
     print(f"{point_dir}: {len(taps)} taps, {len(rec)} recorded, {int(taps['capped'].sum())} capped")
