@@ -11,6 +11,7 @@
 #include "arches/packing_fraction.h"
 #include "arches/point_analysis.h"
 #include "arches/run_analysis.h"
+#include "arches/stress.h"
 #include "hand_made_configuration.h"
 
 namespace arches {
@@ -110,6 +111,34 @@ TEST(PointAnalysis, MemoryHeldDoesNotGrowWithTheTaps) {
     EXPECT_NEAR(r.in_arch_fraction.mean, 0.6, 1e-12);
     EXPECT_NEAR(r.pdf_units.at("msc_fn"), 3.0, 1e-12);
     EXPECT_EQ(r.fn_vs_depth.size(), few->summarize().fn_vs_depth.size());
+}
+
+TEST(PointAnalysis, ShearOverTraceOfTheWholePileAndOfTheSlab) {
+    // With a friction force on the bridge the stresses have a shear part. The
+    // whole-pile ratio is sum sigma_xz / sum Tr sigma over every grain, by hand
+    // from grain_stresses; a slab that holds every grain gives the same number,
+    // a slab that holds none gives no value (NaN mean).
+    Configuration c = test::bridge_over_gap(2.0, 1.0).get();
+    for (ContactState& k : c.contacts) k.tangential_force = 0.3;
+    double sxz = 0.0, trace = 0.0;
+    for (const StressTensor& s : grain_stresses(c)) {
+        sxz += s.shear();
+        trace += s.trace();
+    }
+    ASSERT_GT(std::fabs(sxz), 1e-6);
+    PointAnalysis whole(3.0, whole_pile_slab());
+    whole.add(c);
+    const PointResult r = whole.summarize();
+    EXPECT_NEAR(r.measures.at("sxz_over_trace_pile").mean, sxz / trace, 1e-14);
+    EXPECT_NEAR(r.sxz_over_trace.mean, sxz / trace, 1e-14);
+    PointAnalysisDef far = whole_pile_slab();
+    far.slab_depth = 1000.0;
+    far.slab_width = 1.0;
+    PointAnalysis none(3.0, far);
+    none.add(c);
+    const PointResult q = none.summarize();
+    EXPECT_NEAR(q.measures.at("sxz_over_trace_pile").mean, sxz / trace, 1e-14);
+    EXPECT_TRUE(std::isnan(q.sxz_over_trace.mean));
 }
 
 TEST(PointAnalysis, WritesAnalysisJsonAndCsvs) {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "arches/errors.h"
 #include "arches/scenario.h"
 
 using namespace arches;
@@ -60,6 +61,26 @@ TEST(Scenario, ErrorsNameTheFileAndTheJsonPointer) {
               "/protocol/gamma/to");
     EXPECT_EQ(error_pointer(json::parse(R"({"equilibrium": {"window": 0.001, "check_interval": 0.01}})")),
               "/equilibrium/window");
+}
+
+TEST(Scenario, ReplicasAreBoundedAndSeedEveryChainApart) {
+    for (const char* bad : {"0", "-1", "10001", "2.5"}) {
+        try {
+            parse_scenario(json::parse(std::string(R"({"protocol": {"replicas": )") + bad + "}}"), "r.json");
+            ADD_FAILURE() << bad;
+        } catch (const ScenarioError& e) {
+            EXPECT_EQ(e.pointer(), "/protocol/replicas") << bad;
+        }
+    }
+    const Scenario sc = parse_scenario(json::parse(R"({"protocol": {"gamma": [2, 4], "replicas": 3},
+                                                     "deposition": {"seed": 7}})"), "r.json");
+    EXPECT_EQ(sc.chain_count(), 6u);
+    EXPECT_EQ(sc.chain_def({1, 0}).deposition.seed, 8u);
+    EXPECT_EQ(sc.chain_def({1, 2}).deposition.seed, 8u + (uint64_t{2} << 32));
+    EXPECT_THROW(sc.chain_def({0, 3}), InvalidParameter);
+    // Chains are numbered replica-major: c = r P + k.
+    EXPECT_EQ(chain_index({1, 2}, 2), 5u);
+    EXPECT_EQ(chain_at(5, 2), (ChainId{1, 2}));
 }
 
 TEST(Scenario, TopLevelMustBeAnObject) {

@@ -30,6 +30,23 @@ TEST(StablePair, CentreAboveTheSegmentBetweenTheContacts) {
     EXPECT_FALSE(is_stable_pair(0, 0, 0.0, -0.5, 0.3, 0.4));
 }
 
+TEST(StablePair, TheNearTieMarginNeedsTheCentreThatFarInsideAndAbove) {
+    // The centre 1e-4 inside the right end of the pair's extent: stable by 1e-4.
+    EXPECT_TRUE(is_stable_pair(0, 0, -0.4, -0.3, 1e-4, -0.3));
+    EXPECT_TRUE(is_stable_pair(0, 0, -0.4, -0.3, 1e-4, -0.3, 1e-9, 0.5e-4));
+    EXPECT_FALSE(is_stable_pair(0, 0, -0.4, -0.3, 1e-4, -0.3, 1e-9, 2e-4));
+    // The segment 1e-4 below the centre (crossing at x = 0 is -1e-4).
+    EXPECT_TRUE(is_stable_pair(0, 0, -0.4, -1e-4, 0.4, -1e-4, 1e-9, 0.5e-4));
+    EXPECT_FALSE(is_stable_pair(0, 0, -0.4, -1e-4, 0.4, -1e-4, 1e-9, 2e-4));
+    // A contact directly below (the floor's) still holds a grain with any margin;
+    // its partner must lie the margin below the centre.
+    EXPECT_TRUE(is_stable_pair(0, 0, 0.0, -0.5, 0.4, -1e-4, 1e-9, 0.5e-4));
+    EXPECT_FALSE(is_stable_pair(0, 0, 0.0, -0.5, 0.4, -1e-4, 1e-9, 2e-4));
+    // Margin 0 is the literal rule, bit for bit.
+    for (double bx : {-0.3, 1e-12, 0.2})
+        EXPECT_EQ(is_stable_pair(0, 0, -0.4, -0.3, bx, 0.1), is_stable_pair(0, 0, -0.4, -0.3, bx, 0.1, 1e-9, 0.0));
+}
+
 // Paper Fig. 1d: grain 4 touches 3, 5, 6, 7; pairs 3-5, 5-6 and 6-7 make it
 // stable, 3-5 formed first. Directions of the contacts seen from grain 4 (deg):
 // 3 at 190, 5 at 330, 6 at 250, 7 at 30. Stable pairs are those whose arc
@@ -131,6 +148,32 @@ TEST(Supports, VerticalStackIsHeldFromBelow) {
     EXPECT_EQ(s.grains[1].other[0], 0);
     EXPECT_EQ(s.grains[2].other[0], 1);
     EXPECT_EQ(find_arches(h.get(), s).msc_count, 0);
+}
+
+TEST(Supports, AMarginMovesAGrainFromANearlyTiedPairToTheNextOne) {
+    // Grain 0 touches 1 (left, low), 2 (just right of the vertical, low) and 3
+    // (right, low), formed in that order: 1-2 is stable by a hair (the contact
+    // point with 2 lies 2.5e-5 d right of the centre), 1-3 robustly.
+    HandMadeConfiguration h(10.0);
+    h.grain(5.0, 5.0);
+    const double angles[3] = {225, 270 + 0.0029, 315};  // 2: contact point x = 5 + 0.5 sin(0.0029 deg ...)
+    for (int k = 0; k < 3; ++k) {
+        const auto [x, z] = polar(5.0, 5.0, 1.0, angles[k]);
+        h.grain(x, z);
+        h.contact(0, k + 1, static_cast<uint64_t>(k + 1));
+    }
+    const double offset = h.get().contacts[1].px - 5.0;
+    ASSERT_GT(offset, 1e-5);
+    ASSERT_LT(offset, 1e-4);
+    SupportDef literal, margin;
+    margin.margin = 1e-4;
+    const GrainSupport a = find_supports(h.get(), literal).grains[0];
+    const GrainSupport b = find_supports(h.get(), margin).grains[0];
+    ASSERT_TRUE(a.stable && b.stable);
+    EXPECT_EQ(a.other[0], 1);
+    EXPECT_EQ(a.other[1], 2);  // the literal rule: the first pair that is stable at all
+    EXPECT_EQ(b.other[0], 1);
+    EXPECT_EQ(b.other[1], 3);  // with the margin: the first pair that is stable by 1e-4 d
 }
 
 TEST(Supports, RejectsDuplicateFormationOrder) {
