@@ -141,6 +141,18 @@ TEST(PointAnalysis, ShearOverTraceOfTheWholePileAndOfTheSlab) {
     EXPECT_TRUE(std::isnan(q.sxz_over_trace.mean));
 }
 
+TEST(PointAnalysis, SkipTapsLeavesOutTheFirstRecordedTaps) {
+    PointAnalysisDef def = whole_pile_slab();
+    def.skip_taps = 2;
+    PointAnalysis p(3.0, def);
+    for (int t = 0; t < 5; ++t) p.add(bridge(t < 2 ? 100.0 : 2.0, 1.0), 11 + t);
+    const PointResult r = p.summarize();
+    EXPECT_EQ(p.skipped(), 2);
+    EXPECT_EQ(r.taps, 3);
+    EXPECT_EQ(r.per_replica.at(0).first_tap, 13);
+    EXPECT_NEAR(r.msc_fn.mean, 2.0, 1e-12);  // the two strong taps are not in it
+}
+
 TEST(PointAnalysis, WritesAnalysisJsonAndCsvs) {
     std::vector<PointResult> points;
     for (double g : {2.0, 4.0}) {

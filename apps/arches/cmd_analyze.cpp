@@ -28,6 +28,9 @@ void add_analysis_options(CLI::App* cmd, PointAnalysisDef& def) {
         ->capture_default_str();
     cmd->add_option("--phi-slab-fraction", def.packing.slab_fraction, "phi slab height / column height")
         ->capture_default_str();
+    cmd->add_option("--skip-taps", def.skip_taps,
+                    "recorded taps of every chain left out of the analysis (a further discard)")
+        ->capture_default_str();
     cmd->add_option("--support-margin", def.support_margin_overlaps,
                     "near-tie margin of the supports, in mean grain-grain overlaps (0: the literal rule)")
         ->capture_default_str();

@@ -58,6 +58,10 @@ struct PointAnalysisDef {
     double deviator_pdf_max = 3.0;
     /// Tap kept for the Fig. 1 snapshot: the tap index passed to add(); -1: the last added.
     int64_t snapshot_tap = -1;
+    /// Recorded taps of every chain left out before the analysis starts [taps]:
+    /// a further discard, decided after the run from its convergence diagnostics
+    /// (docs/reproduction.md). add() counts and drops the first skip_taps configurations.
+    int64_t skip_taps = 0;
     /// Relative width h of the log bins of the force/stress samples: a value moves by <= h/2 [-].
     double sample_bin_width = 0.005;
     /// Tap blocks kept per force population for the tail-fit bootstrap (even >= 2, or 0: no interval).
@@ -162,6 +166,7 @@ public:
     /// Adds one recorded static configuration. tap_index labels it (default: the count so far).
     void add(const Configuration& config, int64_t tap_index = -1);
     int64_t taps() const { return phi_.taps(); }
+    int64_t skipped() const { return skipped_; }
     double gamma() const { return gamma_; }
     const PointAnalysisDef& def() const { return def_; }
 
@@ -198,6 +203,7 @@ private:
     std::map<std::string, BoundedSeries> measures_;
     void measure(const char* name, double value);
     int64_t first_tap_ = -1;
+    int64_t skipped_ = 0;  // configurations dropped by def_.skip_taps
     std::map<int32_t, int64_t> units_by_size_;
     std::map<int32_t, double> span_sum_by_size_;
     DepthProfile fn_depth_;

@@ -137,6 +137,7 @@ nlohmann::json to_json(const PointAnalysisDef& d) {
             {"deviator_pdf_min", d.deviator_pdf_min},
             {"deviator_pdf_max", d.deviator_pdf_max},
             {"phi_slab_fraction", d.packing.slab_fraction},
+            {"skip_taps", d.skip_taps},
             {"support_tolerance", d.supports.tolerance},
             {"support_margin_overlaps", d.support_margin_overlaps},
             {"bond_order", {{"neighbour_cutoff", d.bond_order.neighbour_cutoff},

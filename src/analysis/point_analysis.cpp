@@ -59,6 +59,8 @@ void validate(const PointAnalysisDef& def) {
                                "> deviator_pdf_min = " + format_value(def.deviator_pdf_min));
     validate(force_samples(def));
     validate_series_capacity(def.series_capacity);
+    if (def.skip_taps < 0)
+        throw InvalidParameter("analysis.skip_taps", std::to_string(def.skip_taps), "an integer >= 0");
     if (!(def.support_margin_overlaps >= 0.0 && std::isfinite(def.support_margin_overlaps)))
         throw InvalidParameter("analysis.support_margin_overlaps", format_value(def.support_margin_overlaps),
                                "a finite number >= 0 (the near-tie margin in mean overlaps)");
@@ -84,6 +86,10 @@ PointAnalysis::PointAnalysis(double gamma, const PointAnalysisDef& def)
       s_out_dev_(stress_samples(def), def.series_capacity) {}
 
 void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
+    if (skipped_ < def_.skip_taps) {
+        ++skipped_;
+        return;
+    }
     if (tap_index < 0) tap_index = taps();
     const int32_t n = static_cast<int32_t>(config.grains.size());
     if (taps() > 0 && n != grains_)
