@@ -1,45 +1,43 @@
-"""report.md and report.html: the figures, the claim table, and what the run did
-not reproduce. Both are built from the same list of blocks."""
+"""report.md and report.html: the replicas and convergence of each run, what
+the run can and cannot show, the claim table, the "in all packings" bounds,
+what the run did not reproduce, and the figures. Both formats are built from
+the same list of blocks."""
 import html
 import math
 import os
 
-from . import claims as C
+from . import verdicts as V
+from .captions import captions
+from .claims import PAPER_BOUNDS
+from .evidence import CONFIDENCE, t_factor, unusable
+from .run_data import value
+from .units import PERCENT
 
-VERDICT_MARK = {C.YES: "yes", C.NO: "**no**", C.MARGINAL: "marginal", C.NA: "n/a"}
-
-CAPTIONS = {
-    "fig1_snapshots": "Fig. 1 — static piles at the lowest Γ, at Γ_min and at the highest Γ; disks coloured by "
-                      "the trace of their stress tensor (mg/d), arches drawn as segments joining the centres "
-                      "of grains linked by mutually stabilizing contacts.",
-    "fig2_phi_arches": "Fig. 2 — (a) mean packing fraction φ (slab of half the column height centred on the "
-                       "centre of mass), (b) fraction of grains in arches, (c) arch size distribution n(s) "
-                       "(s = 1: grains in no arch) at the Γ nearest 2.19. Dotted lines: Γ_min ± σ.",
-    "fig3_normal_force": "Fig. 3 — (a) mean normal force of grain–grain contacts against depth below the free "
-                         "surface, (b) PDF of F_n/⟨F_n⟩ in the slab (35 ± 5 d deep in the paper), semi-log, with the fitted "
-                         "tails; inset: F_n below the mean on linear axes.",
-    "fig4_msc_forces": "Fig. 4 — mean normal (a) and tangential (b) contact force of mutually stabilizing "
-                       "contacts (MSC, blue) and the others (red), slab (35 ± 5 d deep in the paper).",
-    "fig5_force_pdfs": "Fig. 5 — PDFs of F_n (a) and |F_t| (b), MSC (blue) and non-MSC (red) at Γ_min, each "
-                       "normalised by its own mean; lines: fitted tails exp(−c x^α) with the 95% interval of α.",
-    "fig6_stress_means": "Fig. 6 — mean trace (a) and deviator Dev σ = σ_zz − σ_xx (b) of the grain stress "
-                         "for in-arch (blue) and out-of-arch (red) grains, slab (35 ± 5 d deep in the paper).",
-    "fig7_stress_pdfs": "Fig. 7 — PDFs of Tr σ (a) and Dev σ (b) for in-arch (blue) and out-of-arch (red) "
-                        "grains at Γ_min, in units of the slab's mean Tr σ.",
-}
+VERDICT_MARK = {V.REPRODUCED: "reproduced", V.NOT_REPRODUCED: "**not reproduced**", V.NOT_RESOLVED: "not resolved"}
+VERDICT_CLASS = {"reproduced": "yes", "not reproduced": "no", "not resolved": "open"}
+RHAT_NAMES = ("phi", "coordination", "psi6", "in_arch_fraction")
 
 
 def _fmt_hours(seconds):
     return "%.1f min" % (seconds / 60) if seconds < 3600 else "%.2f h" % (seconds / 3600)
 
 
+def _num(x, fmt="%.3g"):
+    return fmt % x if isinstance(x, (int, float)) and math.isfinite(x) else "n/a"
+
+
 def run_summary(run):
-    """One line per run: size, Gamma points, taps, wall time if the run recorded it."""
+    """One line per run: size, Gamma points, replicas, taps, wall time if the run recorded it."""
     taps = [p.get("taps", 0) for p in run.points]
+    reps = run.replicas()
     parts = ["%s: %d Γ points (%s)" % (run.label, len(run.points),
                                         ", ".join("%.2f" % p["gamma"] for p in run.points))]
+    if reps:
+        parts.append("M = %s replica%s per point" % (str(min(reps)) if min(reps) == max(reps)
+                                                      else "%d–%d" % (min(reps), max(reps)), "s" * (max(reps) > 1)))
     if taps:
-        parts.append("%d–%d recorded taps per point (the paper: 500, after 500 discarded)" % (min(taps), max(taps)))
+        parts.append("%d–%d recorded taps per point over its replicas (the paper: 500 in one chain, after 500 "
+                     "discarded)" % (min(taps), max(taps)))
     meta = run.metadata
     for key in ("session_wall_seconds", "wall_seconds", "wall_time", "elapsed_seconds"):
         v = meta.get(key)
@@ -50,15 +48,189 @@ def run_summary(run):
         parts.append("scenario %s" % meta["scenario"])
     if isinstance(meta.get("jobs"), int):
         parts.append("%d worker thread%s" % (meta["jobs"], "s" if meta["jobs"] != 1 else ""))
-    capped = sum(p.get("capped_taps", 0) for p in meta.get("points", []) if isinstance(p, dict))
-    if meta.get("points"):
-        parts.append("%d tap%s hit the settling cap" % (capped, "" if capped == 1 else "s"))
     parts.append("directory `%s`" % run.directory)
     return "; ".join(parts)
 
 
-def blocks(runs, figures, claim_sets, formats):
+# ---- the header of the results: replicas, R-hat, the lower-bound caveat ----
+
+def convergence_header(run):
+    reps = run.replicas()
+    m = min(reps) if reps else 1
+    limit = run.parameter("convergence", "max_rhat")
+    drift = run.parameter("convergence", "max_drift_sigma")
+    steady = run.steady_points()
+    text = ("%s: M = %s replica%s per Γ point (independent depositions, each its own chain of taps). "
+            % (run.label, m if m == (max(reps) if reps else 1) else "%d–%d" % (m, max(reps)), "s" * (m != 1)))
+    if m >= 2:
+        text += ("Errors are the analysis's: sem = max(between-replica, within-chain), %g %% intervals Student-t "
+                 "with M − 1 = %d degrees of freedom (t = %.2f, i.e. ±%.2f sem). " % (
+                     100 * CONFIDENCE, m - 1, t_factor(m - 1), t_factor(m - 1)))
+    text += ("A point is steady when the split-R̂ of φ, coordination, ψ6 and the in-arch fraction over its "
+             "replicas are all below %s and the replica-averaged φ drifts by less than %s σ "
+             "(analysis.json parameters.convergence): **%d of %d points are steady**."
+             % (_num(limit, "%g"), _num(drift, "%g"), len(steady), len(run.points)))
+    worst = _worst_rhat(run)
+    if worst:
+        text += " Largest R̂: %.3g (%s at Γ = %.2f)." % worst
+    if m < 2:
+        text += (" **Caveat: with M = 1 the sem is the within-chain one and only a lower bound** (it misses the "
+                 "deposit-to-deposit spread of the level, seen only between replicas), so no claim is decided "
+                 "on it: every verdict below that rests on an M = 1 point is “not resolved”.")
+    else:
+        text += (" Where a summary has only one replica with data (sem_is_lower_bound), its sem is a lower bound "
+                 "and no verdict rests on it.")
+    return text
+
+
+def _worst_rhat(run):
+    best = None
+    for p in run.points:
+        for name, r in (value(p, "convergence", "rhat") or {}).items():
+            if r is not None and (best is None or r > best[0]):
+                best = (r, name, p["gamma"])
+    return best
+
+
+def convergence_table(run):
+    head = ["Γ", "M", "taps"] + ["R̂ %s" % n for n in RHAT_NAMES] + ["steady", "why not"]
+    rows = []
+    for p in run.points:
+        rhat = value(p, "convergence", "rhat") or {}
+        steady = value(p, "convergence", "steady")
+        rows.append(["%.2f" % p["gamma"], str(p.get("replicas", 1)), str(p.get("taps", 0))]
+                    + [_num(rhat.get(n)) for n in RHAT_NAMES]
+                    + ["yes" if steady else "no", value(p, "convergence", "reason", default="") or
+                       ("" if steady else "no convergence report")])
+    return head, rows
+
+
+# ---- what this run can and cannot show ----
+
+def can_and_cannot(run, claims):
+    """A paragraph from the data: points steady, verdicts decided, and why the rest are not."""
+    n = len(run.points)
+    steady = run.steady_points()
+    usable = [p for p in run.points if not unusable(p)]
+    decided = [c for c in claims if c.verdict != V.NOT_RESOLVED]
+    causes = {}
+    for c in claims:
+        if c.cause:
+            causes[c.cause] = causes.get(c.cause, 0) + 1
+    out = ["%s: %d of %d Γ points are steady, %d of them with M ≥ 2 replicas: the points a verdict can rest on."
+           % (run.label, len(steady), n, len(usable))]
+    out.append("%d of the %d claims are decided (%d reproduced, %d not reproduced); %d are not resolved"
+               % (len(decided), len(claims), sum(c.verdict == V.REPRODUCED for c in claims),
+                  sum(c.verdict == V.NOT_REPRODUCED for c in claims), len(claims) - len(decided)))
+    why = []
+    if causes.get(V.POINTS):
+        why.append("%d because a point they read is not steady or has one replica" % causes[V.POINTS])
+    if causes.get(V.LOWER_BOUND):
+        why.append("%d because their error is only a lower bound (Poisson on pooled counts, or M = 1)"
+                   % causes[V.LOWER_BOUND])
+    if causes.get(V.ERRORS):
+        why.append("%d because the errors are too large to decide (the 95 %% interval crosses an edge of the "
+                   "range, or the noise floor reaches the bound)" % causes[V.ERRORS])
+    if causes.get(V.MISSING):
+        why.append("%d because the run lacks the number" % causes[V.MISSING])
+    out[-1] += (": " + "; ".join(why) + ".") if why else "."
+    if decided:
+        out.append("Decided: %s." % "; ".join("%s “%s”: %s" % (c.figure, c.statement, c.verdict) for c in decided))
+    reps = run.replicas()
+    if reps and min(reps) >= 2:
+        m = min(reps)
+        out.append("With M = %d replicas a number must clear the edge of the range by %.2f sem to be decided; more "
+                   "replicas narrow that (a smaller t and between-replica sem), more taps do not once the spread "
+                   "between replicas dominates." % (m, t_factor(m - 1)))
+    if len(steady) < n:
+        out.append("The figures show every point, steady or not: a non-steady point's error bar understates its "
+                   "uncertainty, and trends through it are not established.")
+    taps = [p.get("taps", 0) for p in run.points]
+    if taps and max(taps) < 500:
+        out.append("At most %d recorded taps per point against the paper's 500: tail exponents and small "
+                   "differences are correspondingly less certain." % max(taps))
+    return " ".join(out)
+
+
+# ---- the document ----
+
+METHOD = (
+    "Each claim is a row of `tools/report/arches_report/claims.py`: the number it is judged on (read from "
+    "analysis.json; the few numbers analysis.json lacks are computed once, in derived.py), where it is read, "
+    "the range our reading of the paper's words gives (“roughly 50 %” → 35–65 %, "
+    "“about 20 %” → 10–30 %, "
+    "“similar” → ±10 %, exponential → α in [0.8, 1.2]) and the rule. Verdicts: **reproduced** — the 95 % "
+    "interval of the number (Student-t with the summary's M − 1 degrees of freedom; for tail exponents the "
+    "analysis's bootstrap interval) lies inside the range; **not reproduced** — it lies wholly outside; **not "
+    "resolved** — it crosses an edge of the range (the reason gives the half-width against the distance), or a "
+    "point the claim reads is not steady (convergence.steady; the reason quotes its R̂), or has one replica, or "
+    "the error is only a lower bound. Rule for M = 1: the within-chain sem misses the spread between "
+    "depositions, so nothing is called reproduced or not reproduced on it. “In all packings” claims are judged "
+    "on the per-packing maximum over every tap and replica of the steady points, not on a mean; a fabric "
+    "deviator whose noise floor √(π/(4 N_c)) already reaches the bound is not resolved. Claims over the Γ "
+    "range (the minimum of φ, the maximum of the in-arch fraction, Γ_min) need every point steady; claims "
+    "“always” are judged on the steady points and name the ones left out.")
+
+BOUNDS_TEXT = (
+    "The paper's “deviatoric fabric” is read as (λ1 − λ2)/Tr F of the grain–grain contacts: the eigenvalue "
+    "difference is the deviator that does not depend on the axes, and the paper calls it the structural "
+    "anisotropy of the packing, which the wall contacts (normal to a wall by construction) would bias. "
+    "(F_zz − F_xx)/Tr F has no noise bias but misses F_xz; both are shown with and without the walls, beside "
+    "the noise floor √(π/(4 N_c)), the mean (λ1 − λ2)/Tr of N_c isotropic normals. For σ_xz the paper speaks "
+    "of the principal directions of the packing's stress from configuration to configuration: the whole "
+    "pile's Σ σ_xz / Σ Tr σ; the slab's value is the local one of the slab analyses. Each value is the largest "
+    "|value| of any single packing (every tap of every replica).")
+
+
+def _claim_rows(runs, claim_sets, with_run):
+    rows = []
+    for run, cs in zip(runs, claim_sets):
+        for c in cs:
+            statement = ("%s (%s)" % (c.statement, run.label)) if with_run else c.statement
+            rows.append([c.figure, statement, c.spec.quantity + " — `%s`, %s" % (c.spec.reads, c.spec.at),
+                         c.number, c.range_text + " (" + c.spec.reading + ")", VERDICT_MARK[c.verdict], c.reason])
+    return rows
+
+
+def _bound_rows(runs, bound_sets, with_run):
+    rows = []
+    for run, cs in zip(runs, bound_sets):
+        for c in cs:
+            ev = c.evidence
+            rows.append([c.spec.quantity + ((" (%s)" % run.label) if with_run else ""),
+                         "yes" if c.spec.key in PAPER_BOUNDS else "",
+                         PERCENT.size(ev.value) + (" at Γ = %.2f" % ev.extra["gamma"] if "gamma" in ev.extra else ""),
+                         PERCENT.size(ev.extra.get("floor_shown", math.nan)), c.range_text,
+                         VERDICT_MARK[c.verdict], c.reason])
+    return rows
+
+
+def _not_reproduced(runs, claim_sets):
+    items = []
+    for run, cs in zip(runs, claim_sets):
+        tag = (" (%s)" % run.label) if len(runs) > 1 else ""
+        items += ["Not reproduced%s: %s — %s; %s." % (tag, c.statement, c.number, c.reason)
+                  for c in cs if c.verdict == V.NOT_REPRODUCED]
+        items += ["Not resolved%s: %s — %s." % (tag, c.statement, c.reason)
+                  for c in cs if c.verdict == V.NOT_RESOLVED]
+    sizes = {r.grains for r in runs}
+    for n in (512, 2048):
+        if n not in sizes:
+            items.append("The N = %d system was not part of this report; run it with the commands of "
+                         "docs/reproduction.md and pass both directories to `arches report`." % n)
+    items.append("Fig. 1(d), the close-up of one arch with its supporting contacts, is not drawn.")
+    items.append("Numbers the report computes because analysis.json does not hold them (each a candidate for "
+                 "the analysis): the straight-line fit of ⟨F_n⟩(depth) and the per-bin differences between "
+                 "points (fig3a_fn_vs_depth.csv), the Γ of the in-arch maximum, the peak-to-dip ratio of the "
+                 "in-arch Tr σ PDF and the count of arches of ≥ 3 grains per tap, the last two with per-replica "
+                 "values so that they can carry a between-replica error, and ratios of two slab means with "
+                 "their between-replica error.")
+    return items
+
+
+def blocks(runs, figures, claim_sets, bound_sets):
     """The document as a list of (kind, payload)."""
+    many = len(runs) > 1
     b = [("h1", "Reproduction report: Carlevaro & Pugnaloni, “Arches and contact forces in a granular pile”")]
     b.append(("p", "Generated by `arches report` from %s." % ", ".join("`%s`" % r.directory for r in runs)))
     b.append(("ul", [run_summary(r) for r in runs]))
@@ -66,53 +238,35 @@ def blocks(runs, figures, claim_sets, formats):
         if r.missing:
             b.append(("p", "%s: missing files (the parts that need them say “not available”): %s."
                       % (r.label, ", ".join(r.missing))))
+    b.append(("h2", "Replicas and convergence"))
+    for r in runs:
+        b.append(("p", convergence_header(r)))
+        b.append(("table", convergence_table(r)))
+    b.append(("h2", "What this run can and cannot show"))
+    for r, cs in zip(runs, claim_sets):
+        b.append(("p", can_and_cannot(r, cs)))
     b.append(("h2", "The paper's statements, checked"))
+    b.append(("p", METHOD))
     for r in runs:
         note = r.reference_note()
         if note:
-            b.append(("p", ("%s: " % r.label if len(runs) > 1 else "") + note))
-    b.append(("p", "Verdicts: **yes** — inside the paper's range (our reading of its words, given in the last "
-                   "column); **no** — outside by more than 2 standard errors; **marginal** — outside, but within "
-                   "2 standard errors; **n/a** — this run lacks what the check needs. Errors are standard errors "
-                   "of the tap-series means corrected for the correlation between successive taps."))
-    rows = []
-    for run, cs in zip(runs, claim_sets):
-        for c in cs:
-            rows.append([c.figure, ("%s (%s)" % (c.statement, run.label)) if len(runs) > 1 else c.statement,
-                         c.number, VERDICT_MARK[c.verdict], c.test])
-    b.append(("table", (["fig.", "the paper's statement", "this run's number ± error", "consistent?",
-                         "range used"], rows)))
+            b.append(("p", ("%s: " % r.label if many else "") + note))
+    b.append(("table", (["fig.", "the paper's statement", "quantity read (analysis.json), where",
+                         "this run's number ± sem (between-replica sd)", "range (our reading)", "verdict", "reason"],
+                        _claim_rows(runs, claim_sets, many))))
+    b.append(("h2", "In all packings: the bounds"))
+    b.append(("p", BOUNDS_TEXT))
+    b.append(("table", (["measure (per-packing maximum)", "the paper's?", "largest |value|", "noise floor", "bound",
+                         "verdict", "reason"], _bound_rows(runs, bound_sets, many))))
     b.append(("h2", "What this run did not reproduce"))
-    items = []
-    for run, cs in zip(runs, claim_sets):
-        tag = (" (%s)" % run.label) if len(runs) > 1 else ""
-        for c in cs:
-            if c.verdict == C.NO:
-                items.append("Not reproduced%s: %s — %s." % (tag, c.statement, c.number))
-        for c in cs:
-            if c.verdict == C.MARGINAL:
-                items.append("Not established%s (neither clearly consistent nor clearly contradicted): %s — %s."
-                             % (tag, c.statement, c.number))
-        for c in cs:
-            if c.verdict == C.NA:
-                items.append("Not tested%s: %s (%s)." % (tag, c.statement, c.number))
-        taps = [p.get("taps", 0) for p in run.points]
-        if taps and max(taps) < 500:
-            items.append("Statistics%s: at most %d recorded taps per Γ point, against the paper's 500; tails and "
-                         "small differences are correspondingly less certain." % (tag, max(taps)))
-    sizes = {r.grains for r in runs}
-    for n in (512, 2048):
-        if n not in sizes:
-            items.append("The N = %d system was not part of this report; run it with the commands of "
-                         "docs/reproduction.md and pass both directories to `arches report`." % n)
-    items.append("Fig. 1(d), the close-up of one arch with its supporting contacts, is not drawn.")
-    b.append(("ul", items))
+    b.append(("ul", _not_reproduced(runs, claim_sets)))
     b.append(("h2", "Figures"))
+    caps = captions(runs)
     for name in figures:
         files = figures[name]
         png = next((f for f in files if f.endswith(".png")), files[0] if files else None)
         others = [f for f in files if f != png]
-        b.append(("figure", (name, png, CAPTIONS.get(name, name), others)))
+        b.append(("figure", (name, png, caps.get(name, name), others)))
     return b
 
 
@@ -134,7 +288,7 @@ def to_markdown(bl, fig_dir_rel):
             out.append("")
         elif kind == "table":
             head, rows = x
-            out.append("| " + " | ".join(head) + " |")
+            out.append("| " + " | ".join(_md_cell(h) for h in head) + " |")
             out.append("|" + "---|" * len(head))
             out.extend("| " + " | ".join(_md_cell(c) for c in r) + " |" for r in rows)
             out.append("")
@@ -156,12 +310,17 @@ def _inline_html(s):
     return "".join(("<code>%s</code>" % p) if k % 2 else p for k, p in enumerate(parts))
 
 
+def _html_cell(c):
+    cls = VERDICT_CLASS.get(str(c).strip("*"))
+    return "<td%s>%s</td>" % (' class="%s"' % cls if cls else "", _inline_html(str(c)))
+
+
 def to_html(bl, fig_dir_rel):
     out = ["<!DOCTYPE html>", "<html><head><meta charset=\"utf-8\"><title>arches reproduction report</title>",
-           "<style>body{font-family:sans-serif;max-width:1200px;margin:auto;padding:1em}"
-           "table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #bbb;padding:3px 6px;"
+           "<style>body{font-family:sans-serif;max-width:1300px;margin:auto;padding:1em}"
+           "table{border-collapse:collapse;font-size:88%}td,th{border:1px solid #bbb;padding:3px 6px;"
            "vertical-align:top}th{background:#eee}td.no{background:#fdd}td.yes{background:#dfd}"
-           "td.marginal{background:#ffd}img{max-width:100%}figure{margin:1.5em 0}</style></head><body>"]
+           "td.open{background:#ffd}img{max-width:100%}figure{margin:1.5em 0}</style></head><body>"]
     for kind, x in bl:
         if kind == "h1":
             out.append("<h1>%s</h1>" % _inline_html(x))
@@ -174,11 +333,7 @@ def to_html(bl, fig_dir_rel):
         elif kind == "table":
             head, rows = x
             out.append("<table><tr>" + "".join("<th>%s</th>" % html.escape(h) for h in head) + "</tr>")
-            for r in rows:
-                cls = r[3].strip("*")
-                cells = ["<td%s>%s</td>" % (' class="%s"' % cls if k == 3 else "", _inline_html(str(c)))
-                         for k, c in enumerate(r)]
-                out.append("<tr>" + "".join(cells) + "</tr>")
+            out.extend("<tr>" + "".join(_html_cell(c) for c in r) + "</tr>" for r in rows)
             out.append("</table>")
         elif kind == "figure":
             name, png, caption, others = x

@@ -1,6 +1,8 @@
 """Fig. 1: static piles at three tap intensities, disks coloured by Tr(sigma)
-[mg/d] with a colour bar, arches as segments joining the centres of grains
-connected by mutually stabilizing contacts (paper's panels (a)-(c))."""
+[mg/d] (the paper's panels (a)-(c)) or, as a second figure beside it, by the
+grain's bond order |psi6| (fig1_snapshot_grains.csv psi6; 1 in a hexagonal
+crystal), with a colour bar; arches as segments joining the centres of grains
+connected by mutually stabilizing contacts."""
 import math
 
 import matplotlib.patheffects as pe
@@ -10,6 +12,13 @@ from matplotlib.collections import EllipseCollection, LineCollection
 from . import style
 
 NAME = "fig1_snapshots"
+NAME_PSI6 = "fig1_snapshots_psi6"
+
+# What the disks can be coloured by: (CSV column, colour bar label, colour map, fixed range or None).
+COLOURINGS = {
+    "trace": ("trace", r"Tr$(\sigma)$ [$mg/d$]", "turbo", None),
+    "psi6": ("psi6", r"$|\psi_6|$ [$-$] (1: hexagonal order)", "viridis", (0.0, 1.0)),
+}
 
 
 def chosen_gammas(run):
@@ -20,10 +29,10 @@ def chosen_gammas(run):
     return g
 
 
-def _panel(ax, run, gamma, norm, cmap, letter):
+def _panel(ax, run, gamma, norm, cmap, letter, column):
     grains = run.table("fig1_snapshot_grains").at_gamma(gamma)
     xy = np.column_stack([grains["x"], grains["z"]])
-    trace = grains["trace"]
+    trace = grains[column]
     disks = EllipseCollection(np.ones(len(xy)), np.ones(len(xy)), np.zeros(len(xy)), units="xy",
                               offsets=xy, offset_transform=ax.transData, cmap=cmap, norm=norm,
                               edgecolors="#333333", linewidths=0.25)
@@ -53,35 +62,43 @@ def _panel(ax, run, gamma, norm, cmap, letter):
     ax.set_xlabel(r"$x$ [$d$]")
 
 
-def draw(runs, out_dir, formats):
+def draw(runs, out_dir, formats, colouring="trace"):
     import matplotlib.pyplot as plt
+    column, bar_label, cmap_name, fixed = COLOURINGS[colouring]
+    name = NAME if colouring == "trace" else NAME_PSI6
     run = next((r for r in runs if r.grains == 512), runs[0])
     grains = run.table("fig1_snapshot_grains")
-    gammas = chosen_gammas(run) if grains is not None and grains.rows else []
-    fig = plt.figure(figsize=style.FIGURE_SIZES[NAME], dpi=style.DPI)
+    gammas = chosen_gammas(run) if grains is not None and grains.rows and grains.has(column) else []
+    fig = plt.figure(figsize=style.FIGURE_SIZES[name], dpi=style.DPI)
     if not gammas:
         ax = fig.add_subplot(1, 1, 1)
         ax.set_axis_off()
-        style.no_data(ax, "Fig. 1: no snapshot in %s (fig1_snapshot_grains.csv missing)" % run.directory)
-        return style.save(fig, out_dir, NAME, formats)
-    traces = np.concatenate([grains.at_gamma(g)["trace"] for g in gammas])
-    vmax = float(np.nanpercentile(traces, 99.5)) if traces.size else 1.0
-    norm = plt.Normalize(vmin=0.0, vmax=vmax if vmax > 0 else 1.0)
-    cmap = plt.get_cmap("turbo")
+        style.no_data(ax, "Fig. 1: no snapshot with %s in %s (fig1_snapshot_grains.csv)" % (column, run.directory))
+        return style.save(fig, out_dir, name, formats)
+    if fixed:
+        norm = plt.Normalize(vmin=fixed[0], vmax=fixed[1])
+    else:
+        values = np.concatenate([grains.at_gamma(g)[column] for g in gammas])
+        vmax = float(np.nanpercentile(values, 99.5)) if values.size else 1.0
+        norm = plt.Normalize(vmin=0.0, vmax=vmax if vmax > 0 else 1.0)
+    cmap = plt.get_cmap(cmap_name)
     n = len(gammas)
     left, right, gap = 0.06, 0.86, 0.04
     w = (right - left - gap * (n - 1)) / n
-    axes = []
     for k, g in enumerate(gammas):
         ax = fig.add_axes([left + k * (w + gap), 0.08, w, 0.80])
-        _panel(ax, run, g, norm, cmap, "abcdef"[k])
+        _panel(ax, run, g, norm, cmap, "abcdef"[k], column)
         if k == 0:
             ax.set_ylabel(r"$z$ [$d$]")
-        axes.append(ax)
     cax = fig.add_axes([0.89, 0.15, 0.018, 0.66])
     sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
-    bar = fig.colorbar(sm, cax=cax, extend="max")
-    bar.set_label(r"Tr$(\sigma)$ [$mg/d$]")
-    fig.suptitle("Fig. 1  Static piles (%s); black segments: arches (grains joined by mutually stabilizing "
-                 "contacts)" % run.label, fontsize=12)
-    return style.save(fig, out_dir, NAME, formats)
+    bar = fig.colorbar(sm, cax=cax, extend="neither" if fixed else "max")
+    bar.set_label(bar_label)
+    what = "" if colouring == "trace" else r", coloured by the bond order $|\psi_6|$"
+    fig.suptitle("Fig. 1  Static piles (%s)%s; black segments: arches (grains joined by mutually stabilizing "
+                 "contacts)" % (run.label, what), fontsize=12)
+    return style.save(fig, out_dir, name, formats)
+
+
+def draw_psi6(runs, out_dir, formats):
+    return draw(runs, out_dir, formats, colouring="psi6")

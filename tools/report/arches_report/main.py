@@ -4,18 +4,21 @@ import json
 import os
 import sys
 
-from . import claims, document, style
-from . import fig1_snapshot, fig2_structure, fig3_normal_force, population_figures
+from . import document, evaluation, style
+from . import fig1_snapshot, fig2_structure, fig3_normal_force, population_figures, tap_series_figures
 from .run_data import RunData
 
 FIGURES = [
     ("fig1_snapshots", fig1_snapshot.draw),
+    ("fig1_snapshots_psi6", fig1_snapshot.draw_psi6),
     ("fig2_phi_arches", fig2_structure.draw),
     ("fig3_normal_force", fig3_normal_force.draw),
     ("fig4_msc_forces", population_figures.draw_fig4),
     ("fig5_force_pdfs", population_figures.draw_fig5),
     ("fig6_stress_means", population_figures.draw_fig6),
     ("fig7_stress_pdfs", population_figures.draw_fig7),
+    ("phi_psi6", tap_series_figures.draw_phi_psi6),
+    ("wall_loads", tap_series_figures.draw_wall_loads),
 ]
 FORMATS = ("png", "svg", "pdf")
 
@@ -53,17 +56,21 @@ def main(argv=None):
     figures = {}
     for name, draw in FIGURES:
         figures[name] = draw(runs, fig_dir, a.formats)
-    claim_sets = [claims.evaluate(r) for r in runs]
-    bl = document.blocks(runs, figures, claim_sets, a.formats)
+    claim_sets = [evaluation.evaluate(r) for r in runs]
+    bound_sets = [evaluation.evaluate_bounds(r) for r in runs]
+    bl = document.blocks(runs, figures, claim_sets, bound_sets)
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write(document.to_markdown(bl, "figures"))
     with open(os.path.join(out, "report.html"), "w") as f:
         f.write(document.to_html(bl, "figures"))
-    manifest = {"figures": {n: {"files": fs, "size_px": [int(round(style.FIGURE_SIZES[n][0] * style.DPI)),
-                                                          int(round(style.FIGURE_SIZES[n][1] * style.DPI))]}
+    sizes = {n: style.figure_size(n, len(runs)) for n in figures}
+    manifest = {"figures": {n: {"files": fs, "size_px": [int(round(sizes[n][0] * style.DPI)),
+                                                          int(round(sizes[n][1] * style.DPI))]}
                             for n, fs in figures.items()},
-                "claims": [{"run": r.directory, "grains": r.grains, "figure": c.figure, "statement": c.statement,
-                            "number": c.number, "verdict": c.verdict} for r, cs in zip(runs, claim_sets) for c in cs]}
+                "claims": [dict(run=r.directory, grains=r.grains, **c.as_json())
+                           for r, cs in zip(runs, claim_sets) for c in cs],
+                "bounds": [dict(run=r.directory, grains=r.grains, **c.as_json())
+                           for r, cs in zip(runs, bound_sets) for c in cs]}
     with open(os.path.join(out, "report.json"), "w") as f:
         json.dump(manifest, f, indent=1, ensure_ascii=False)
         f.write("\n")

@@ -97,7 +97,8 @@ def _f(x):
 
 FIGURE_CSVS = ("fig1_snapshot_grains.csv", "fig1_snapshot_arches.csv", "fig2_phi_arches.csv",
                "fig2c_arch_sizes.csv", "fig3a_fn_vs_depth.csv", "fig3b_fn_pdf.csv", "fig4_msc_forces.csv",
-               "fig5_force_pdfs.csv", "fig6_stress_means.csv", "fig7_stress_pdfs.csv", "tail_fits.csv")
+               "fig5_force_pdfs.csv", "fig6_stress_means.csv", "fig7_stress_pdfs.csv", "tail_fits.csv",
+               "tap_series.csv", "wall_loads.csv", "bounds.csv")
 
 
 class RunData:
@@ -177,13 +178,10 @@ class RunData:
         return min(self.points, key=lambda p: abs(p["gamma"] - gamma))
 
     def has_interior_minimum(self):
-        """True if phi(Gamma) has its lowest point strictly inside the Gamma range."""
-        g, m, _ = self.series("phi")
-        ok = np.isfinite(m)
-        if ok.sum() < 3:
-            return False
-        k = int(np.argmin(m[ok]))
-        return 0 < k < int(ok.sum()) - 1
+        """True if the analysis located Gamma_min with its parabola, i.e. inside the
+        Gamma range (gamma_min.method; "grid" means the lowest phi is at an end or the
+        parabola opens downwards). Read, not recomputed from the phi means."""
+        return (self.analysis.get("gamma_min") or {}).get("method") == "parabola_ln_gamma"
 
     def point_at_gamma_min(self):
         """The point the paper's "at Gamma_min" statements are read at: the point
@@ -210,16 +208,24 @@ class RunData:
                     % (p["gamma"], PAPER_GAMMA_MIN[self.grains], self.grains))
         return "The statements “at Γ_min” are read at Γ = %.2f, the point nearest this run's Γ_min." % p["gamma"]
 
+    def parameter(self, *keys, default=None):
+        """analysis.json "parameters" (the analysis settings), e.g. ("tail", "threshold")."""
+        return value(self.analysis, "parameters", *keys, default=default)
+
     def slab(self):
-        """(depth, width, recorded) of the analysis slab [d]; the paper's 35 and 10 d
-        (the analysis default) if analysis.json does not record them."""
-        a = self.analysis
-        for d, w in ((value(a, "slab", "depth"), value(a, "slab", "width")),
-                     (value(a, "analysis", "slab_depth"), value(a, "analysis", "slab_width")),
-                     (a.get("slab_depth"), a.get("slab_width"))):
-            if d is not None and w is not None:
-                return float(d), float(w), True
+        """(depth, width, recorded) of the analysis slab [d] from analysis.json's
+        parameters; the paper's 35 and 10 d (the analysis default) if absent."""
+        d, w = self.parameter("slab_depth"), self.parameter("slab_width")
+        if d is not None and w is not None:
+            return float(d), float(w), True
         return 35.0, 10.0, False
+
+    def replicas(self):
+        """M per point, in Gamma order (1 where analysis.json does not say)."""
+        return [int(p.get("replicas") or 1) for p in self.points]
+
+    def steady_points(self):
+        return [p for p in self.points if value(p, "convergence", "steady") is True]
 
     def representative_gammas(self):
         """The paper's three tap intensities of Figs. 1 and 3: the lowest Gamma, the

@@ -25,7 +25,18 @@ FIGURE_SIZES = {
     "fig5_force_pdfs": (11.0, 4.5),
     "fig6_stress_means": (11.0, 4.5),
     "fig7_stress_pdfs": (11.0, 4.5),
+    "fig1_snapshots_psi6": (12.0, 7.5),
+    "phi_psi6": (9.0, 5.5),
+    "wall_loads": (13.0, 4.5),
 }
+# Figures with one row of panels per run: their height is FIGURE_SIZES' times the runs.
+ROW_PER_RUN = {"wall_loads"}
+
+
+def figure_size(name, runs=1):
+    """(width, height) [inches] of a figure drawn for `runs` run directories."""
+    w, h = FIGURE_SIZES[name]
+    return (w, h * max(runs, 1)) if name in ROW_PER_RUN else (w, h)
 
 _MARKERS = {512: ("^", True), 2048: ("o", False)}
 _OTHER = [("s", True), ("D", False), ("v", True), ("p", False)]

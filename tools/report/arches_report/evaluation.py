@@ -1,0 +1,81 @@
+"""Runs the claim table (claims.SPECS): picks the points each claim is read at,
+leaves out the ones that cannot carry a verdict, reads the number and judges it."""
+import math
+
+from . import derived, readers, verdicts
+from .claims import BOUND_SPECS, EVERY, GAMMA_MIN, LOWEST, LOWEST_VS_GAMMA_MIN, PAPER_BOUNDS, SPECS
+from .evidence import Evidence, list_reasons, unusable
+
+READERS = {**readers.READERS, **derived.READERS}
+
+
+class Claim:
+    """One row of the report: the spec, this run's number and the verdict."""
+
+    def __init__(self, spec, evidence, verdict, reason, cause):
+        self.spec, self.evidence, self.verdict, self.reason, self.cause = spec, evidence, verdict, reason, cause
+        self.figure, self.statement = spec.figure, spec.statement
+        self.number = evidence.text or evidence.missing or "not available"
+
+    @property
+    def range_text(self):
+        return verdicts.range_text(self.spec)
+
+    def as_json(self):
+        ev = self.evidence
+        num = (lambda x: x if isinstance(x, (int, float)) and math.isfinite(x) else None)  # noqa: E731
+        return {"key": self.spec.key, "figure": self.figure, "statement": self.statement,
+                "quantity": self.spec.quantity, "reads": self.spec.reads, "at": self.spec.at,
+                "range": self.range_text, "rule": self.spec.rule, "number": self.number,
+                "value": num(ev.value), "sem": num(ev.sem), "sem_between": num(ev.sem_between),
+                "sd_between": num(ev.sd_between), "dof": ev.dof, "interval": [num(x) for x in ev.interval],
+                "verdict": self.verdict, "reason": self.reason, "unresolved_because": self.cause}
+
+
+def points_for(run, at):
+    """The points a claim reads, or (None, why) when the run has none."""
+    ref, low = run.point_at_gamma_min(), (run.points[0] if run.points else None)
+    if at == GAMMA_MIN:
+        return ([ref], "") if ref else (None, "no point near Γ_min")
+    if at == LOWEST:
+        if low is None or low is ref:
+            return None, "needs a point below Γ_min"
+        return [low], ""
+    if at == LOWEST_VS_GAMMA_MIN:
+        if low is None or ref is None or low is ref:
+            return None, "needs a point below Γ_min"
+        return [low, ref], ""
+    return (list(run.points), "") if run.points else (None, "no points")
+
+
+def evaluate_spec(run, spec):
+    """The Claim of one spec, or None if it does not apply to this run."""
+    points, why = points_for(run, spec.at)
+    if points is None:
+        return Claim(spec, Evidence(missing=why), verdicts.NOT_RESOLVED, "not available: " + why, verdicts.MISSING)
+    reasons = [r for r in (unusable(p) for p in points) if r]
+    note = ""
+    if spec.at == EVERY:
+        # Judged on the usable points; with none, the number over all is shown, undecided.
+        usable = [p for p in points if not unusable(p)]
+        if usable and reasons:
+            note = "judged on %d of %d points, left out: %s" % (len(usable), len(points), list_reasons(reasons))
+        points, reasons = (usable, []) if usable else (points, reasons)
+    ev = READERS[spec.reader[0]](run, points, spec.unit, *spec.reader[1:])
+    if ev is None:
+        return None
+    verdict, reason, cause = verdicts.judge(spec, ev, reasons)
+    if note and not ev.missing:
+        reason += "; " + note
+    return Claim(spec, ev, verdict, reason, cause)
+
+
+def evaluate(run):
+    """The list of Claims for one run, in the order of SPECS."""
+    return [c for c in (evaluate_spec(run, s) for s in SPECS) if c is not None]
+
+
+def evaluate_bounds(run):
+    """The "in all packings" table: the paper's two readings first, then the others."""
+    paper = [s for s in SPECS if s.key in PAPER_BOUNDS]
+    return [c for c in (evaluate_spec(run, s) for s in paper + BOUND_SPECS) if c is not None]
