@@ -94,9 +94,19 @@ if(BUILD_TESTING)
   add_test(NAME hello_pile_installed COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
     -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/examples/hello_pile/build_installed.cmake)
   set_tests_properties(hello_pile_installed PROPERTIES TIMEOUT 300)
+  # The report's claim rules on hand-written analysis files (tools/report/tests, pytest). Debian's
+  # python3 first, as `arches report` does: it is the one python3-numpy/-matplotlib/-pytest serve.
+  find_program(ARCHES_REPORT_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(ARCHES_REPORT_PYTHON NAMES python3)
+  add_test(NAME report_python_tests
+    COMMAND ${ARCHES_REPORT_PYTHON} -m pytest -q -p no:cacheprovider tools/report/tests
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(report_python_tests PROPERTIES LABELS "report;python" TIMEOUT 300
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endif()
 install(TARGETS arches_cli RUNTIME DESTINATION bin)
-install(DIRECTORY tools/report/ DESTINATION share/arches/report FILES_MATCHING PATTERN "*.py")
+install(DIRECTORY tools/report/ DESTINATION share/arches/report FILES_MATCHING PATTERN "*.py"
+  PATTERN "tests" EXCLUDE)
 install(DIRECTORY include/arches DESTINATION include)
 
 # ---- interactive viewer (only if GLFW, OpenGL and Dear ImGui are found; after the tests: it adds one) ----

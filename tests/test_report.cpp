@@ -3,6 +3,8 @@
 // 4 d deep so this short pile has one). Checks that every figure exists as PNG and
 // SVG, has the pixel size the report promises, and is a real plot (not blank, with
 // coloured data on it), and that the report's table agrees with analysis.json.
+// The run has one replica per point, so every verdict must be "not resolved"
+// (the claim rules themselves are tested on hand-made files: tools/report/tests).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -34,7 +36,8 @@ namespace {
 const std::map<std::string, std::pair<int, int>> kFigures{
     {"fig1_snapshots", {1200, 750}},   {"fig2_phi_arches", {1200, 400}},   {"fig3_normal_force", {1100, 450}},
     {"fig4_msc_forces", {1100, 450}},  {"fig5_force_pdfs", {1100, 450}},   {"fig6_stress_means", {1100, 450}},
-    {"fig7_stress_pdfs", {1100, 450}}};
+    {"fig7_stress_pdfs", {1100, 450}}, {"fig1_snapshots_psi6", {1200, 750}}, {"phi_psi6", {900, 550}},
+    {"wall_loads", {1300, 450}}};
 
 std::string slurp(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -155,6 +158,9 @@ TEST(Report, RendersEveryFigureFromATinyRun) {
     const std::string md = slurp(dir / "report" / "report.md");
     EXPECT_NE(md.find("| the paper's statement |"), std::string::npos);
     EXPECT_NE(md.find("What this run did not reproduce"), std::string::npos);
+    EXPECT_NE(md.find("What this run can and cannot show"), std::string::npos);
+    EXPECT_NE(md.find("M = 1 replica per"), std::string::npos);  // the header states M and the caveat
+    EXPECT_NE(md.find("only a lower bound"), std::string::npos);
     EXPECT_TRUE(fs::is_regular_file(dir / "report" / "report.html"));
     const auto analysis = nlohmann::json::parse(slurp(dir / "run" / "analysis.json"));
     int largest = 0;
@@ -166,9 +172,12 @@ TEST(Report, RendersEveryFigureFromATinyRun) {
             found = true;
             EXPECT_NE(c["number"].get<std::string>().find("largest arch: " + std::to_string(largest) + " grains"),
                       std::string::npos);
-            EXPECT_EQ(c["verdict"], largest <= 10 ? "yes" : "no");
+            // One replica: its numbers are shown, but no verdict rests on them.
+            EXPECT_EQ(c["verdict"], "not resolved");
+            EXPECT_NE(c["reason"].get<std::string>().find("M = 1"), std::string::npos) << c["reason"];
         }
     EXPECT_TRUE(found);
+    for (const auto& c : report["claims"]) EXPECT_EQ(c["verdict"], "not resolved") << c["key"];
     // At least every statement listed in the issue (14) is in the table.
     EXPECT_GE(report["claims"].size(), 14u);
     if (!std::getenv("ARCHES_TEST_KEEP")) fs::remove_all(dir);  // keep it to look at the figures

@@ -1,0 +1,121 @@
+"""The verdict rules on hand-written analysis files (tests/fixtures/*.json):
+each test asserts the verdict and a number of the reason."""
+import statistics
+
+from conftest import claim
+
+from arches_report import claims, evaluation, verdicts
+
+
+def test_steady_point_inside_the_range_is_reproduced(run_of):
+    c = claim(run_of("steady_in_range"), "msc_fn_excess")
+    assert c.verdict == verdicts.REPRODUCED
+    assert "+50.5 %" in c.number          # 1.505 / 1.0 - 1, read from slab_means
+    assert "t_3 = 3.18" in c.reason       # M = 4 replicas: Student-t with 3 dof
+    assert "[35, 65] %" in c.reason
+
+
+def test_large_replica_spread_is_not_resolved_with_the_numbers(run_of):
+    c = claim(run_of("large_spread"), "msc_fn_excess")
+    assert c.verdict == verdicts.NOT_RESOLVED
+    # The replicas' own ratios are +20, +90, +30, +60 %: their sd is the error.
+    sd = statistics.stdev([0.2, 0.9, 0.3, 0.6])
+    assert "between-replica sd %.1f %%" % (100 * sd) in c.reason
+    assert "wider than the range [35, 65] %" in c.reason
+    assert c.cause == verdicts.ERRORS
+
+
+def test_clearly_outside_is_not_reproduced(run_of):
+    c = claim(run_of("outside"), "msc_fn_excess")
+    assert c.verdict == verdicts.NOT_REPRODUCED
+    assert "+10.0 %" in c.number
+    assert "outside the range [35, 65] %" in c.reason
+
+
+def test_non_steady_point_is_not_resolved_naming_rhat(run_of):
+    c = claim(run_of("not_steady"), "msc_fn_excess")   # read at Gamma_min = 4.93, which is not steady
+    assert c.verdict == verdicts.NOT_RESOLVED
+    assert "Γ = 4.93 not steady" in c.reason
+    assert "R-hat of phi 1.31 >= 1.05" in c.reason
+    assert "+50.0 %" in c.number                       # the number is still shown
+
+
+def test_every_point_claim_leaves_out_the_non_steady_point(run_of):
+    c = claim(run_of("not_steady"), "largest_arch")
+    # The 12-grain arch is at the non-steady point: judged on the other two.
+    assert c.verdict == verdicts.REPRODUCED
+    assert "largest arch: 8 grains" in c.number
+    assert "judged on 2 of 3 points" in c.reason and "R-hat of phi 1.31" in c.reason
+
+
+def test_a_sweep_claim_needs_every_point_steady(run_of):
+    c = claim(run_of("not_steady"), "phi_minimum")
+    assert c.verdict == verdicts.NOT_RESOLVED
+    assert "R-hat of phi 1.31 >= 1.05" in c.reason
+
+
+def test_single_replica_never_gives_a_decided_verdict(run_of):
+    run = run_of("single_replica")
+    every = evaluation.evaluate(run) + evaluation.evaluate_bounds(run)
+    assert len(every) >= 20
+    decided = [(c.spec.key, c.verdict) for c in every if c.verdict != verdicts.NOT_RESOLVED]
+    assert decided == []
+    c = claim(run, "msc_fn_excess")
+    assert "M = 1" in c.reason and "lower bound" in c.reason
+    assert "+50.0 %" in c.number
+
+
+def test_in_all_packings_is_judged_on_the_per_packing_maximum(run_of):
+    run = run_of("all_packings")
+    fabric = claim(run, "fabric_bound")
+    # Means of 2 % would pass; one packing at 7 % does not.
+    assert fabric.verdict == verdicts.NOT_REPRODUCED
+    assert "7.0 %" in fabric.reason and "Γ = 4.93" in fabric.reason
+    assert "noise floor 3.0 %" in fabric.reason
+    pile = claim(run, "sxz_bound")
+    assert pile.verdict == verdicts.REPRODUCED      # |min| = 0.6 % < 1 %
+    assert "0.6 %" in pile.reason
+    slab = claim(run, "sxz_slab_bound", bounds=True)
+    assert slab.verdict == verdicts.NOT_REPRODUCED  # mean 0.1 %, one packing 2 %
+    assert "2.0 %" in slab.reason
+
+
+def test_steady_run_fabric_and_shear_bounds(run_of):
+    run = run_of("steady_in_range")
+    assert claim(run, "fabric_bound").verdict == verdicts.REPRODUCED   # max 4 % over a 2 % floor
+    c = claim(run, "sxz_bound")
+    assert c.verdict == verdicts.NOT_REPRODUCED                          # mean 0.1 %, one packing at 3 %
+    assert "3.0 %" in c.reason
+
+
+def test_noise_floor_above_the_bound_is_not_resolved(run_of):
+    c = claim(run_of("all_packings"), "fabric_walls_bound", bounds=True)
+    assert c.verdict == verdicts.NOT_RESOLVED
+    assert "noise floor √(π/(4 N_c)) = 6.0 %" in c.reason
+
+
+def test_interior_minimum_read_from_analysis(run_of):
+    c = claim(run_of("steady_in_range"), "phi_minimum")
+    assert c.verdict == verdicts.REPRODUCED
+    assert "99.0 %" in c.reason                 # gamma_min.interior_fraction, not recomputed
+
+
+def test_gamma_min_against_the_paper(run_of):
+    c = claim(run_of("steady_in_range"), "gamma_min_paper")
+    # 4.9 ± 1.96 x 0.2 against 4.93 ± 15 %: [4.51, 5.29] / 4.93 inside [0.87, 1.15].
+    assert c.verdict == verdicts.REPRODUCED
+    assert "Γ_min = 4.90 ± 0.20" in c.number
+
+
+def test_missing_numbers_are_not_resolved_not_guessed(run_of):
+    c = claim(run_of("outside"), "nonmsc_fn_exponential")
+    assert c.verdict == verdicts.NOT_RESOLVED
+    assert c.reason.startswith("not available")
+
+
+def test_every_spec_names_a_reader_and_a_rule():
+    for s in claims.SPECS + claims.BOUND_SPECS:
+        assert s.rule in verdicts.RULES, s.key
+        assert s.reader[0] in evaluation.READERS, s.key
+    keys = [s.key for s in claims.SPECS + claims.BOUND_SPECS]
+    assert len(keys) == len(set(keys))
