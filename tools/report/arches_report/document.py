@@ -70,6 +70,9 @@ def convergence_header(run):
              "replicas are all below %s and the replica-averaged φ drifts by less than %s σ "
              "(analysis.json parameters.convergence): **%d of %d points are steady**."
              % (_num(limit, "%g"), _num(drift, "%g"), len(steady), len(run.points)))
+    skip = run.parameter("skip_taps")
+    if skip:
+        text += " The analysis left out the first %d recorded taps of every chain (parameters.skip_taps)." % skip
     worst = _worst_rhat(run)
     if worst:
         text += " Largest R̂: %.3g (%s at Γ = %.2f)." % worst
