@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "arches/binned_samples.h"
+#include "arches/tap_series.h"
 #include "nlohmann/json.hpp"
 
 namespace arches {
@@ -74,6 +75,10 @@ struct TailFit {
     double alpha_low = 0.0, alpha_high = 0.0;  ///< bootstrap interval of alpha (NaN if none)
     int32_t bootstrap_replicates = 0;          ///< replicates that gave a fit
     int32_t block_length = 0;                  ///< taps per bootstrap unit (a multiple of the sample's L) [taps]
+    /// Pooled over replicas: the stretched-exponential alpha fitted to each
+    /// replica's own tail (no bootstrap), their mean and between-replica error
+    /// (replicas.count = 0 when not computed or fewer than 1 replica had a fit).
+    SeriesSummary alpha_replicas;
 };
 
 /// Tail values with multiplicities: x[i] occurs weight[i] times (bin centres

@@ -46,6 +46,7 @@ struct SeriesSummary {
     struct Replicas {
         int32_t count = 0;                 ///< M replicas with data (0: a single chain's summary)
         double sem_between = 0.0;          ///< sd of the replica means / sqrt(M); NaN for M = 1
+        double sd_between = 0.0;           ///< sample sd of the replica means; NaN for M = 1
         double sem_within = 0.0;           ///< sqrt(sum of the replicas' own sems^2) / M
         double n_eff = 0.0;                ///< sum over replicas of taps / (2 tau_int)
         int32_t dof = 0;                   ///< Student-t degrees of freedom of sem, M - 1

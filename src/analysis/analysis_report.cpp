@@ -12,6 +12,9 @@ namespace {
 
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+// Bootstrap refits behind Gamma_min's uncertainty and interior fraction.
+constexpr int32_t kGammaMinReplicates = 1000;
+
 template <typename T>
 nlohmann::json by_size(const std::map<int32_t, T>& m) {
     nlohmann::json j = nlohmann::json::object();
@@ -101,6 +104,8 @@ nlohmann::json to_json(const PointResult& r) {
     for (const auto& [name, u] : r.pdf_units) units[name] = num(u);
     j["pdf_units"] = units;
     j["snapshot_tap"] = r.snapshot.tap;
+    j["snapshot"] = {{"tap", r.snapshot.tap}, {"replica", 0}, {"box_width", num(r.snapshot.box_width)},
+                     {"box_z", num(r.snapshot.box_z)}, {"surface", num(r.snapshot.surface)}};
     for (const auto& [name, m] : r.measures) j[name] = to_json(m);
     j["replicas"] = r.replicas;
     nlohmann::json rhat = nlohmann::json::object();
@@ -160,7 +165,7 @@ GammaMinReplicas locate_gamma_min_of(const std::vector<PointResult>& points) {
         for (const PointResult::Replica& r : p.per_replica) reps.push_back(r.scalars.at("phi"));
         phi.push_back(reps);
     }
-    return locate_gamma_min_from_replicas(gammas, phi);
+    return locate_gamma_min_from_replicas(gammas, phi, 2, kGammaMinReplicates);
 }
 
 nlohmann::json analysis_json(const std::vector<PointResult>& points) {
@@ -177,6 +182,7 @@ nlohmann::json analysis_json(const std::vector<PointResult>& points) {
                       {"points_used", gm.points_used},
                       {"interior_fraction", num(g.interior_fraction)},
                       {"replicates_used", g.replicates_used},
+                      {"replicates", kGammaMinReplicates},
                       {"bootstrap", g.bootstrap}};
     if (!points.empty()) j["parameters"] = to_json(points.front().def);
     nlohmann::json list = nlohmann::json::array();

@@ -134,6 +134,9 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     msc_fraction_.push(grain_contacts > 0 ? static_cast<double>(arches.msc_count) / grain_contacts : 0.0);
     coordination_.push(2.0 * grain_contacts * inv_n);
     arch_count_.push(static_cast<double>(arches.arches.size()));
+    int32_t large_arches = 0;
+    for (const Arch& a : arches.arches) large_arches += a.size() >= 3;
+    measure("arches_3plus_per_grain", large_arches * inv_n);
     units_by_size_[1] += n - arches.grains_in_arches;
     for (const Arch& a : arches.arches) {
         units_by_size_[a.size()] += 1;
@@ -318,6 +321,33 @@ PointResult PointAnalysis::summarize() const { return pool({this}); }
 
 namespace {
 
+struct LineFit {
+    double slope = 0.0, slope_sem = 0.0, r2 = 0.0;
+};
+
+// Ordinary least squares y = a + b x (at least 3 points): slope, its standard
+// error from the residual variance, and R^2.
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
+    const double n = static_cast<double>(x.size());
+    double mx = 0.0, my = 0.0;
+    for (size_t k = 0; k < x.size(); ++k) {
+        mx += x[k] / n;
+        my += y[k] / n;
+    }
+    double sxx = 0.0, sxy = 0.0, syy = 0.0;
+    for (size_t k = 0; k < x.size(); ++k) {
+        sxx += (x[k] - mx) * (x[k] - mx);
+        sxy += (x[k] - mx) * (y[k] - my);
+        syy += (y[k] - my) * (y[k] - my);
+    }
+    LineFit f;
+    f.slope = sxy / sxx;
+    const double ss_res = syy - f.slope * sxy;
+    f.slope_sem = std::sqrt(std::max(ss_res, 0.0) / (n - 2.0) / sxx);
+    f.r2 = syy > 0.0 ? 1.0 - ss_res / syy : std::nan("");
+    return f;
+}
+
 // The convergence report of pooled replicas: R-hat of the convergence
 // quantities over the replicas' per-tap series, drift of the averaged phi.
 ConvergenceReport convergence_report(const std::map<std::string, std::vector<std::vector<double>>>& series,
@@ -415,6 +445,35 @@ PointResult PointAnalysis::pool(const std::vector<const PointAnalysis*>& replica
         r.fn_vs_depth.push_back({(static_cast<double>(b) + 0.5) * first.fn_depth_.bin_width(), pool_summaries(v), contacts});
     }
 
+    // <F_n>(depth) as a straight line, per replica (least squares over the 1 d
+    // bins with contacts, without the top and bottom 2 d: the surface layer and
+    // the floor layer are not the bulk profile), pooled over replicas.
+    std::vector<SeriesSummary> slopes, r2s;
+    for (const PointResult& row : rows) {
+        std::vector<double> x, y;
+        for (const PointResult::DepthRow& b : row.fn_vs_depth)
+            if (b.contacts > 0 && std::isfinite(b.fn.mean)) {
+                x.push_back(b.depth);
+                y.push_back(b.fn.mean);
+            }
+        SeriesSummary slope, r2;
+        slope.mean = r2.mean = std::nan("");
+        slope.sem = r2.sem = std::nan("");
+        if (x.size() >= 6) {
+            x = std::vector<double>(x.begin() + 2, x.end() - 2);
+            y = std::vector<double>(y.begin() + 2, y.end() - 2);
+            const LineFit fit = fit_line(x, y);
+            slope.mean = fit.slope;
+            slope.sem = fit.slope_sem;
+            r2.mean = fit.r2;
+            slope.taps = r2.taps = row.taps;
+        }
+        slopes.push_back(slope);
+        r2s.push_back(r2);
+    }
+    r.measures["fn_depth_slope"] = pool_summaries(slopes);
+    r.measures["fn_depth_r2"] = pool_summaries(r2s);
+
     // n(s): units pooled over the replicas' taps.
     std::map<int32_t, int64_t> units_by_size;
     std::map<int32_t, double> span_sum_by_size;
@@ -459,6 +518,19 @@ PointResult PointAnalysis::pool(const std::vector<const PointAnalysis*>& replica
         TailFitDef tail = def.tail;
         tail.seed = def.tail.seed + 7919 * ++stream;
         r.tail_fits[name] = fit_tail(samples, tail);
+        // Each replica's own alpha (no bootstrap): their spread is the between-replica error.
+        TailFitDef quick = def.tail;
+        quick.bootstrap_replicates = 0;
+        std::vector<SeriesSummary> alphas;
+        for (const PointAnalysis* p : replicas) {
+            const TailFit f = fit_tail(p->*member, quick);
+            SeriesSummary a;
+            a.mean = f.valid ? f.stretched.alpha : std::nan("");
+            a.sem = std::nan("");
+            a.taps = f.tail_samples;
+            alphas.push_back(a);
+        }
+        r.tail_fits[name].alpha_replicas = pool_summaries(alphas);
     }
     // All four stress PDFs share one unit, the slab's mean trace, so in- and
     // out-of-arch PDFs sit on the same axis.

@@ -100,6 +100,7 @@ SeriesSummary pool_summaries(const std::vector<SeriesSummary>& replicas) {
     out.replicas.count = rs.replicas;
     out.replicas.sem_is_lower_bound = rs.sem_is_lower_bound;
     out.replicas.sem_between = rs.sem_between;
+    out.replicas.sd_between = rs.sd_between;
     out.replicas.sem_within = rs.sem_within;
     out.replicas.n_eff = rs.n_eff;
     out.replicas.dof = rs.dof;

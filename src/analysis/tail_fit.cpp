@@ -272,6 +272,7 @@ nlohmann::json to_json(const TailFit& fit) {
     j["alpha_interval"] = {num(fit.alpha_low), num(fit.alpha_high)};
     j["bootstrap_replicates"] = fit.bootstrap_replicates;
     j["block_length"] = fit.block_length;
+    if (fit.alpha_replicas.replicas.count > 0) j["alpha_replicas"] = to_json(fit.alpha_replicas);
     return j;
 }
 

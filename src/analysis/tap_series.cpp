@@ -117,6 +117,7 @@ nlohmann::json to_json(const SeriesSummary& s) {
         for (double m : s.replicas.means) means.push_back(num(m));
         j["replicas"] = s.replicas.count;
         j["sem_between"] = num(s.replicas.sem_between);
+        j["sd_between"] = num(s.replicas.sd_between);
         j["sem_within"] = num(s.replicas.sem_within);
         j["n_eff"] = num(s.replicas.n_eff);
         j["dof"] = s.replicas.dof;
