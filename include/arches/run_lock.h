@@ -30,8 +30,10 @@ public:
 
     /// Locks the existing directory `dir` for `command` (e.g. "arches run"); a
     /// Shared lock (readers such as merge's inputs) excludes only exclusive
-    /// holders. Throws RunLockError naming the holder if it is taken, or
-    /// std::runtime_error if the lock file cannot be created.
+    /// holders. Throws RunLockError naming the holder if it is taken (an
+    /// exclusive holder by the PID it recorded; a loser that finds no PID yet
+    /// waits up to 2 s for it), or std::runtime_error if the lock file cannot be
+    /// created.
     RunDirectoryLock(const std::string& dir, const std::string& command, Mode mode = Mode::Exclusive);
     ~RunDirectoryLock();
     RunDirectoryLock(const RunDirectoryLock&) = delete;

@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <string>
+#include <thread>
 
 namespace arches {
 namespace {
@@ -21,6 +23,10 @@ std::string holder_of(int fd) {
     return s;
 }
 
+// How long a loser waits for an exclusive holder to record its PID (it does so
+// right after it takes the lock) before it names no PID.
+constexpr std::chrono::milliseconds kPidWait{2000};
+
 }  // namespace
 
 RunDirectoryLock::RunDirectoryLock(const std::string& dir, const std::string& command, Mode mode)
@@ -29,15 +35,49 @@ RunDirectoryLock::RunDirectoryLock(const std::string& dir, const std::string& co
     fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0 && !exclusive_ && errno == EACCES) fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd_ < 0) throw std::runtime_error(path + ": cannot create the run directory's lock file: " + std::strerror(errno));
-    if (::flock(fd_, (exclusive_ ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) {
-        const int err = errno;
-        std::string holder = holder_of(fd_);
+    // The holder's PID is in the file only from just after its flock until just
+    // before its unlock, and readers (Shared) record none: a loser that finds the
+    // file empty retries the lock, asks whether only readers hold it, and waits a
+    // little for a writer's PID, so that its message names the holder (two runs
+    // started together on an empty directory would otherwise often race into
+    // "PID not yet recorded").
+    const auto give_up = std::chrono::steady_clock::now() + kPidWait;
+    std::string holder;
+    bool readers = false;
+    int err = 0;
+    for (;;) {
+        if (::flock(fd_, (exclusive_ ? LOCK_EX : LOCK_SH) | LOCK_NB) == 0) {
+            err = 0;
+            break;
+        }
+        err = errno;
+        if (err == EINTR) continue;
+        if (err != EWOULDBLOCK) break;
+        holder = holder_of(fd_);
+        if (!holder.empty()) break;
+        if (exclusive_ && ::flock(fd_, LOCK_SH | LOCK_NB) == 0) {
+            // No writer holds it: readers do (or the holder has just let go).
+            if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) {
+                err = 0;
+                break;
+            }
+            ::flock(fd_, LOCK_UN);
+            readers = true;
+            break;
+        }
+        if (std::chrono::steady_clock::now() >= give_up) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (err != 0) {
         ::close(fd_);
         fd_ = -1;
         if (err != EWOULDBLOCK)
             throw std::runtime_error(path + ": cannot lock the run directory: " + std::strerror(err));
+        if (readers)
+            throw RunLockError(dir + ": the run directory is being read by another arches process (arches merge or "
+                                     "arches analyze, which record no PID in " + path + "); wait for it to finish or stop it");
         const size_t space = holder.find(' ');
-        const std::string who = holder.empty() ? "another arches process (PID not yet recorded)"
+        const std::string who = holder.empty() ? "another process that recorded no PID in " + path
                                                : "PID " + holder.substr(0, space) +
                                                      (space == std::string::npos ? "" : " (" + holder.substr(space + 1) + ")");
         throw RunLockError(dir + ": the run directory is in use by " + who + "; wait for it to finish or stop it");
