@@ -1,6 +1,9 @@
 // configurations.bin read back exactly, and `arches analyze` on a saved run.
 #include <gtest/gtest.h>
 
+#include <sys/mount.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -121,4 +124,70 @@ TEST(AnalyzeCli, RecomputesFromSavedConfigurations) {
     const CliResult blocks = run_cli({"analyze", dir.string(), "--quiet", "--sample-blocks", "3"});
     EXPECT_EQ(blocks.exit_code, 2);
     EXPECT_NE(blocks.err.find("analysis.sample_blocks = 3"), std::string::npos) << blocks.err;
+}
+
+namespace {
+
+// A run directory by hand with one chain of 3 recorded frames and its chain.json.
+fs::path hand_made_run(const fs::path& dir) {
+    fs::create_directories(dir);
+    write_file(dir / "scenario.resolved.json", R"({"protocol": {"gamma": [3.0], "replicas": 1}})");
+    const fs::path chain = dir / "point_000" / "replica_000";
+    fs::create_directories(chain);
+    std::string frames;
+    for (int t = 0; t < 3; ++t) frames += arches::configuration_frame(0, 11 + t, 3.0, bridge(2.0 + t));
+    write_file(chain / "configurations.bin", frames);
+    write_file(chain / "chain.json", R"({"taps_recorded": 3})");
+    return chain / "configurations.bin";
+}
+
+}  // namespace
+
+
+// arches analyze takes the run directory's lock (arches/run_lock.h), shared
+// when it only reads DIR. A run archived read-only may have no lock file (a
+// directory made by `arches merge` has none) and cannot get one: the reader
+// then needs none, since no writer can hold it, instead of failing with
+// "cannot create the run directory's lock file". The directory is made
+// read-only by its mode, or as root (whom modes do not stop) by a read-only
+// tmpfs; the test is skipped where neither is possible.
+TEST(AnalyzeCli, ReadsAReadOnlyRunThatHasNoLockFile) {
+    const fs::path dir = fresh_dir("analyze_readonly");
+    const fs::path run = dir / "run";
+    bool mounted = false;
+    if (::geteuid() == 0) {
+        fs::create_directories(run);
+        if (::mount("tmpfs", run.c_str(), "tmpfs", 0, "size=1m") != 0) {
+            fs::remove_all(dir);
+            GTEST_SKIP() << "root, and no tmpfs can be mounted: cannot make a directory read-only here";
+        }
+        mounted = true;
+    }
+    hand_made_run(run);
+    if (mounted) {
+        ASSERT_EQ(::mount("tmpfs", run.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, "size=1m"), 0) << std::strerror(errno);
+    } else {
+        for (const auto& e : fs::recursive_directory_iterator(run))
+            fs::permissions(e.path(), fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write,
+                            fs::perm_options::remove);
+        fs::permissions(run, fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write,
+                        fs::perm_options::remove);
+    }
+    const CliResult r = run_cli({"analyze", run.string(), "--quiet", "--slab-depth", "0", "--slab-width", "100",
+                                 "--bootstrap", "0", "--out", (dir / "out").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "out" / "analysis.json"));
+    EXPECT_FALSE(fs::exists(run / ".arches.lock"));
+    // Into the read-only run itself: refused, naming the lock file it cannot create.
+    const CliResult into = run_cli({"analyze", run.string(), "--quiet", "--bootstrap", "0"});
+    EXPECT_EQ(into.exit_code, 1);
+    EXPECT_NE(into.err.find((run / ".arches.lock").string()), std::string::npos) << into.err;
+    if (mounted) {
+        ::umount2(run.c_str(), MNT_DETACH);
+    } else {
+        fs::permissions(run, fs::perms::owner_all, fs::perm_options::add);
+        for (const auto& e : fs::recursive_directory_iterator(run))
+            fs::permissions(e.path(), fs::perms::owner_write, fs::perm_options::add);
+    }
+    fs::remove_all(dir);
 }

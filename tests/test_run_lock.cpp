@@ -56,6 +56,15 @@ void expect_each_tap_once(const fs::path& dir) {
     EXPECT_GT(files, 0) << dir;
 }
 
+/// Stops a spawned run with SIGSTOP and waits until it is stopped: it keeps its
+/// lock and writes nothing, so the directory can be compared before and after.
+void stop_and_wait(pid_t pid) {
+    ASSERT_EQ(::kill(pid, SIGSTOP), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, WUNTRACED), pid);
+    ASSERT_TRUE(WIFSTOPPED(status));
+}
+
 }  // namespace
 
 // The holder records its PID just after its flock and empties the file just
@@ -120,6 +129,65 @@ TEST(RunLock, WriterIsToldThatReadersHoldIt) {
     fs::remove_all(dir);
 }
 
+// A run is stopped (SIGSTOP: it holds its lock and writes nothing) after it
+// recorded a tap. `run --resume`, `analyze` (into the run or elsewhere) and
+// `merge` on it each exit 1 with one line naming the run's PID, and no byte of
+// the directory (nor --out of analyze or merge) changes. On the earlier
+// version `analyze` took no lock: it read the running chain and wrote
+// analysis.json into the run (the tree comparison and the message catch it).
+// Then the run continues to a complete, undamaged end.
+TEST(RunLock, SecondProcessOnARunningRunIsRefusedAndChangesNothing) {
+    const fs::path dir = fresh_dir("lock_running");
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 0, 4));
+    const fs::path run = dir / "run";
+    const pid_t pid = spawn_cli({"run", sc.string(), "--out", run.string(), "--quiet"}, dir / "o1", dir / "e1");
+    ChildGuard guard(pid);
+    const fs::path taps = run / "point_000" / "replica_000" / "taps.csv";
+    // The deposition and tap 1 (a recorded configuration) settled.
+    ASSERT_TRUE(wait_until([&] { return settled_rows(taps) >= 2; })) << read_bytes(dir / "e1");
+    stop_and_wait(pid);
+    ASSERT_LT(settled_rows(taps), 5) << "the run finished before it was stopped";
+    const auto before = tree(run, {});
+    const std::string lock = read_bytes(run / ".arches.lock");
+    EXPECT_EQ(lock, std::to_string(pid) + " arches run\n");
+    const std::string holder = run.string() + ": the run directory is in use by PID " + std::to_string(pid) + " (arches run)";
+
+    const CliResult resume = run_cli({"run", sc.string(), "--out", run.string(), "--resume", "--quiet"});
+    EXPECT_EQ(resume.exit_code, 1);
+    EXPECT_TRUE(one_error_line(resume)) << resume.err;
+    EXPECT_NE(resume.err.find(holder), std::string::npos) << resume.err;
+
+    const CliResult analyze = run_cli({"analyze", run.string(), "--quiet", "--bootstrap", "0"});
+    EXPECT_EQ(analyze.exit_code, 1);
+    EXPECT_TRUE(one_error_line(analyze)) << analyze.err;
+    EXPECT_NE(analyze.err.find(holder), std::string::npos) << analyze.err;
+
+    // A reader with its output elsewhere is refused too: the chain it would read is being appended to.
+    const CliResult elsewhere =
+        run_cli({"analyze", run.string(), "--quiet", "--bootstrap", "0", "--out", (dir / "analysis").string()});
+    EXPECT_EQ(elsewhere.exit_code, 1);
+    EXPECT_NE(elsewhere.err.find(holder), std::string::npos) << elsewhere.err;
+    EXPECT_FALSE(fs::exists(dir / "analysis"));
+
+    // merge locks its inputs shared: refused by the run's exclusive lock.
+    const CliResult merge = run_cli({"merge", "--out", (dir / "merged").string(), run.string(), "--quiet"});
+    EXPECT_EQ(merge.exit_code, 1);
+    EXPECT_TRUE(one_error_line(merge)) << merge.err;
+    EXPECT_NE(merge.err.find(holder), std::string::npos) << merge.err;
+    EXPECT_FALSE(fs::exists(dir / "merged"));
+
+    EXPECT_EQ(changed_files(before, tree(run, {})), std::vector<std::string>{});
+    EXPECT_EQ(read_bytes(run / ".arches.lock"), lock);
+
+    ASSERT_EQ(::kill(pid, SIGCONT), 0);
+    const CliResult first = wait_cli(pid, dir / "o1", dir / "e1");
+    guard.release();
+    EXPECT_EQ(first.exit_code, 0) << first.err;
+    EXPECT_EQ(json::parse(read_bytes(run / "summary.json"))["status"], "complete");
+    expect_each_tap_once(run);
+    EXPECT_EQ(read_bytes(run / ".arches.lock"), "");  // released
+    fs::remove_all(dir);
+}
 
 // Two `--resume` runs started together on one empty directory, 20 times: each
 // time exactly one runs (exit 0) and the other exits 1 with one line naming the

@@ -3,11 +3,13 @@
 // so a new analysis option needs no new simulation. Writes analysis.json and
 // the figure CSVs (docs/outputs.md, "Analysis") into DIR or --out.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "arches/analysis_report.h"
 #include "arches/run_analysis.h"
+#include "arches/run_lock.h"
 #include "commands.h"
 
 namespace arches::cli {
@@ -61,6 +63,18 @@ void add_analyze_command(CLI::App& app) {
     cmd->callback([a]() {
         validate(a->def);
         const std::string out = a->out.empty() ? a->dir : a->out;
+        // A run being written is neither read (its chains are being appended to)
+        // nor written into: the lock of a run directory (arches/run_lock.h), held
+        // exclusive when the analysis goes into DIR, shared when it only reads DIR.
+        // Only a run directory gets a lock file; anything else is refused below.
+        namespace fs = std::filesystem;
+        std::error_code ec;
+        std::unique_ptr<RunDirectoryLock> lock;
+        if (fs::exists(fs::path(a->dir) / "scenario.resolved.json", ec)) {
+            const bool into_run = a->out.empty() || fs::equivalent(a->out, a->dir, ec);
+            lock = std::make_unique<RunDirectoryLock>(
+                a->dir, "arches analyze", into_run ? RunDirectoryLock::Mode::Exclusive : RunDirectoryLock::Mode::Shared);
+        }
         const std::vector<PointResult> points =
             analyze_run_directory(a->dir, a->def, [&](const std::string& point_dir, int64_t frames) {
                 if (!a->quiet)

@@ -1,7 +1,8 @@
-// An exclusive lock on a run directory, so that two processes never write the
-// same run: `arches run` (new or --resume), `arches merge` (on its inputs) and
-// `arches analyze` writing into a run all take it, and a second process gets a
-// one-line error naming the holder instead of interleaving its taps with the
+// A lock on a run directory, so that two processes never write the same run
+// and none reads a run while it is written: `arches run` (new or --resume) and
+// `arches analyze` writing into a run take it exclusive, `arches merge` (on its
+// inputs) and `arches analyze --out elsewhere` shared, and a second process gets
+// a one-line error naming the holder instead of interleaving its taps with the
 // first one's.
 //
 // The lock is flock(2) on DIR/.arches.lock, held while the RunDirectoryLock
@@ -30,7 +31,9 @@ public:
 
     /// Locks the existing directory `dir` for `command` (e.g. "arches run"); a
     /// Shared lock (readers such as merge's inputs) excludes only exclusive
-    /// holders. Throws RunLockError naming the holder if it is taken (an
+    /// holders; in a read-only directory (or file system) it opens the lock file
+    /// read-only, and takes none if there is none (no writer can hold it).
+    /// Throws RunLockError naming the holder if it is taken (an
     /// exclusive holder by the PID it recorded; a loser that finds no PID yet
     /// waits up to 2 s for it), or std::runtime_error if the lock file cannot be
     /// created.

@@ -33,7 +33,12 @@ RunDirectoryLock::RunDirectoryLock(const std::string& dir, const std::string& co
     : exclusive_(mode == Mode::Exclusive) {
     const std::string path = dir + "/" + kFileName;
     fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0 && !exclusive_ && errno == EACCES) fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd_ < 0 && !exclusive_ && (errno == EACCES || errno == EROFS)) {
+        fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        // A read-only directory without a lock file: no writer can hold it (a run
+        // creates the file first), so a reader needs none.
+        if (fd_ < 0 && errno == ENOENT) return;
+    }
     if (fd_ < 0) throw std::runtime_error(path + ": cannot create the run directory's lock file: " + std::strerror(errno));
     // The holder's PID is in the file only from just after its flock until just
     // before its unlock, and readers (Shared) record none: a loser that finds the
