@@ -256,3 +256,33 @@ TEST(RunLock, KilledRunLeavesNoStaleLock) {
     EXPECT_EQ(read_bytes(run / ".arches.lock"), "");
     fs::remove_all(dir);
 }
+
+// merge locks each input before it reads it. On the earlier version it read
+// summary.json first, so an input whose run had just started (its lock taken,
+// scenario.resolved.json written, no summary.json yet) was called "not an
+// arches run directory (no summary.json)" instead of a running run. Here the
+// "run" is this process holding the directory's lock.
+TEST(RunLock, MergeLocksAnInputBeforeReadingIt) {
+    const fs::path dir = fresh_dir("lock_merge");
+    const fs::path run = dir / "run";
+    fs::create_directories(run);
+    arches::RunDirectoryLock lock(run.string(), "arches run");
+    write_file(run / "scenario.resolved.json", "{}\n");
+    const auto before = tree(run, {});
+    const CliResult r = run_cli({"merge", "--out", (dir / "merged").string(), run.string(), "--quiet"});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(one_error_line(r)) << r.err;
+    EXPECT_NE(r.err.find(run.string() + ": the run directory is in use by PID " + std::to_string(::getpid()) +
+                         " (arches run)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir / "merged"));
+    EXPECT_EQ(changed_files(before, tree(run, {})), std::vector<std::string>{});
+    // A directory that is no run gets no lock file from merge.
+    fs::create_directories(dir / "other");
+    const CliResult other = run_cli({"merge", "--out", (dir / "merged").string(), (dir / "other").string(), "--quiet"});
+    EXPECT_EQ(other.exit_code, 1);
+    EXPECT_NE(other.err.find("not an arches run directory"), std::string::npos) << other.err;
+    EXPECT_FALSE(fs::exists(dir / "other" / ".arches.lock"));
+    fs::remove_all(dir);
+}

@@ -89,12 +89,18 @@ void merge_runs(const std::vector<std::string>& inputs, const std::string& out_n
     std::vector<ShardDir> shards;
     std::vector<std::unique_ptr<RunDirectoryLock>> locks;  // no input may change while it is merged
     for (const std::string& d : inputs) {
-        shards.push_back(load_input(d));
-        try {
-            locks.push_back(std::make_unique<RunDirectoryLock>(d, "arches merge", RunDirectoryLock::Mode::Shared));
-        } catch (const RunLockError& e) {
-            throw MergeError(e.what());
+        // Locked before it is read, so that a run still writing it is reported as
+        // such whatever it has written so far (a run that has just started has no
+        // summary.json yet). A directory with neither file is no run: load_input
+        // refuses it without leaving a lock file in it.
+        if (fs::exists(fs::path(d) / kResolvedName, ec) || fs::exists(fs::path(d) / RunDirectoryLock::kFileName, ec)) {
+            try {
+                locks.push_back(std::make_unique<RunDirectoryLock>(d, "arches merge", RunDirectoryLock::Mode::Shared));
+            } catch (const RunLockError& e) {
+                throw MergeError(e.what());
+            }
         }
+        shards.push_back(load_input(d));
     }
     const ShardDir& first = shards.front();
     const std::string hash = first.summary["scenario_hash"].get<std::string>();
