@@ -141,8 +141,59 @@ fs::path hand_made_run(const fs::path& dir) {
     return chain / "configurations.bin";
 }
 
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
 }  // namespace
 
+// configurations.bin against chain.json's taps_recorded: a file cut at a frame
+// boundary (it reads cleanly, one frame short), emptied, or with an extra frame
+// appended (e.g. a run that wrote on after its chain.json) is refused with exit
+// 1 and one line naming the file and both counts, and nothing is written, into
+// the run or into --out. On a version that read whatever frames there were,
+// all three analysed 2, 0 (then "nothing to analyse") or 4 taps; one that only
+// checked for missing frames ("<") let the extra frame through.
+TEST(AnalyzeCli, FrameCountsDisagreeingWithChainJsonAreRefusedAndNothingIsWritten) {
+    const fs::path dir = fresh_dir("analyze_frames");
+    const fs::path run = dir / "run";
+    const fs::path frames = hand_made_run(run);
+    const std::string all = read_bytes(frames);
+    const std::string one = arches::configuration_frame(0, 14, 3.0, bridge(9.0));
+    ASSERT_EQ(all.size(), 3 * one.size());  // every bridge frame has the same size
+    const std::vector<std::string> common = {"--quiet", "--slab-depth", "0", "--slab-width", "100", "--bootstrap", "0"};
+    auto analyze = [&](const std::vector<std::string>& more) {
+        std::vector<std::string> args = {"analyze", run.string()};
+        args.insert(args.end(), common.begin(), common.end());
+        args.insert(args.end(), more.begin(), more.end());
+        return run_cli(args);
+    };
+    const CliResult good = analyze({"--out", (dir / "good").string()});
+    ASSERT_EQ(good.exit_code, 0) << good.err;
+    const struct {
+        const char* what;
+        std::string bytes;
+        int held;
+    } cases[] = {{"cut at a frame boundary", all.substr(0, 2 * one.size()), 2},
+                 {"emptied", "", 0},
+                 {"an extra frame appended", all + one, 4}};
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.what);
+        write_file(frames, c.bytes);
+        const auto before = tree(run, {});
+        const std::string expected = frames.string() + ": holds " + std::to_string(c.held) +
+                                     " configurations, but its chain.json records 3 recorded taps";
+        const CliResult into = analyze({});
+        EXPECT_EQ(into.exit_code, 1);
+        EXPECT_EQ(count_lines(into.err), 1) << into.err;
+        EXPECT_EQ(into.err.rfind("arches: error: ", 0), 0u) << into.err;
+        EXPECT_NE(into.err.find(expected), std::string::npos) << into.err;
+        const CliResult elsewhere = analyze({"--out", (dir / "out").string()});
+        EXPECT_EQ(elsewhere.exit_code, 1);
+        EXPECT_NE(elsewhere.err.find(expected), std::string::npos) << elsewhere.err;
+        EXPECT_FALSE(fs::exists(dir / "out"));
+        EXPECT_EQ(changed_files(before, tree(run, {})), std::vector<std::string>{});
+    }
+    fs::remove_all(dir);
+}
 
 // arches analyze takes the run directory's lock (arches/run_lock.h), shared
 // when it only reads DIR. A run archived read-only may have no lock file (a
