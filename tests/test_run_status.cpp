@@ -1,6 +1,7 @@
 // What a run that goes wrong says (summary.json's status and message, the
 // exit code, the one-line error) and what it leaves: an analysis that fails
-// after the simulation, a blow-up before any checkpoint, a corrupt checkpoint.
+// after the simulation, a blow-up before any checkpoint, a corrupt checkpoint,
+// and a chain whose every recorded tap hit the settling cap.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -128,5 +129,59 @@ TEST(RunStatus, CorruptCheckpointIsNotCalledGood) {
     const CliResult r = run_cli({"run", sc.string(), "--out", run.string(), "--resume", "--quiet"});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(summary_of(run)["status"], "complete");
+    fs::remove_all(dir);
+}
+
+// A chain none of whose recorded configurations is certified static (every
+// recorded tap hit /equilibrium/max_settle_time) is no result: the run fails
+// with one line saying so, writes no point.json and no pooled result, and
+// --resume gives the same answer without changing a byte but summary.json.
+// Two ways to get there: a cap too short for anything to settle (0.5: the
+// deposition and every tap are capped), and a cap (16) that the deposition of
+// these 40 grains meets (13.4) but no tap at Gamma = 30 does (about 20). The
+// second ended "complete" (exit 0, a point.json of capped taps) while the
+// check counted the deposition among the taps.
+TEST(RunStatus, EveryRecordedTapCappedFailsTheRun) {
+    const fs::path dir = fresh_dir("status_capped");
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 1, 3));
+    const struct {
+        const char* name;
+        std::vector<std::string> sets;
+        std::string what;
+    } cases[] = {
+        {"nothing settles",
+         {"--set", "equilibrium.max_settle_time=0.5", "--set", "equilibrium.window=0.1"},
+         "point 0 (Gamma = 4), replica 0: every recorded tap (3) hit the settling cap /equilibrium/max_settle_time = "
+         "0.5 (5 of the chain's 5 settles did), so no configuration of this chain is certified static"},
+        {"only the deposition settles",
+         {"--set", "protocol.gamma=[30]", "--set", "equilibrium.max_settle_time=16"},
+         "point 0 (Gamma = 30), replica 0: every recorded tap (3) hit the settling cap /equilibrium/max_settle_time = "
+         "16 (4 of the chain's 5 settles did), so no configuration of this chain is certified static"},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.name);
+        const fs::path run = dir / (c.name[0] == 'n' ? "none" : "deposition");
+        std::vector<std::string> args = {"run", sc.string(), "--out", run.string(), "--quiet", "--bootstrap", "0"};
+        args.insert(args.end(), c.sets.begin(), c.sets.end());
+        const CliResult r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 1);
+        EXPECT_TRUE(one_error_line(r)) << r.err;
+        EXPECT_EQ(error_text(r).rfind(c.what, 0), 0u) << r.err;
+        const json s = summary_of(run);
+        EXPECT_EQ(s["status"], "failed");
+        EXPECT_EQ(s.value("message", std::string()), error_text(r));
+        EXPECT_EQ(s["points"][0]["status"], "failed");
+        EXPECT_FALSE(s["points"][0].contains("result"));
+        EXPECT_FALSE(fs::exists(run / "point_000" / "point.json"));
+        EXPECT_FALSE(fs::exists(run / "analysis.json"));
+
+        args.push_back("--resume");
+        const auto before = tree(run, {"summary.json"});
+        const CliResult again = run_cli(args);
+        EXPECT_EQ(again.exit_code, 1);
+        EXPECT_EQ(again.err, r.err);
+        EXPECT_EQ(summary_of(run)["status"], "failed");
+        EXPECT_EQ(changed_files(before, tree(run, {"summary.json"})), std::vector<std::string>{});
+    }
     fs::remove_all(dir);
 }

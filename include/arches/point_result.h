@@ -34,8 +34,9 @@ nlohmann::json chain_result(const Scenario& sc, const ChainId& id, const std::ve
 nlohmann::json pooled_point_result(const Scenario& sc, size_t point,
                                    const std::vector<std::vector<TapRecord>>& replicas);
 
-/// Why a finished chain is not a result, or "" if it is: every one of its taps
-/// hit the settling cap, so none of its configurations is certified static.
+/// Why a finished chain is not a result, or "" if it is: every one of its
+/// recorded taps hit the settling cap, so none of its configurations is
+/// certified static (whether its deposition or discarded taps settled or not).
 std::string every_tap_capped(const Scenario& sc, const std::vector<TapRecord>& records);
 
 }  // namespace arches

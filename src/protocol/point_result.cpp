@@ -130,12 +130,21 @@ json pooled_point_result(const Scenario& sc, size_t point, const std::vector<std
 }
 
 std::string every_tap_capped(const Scenario& sc, const std::vector<TapRecord>& records) {
-    if (records.empty()) return "";
-    for (const TapRecord& r : records)
+    // The recorded taps are the chain's results: a deposition (or a discarded
+    // tap) that settled does not certify them.
+    size_t recorded_taps = 0, capped = 0;
+    for (const TapRecord& r : records) {
+        capped += r.capped ? 1 : 0;
+        if (!r.recorded) continue;
+        ++recorded_taps;
         if (!r.capped) return "";
-    return "every tap (" + std::to_string(records.size()) + ") hit the settling cap /equilibrium/max_settle_time = " +
-           short_number(sc.point.equilibrium.max_settle_time) +
-           ", so no configuration of this chain is certified static (check /system/time_step and /equilibrium)";
+    }
+    if (recorded_taps == 0) return "";
+    return "every recorded tap (" + std::to_string(recorded_taps) +
+           ") hit the settling cap /equilibrium/max_settle_time = " + short_number(sc.point.equilibrium.max_settle_time) +
+           " (" + std::to_string(capped) + " of the chain's " + std::to_string(records.size()) +
+           " settles did), so no configuration of this chain is certified static (check /system/time_step and "
+           "/equilibrium)";
 }
 
 }  // namespace arches
