@@ -134,8 +134,9 @@ TEST(RunStatus, CorruptCheckpointIsNotCalledGood) {
 
 // A chain none of whose recorded configurations is certified static (every
 // recorded tap hit /equilibrium/max_settle_time) is no result: the run fails
-// with one line saying so, writes no point.json and no pooled result, and
-// --resume gives the same answer without changing a byte but summary.json.
+// with one line saying so, writes no chain.json, point.json or result (none
+// with a "steady" verdict on capped taps), and --resume gives the same answer
+// without changing a byte but summary.json.
 // Two ways to get there: a cap too short for anything to settle (0.5: the
 // deposition and every tap are capped), and a cap (16) that the deposition of
 // these 40 grains meets (13.4) but no tap at Gamma = 30 does (about 20). The
@@ -172,6 +173,10 @@ TEST(RunStatus, EveryRecordedTapCappedFailsTheRun) {
         EXPECT_EQ(s.value("message", std::string()), error_text(r));
         EXPECT_EQ(s["points"][0]["status"], "failed");
         EXPECT_FALSE(s["points"][0].contains("result"));
+        // Nothing about the chain looks done or steady: no chain.json, no result in summary.json.
+        EXPECT_FALSE(s["points"][0]["replicas"][0].contains("result"));
+        EXPECT_EQ(s.dump().find("\"steady\":true"), std::string::npos);
+        EXPECT_FALSE(fs::exists(run / "point_000" / "replica_000" / "chain.json"));
         EXPECT_FALSE(fs::exists(run / "point_000" / "point.json"));
         EXPECT_FALSE(fs::exists(run / "analysis.json"));
 

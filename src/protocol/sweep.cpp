@@ -389,14 +389,13 @@ private:
     }
 
     void finish_chain(const ChainId& id, const fs::path& cdir, const PointCheckpoint& ck) {
-        const json result = chain_result(sc_, id, ck.records);
-        write_file_atomically((cdir / "chain.json").string(), result.dump(2) + "\n");
+        // A chain with no certified recorded tap is no result: no chain.json (which
+        // says the chain is done, with a steady-state verdict on capped taps).
         const std::string capped = every_tap_capped(sc_, ck.records);
-        std::lock_guard<std::mutex> lock(mutex_);
-        ChainStatus& st = status(id);
-        st.wall_seconds = ck.wall_seconds;
-        st.result = result;
         if (!capped.empty()) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            ChainStatus& st = status(id);
+            st.wall_seconds = ck.wall_seconds;
             st.status = "failed";
             st.message = chain_label(id, gamma(id)) + ": " + capped;
             if (failure_.empty()) failure_ = st.message;
@@ -404,6 +403,12 @@ private:
             write_summary_locked("running");
             return;
         }
+        const json result = chain_result(sc_, id, ck.records);
+        write_file_atomically((cdir / "chain.json").string(), result.dump(2) + "\n");
+        std::lock_guard<std::mutex> lock(mutex_);
+        ChainStatus& st = status(id);
+        st.wall_seconds = ck.wall_seconds;
+        st.result = result;
         st.status = "done";
         // The point's pooled result, once all its replicas are here.
         std::vector<std::vector<TapRecord>> replicas;
