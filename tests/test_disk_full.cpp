@@ -1,0 +1,166 @@
+// A full disk: the error names the file whose write failed (not FILE.tmp), no
+// temporary file is left behind, and once there is room again --resume
+// continues exactly. The CLI tests limit the size of any file the run writes
+// (RLIMIT_FSIZE, SIGXFSZ ignored: such a write fails with EFBIG, as one on a
+// full disk fails with ENOSPC), which needs no root and no mount; one test also
+// fills a real tmpfs where mounting one is allowed.
+#include <gtest/gtest.h>
+
+#include <sys/mount.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include <nlohmann/json.hpp>
+
+#include "arches/checkpoint.h"
+#include "cli_runner.h"
+
+using namespace arches_test;
+using nlohmann::json;
+
+namespace {
+
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+bool one_error_line(const CliResult& r) { return count_lines(r.err) == 1 && r.err.rfind("arches: error: ", 0) == 0; }
+
+std::string error_text(const CliResult& r) {
+    const std::string prefix = "arches: error: ";
+    if (r.err.rfind(prefix, 0) != 0 || r.err.empty() || r.err.back() != '\n') return r.err;
+    return r.err.substr(prefix.size(), r.err.size() - prefix.size() - 1);
+}
+
+std::vector<std::string> temporaries(const fs::path& dir) {
+    std::vector<std::string> v;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.path().extension() == ".tmp") v.push_back(e.path().string());
+    return v;
+}
+
+uintmax_t size_of(const fs::path& p) { return fs::file_size(p); }
+
+// A complete run of the scenario every test below starts again; made once.
+class DiskFull : public testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir_ = new fs::path(fresh_dir("disk_full"));
+        write_file(*dir_ / "tiny.json", tiny_scenario("[4.0]", 1, 3));
+        const CliResult ref = run_cli(run_args(*dir_ / "ref"));
+        ref_ok_ = ref.exit_code == 0;
+    }
+    static void TearDownTestSuite() {
+        fs::remove_all(*dir_);
+        delete dir_;
+    }
+    static std::vector<std::string> run_args(const fs::path& out, bool resume = false) {
+        std::vector<std::string> a = {"run", (*dir_ / "tiny.json").string(), "--out", out.string(), "--quiet",
+                                      "--bootstrap", "0"};
+        if (resume) a.push_back("--resume");
+        return a;
+    }
+    static fs::path ref_chain() { return *dir_ / "ref" / "point_000" / "replica_000"; }
+    /// After a failed run in `out`: a --resume with room again gives the reference's bytes.
+    static void expect_resume_completes_exactly(const fs::path& out) {
+        const CliResult r = run_cli(run_args(out, true));
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_EQ(changed_files(tree(*dir_ / "ref", {"summary.json", "checkpoint.bin"}),
+                                tree(out, {"summary.json", "checkpoint.bin"})),
+                  std::vector<std::string>{});
+        EXPECT_EQ(json::parse(read_bytes(out / "summary.json"))["status"], "complete");
+    }
+    static fs::path* dir_;
+    static bool ref_ok_;
+};
+fs::path* DiskFull::dir_ = nullptr;
+bool DiskFull::ref_ok_ = false;
+
+}  // namespace
+
+// write_file_atomically on a device with no room (its temporary file is a link
+// to /dev/full, whose every write fails with ENOSPC): the error names the file
+// being written, not its temporary, the temporary is removed, and the file
+// keeps its old bytes.
+TEST(AtomicWrite, FullDeviceNamesTheFileAndLeavesNoTemporary) {
+    const fs::path dir = fresh_dir("atomic_full");
+    const fs::path file = write_file(dir / "summary.json", "old\n");
+    fs::create_symlink("/dev/full", dir / "summary.json.tmp");
+    try {
+        arches::write_file_atomically(file.string(), std::string(10000, 'x'));
+        ADD_FAILURE() << "a write to /dev/full succeeded";
+    } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()), file.string() + ": write failed: " + std::strerror(ENOSPC));
+    }
+    EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "summary.json.tmp")));
+    EXPECT_EQ(read_bytes(file), "old\n");
+    fs::remove_all(dir);
+}
+
+// No checkpoint fits (the limit is half the reference's checkpoint.bin, and
+// above scenario.resolved.json and summary.json): the chain fails at its first
+// checkpoint, after the deposition. The error names checkpoint.bin and says no
+// checkpoint was written; no checkpoint.bin.tmp is left; then, with room,
+// --resume runs the chain from its start to the reference's bytes.
+TEST_F(DiskFull, CheckpointThatDoesNotFitIsNamedAndTheRunResumesExactly) {
+    ASSERT_TRUE(ref_ok_);
+    const rlim_t limit = size_of(ref_chain() / "checkpoint.bin") / 2;
+    ASSERT_LT(size_of(*dir_ / "ref" / "scenario.resolved.json"), limit);
+    const fs::path out = *dir_ / "checkpoint";
+    const CliResult r = run_cli(run_args(out), limit);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(one_error_line(r)) << r.err;
+    const fs::path ck = out / "point_000" / "replica_000" / "checkpoint.bin";
+    EXPECT_NE(r.err.find(ck.string() + ": write failed: " + std::strerror(EFBIG)), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find(".tmp"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("it had written no checkpoint yet"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(ck));
+    EXPECT_EQ(temporaries(out), std::vector<std::string>{});
+    const json s = json::parse(read_bytes(out / "summary.json"));
+    EXPECT_EQ(s["status"], "failed");
+    EXPECT_EQ(s.value("message", std::string()), error_text(r));
+    expect_resume_completes_exactly(out);
+}
+
+
+// A summary.json larger than the limit (40 Gamma points list 40 entries) and a
+// scenario.resolved.json within it: the run stops at its first summary, naming
+// summary.json, not summary.json.tmp, and leaves no temporary.
+TEST_F(DiskFull, SummaryThatDoesNotFitIsNamed) {
+    const fs::path out = *dir_ / "summary";
+    const CliResult r = run_cli({"run", (*dir_ / "tiny.json").string(), "--out", out.string(), "--quiet", "--set",
+                                 "protocol.gamma={\"from\": 1, \"to\": 40, \"count\": 40}"},
+                                8192);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(one_error_line(r)) << r.err;
+    EXPECT_EQ(error_text(r), (out / "summary.json").string() + ": write failed: " + std::strerror(EFBIG));
+    EXPECT_EQ(temporaries(out), std::vector<std::string>{});
+    EXPECT_FALSE(fs::exists(out / "summary.json"));
+    EXPECT_LT(size_of(out / "scenario.resolved.json"), 8192u);
+}
+
+
+// A real full disk (ENOSPC), where a tmpfs can be mounted (root): a 64 KiB
+// tmpfs holds the run until its outputs grow past it. Whichever write fails,
+// the error is one line naming a file of the run (never a *.tmp), none is left
+// behind, and with the tmpfs grown --resume ends with the reference's bytes.
+TEST_F(DiskFull, RealFullTmpfsNamesTheFileAndTheRunResumesExactly) {
+    ASSERT_TRUE(ref_ok_);
+    const fs::path mnt = *dir_ / "tmpfs";
+    fs::create_directories(mnt);
+    if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0)
+        GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
+    struct Unmount {
+        fs::path p;
+        ~Unmount() { ::umount2(p.c_str(), MNT_DETACH); }
+    } unmount{mnt};
+    const fs::path out = mnt / "run";
+    const CliResult r = run_cli(run_args(out));
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_TRUE(one_error_line(r)) << r.err;
+    EXPECT_NE(r.err.find(out.string() + "/"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(std::strerror(ENOSPC)), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find(".tmp"), std::string::npos) << r.err;
+    EXPECT_EQ(temporaries(out), std::vector<std::string>{});
+    ASSERT_EQ(::mount("tmpfs", mnt.c_str(), "tmpfs", MS_REMOUNT, "size=16m"), 0) << std::strerror(errno);
+    expect_resume_completes_exactly(out);
+}
