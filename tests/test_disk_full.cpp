@@ -121,6 +121,39 @@ TEST_F(DiskFull, CheckpointThatDoesNotFitIsNamedAndTheRunResumesExactly) {
     expect_resume_completes_exactly(out);
 }
 
+// configurations.bin outgrows the limit (set just above every other file of
+// the run before its analysis) in the middle of an append, at the last
+// recorded tap: the error names it with the reason; the file is cut back to
+// its last whole frame, which is where the chain's checkpoint says it ends;
+// --resume then redoes that tap only and ends with the reference's bytes.
+TEST_F(DiskFull, ConfigurationsThatDoNotFitAreNamedCutToAFrameAndTheRunResumesExactly) {
+    ASSERT_TRUE(ref_ok_);
+    uintmax_t others = size_of(*dir_ / "ref" / "scenario.resolved.json");
+    for (const char* f : {"checkpoint.bin", "taps.csv", "dump.lammpstrj", "chain.json"})
+        others = std::max(others, size_of(ref_chain() / f));
+    const rlim_t limit = others + 512;  // summary.json, failed or not, is smaller than the checkpoint
+    const uintmax_t frames = size_of(ref_chain() / "configurations.bin");
+    ASSERT_LT(limit, frames) << "configurations.bin is not the largest file of the chain";
+    const fs::path out = *dir_ / "configurations";
+    const CliResult r = run_cli(run_args(out), limit);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(one_error_line(r)) << r.err;
+    const fs::path chain = out / "point_000" / "replica_000";
+    EXPECT_NE(r.err.find((chain / "configurations.bin").string() + ": write failed: " + std::strerror(EFBIG)),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("its last good checkpoint is kept in " + (chain / "checkpoint.bin").string()), std::string::npos)
+        << r.err;
+    EXPECT_EQ(temporaries(out), std::vector<std::string>{});
+    const arches::PointCheckpoint ck = arches::read_checkpoint((chain / "checkpoint.bin").string());
+    EXPECT_GT(ck.configurations_bytes, 0u);
+    EXPECT_EQ(size_of(chain / "configurations.bin"), ck.configurations_bytes);
+    EXPECT_TRUE(read_bytes(chain / "configurations.bin") ==
+                read_bytes(ref_chain() / "configurations.bin").substr(0, ck.configurations_bytes))
+        << "configurations.bin is not the reference's first frames";
+    EXPECT_EQ(json::parse(read_bytes(out / "summary.json"))["status"], "failed");
+    expect_resume_completes_exactly(out);
+}
 
 // A summary.json larger than the limit (40 Gamma points list 40 entries) and a
 // scenario.resolved.json within it: the run stops at its first summary, naming

@@ -31,7 +31,9 @@ class AppendFile {
 public:
     /// Opens `path`; truncates it to `keep_bytes` (0 = start empty).
     void open(const std::string& path, uint64_t keep_bytes);
-    void append(const std::string& bytes);  ///< writes and flushes
+    /// Writes and flushes; on failure the file is cut back to its size before
+    /// the call and closed, and the error names it and the reason.
+    void append(const std::string& bytes);
     uint64_t size() const { return size_; }
     bool is_open() const { return out_.is_open(); }
 

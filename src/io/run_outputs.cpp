@@ -128,9 +128,18 @@ void AppendFile::open(const std::string& path, uint64_t keep_bytes) {
 }
 
 void AppendFile::append(const std::string& bytes) {
+    errno = 0;
     out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out_.flush();
-    if (!out_) throw std::runtime_error(path_ + ": write failed");
+    if (!out_) {
+        // A full disk (ENOSPC, EFBIG) can take part of `bytes`: cut the file back
+        // to its last whole append (a row, a frame), so that it stays readable.
+        const int err = errno;
+        out_.close();
+        std::error_code ec;
+        std::filesystem::resize_file(path_, size_, ec);
+        throw std::runtime_error(path_ + ": write failed: " + (err != 0 ? std::strerror(err) : "stream error"));
+    }
     size_ += bytes.size();
 }
 
