@@ -171,6 +171,45 @@ TEST_F(DiskFull, SummaryThatDoesNotFitIsNamed) {
     EXPECT_LT(size_of(out / "scenario.resolved.json"), 8192u);
 }
 
+// When the chain's write fails and then the summary that would say "failed"
+// does not fit either (as on a really full disk), the error still names the
+// chain's failure first (the checkpoint), then the summary's; the earlier
+// version reported only the summary. The limit lies between the summary a
+// run writes at its start and the larger one with the failure's message,
+// both measured on a first run whose limit lets its failed summary through.
+// Four points (one job: only the first chain runs), so that summary.json
+// outgrows scenario.resolved.json.
+TEST_F(DiskFull, FailureIsNotHiddenWhenItsSummaryDoesNotFit) {
+    ASSERT_TRUE(ref_ok_);
+    const fs::path sc = write_file(*dir_ / "four.json", tiny_scenario("[4.0, 5.0, 6.0, 7.0]", 1, 3));
+    auto args = [&](const fs::path& out) {
+        return std::vector<std::string>{"run", sc.string(), "--out", out.string(), "--quiet", "--jobs", "1"};
+    };
+    const fs::path first = *dir_ / "fail_a";
+    const CliResult a = run_cli(args(first), size_of(ref_chain() / "checkpoint.bin") / 2);
+    ASSERT_EQ(a.exit_code, 1) << a.err;
+    const uintmax_t failed_summary = size_of(first / "summary.json");
+    const size_t message = error_text(a).size();
+    // The failed summary holds the message (at the top and in the replica) and
+    // the start one does not; timings change the length by a few bytes at most.
+    ASSERT_GT(message, 100u);
+    const rlim_t limit = failed_summary - message / 2;  // same path lengths: "fail_a", "fail_b"
+    ASSERT_LT(size_of(first / "scenario.resolved.json"), limit);
+
+    const fs::path out = *dir_ / "fail_b";
+    const CliResult r = run_cli(args(out), limit);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(one_error_line(r)) << r.err;
+    const fs::path ck = out / "point_000" / "replica_000" / "checkpoint.bin";
+    const size_t chain_error = r.err.find(ck.string() + ": write failed: " + std::strerror(EFBIG));
+    const size_t summary_error = r.err.find((out / "summary.json").string() + ": write failed: " + std::strerror(EFBIG));
+    EXPECT_NE(chain_error, std::string::npos) << r.err;
+    EXPECT_NE(summary_error, std::string::npos) << r.err;
+    EXPECT_LT(chain_error, summary_error) << r.err;
+    EXPECT_EQ(temporaries(out), std::vector<std::string>{});
+    // summary.json is the one the run wrote at its start (it could not be replaced).
+    EXPECT_EQ(json::parse(read_bytes(out / "summary.json"))["status"], "running");
+}
 
 // A real full disk (ENOSPC), where a tmpfs can be mounted (root): a 64 KiB
 // tmpfs holds the run until its outputs grow past it. Whichever write fails,

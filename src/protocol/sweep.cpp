@@ -121,22 +121,17 @@ public:
         for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
         worker();
         for (auto& t : pool) t.join();
-        if (!failure_.empty()) {
-            write_summary("failed");
-            throw RunError(failure_);
-        }
+        if (!failure_.empty()) throw RunError(final_summary("failed", failure_));
         if (interrupted()) {
             const int sig = opt_.interrupt->load();
-            write_summary("interrupted");
-            throw RunInterrupted(interruption_message(), sig);
+            throw RunInterrupted(final_summary("interrupted", interruption_message()), sig);
         }
         if (opt_.on_complete) {
             try {
                 opt_.on_complete(dir_.string());
             } catch (const std::exception& e) {
                 failure_ = std::string("the simulation finished, but writing its analysis failed: ") + e.what();
-                write_summary("failed");
-                throw RunError(failure_);
+                throw RunError(final_summary("failed", failure_));
             }
         }
         write_summary("complete");
@@ -144,6 +139,19 @@ public:
     }
 
 private:
+    // Writes the summary of a run that stops with `message`, and returns the
+    // message. On a full disk the summary often fails too; the stop's own
+    // cause (e.g. the checkpoint that could not be written) must stay first
+    // in what the user reads, followed by why summary.json is out of date.
+    std::string final_summary(const std::string& status, std::string message) {
+        try {
+            write_summary(status);
+        } catch (const std::exception& e) {
+            message += "; summary.json could not be marked " + status + ": " + e.what();
+        }
+        return message;
+    }
+
     ChainStatus& status(const ChainId& id) { return points_[id.point][static_cast<size_t>(id.replica)]; }
     double gamma(const ChainId& id) const { return sc_.gammas[id.point]; }
     bool interrupted() const { return opt_.interrupt && opt_.interrupt->load() != 0; }
