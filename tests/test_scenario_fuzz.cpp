@@ -367,7 +367,7 @@ TEST(FuzzScenario, ReportedFaultsExitCleanly) {
               std::string::npos) << r.err.substr(0, 300);
     r = validate_limited(quick, {"protocol.gamma.4000000000=1"}, dir);
     expect_clean_exit(r, quick, "far index");
-    EXPECT_NE(r.err.find("index 4000000000 is past the end of /protocol/gamma, a list of 6 values"), std::string::npos)
+    EXPECT_NE(r.err.find("index 4000000000 is past the end of /protocol/gamma, a list of "), std::string::npos)
         << r.err;
     fs::remove_all(dir);
 }

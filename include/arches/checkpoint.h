@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arches/pile.h"
@@ -45,5 +46,11 @@ PointCheckpoint read_checkpoint(const std::string& path);
 
 /// Writes `text` to `path` atomically (temporary file + fsync + rename).
 void write_file_atomically(const std::string& path, const std::string& text);
+
+/// Writes several files of `dir` as one: every temporary first, then the
+/// renames in the order given, so that a failure (named by its file) before the
+/// first rename changes nothing, and no temporary is ever left behind. Put the
+/// file whose presence means "all written" first.
+void write_files_atomically(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace arches

@@ -1,10 +1,12 @@
 // analysis.json and the figure CSVs (see arches/analysis_report.h, docs/outputs.md).
 #include "arches/analysis_report.h"
+#include "arches/checkpoint.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace arches {
@@ -22,11 +24,14 @@ nlohmann::json by_size(const std::map<int32_t, T>& m) {
     return j;
 }
 
-// A CSV file with a header; values written with 10 significant digits.
+// A CSV file with a header; values written with 10 significant digits. The
+// text is collected in `files` (name -> bytes) when the Csv goes out of scope,
+// and write_figure_csvs writes every file atomically at the end, so an error
+// names the file and leaves no half-written table.
 class Csv {
 public:
-    Csv(const std::filesystem::path& path, const std::string& header) : path_(path), out_(path) {
-        if (!out_) throw std::runtime_error("cannot write " + path.string());
+    Csv(std::map<std::string, std::string>& files, const std::string& name, const std::string& header)
+        : files_(files), name_(name) {
         out_ << header << '\n';
     }
     Csv& operator<<(double v) {
@@ -44,18 +49,16 @@ public:
         out_ << '\n';
         first_ = true;
     }
-    ~Csv() {
-        out_.flush();
-        if (!out_) std::fprintf(stderr, "arches: error: writing %s failed\n", path_.string().c_str());
-    }
+    ~Csv() { files_[name_] = out_.str(); }
 
 private:
     void sep() {
         if (!first_) out_ << ',';
         first_ = false;
     }
-    std::filesystem::path path_;
-    std::ofstream out_;
+    std::map<std::string, std::string>& files_;
+    std::string name_;
+    std::ostringstream out_;
     bool first_ = true;
 };
 
@@ -209,12 +212,13 @@ double rhat_of(const PointResult& p, const std::string& name) {
 
 }  // namespace
 
-void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& points) {
-    namespace fs = std::filesystem;
-    const fs::path d(dir);
-    fs::create_directories(d);
+namespace {
+
+// The figure tables by file name.
+std::map<std::string, std::string> figure_csvs(const std::vector<PointResult>& points) {
+    std::map<std::string, std::string> files;
     {
-        Csv c(d / "fig2_phi_arches.csv",
+        Csv c(files, "fig2_phi_arches.csv",
               "gamma,taps,phi,phi_sem,in_arch_fraction,in_arch_fraction_sem,in_arch_fraction_history_free,"
               "in_arch_fraction_history_free_sem,rattler_fraction,rattler_fraction_sem,"
               "history_free_difference_fraction,history_free_difference_fraction_sem,msc_fraction,msc_fraction_sem,"
@@ -235,7 +239,7 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
         }
     }
     {
-        Csv c(d / "fig2c_arch_sizes.csv", "gamma,s,units,n_s,grain_fraction,mean_span");
+        Csv c(files, "fig2c_arch_sizes.csv", "gamma,s,units,n_s,grain_fraction,mean_span");
         for (const PointResult& p : points)
             for (const auto& [s, count] : p.arch_count_by_size) {
                 const auto span = p.mean_span_by_size.find(s);
@@ -245,7 +249,7 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
             }
     }
     {
-        Csv c(d / "fig3a_fn_vs_depth.csv", "gamma,depth,fn_mean,fn_sem,contacts");
+        Csv c(files, "fig3a_fn_vs_depth.csv", "gamma,depth,fn_mean,fn_sem,contacts");
         for (const PointResult& p : points)
             for (const auto& row : p.fn_vs_depth) {
                 c << p.gamma << row.depth << row.fn << row.contacts;
@@ -262,11 +266,11 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
         }
     };
     {
-        Csv c(d / "fig3b_fn_pdf.csv", "gamma,x,fn,pdf_x,pdf_fn,count");
+        Csv c(files, "fig3b_fn_pdf.csv", "gamma,x,fn,pdf_x,pdf_fn,count");
         for (const PointResult& p : points) pdf_rows(c, p, "all_fn", p.force_pdfs.at("all_fn"), false);
     }
     {
-        Csv c(d / "fig4_msc_forces.csv",
+        Csv c(files, "fig4_msc_forces.csv",
               "gamma,msc_fn,msc_fn_sem,non_msc_fn,non_msc_fn_sem,msc_ft,msc_ft_sem,non_msc_ft,non_msc_ft_sem,"
               "all_fn,all_fn_sem");
         for (const PointResult& p : points) {
@@ -275,13 +279,13 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
         }
     }
     {
-        Csv c(d / "fig5_force_pdfs.csv", "gamma,population,x,force,pdf_x,pdf_force,count");
+        Csv c(files, "fig5_force_pdfs.csv", "gamma,population,x,force,pdf_x,pdf_force,count");
         for (const PointResult& p : points)
             for (const char* name : {"msc_fn", "non_msc_fn", "msc_ft", "non_msc_ft"})
                 pdf_rows(c, p, name, p.force_pdfs.at(name), true);
     }
     {
-        Csv c(d / "fig6_stress_means.csv",
+        Csv c(files, "fig6_stress_means.csv",
               "gamma,in_arch_trace,in_arch_trace_sem,out_arch_trace,out_arch_trace_sem,in_arch_dev,in_arch_dev_sem,"
               "out_arch_dev,out_arch_dev_sem,all_trace,all_trace_sem,sxz_over_trace,sxz_over_trace_sem");
         for (const PointResult& p : points) {
@@ -291,13 +295,13 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
         }
     }
     {
-        Csv c(d / "fig7_stress_pdfs.csv", "gamma,population,x,value,pdf_x,pdf_value,count");
+        Csv c(files, "fig7_stress_pdfs.csv", "gamma,population,x,value,pdf_x,pdf_value,count");
         for (const PointResult& p : points)
             for (const char* name : {"in_arch_trace", "out_arch_trace", "in_arch_dev", "out_arch_dev"})
                 pdf_rows(c, p, name, p.stress_pdfs.at(name), true);
     }
     {
-        Csv c(d / "fig1_snapshot_grains.csv", "gamma,tap,grain,x,z,trace,in_arch,arch,psi6");
+        Csv c(files, "fig1_snapshot_grains.csv", "gamma,tap,grain,x,z,trace,in_arch,arch,psi6");
         for (const PointResult& p : points)
             for (size_t g = 0; g < p.snapshot.grains.size(); ++g) {
                 const auto& s = p.snapshot.grains[g];
@@ -307,7 +311,7 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
             }
     }
     {
-        Csv c(d / "fig1_snapshot_arches.csv", "gamma,tap,arch,i,j,xi,zi,xj,zj");
+        Csv c(files, "fig1_snapshot_arches.csv", "gamma,tap,arch,i,j,xi,zi,xj,zj");
         for (const PointResult& p : points)
             for (const auto& s : p.snapshot.segments) {
                 c << p.gamma << p.snapshot.tap << s.arch << s.i << s.j << s.xi << s.zi << s.xj << s.zj;
@@ -319,7 +323,7 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
                                "right_wall_normal", "right_wall_shear"};
         std::string header = "gamma,grains";
         for (const char* l : loads) header += std::string(",") + l + "," + l + "_sem," + l + "_min," + l + "_max";
-        Csv c(d / "wall_loads.csv", header);
+        Csv c(files, "wall_loads.csv", header);
         for (const PointResult& p : points) {
             c << p.gamma << p.grains;
             for (const char* l : loads) {
@@ -337,7 +341,7 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
         std::string header = "gamma";
         for (const char* b : bounded) header += std::string(",") + b + "," + b + "_sem," + b + "_min," + b + "_max";
         header += ",fabric_noise_floor,fabric_noise_floor_walls";
-        Csv c(d / "bounds.csv", header);
+        Csv c(files, "bounds.csv", header);
         for (const PointResult& p : points) {
             c << p.gamma;
             for (const char* b : bounded) {
@@ -360,7 +364,7 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
                               "right_wall_shear"};
         std::string header = "gamma,replica,entry,first_tap,taps_per_entry";
         for (const char* col : cols) header += std::string(",") + col;
-        Csv c(d / "tap_series.csv", header);
+        Csv c(files, "tap_series.csv", header);
         for (const PointResult& p : points)
             for (const PointResult::Replica& rep : p.per_replica) {
                 const auto phi = rep.series.find("phi");
@@ -377,7 +381,7 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
             }
     }
     {
-        Csv c(d / "tail_fits.csv",
+        Csv c(files, "tail_fits.csv",
               "gamma,population,samples,tail_samples,mean,exp_c,exp_loglik,exp_aic,gauss_c,gauss_loglik,gauss_aic,"
               "stretched_c,stretched_alpha,stretched_loglik,stretched_aic,alpha_low,alpha_high,block_length,best_by_aic");
         for (const PointResult& p : points)
@@ -395,16 +399,23 @@ void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& p
                 c.end();
             }
     }
+    return files;
+}
+
+}  // namespace
+
+void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& points) {
+    std::filesystem::create_directories(dir);
+    const std::map<std::string, std::string> files = figure_csvs(points);
+    write_files_atomically(dir, {files.begin(), files.end()});
 }
 
 void write_analysis(const std::string& dir, const std::vector<PointResult>& points) {
+    // All or nothing: analysis.json and every table, analysis.json renamed first.
     std::filesystem::create_directories(dir);
-    const std::filesystem::path path = std::filesystem::path(dir) / "analysis.json";
-    std::ofstream out(path);
-    if (!out) throw std::runtime_error("cannot write " + path.string());
-    out << analysis_json(points).dump(2) << '\n';
-    if (!out) throw std::runtime_error("writing " + path.string() + " failed");
-    write_figure_csvs(dir, points);
+    std::vector<std::pair<std::string, std::string>> files = {{"analysis.json", analysis_json(points).dump(2) + "\n"}};
+    for (auto& [name, text] : figure_csvs(points)) files.emplace_back(name, std::move(text));
+    write_files_atomically(dir, files);
 }
 
 }  // namespace arches

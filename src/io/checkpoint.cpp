@@ -22,8 +22,10 @@ constexpr char kMagic[8] = {'A', 'R', 'C', 'H', 'C', 'K', 'P', 'T'};
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-    // Errors name `path` (the file the user knows) and leave no temporary behind.
+namespace {
+
+// Writes `text` to path.tmp with fsync; on failure removes it and throws naming `path`.
+void write_temporary(const std::string& path, const std::string& text) {
     const std::string tmp = path + ".tmp";
     auto fail = [&](int fd, const std::string& what) {
         const int err = errno;
@@ -44,7 +46,48 @@ void write_file_atomically(const std::string& path, const std::string& text) {
     }
     if (::fsync(fd) != 0) fail(fd, "fsync failed");
     if (::close(fd) != 0) fail(-1, "close failed");
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) fail(-1, "rename failed");
+}
+
+void rename_temporary(const std::string& path) {
+    const std::string tmp = path + ".tmp";
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        throw std::runtime_error(path + ": rename failed: " + std::strerror(err));
+    }
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+    // Errors name `path` (the file the user knows) and leave no temporary behind.
+    write_temporary(path, text);
+    rename_temporary(path);
+}
+
+void write_files_atomically(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+    std::vector<std::string> written;
+    auto remove_temporaries = [&](size_t from) {
+        for (size_t k = from; k < written.size(); ++k) ::unlink((written[k] + ".tmp").c_str());
+    };
+    try {
+        for (const auto& [name, text] : files) {
+            const std::string path = dir + "/" + name;
+            write_temporary(path, text);
+            written.push_back(path);
+        }
+    } catch (...) {
+        remove_temporaries(0);
+        throw;
+    }
+    for (size_t k = 0; k < written.size(); ++k) {
+        try {
+            rename_temporary(written[k]);
+        } catch (...) {
+            remove_temporaries(k + 1);
+            throw;
+        }
+    }
 }
 
 void write_checkpoint(const std::string& path, const PointCheckpoint& ck) {

@@ -27,6 +27,8 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 constexpr const char* kResolvedName = "scenario.resolved.json";
+// summary.json shows the chains' progress (taps settled) at least this often while they run [s].
+constexpr double kSummaryInterval = 10.0;
 
 std::string format_duration(double s) {
     char buf[32];
@@ -323,6 +325,7 @@ private:
             st.capped = 0;
             for (const TapRecord& r : ck.records) st.capped += r.capped ? 1 : 0;
             st.wall_seconds = ck.wall_seconds;
+            if (!runner.done()) write_summary_locked("running");  // the chain is running now
         }
         if (runner.done()) {
             finish_chain(id, cdir, ck);
@@ -384,6 +387,9 @@ private:
                 st.capped += r.capped ? 1 : 0;
                 st.wall_seconds = ck.wall_seconds;
                 last_settle_ = r.settle_time;
+                // Progress in summary.json, at most every kSummaryInterval seconds.
+                if (std::chrono::duration<double>(Clock::now() - last_summary_).count() >= kSummaryInterval)
+                    write_summary_locked("running");
             } else if (std::chrono::duration<double>(Clock::now() - last_ck).count() >= sc_.output.checkpoint_interval) {
                 save();
             }
@@ -469,6 +475,7 @@ private:
     }
 
     void write_summary_locked(const std::string& status) {
+        last_summary_ = Clock::now();
         json pts = json::array();
         for (size_t k = 0; k < points_.size(); ++k) {
             json reps = json::array();
@@ -514,6 +521,7 @@ private:
     std::string failure_;
     Clock::time_point start_ = Clock::now();
     Clock::time_point last_print_ = Clock::now();
+    Clock::time_point last_summary_ = Clock::now();
     std::map<size_t, int64_t> session_particle_steps_;
     int64_t done_at_start_ = -1;
     double last_settle_ = 0.0;
