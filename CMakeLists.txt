@@ -47,6 +47,10 @@ target_link_libraries(arches_cli PRIVATE arches CLI11::CLI11)
 target_compile_definitions(arches_cli PRIVATE ARCHES_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   ARCHES_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
+# ---- the paired equilibrium study (docs/equilibrium.md) ----
+add_executable(arches_equilibrium_paired tools/equilibrium_paired.cpp)
+target_link_libraries(arches_equilibrium_paired PRIVATE arches CLI11::CLI11)
+
 # ---- embedding in an application's b2World (the only place Box2D types are public) ----
 file(GLOB ARCHES_BOX2D_SOURCES CONFIGURE_DEPENDS src/box2d/*.cpp)
 add_library(arches_box2d ${ARCHES_BOX2D_SOURCES})

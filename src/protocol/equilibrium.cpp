@@ -16,6 +16,11 @@ void validate(const EquilibriumDef& d) {
     require_positive("equilibrium.max_settle_time", d.max_settle_time);
     if (d.min_contacts < 0 || d.min_contacts > 6)
         throw InvalidParameter("equilibrium.min_contacts", std::to_string(d.min_contacts), "0 <= n <= 6");
+    if (!(d.min_bearing_force >= 0.0 && std::isfinite(d.min_bearing_force)))
+        throw InvalidParameter("equilibrium.min_bearing_force", format_value(d.min_bearing_force), "a finite F >= 0 [mg]");
+    if (!(d.max_kinetic_energy >= 0.0 && std::isfinite(d.max_kinetic_energy)))
+        throw InvalidParameter("equilibrium.max_kinetic_energy", format_value(d.max_kinetic_energy),
+                               "a finite KE/N >= 0 [mgd] (0: no kinetic-energy condition)");
     if (!(d.max_rattler_fraction >= 0.0 && d.max_rattler_fraction <= 1.0))
         throw InvalidParameter("equilibrium.max_rattler_fraction", format_value(d.max_rattler_fraction),
                                "0 <= f <= 1");
@@ -49,9 +54,20 @@ void EquilibriumDetector::set_state(const State& s) {
 
 void EquilibriumDetector::on_contact_event(const ContactEvent& event) { pending_.push_back(event); }
 
-std::vector<bool> EquilibriumDetector::rattlers(const Configuration& config, int32_t min_contacts) {
+namespace {
+
+// A contact bears load if it pushes harder than min_bearing_force (0: every touching contact).
+bool bears_load(const ContactState& c, double min_bearing_force) {
+    return min_bearing_force <= 0.0 || c.normal_force > min_bearing_force;
+}
+
+}  // namespace
+
+std::vector<bool> EquilibriumDetector::rattlers(const Configuration& config, int32_t min_contacts,
+                                                double min_bearing_force) {
     std::vector<int32_t> count(config.grains.size(), 0);
     for (const ContactState& c : config.contacts) {
+        if (!bears_load(c, min_bearing_force)) continue;
         ++count[static_cast<size_t>(c.i)];
         if (!is_wall(c.j)) ++count[static_cast<size_t>(c.j)];
     }
@@ -60,12 +76,15 @@ std::vector<bool> EquilibriumDetector::rattlers(const Configuration& config, int
     return r;
 }
 
-SettleOutcome EquilibriumDetector::evaluate(const Pile& pile) {
+SettleOutcome EquilibriumDetector::evaluate(const Pile& pile) { return evaluate(pile, pile.configuration()); }
+
+SettleOutcome EquilibriumDetector::evaluate(const Pile& pile, const Configuration& config) {
     const int64_t step = pile.step_count();
     ++state_.checks;
-    const Configuration config = pile.configuration();
-    const std::vector<bool> rattler = rattlers(config, def_.min_contacts);
+    const std::vector<bool> rattler = rattlers(config, def_.min_contacts, def_.min_bearing_force);
     const double radius = 0.5 * config.grain_diameter;
+    const double mass = config.grain_mass;
+    const double inertia = mass * config.grain_diameter * config.grain_diameter / 8.0;
 
     EquilibriumCheck c;
     for (bool r : rattler) c.rattlers += r ? 1 : 0;
@@ -76,20 +95,29 @@ SettleOutcome EquilibriumDetector::evaluate(const Pile& pile) {
         if (load_bearing(e.i) && load_bearing(e.j)) ++c.contact_changes;
     pending_.clear();
     for (const ContactState& k : config.contacts)
-        if (k.sliding && load_bearing(k.i) && load_bearing(k.j)) ++c.sliding_contacts;
+        if (k.sliding && bears_load(k, def_.min_bearing_force) && load_bearing(k.i) && load_bearing(k.j))
+            ++c.sliding_contacts;
+    double kinetic = 0.0;
     for (int32_t i = 0; i < static_cast<int32_t>(config.grains.size()); ++i) {
+        const GrainState& g = config.grains[static_cast<size_t>(i)];
+        kinetic += 0.5 * mass * (g.vx * g.vx + g.vz * g.vz) + 0.5 * inertia * g.omega * g.omega;
         if (rattler[static_cast<size_t>(i)]) continue;
         double fx, fz, torque;
         pile.net_force(i, fx, fz, torque);
         c.max_net_force = std::max(c.max_net_force, std::hypot(fx, fz));
-        const GrainState& g = config.grains[static_cast<size_t>(i)];
-        c.max_speed = std::max({c.max_speed, std::hypot(g.vx, g.vz), radius * std::fabs(g.omega)});
+        const double speed = std::max(std::hypot(g.vx, g.vz), radius * std::fabs(g.omega));
+        if (c.fastest_grain < 0 || speed > c.max_speed) {
+            c.max_speed = speed;
+            c.fastest_grain = i;
+        }
     }
     const double n = std::max<double>(1.0, static_cast<double>(config.grains.size()));
+    c.kinetic_energy = kinetic / n;
     c.quiet = step >= state_.earliest_step && c.max_net_force < def_.max_net_force &&
               c.max_speed < def_.max_speed && (!def_.require_no_sliding || c.sliding_contacts == 0) &&
               (!def_.require_stable_contacts || c.contact_changes == 0) &&
-              c.rattlers <= def_.max_rattler_fraction * n;
+              c.rattlers <= def_.max_rattler_fraction * n &&
+              (def_.max_kinetic_energy <= 0.0 || c.kinetic_energy < def_.max_kinetic_energy);
     last_ = c;
 
     if (!c.quiet) {
