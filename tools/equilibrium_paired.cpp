@@ -112,6 +112,21 @@ std::vector<std::string> builtin_candidates() {
         "bear01_t10_w02:" + old + ",min_bearing_force=0.01,max_net_force=1e-2,max_speed=1e-3,window=0.2",
         "bear01_t10_w05:" + old + ",min_bearing_force=0.01,max_net_force=1e-2,max_speed=1e-3,window=0.5",
         "bear1_t10_w02:" + old + ",min_bearing_force=0.1,max_net_force=1e-2,max_speed=1e-3,window=0.2",
+        "speed10:" + old + ",max_speed=1e-3",
+        "speed10_w05:" + old + ",max_speed=1e-3,window=0.5",
+        "speed10_w02:" + old + ",max_speed=1e-3,window=0.2",
+        "bear01_speed10:" + old + ",min_bearing_force=0.01,max_speed=1e-3",
+        "bear01_speed10_w05:" + old + ",min_bearing_force=0.01,max_speed=1e-3,window=0.5",
+        "bear01_speed10_w02:" + old + ",min_bearing_force=0.01,max_speed=1e-3,window=0.2",
+        "nospeed:" + old + ",max_speed=10",
+        "nospeed_w05:" + old + ",max_speed=10,window=0.5",
+        "bear01_nospeed_w05:" + old + ",min_bearing_force=0.01,max_speed=10,window=0.5",
+        "bear01_nospeed_w02:" + old + ",min_bearing_force=0.01,max_speed=10,window=0.2",
+        "noslide:" + old + ",require_no_sliding=false",
+        "noslide_w05:" + old + ",require_no_sliding=false,window=0.5",
+        "bear01_noslide_w05:" + old + ",min_bearing_force=0.01,require_no_sliding=false,window=0.5",
+        "bear01_speed10_noslide_w05:" + old + ",min_bearing_force=0.01,max_speed=1e-3,require_no_sliding=false,window=0.5",
+        "bear01_nospeed_ke6_w05:" + old + ",min_bearing_force=0.01,max_speed=10,window=0.5,max_kinetic_energy=1e-6",
     };
 }
 
@@ -220,7 +235,8 @@ int main(int argc, char** argv) {
     app.add_option("--slab-width", slab_width, "full width of the F_n slab [d]");
     app.add_option("--driver", driver, "candidate whose decision starts the next tap");
     app.add_option("--only", only, "comma-separated candidates to watch (default: all)");
-    app.add_option("--candidate", extra, "NAME:key=value,... an extra candidate (keys of /equilibrium)");
+    app.add_option("--candidate", extra,
+                   "NAME:key=value,... an extra candidate: keys of /equilibrium over the pre-study default");
     app.add_option("--out", out, "output directory (paired.csv, trace.csv, capped.csv)");
     app.add_flag("--list", list, "print the candidates and exit");
     CLI11_PARSE(app, argc, argv);
@@ -232,7 +248,9 @@ int main(int argc, char** argv) {
     def.gamma = gamma;
     std::vector<Candidate> cands;
     for (const std::string& t : builtin_candidates()) cands.push_back(parse_candidate(t, def.equilibrium));
-    for (const std::string& t : extra) cands.push_back(parse_candidate(t, def.equilibrium));
+    // An extra candidate overrides the pre-study default, as the built-in ones do.
+    const EquilibriumDef pre_study = parse_candidate(builtin_candidates()[0], def.equilibrium).def;
+    for (const std::string& t : extra) cands.push_back(parse_candidate(t, pre_study));
     if (!only.empty()) {
         std::vector<Candidate> kept;
         std::stringstream ss(only);

@@ -1,14 +1,18 @@
 #!/usr/bin/env python3
 """Tables of docs/equilibrium.md from arches_equilibrium_paired outputs.
 
-Usage: tools/equilibrium_tables.py DIR [DIR ...]
+Usage: tools/equilibrium_tables.py [--errors=ERRORS.json [--skip=Q,...]] DIR [DIR ...]
 Each DIR holds paired.csv, trace.csv and capped.csv of one run (one N, one Gamma).
 Prints, as markdown: where the time goes (trace), the cost of every candidate
 (steps per tap: mean, median, max, capped fraction; taps >= 1, capped taps at
 their full cost) and the paired changes (strict - candidate) per candidate.
-Tap 0 (the deposition) is left out of every table.
+Tap 0 (the deposition) is left out of every table. With --errors (the between-replica
+errors written by equilibrium_ensemble.py --errors) it prints the decision table
+instead: per candidate, (|mean paired change| + 2 s.e.) / (error / 10) for every
+quantity, sorted by cost; a candidate passes if every ratio is below 1.
 """
 import csv
+import json
 import math
 import statistics
 import sys
@@ -28,12 +32,68 @@ def fmt(x, p=2):
     return f"{x:.{p}g}" if abs(x) < 1e-2 or abs(x) >= 1e4 else f"{x:.{p + 1}g}"
 
 
+ERROR_KEYS = [  # paired change -> the between-replica error of the same quantity (equilibrium_ensemble.py)
+    ("phi", "phi", lambda r: float(r["dphi"])),
+    ("psi6", "psi6", lambda r: float(r["dpsi6"])),
+    ("coordination", "coordination 2 C_gg / N", lambda r: 2.0 * float(r["dgrain_contacts"]) / int(r["grains"])),
+    ("in-arch", "in-arch fraction", lambda r: float(r["din_arch"])),
+    ("F_n pile", "mean F_n, all contacts [mg]", lambda r: float(r["dfn_all"])),
+    ("F_n slab", "mean F_n, slab [mg]", lambda r: float(r["dfn_slab"])),
+    ("floor", "floor normal [mg]", lambda r: float(r["dfloor_normal"])),
+    ("side normal", "side normal, mean of both [mg]",
+     lambda r: 0.5 * (float(r["dleft_normal"]) + float(r["dright_normal"]))),
+    ("side shear", "side shear, mean of both [mg]", lambda r: 0.5 * (float(r["dleft_shear"]) + float(r["dright_shear"]))),
+]
+
+
+def decision(paired, errors, skip=()):
+    """Per candidate: (|mean change| + 2 s.e.) / (between-replica error / 10) for every quantity; < 1 passes."""
+    print("\n## Decision: bias bound (|mean| + 2 s.e. of the paired change) over 1/10 of the between-replica error\n")
+    keys = [k for k in ERROR_KEYS if k[1] in errors and k[0] not in skip]
+    print("| candidate | configs | cost vs default | " + " | ".join(k[0] for k in keys) + " | worst | passes |")
+    print("|---|---|---|" + "---|" * len(keys) + "---|---|")
+    by = defaultdict(list)
+    order = []
+    for r in paired:
+        if r["candidate"] not in order:
+            order.append(r["candidate"])
+        by[r["candidate"]].append(r)
+    base = statistics.mean(int(r["steps"]) for r in by["default"])
+    out = []
+    for c in order:
+        rs = by[c]
+        cells, worst = [], 0.0
+        for name, ek, f in keys:
+            v = [f(r) for r in rs]
+            v = [x for x in v if not math.isnan(x)]
+            m = statistics.mean(v)
+            se = statistics.stdev(v) / math.sqrt(len(v)) if len(v) > 1 else 0.0
+            ratio = (abs(m) + 2 * se) / (errors[ek] / 10.0)
+            worst = max(worst, ratio)
+            cells.append(f"{ratio:.2f}")
+        cost = statistics.mean(int(r["steps"]) for r in rs) / base
+        out.append((cost, c, len(rs), cells, worst))
+    for cost, c, n, cells, worst in sorted(out):
+        print(f"| {c} | {n} | {cost:.2f} | " + " | ".join(cells) + f" | {worst:.2f} | {'yes' if worst < 1 else 'no'} |")
+
+
 def main(dirs):
+    errors, skip = None, ()
+    if dirs and dirs[0].startswith("--errors="):
+        with open(dirs[0].split("=", 1)[1]) as f:
+            errors = json.load(f)
+        dirs = dirs[1:]
+    if dirs and dirs[0].startswith("--skip="):
+        skip = tuple(dirs[0].split("=", 1)[1].split(","))
+        dirs = dirs[1:]
     paired, trace, capped = [], [], []
     for d in dirs:
         paired += [r for r in rows(f"{d}/paired.csv") if int(r["tap"]) > 0]
         trace += [r for r in rows(f"{d}/trace.csv") if int(r["tap"]) > 0]
         capped += [r for r in rows(f"{d}/capped.csv") if int(r["tap"]) > 0]
+    if errors is not None:
+        decision(paired, errors, skip)
+        return
 
     print("## Where the time goes (median over taps of the step at which each condition holds for good)\n")
     conds = ["force", "speed", "no_sliding", "no_births_deaths", "rattler_fraction", "all", "ke_1e-6", "ke_1e-8",
@@ -112,6 +172,30 @@ def main(dirs):
                 cells.append(f"{fmt(statistics.mean(v))} / {fmt(max(v))}" if v else "-")
             sc = sum(int(r["strict_capped"]) for r in rs)
             print(f"| {c} | {n} | {len(rs)} | {sc} | " + " | ".join(cells) + " |")
+
+    print("\n## Paired changes, signed: mean +- standard error over the configurations (the bias of a stop)\n")
+    qs2 = [("dphi", "phi"), ("dcoord", "coordination 2 C_gg / N"), ("supports_changed", "supports changed"),
+           ("din_arch", "in-arch fraction"), ("dfn_all", "mean F_n, pile [mg]"), ("dfn_slab", "mean F_n, slab [mg]"),
+           ("dfloor_normal", "floor normal [mg]"), ("dleft_normal", "left normal [mg]"),
+           ("dleft_shear", "left shear [mg]"), ("dpsi6", "psi6")]
+    print("| candidate | N | " + " | ".join(q[1] for q in qs2) + " |")
+    print("|---|---|" + "---|" * len(qs2))
+    for c in order:
+        for n in sizes:
+            rs = by.get((c, n))
+            if not rs:
+                continue
+            cells = []
+            for key, _ in qs2:
+                if key == "dcoord":
+                    v = [2.0 * float(r["dgrain_contacts"]) / int(r["grains"]) for r in rs]
+                else:
+                    v = [float(r[key]) for r in rs if not math.isnan(float(r[key]))]
+                if len(v) > 1:
+                    cells.append(f"{fmt(statistics.mean(v))} ± {fmt(statistics.stdev(v) / math.sqrt(len(v)))}")
+                else:
+                    cells.append("-")
+            print(f"| {c} | {n} | " + " | ".join(cells) + " |")
 
     if capped:
         print("\n## Capped taps: the grain that holds the decision back\n")

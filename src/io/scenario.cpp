@@ -143,9 +143,14 @@ const std::vector<Spec>& specs() {
         t.push_back(boolean("/equilibrium/require_stable_contacts", e.require_stable_contacts,
                             "no load-bearing contact created or destroyed during the window"));
         t.push_back(integer("/equilibrium/min_contacts", e.min_contacts, 0, 6,
-                            "a grain with fewer contacts is a rattler"));
+                            "a grain with fewer bearing contacts is a rattler"));
+        t.push_back(number("/equilibrium/min_bearing_force", e.min_bearing_force, "mg", 0.0, false, 10.0, false,
+                           "a contact bears load if its F_n exceeds this (0: every touching contact); "
+                           "rattlers and their light contacts do not hold the decision back"));
         t.push_back(number("/equilibrium/max_rattler_fraction", e.max_rattler_fraction, "-", 0.0, false, 1.0,
                            false, "rattlers / N allowed at equilibrium (rejects a pile in free flight)"));
+        t.push_back(number("/equilibrium/max_kinetic_energy", e.max_kinetic_energy, "mgd", 0.0, false, 10.0, false,
+                           "kinetic energy per grain, over all grains, must stay below this (0: no such condition)"));
         t.push_back(number("/equilibrium/max_settle_time", e.max_settle_time, "sqrt(d/g)", 0.0, true, 1e6, false,
                            "cap on one settle, from the tap's start; capped taps are flagged"));
         {
@@ -349,7 +354,9 @@ Scenario parse_scenario(const json& raw, const std::string& source) {
     e.require_no_sliding = flag("/equilibrium/require_no_sliding");
     e.require_stable_contacts = flag("/equilibrium/require_stable_contacts");
     e.min_contacts = static_cast<int32_t>(intg("/equilibrium/min_contacts"));
+    e.min_bearing_force = num("/equilibrium/min_bearing_force");
     e.max_rattler_fraction = num("/equilibrium/max_rattler_fraction");
+    e.max_kinetic_energy = num("/equilibrium/max_kinetic_energy");
     e.max_settle_time = num("/equilibrium/max_settle_time");
     d.packing.slab_fraction = num("/packing_fraction/slab_fraction");
     sc.output.configurations = flag("/output/configurations");
