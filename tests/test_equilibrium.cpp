@@ -27,6 +27,9 @@ SettleOutcome settle(Pile& pile, EquilibriumDetector& det) {
     return o;
 }
 
+// The window in steps at dt = 1e-4.
+int64_t window_steps(const EquilibriumDef& eq) { return std::llround(eq.window / 1e-4); }
+
 // A small system: 64 grains in a box 6 d wide (about 11 layers).
 PointDef small_point(double gamma, int discard, int record) {
     PointDef def;
@@ -62,7 +65,7 @@ TEST(Equilibrium, GrainsAtRestWithoutContactsAreRattlersNotEquilibrium) {
     for (int k = 0; k < 10; ++k) pile2.add_grain({1.0 + k, 5.0});
     EquilibriumDetector det2(eq, def.time_step);
     EXPECT_EQ(settle(pile2, det2), SettleOutcome::Equilibrium);
-    EXPECT_EQ(pile2.step_count(), 100 + 10000);
+    EXPECT_EQ(pile2.step_count(), 100 + window_steps(eq));
 }
 
 TEST(Equilibrium, ARollingRattlerDoesNotHoldTheDecisionBack) {
@@ -72,6 +75,7 @@ TEST(Equilibrium, ARollingRattlerDoesNotHoldTheDecisionBack) {
     // (min_contacts = 1) its speed 0.01 > max_speed keeps it settling to the cap.
     PileDef def;
     EquilibriumDef eq;
+    eq.require_at_rest = true;  // the speed condition is what a counted rolling disk fails
     eq.max_rattler_fraction = 1.0;
     eq.max_settle_time = 5.0;
     auto rolling_pile = [&] {
@@ -99,7 +103,8 @@ TEST(Equilibrium, DepositedPileSatisfiesEveryThresholdAtTheEnd) {
     ASSERT_EQ(settle(pile, det), SettleOutcome::Equilibrium);
     const EquilibriumCheck& c = det.last_check();
     EXPECT_LT(c.max_net_force, def.equilibrium.max_net_force);
-    EXPECT_LT(c.max_speed, def.equilibrium.max_speed);
+    // Not a condition by default (require_at_rest = false), but a deposited pile comes to rest.
+    EXPECT_LT(c.max_speed, 1e-3);
     EXPECT_EQ(c.sliding_contacts, 0);
     EXPECT_EQ(c.contact_changes, 0);
     // Independent check of the force balance through the public API.
@@ -129,7 +134,7 @@ TEST(Tapping, RunnerProducesSettledTapsAndResumesBitForBit) {
         EXPECT_LT(r.phi, 0.91);
         EXPECT_EQ(r.recorded, r.tap > 1);
         if (r.tap > 0) {
-            EXPECT_GT(r.settle_steps, pulse_steps + 10000);  // pulse + one window
+            EXPECT_GT(r.settle_steps, pulse_steps + window_steps(def.equilibrium));  // pulse + one window
         }
     }
     // A Gamma = 3 tap lifts the pile: contacts break and re-form.
@@ -198,6 +203,7 @@ TEST(Equilibrium, AGrainRollingOnALightContactDoesNotHoldTheDecisionBack) {
     def.gravity_x = -1e-3;
     def.gravity_z = 0.0;
     EquilibriumDef eq;
+    eq.require_at_rest = true;
     eq.min_contacts = 1;
     eq.max_rattler_fraction = 1.0;
     eq.max_settle_time = 5.0;
@@ -222,7 +228,7 @@ TEST(Equilibrium, AGrainRollingOnALightContactDoesNotHoldTheDecisionBack) {
     EquilibriumDetector det2(eq, def.time_step);
     EXPECT_EQ(settle(*p2, det2), SettleOutcome::Equilibrium);
     EXPECT_EQ(det2.last_check().rattlers, 1);
-    EXPECT_EQ(p2->step_count(), 2000 + 100 + 10000);  // one check, then one window
+    EXPECT_EQ(p2->step_count(), 2000 + 100 + window_steps(eq));  // one check, then one window
     EXPECT_NEAR(p2->grain(0).vz, 0.01, 1e-4);         // still rolling
 }
 
@@ -248,7 +254,7 @@ TEST(Equilibrium, KineticEnergyConditionHoldsTheRollingRattlerBack) {
     auto p2 = rolling_pile();
     EquilibriumDetector det2(eq, def.time_step);
     EXPECT_EQ(settle(*p2, det2), SettleOutcome::Equilibrium);
-    EXPECT_EQ(p2->step_count(), 100 + 10000);
+    EXPECT_EQ(p2->step_count(), 100 + window_steps(eq));
 }
 
 TEST(Equilibrium, APileInFlightAfterAStrongTapIsNotStatic) {
@@ -275,7 +281,7 @@ TEST(Equilibrium, APileInFlightAfterAStrongTapIsNotStatic) {
     EXPECT_FALSE(rec.capped);
     // The landed pile: few rattlers, every grain back in the box's column.
     EXPECT_LE(rec.rattlers, 0.1 * def.deposition.grain_count);
-    EXPECT_GT(rec.settle_steps, pulse_steps + 10000);
+    EXPECT_GT(rec.settle_steps, pulse_steps + window_steps(def.equilibrium));
     EXPECT_LT(rec.column_height, 20.0);
 }
 
@@ -335,4 +341,53 @@ TEST(Equilibrium, ScenarioKeysReachTheDetector) {
         apply_override(b, bad);
         EXPECT_THROW(parse_scenario(b, "x"), ScenarioError) << bad;
     }
+}
+
+TEST(Equilibrium, AClusterRollingWithoutSlidingDoesNotHoldTheDefaultBack) {
+    // What held the capped taps back (docs/equilibrium.md): a grain resting on two
+    // floor grains a small gap apart, the three moving as one, the floor grains
+    // rolling on the floor (omega = -v/R) and the top one counter-rotating (+v/R),
+    // so no contact point slips and nothing dissipates. Every grain has two
+    // contacts that carry its weight, so no bearing threshold calls them rattlers;
+    // forces balance and no contact slides or changes. With require_at_rest (the
+    // pre-study default) the speed keeps the settle going to the cap; the default
+    // accepts after one window, the cluster still rolling.
+    PileDef def;
+    Pile pile(def);
+    const double r = 0.5, gap = 0.05, dx = 0.5 * (1.0 + gap);
+    pile.add_grain({3.0, r});
+    pile.add_grain({4.0 + gap, r});
+    pile.add_grain({3.0 + dx, r + std::sqrt(1.0 - dx * dx)});
+    EquilibriumDef rest;
+    rest.require_at_rest = true;
+    rest.max_rattler_fraction = 0.0;
+    EquilibriumDetector at_rest(rest, def.time_step);
+    ASSERT_EQ(settle(pile, at_rest), SettleOutcome::Equilibrium);  // a static three-grain arch
+    PileState s = pile.save_state();
+    const double v = 0.01;
+    for (size_t k = 0; k < 3; ++k) {
+        s.vx[k] = v;
+        s.vz[k] = 0.0;
+        s.omega[k] = (k == 2 ? 1.0 : -1.0) * v / r;
+    }
+    auto rolling = [&] {
+        auto p = std::make_unique<Pile>(def);
+        p->restore_state(s);
+        return p;
+    };
+    rest.max_settle_time = 3.0;
+    auto p1 = rolling();
+    EquilibriumDetector d1(rest, def.time_step);
+    EXPECT_EQ(settle(*p1, d1), SettleOutcome::Capped);
+    EXPECT_NEAR(d1.last_check().max_speed, v, 1e-4);  // nothing damps the rolling
+    EXPECT_EQ(d1.last_check().rattlers, 0);
+    EXPECT_EQ(d1.last_check().sliding_contacts, 0);
+    EXPECT_LT(d1.last_check().max_net_force, 1e-3);
+    const EquilibriumDef def_eq;
+    ASSERT_FALSE(def_eq.require_at_rest);
+    auto p2 = rolling();
+    EquilibriumDetector d2(def_eq, def.time_step);
+    EXPECT_EQ(settle(*p2, d2), SettleOutcome::Equilibrium);
+    EXPECT_EQ(p2->step_count() - s.step, 100 + window_steps(def_eq));
+    EXPECT_NEAR(p2->grain(2).vx, v, 1e-4);  // still rolling
 }

@@ -68,6 +68,7 @@ void apply(EquilibriumDef& d, const std::string& key, const std::string& value) 
     else if (key == "max_speed") d.max_speed = num();
     else if (key == "require_no_sliding") d.require_no_sliding = flag();
     else if (key == "require_stable_contacts") d.require_stable_contacts = flag();
+    else if (key == "require_at_rest") d.require_at_rest = flag();
     else if (key == "min_contacts") d.min_contacts = std::stoi(value);
     else if (key == "min_bearing_force") d.min_bearing_force = num();
     else if (key == "max_rattler_fraction") d.max_rattler_fraction = num();
@@ -94,7 +95,8 @@ Candidate parse_candidate(const std::string& text, const EquilibriumDef& base) {
 // 1e-3 mg, |v| < 1e-4, no sliding, no births or deaths, any touching contact bears).
 std::vector<std::string> builtin_candidates() {
     const std::string old = "window=1,max_net_force=1e-3,max_speed=1e-4,min_bearing_force=0,max_kinetic_energy=0,"
-                            "require_no_sliding=true,require_stable_contacts=true,min_contacts=2,max_settle_time=100";
+                            "require_no_sliding=true,require_stable_contacts=true,require_at_rest=true,min_contacts=2,"
+                            "max_settle_time=100";
     return {
         "default:" + old,
         "window05:" + old + ",window=0.5",
@@ -120,6 +122,9 @@ std::vector<std::string> builtin_candidates() {
         "bear01_speed10_w02:" + old + ",min_bearing_force=0.01,max_speed=1e-3,window=0.2",
         "nospeed:" + old + ",max_speed=10",
         "nospeed_w05:" + old + ",max_speed=10,window=0.5",
+        "nospeed_w02:" + old + ",max_speed=10,window=0.2",
+        "rolling:" + old + ",require_at_rest=false",
+        "rolling_w05:" + old + ",require_at_rest=false,window=0.5",
         "bear01_nospeed_w05:" + old + ",min_bearing_force=0.01,max_speed=10,window=0.5",
         "bear01_nospeed_w02:" + old + ",min_bearing_force=0.01,max_speed=10,window=0.2",
         "noslide:" + old + ",require_no_sliding=false",

@@ -2,6 +2,7 @@
 """Tables of docs/equilibrium.md from arches_equilibrium_paired outputs.
 
 Usage: tools/equilibrium_tables.py [--errors=ERRORS.json [--skip=Q,...]] DIR [DIR ...]
+       tools/equilibrium_tables.py --compact [--errors=N:ERRORS.json ...] DIR [DIR ...]
 Each DIR holds paired.csv, trace.csv and capped.csv of one run (one N, one Gamma).
 Prints, as markdown: where the time goes (trace), the cost of every candidate
 (steps per tap: mean, median, max, capped fraction; taps >= 1, capped taps at
@@ -77,7 +78,60 @@ def decision(paired, errors, skip=()):
         print(f"| {c} | {n} | {cost:.2f} | " + " | ".join(cells) + f" | {worst:.2f} | {'yes' if worst < 1 else 'no'} |")
 
 
+def compact(dirs, error_files):
+    """One row per candidate, one column per (N, Gamma): mean steps per tap, its ratio to the
+    default on the same settles, capped taps, and the worst decision ratio (errors by N).
+    A candidate watched in several runs of the same (N, Gamma) is taken from the run with most taps."""
+    runs = {}
+    for d in dirs:
+        rs = [r for r in rows(f"{d}/paired.csv") if int(r["tap"]) > 0]
+        if not rs:
+            continue
+        key = (int(rs[0]["grains"]), float(rs[0]["gamma"]))
+        for c in {r["candidate"] for r in rs}:
+            mine = [r for r in rs if r["candidate"] == c]
+            base = [r for r in rs if r["candidate"] == "default"]
+            if (c, key) not in runs or len(mine) > len(runs[(c, key)][0]):
+                runs[(c, key)] = (mine, base)
+    points = sorted({k for _, k in runs})
+    cands = sorted({c for c, _ in runs}, key=lambda c: (c != "default", c))
+    print("| candidate | " + " | ".join(f"N = {n}, Gamma = {g:g}: steps (vs default), capped, worst" for n, g in points) + " |")
+    print("|---|" + "---|" * len(points))
+    for c in cands:
+        cells = []
+        for n, g in points:
+            if (c, (n, g)) not in runs:
+                cells.append("-")
+                continue
+            mine, base = runs[(c, (n, g))]
+            m = statistics.mean(int(r["steps"]) for r in mine)
+            b = statistics.mean(int(r["steps"]) for r in base)
+            cap = sum(int(r["capped"]) for r in mine)
+            worst = ""
+            errors = error_files.get(n)
+            if errors:
+                w = 0.0
+                for name, ek, f in ERROR_KEYS:
+                    if ek not in errors or (n <= 512 and name == "F_n slab") or (n > 512 and name == "F_n pile"):
+                        continue
+                    v = [x for x in (f(r) for r in mine) if not math.isnan(x)]
+                    se = statistics.stdev(v) / math.sqrt(len(v)) if len(v) > 1 else 0.0
+                    w = max(w, (abs(statistics.mean(v)) + 2 * se) / (errors[ek] / 10.0))
+                worst = f", {w:.2f}" + ("" if w < 1 else " (fails)")
+            cells.append(f"{m:.3g} ({m / b:.2f}), {cap}/{len(mine)}{worst}")
+        print(f"| {c} | " + " | ".join(cells) + " |")
+
+
 def main(dirs):
+    if dirs and dirs[0] == "--compact":
+        error_files = {}
+        while len(dirs) > 1 and dirs[1].startswith("--errors"):
+            n, path = dirs[1].split("=", 1)[1].split(":", 1)
+            with open(path) as f:
+                error_files[int(n)] = json.load(f)
+            dirs = dirs[1:]
+        compact(dirs[1:], error_files)
+        return
     errors, skip = None, ()
     if dirs and dirs[0].startswith("--errors="):
         with open(dirs[0].split("=", 1)[1]) as f:

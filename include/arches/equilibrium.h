@@ -5,8 +5,8 @@
 // every `check_interval`, must hold continuously for `window`:
 //   1. no contact between load-bearing grains is created or destroyed,
 //   2. no contact between load-bearing grains is at the Coulomb limit,
-//   3. every load-bearing grain has |net force| < max_net_force and
-//      speed (|v| and R|omega|) < max_speed,
+//   3. every load-bearing grain has |net force| < max_net_force and, if
+//      require_at_rest, speed (|v| and R|omega|) < max_speed,
 //   4. at most max_rattler_fraction of the grains are rattlers,
 //   5. (if max_kinetic_energy > 0) the kinetic energy per grain, over all
 //      grains, is below max_kinetic_energy.
@@ -17,7 +17,10 @@
 // min_bearing_force > 0 so is a grain that rolls on contacts carrying almost no
 // force; condition 2 then also ignores contacts that bear less than
 // min_bearing_force. Condition 4 stops a pile in free flight (every grain a
-// rattler) from looking static. Settling is capped at max_settle_time; a capped
+// rattler) from looking static. The speed condition is off by default: a
+// cluster that rolls without sliding (its contacts stable, its forces balanced)
+// never stops either, and no bearing threshold makes its grains rattlers
+// (docs/equilibrium.md). Settling is capped at max_settle_time; a capped
 // tap is reported, never silently accepted.
 //
 // The detector is a ContactObserver (it counts births and deaths between checks)
@@ -34,6 +37,8 @@
 
 namespace arches {
 
+// Defaults chosen by the study of docs/equilibrium.md ("Decision"); before it,
+// require_at_rest was true.
 struct EquilibriumDef {
     double window = 1.0;                ///< all conditions hold this long [sqrt(d/g)]
     double check_interval = 0.01;       ///< time between checks [sqrt(d/g)]
@@ -41,6 +46,7 @@ struct EquilibriumDef {
     double max_speed = 1.0e-4;          ///< |v| and R|omega| of a load-bearing grain [sqrt(gd)]
     bool require_no_sliding = true;     ///< no load-bearing contact at the Coulomb limit
     bool require_stable_contacts = true;///< no load-bearing contact born or dead in the window
+    bool require_at_rest = false;       ///< load-bearing grains slower than max_speed (false: steady rolling allowed)
     int32_t min_contacts = 2;           ///< fewer bearing contacts = rattler [-]
     double min_bearing_force = 0.0;     ///< a contact bears load if F_n > this; 0: every touching contact [mg]
     double max_rattler_fraction = 0.1;  ///< rattlers / N allowed at equilibrium [-]

@@ -137,11 +137,14 @@ const std::vector<Spec>& specs() {
         t.push_back(number("/equilibrium/max_net_force", e.max_net_force, "mg", 0.0, true, 10.0, false,
                            "largest |net force| on a load-bearing grain"));
         t.push_back(number("/equilibrium/max_speed", e.max_speed, "sqrt(gd)", 0.0, true, 10.0, false,
-                           "largest |v| and R|omega| of a load-bearing grain"));
+                           "largest |v| and R|omega| of a load-bearing grain, if require_at_rest"));
         t.push_back(boolean("/equilibrium/require_no_sliding", e.require_no_sliding,
                             "no load-bearing contact at the Coulomb limit"));
         t.push_back(boolean("/equilibrium/require_stable_contacts", e.require_stable_contacts,
                             "no load-bearing contact created or destroyed during the window"));
+        t.push_back(boolean("/equilibrium/require_at_rest", e.require_at_rest,
+                            "every load-bearing grain slower than max_speed (false: a cluster rolling without "
+                            "sliding, its contacts stable and its forces balanced, does not hold the decision back)"));
         t.push_back(integer("/equilibrium/min_contacts", e.min_contacts, 0, 6,
                             "a grain with fewer bearing contacts is a rattler"));
         t.push_back(number("/equilibrium/min_bearing_force", e.min_bearing_force, "mg", 0.0, false, 10.0, false,
@@ -353,6 +356,7 @@ Scenario parse_scenario(const json& raw, const std::string& source) {
     e.max_speed = num("/equilibrium/max_speed");
     e.require_no_sliding = flag("/equilibrium/require_no_sliding");
     e.require_stable_contacts = flag("/equilibrium/require_stable_contacts");
+    e.require_at_rest = flag("/equilibrium/require_at_rest");
     e.min_contacts = static_cast<int32_t>(intg("/equilibrium/min_contacts"));
     e.min_bearing_force = num("/equilibrium/min_bearing_force");
     e.max_rattler_fraction = num("/equilibrium/max_rattler_fraction");

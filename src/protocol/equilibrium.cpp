@@ -114,7 +114,8 @@ SettleOutcome EquilibriumDetector::evaluate(const Pile& pile, const Configuratio
     const double n = std::max<double>(1.0, static_cast<double>(config.grains.size()));
     c.kinetic_energy = kinetic / n;
     c.quiet = step >= state_.earliest_step && c.max_net_force < def_.max_net_force &&
-              c.max_speed < def_.max_speed && (!def_.require_no_sliding || c.sliding_contacts == 0) &&
+              (!def_.require_at_rest || c.max_speed < def_.max_speed) &&
+              (!def_.require_no_sliding || c.sliding_contacts == 0) &&
               (!def_.require_stable_contacts || c.contact_changes == 0) &&
               c.rattlers <= def_.max_rattler_fraction * n &&
               (def_.max_kinetic_energy <= 0.0 || c.kinetic_energy < def_.max_kinetic_energy);
