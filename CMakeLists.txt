@@ -98,6 +98,10 @@ if(BUILD_TESTING)
   add_test(NAME hello_pile_installed COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
     -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/examples/hello_pile/build_installed.cmake)
   set_tests_properties(hello_pile_installed PROPERTIES TIMEOUT 300)
+  # The paired equilibrium study on a 64-grain pile, one tap: it runs and writes its tables.
+  add_test(NAME equilibrium_paired_smoke COMMAND arches_equilibrium_paired --grains 64 --box-width 6 --gamma 3
+    --taps 1 --seed 7 --only default,rolling,loose --out ${CMAKE_BINARY_DIR}/equilibrium_paired_smoke)
+  set_tests_properties(equilibrium_paired_smoke PROPERTIES TIMEOUT 300)
 endif()
 install(TARGETS arches_cli RUNTIME DESTINATION bin)
 install(DIRECTORY tools/report/ DESTINATION share/arches/report FILES_MATCHING PATTERN "*.py")

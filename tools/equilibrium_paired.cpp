@@ -324,6 +324,10 @@ int main(int argc, char** argv) {
     std::FILE* paired = std::fopen((out + "/paired.csv").c_str(), "w");
     std::FILE* trace = std::fopen((out + "/trace.csv").c_str(), "w");
     std::FILE* capped = std::fopen((out + "/capped.csv").c_str(), "w");
+    if (!paired || !trace || !capped) {
+        std::fprintf(stderr, "cannot write into %s\n", out.c_str());
+        return 2;
+    }
     std::fprintf(paired,
                  "grains,gamma,tap,candidate,steps,capped,strict_steps,strict_capped,extra_births,extra_deaths,"
                  "phi,dphi,contacts,dcontacts,grain_contacts,dgrain_contacts,supports_changed,in_arch,din_arch,"
