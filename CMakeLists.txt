@@ -47,6 +47,10 @@ target_link_libraries(arches_cli PRIVATE arches CLI11::CLI11)
 target_compile_definitions(arches_cli PRIVATE ARCHES_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   ARCHES_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
+# ---- the paired equilibrium study (docs/equilibrium.md) ----
+add_executable(arches_equilibrium_paired tools/equilibrium_paired.cpp)
+target_link_libraries(arches_equilibrium_paired PRIVATE arches CLI11::CLI11)
+
 # ---- embedding in an application's b2World (the only place Box2D types are public) ----
 file(GLOB ARCHES_BOX2D_SOURCES CONFIGURE_DEPENDS src/box2d/*.cpp)
 add_library(arches_box2d ${ARCHES_BOX2D_SOURCES})
@@ -103,6 +107,10 @@ if(BUILD_TESTING)
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(report_python_tests PROPERTIES LABELS "report;python" TIMEOUT 300
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  # The paired equilibrium study on a 64-grain pile, one tap: it runs and writes its tables.
+  add_test(NAME equilibrium_paired_smoke COMMAND arches_equilibrium_paired --grains 64 --box-width 6 --gamma 3
+    --taps 1 --seed 7 --only default,rolling,loose --out ${CMAKE_BINARY_DIR}/equilibrium_paired_smoke)
+  set_tests_properties(equilibrium_paired_smoke PROPERTIES TIMEOUT 300)
 endif()
 install(TARGETS arches_cli RUNTIME DESTINATION bin)
 install(DIRECTORY tools/report/ DESTINATION share/arches/report FILES_MATCHING PATTERN "*.py"
