@@ -27,7 +27,9 @@ class Interrupt : public testing::Test {
 protected:
     static void SetUpTestSuite() {
         dir_ = new fs::path(fresh_dir("interrupt"));
-        write_file(*dir_ / "tiny.json", tiny_scenario("[4.0]", 1, 3, "", 2));
+        // 12 recorded taps: after the wait below each chain still has 10 taps to go,
+        // so on a loaded machine neither finishes before the signal arrives.
+        write_file(*dir_ / "tiny.json", tiny_scenario("[4.0]", 1, 12, "", 2));
         const CliResult ref = run_cli({"run", (*dir_ / "tiny.json").string(), "--out", (*dir_ / "ref").string(),
                                        "--quiet", "--jobs", "2", "--bootstrap", "0"});
         ref_ok_ = ref.exit_code == 0;
@@ -43,7 +45,7 @@ fs::path* Interrupt::dir_ = nullptr;
 bool Interrupt::ref_ok_ = false;
 
 // Two replicas on two jobs, so that two chains are running when the signal
-// comes (after each has settled its deposition and its first tap, three taps
+// comes (after each has settled its deposition and its first tap, ten taps
 // before its end). Without the handler the signal kills the run (checked by
 // disabling catch_stop_signals(): killed_by is the signal); a stop without the
 // final checkpoint would leave each chain's checkpoint as it was when the
