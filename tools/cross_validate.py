@@ -15,6 +15,10 @@
     tools/cross_validate.py compare A.csv B.csv --labels NAME_A,NAME_B --out PREFIX
         the same comparison of any two measure tables (e.g. arches against arches with a tiny
         perturbation: the chaotic spread of two chains from the same start)
+    tools/cross_validate.py loads NAME=arches:RUN_DIR NAME=lammps:LAMMPS_DIR ... --out PREFIX
+        wall loads chain by chain (every point and replica of an arches run, or one LAMMPS chain):
+        Janssen K, side and floor loads, how often the side-wall friction points down, and how the
+        side-wall load is shared over heights (docs/model.md, "Wall loads and locked-in stress")
 
 Every simulation runs under `nice -n 10`, one at a time. Python 3 + numpy (Debian python3-numpy).
 """
@@ -302,9 +306,14 @@ def stats(vals):
     return {"mean": float(v.mean()), "sd": sd, "min": float(v.min()), "max": float(v.max()), "n": len(v)}
 
 
-def compare(rows_a, rows_b, label_a, label_b, out_prefix, title, checks=None, notes=None):
-    """compare.csv (tap by tap) and compare.md (summary over taps >= 1, tap 0, tap-by-tap table)."""
+def compare(rows_a, rows_b, label_a, label_b, out_prefix, title, checks=None, notes=None,
+            rows_c=None, label_c=None):
+    """compare.csv (tap by tap) and compare.md (summary over taps >= 1, tap 0, tap-by-tap table).
+    rows_c: a baseline chain from the same start (e.g. arches with a 5% longer window); its
+    difference from rows_a (label_c - label_a) and ratio are added to the summary, as the size of
+    a difference that chaos alone makes."""
     ta = {r["tap"]: r for r in rows_a if isinstance(r["tap"], int)}
+    tc = {r["tap"]: r for r in rows_c if isinstance(r["tap"], int)} if rows_c else None
     tb = {r["tap"]: r for r in rows_b if isinstance(r["tap"], int)}
     common = sorted(set(ta) & set(tb))
     with open(out_prefix + ".csv", "w", newline="") as f:
@@ -326,8 +335,12 @@ def compare(rows_a, rows_b, label_a, label_b, out_prefix, title, checks=None, no
     md += [f"Taps 1-{taps[-1] if taps else 0} ({len(taps)} taps) of each chain, both from the same start; "
            f"'spread' is the tap-to-tap standard deviation, sqrt((sd_a^2 + sd_b^2)/2); "
            f"'diff' = {label_b} - {label_a} of the means over taps; 'ratio' = |diff| / spread.", "",
-           f"| quantity | unit | {label_a}: mean ± sd [min, max] | {label_b}: mean ± sd [min, max] | diff | spread | ratio |",
-           "|---|---|---|---|---|---|---|"]
+           f"| quantity | unit | {label_a}: mean ± sd [min, max] | {label_b}: mean ± sd [min, max] | diff | spread | ratio |"
+           + (f" baseline {label_c} - {label_a}: diff | ratio |" if tc else ""),
+           "|---|---|---|---|---|---|---|" + ("---|---|" if tc else "")]
+    if tc:
+        md[-4] += (f" The baseline columns compare {label_a} with {label_c}, a chain of the same code from the "
+                   f"same start: the difference two chains make by chance.")
     for key, label, unit, dg in QUANTITIES:
         sa, sb = stats([float(ta[t][key]) for t in taps]), stats([float(tb[t][key]) for t in taps])
         if sa is None or sb is None:
@@ -336,8 +349,17 @@ def compare(rows_a, rows_b, label_a, label_b, out_prefix, title, checks=None, no
         diff = sb["mean"] - sa["mean"]
         ratio = abs(diff) / spread if spread > 0 else float("nan")
         cell = lambda s: f"{fmt(s['mean'], dg)} ± {fmt(s['sd'], dg)} [{fmt(s['min'], dg)}, {fmt(s['max'], dg)}]"
-        md.append(f"| {label} | {unit} | {cell(sa)} | {cell(sb)} | {fmt(diff, dg)} | {fmt(spread, dg)} | "
-                  f"{fmt(ratio, 1)} |")
+        line = (f"| {label} | {unit} | {cell(sa)} | {cell(sb)} | {fmt(diff, dg)} | {fmt(spread, dg)} | "
+                f"{fmt(ratio, 1)} |")
+        if tc:
+            ctaps = [t for t in taps if t in tc]
+            sc = stats([float(tc[t][key]) for t in ctaps])
+            if sc is not None:
+                sp = math.sqrt(0.5 * (sa["sd"] ** 2 + sc["sd"] ** 2))
+                line += f" {fmt(sc['mean'] - sa['mean'], dg)} | {fmt(abs(sc['mean'] - sa['mean']) / sp if sp > 0 else float('nan'), 1)} |"
+            else:
+                line += " - | - |"
+        md.append(line)
     if 0 in ta and 0 in tb:
         md += ["", f"Tap 0 (the settle of the start, no pulse): {label_a} / {label_b}", "",
                "| quantity | " + label_a + " | " + label_b + " | diff |", "|---|---|---|---|"]
@@ -397,6 +419,109 @@ def write_depth(path, depth_a, depth_b, label_a, label_b):
                         f"{sb[b] / cb[b]:.6g}" if cb[b] else "", int(cb[b])])
 
 
+# ------------------------------------------------------------------------------ wall loads
+
+BANDS = ((0.0, 8.0), (8.0, 16.0), (16.0, 24.0), (24.0, 32.0), (32.0, 1.0e9))
+
+
+def side_load_bands(p):
+    """Mean side-wall normal load per wall [mg] carried by grains whose centres lie in each
+    height band above the floor."""
+    w = p.wall_force[pm.LEFT][:, 0] - p.wall_force[pm.RIGHT][:, 0]
+    h = p.z - p.box_z
+    return [0.5 * float(w[(h >= lo) & (h < hi)].sum()) for lo, hi in BANDS]
+
+
+def lammps_params(ldir):
+    """The parameters a LAMMPS chain ran with (params.txt; older runs: from the echoed log)."""
+    path = os.path.join(ldir, "params.txt")
+    if os.path.exists(path):
+        v = open(path).read().split()
+        return {k: (float(x) if re.match(r"^-?[0-9.]+(e[-+]?[0-9]+)?$", x) else x) for k, x in zip(v[::2], v[1::2])}
+    logf = os.path.join(ldir, "log.lammps")
+    m = re.search(r"variable A\s+equal ([0-9.eE+-]+)/PI\^4", open(logf).read()) if os.path.exists(logf) else None
+    return {"Gamma": float(m.group(1))} if m else {}
+
+
+def chains_of(spec):
+    """(label, gamma, [Pile, ...]) for each chain of NAME=arches:RUN_DIR or NAME=lammps:DIR."""
+    name, _, rest = spec.partition("=")
+    kind, _, path = rest.partition(":")
+    if kind == "arches":
+        scen = json.load(open(os.path.join(path, "scenario.resolved.json")))
+        gammas = scen["protocol"]["gamma"]
+        for k, g in enumerate(gammas):
+            pdir = os.path.join(path, f"point_{k:03d}")
+            reps = sorted(d for d in os.listdir(pdir) if d.startswith("replica_"))
+            for r in reps:
+                cb = os.path.join(pdir, r, "configurations.bin")
+                label = name if len(gammas) == 1 and len(reps) == 1 else f"{name} G={g} r{int(r[-3:])}"
+                yield label, g, list(pm.arches_piles(cb))
+    elif kind == "lammps":
+        piles, L = [], float(lammps_params(path).get("L", 12.39))
+        with open(os.path.join(path, "taps.txt")) as f:
+            next(f)
+            for line in f:
+                v = line.split()
+                if v[0] in ("0", "relaxed"):
+                    continue
+                piles.append(pm.lammps_pile(os.path.join(path, f"tap_{v[0]}.dump"),
+                                            os.path.join(path, f"tap_{v[0]}.pairs"), L, float(v[3])))
+        yield name, lammps_params(path).get("Gamma", float("nan")), piles
+    else:
+        raise SystemExit(f"loads: {spec}: expected NAME=arches:RUN_DIR or NAME=lammps:DIR")
+
+
+def cmd_loads(args):
+    head = ("| chain | Gamma | taps | phi mean [last] | K mean ± sd [min, max] | side wall normal, mean of L, R [min, max] (mg) | "
+            "floor normal mean [min, max] (mg) | taps with friction down (floor > N) | side-wall load share by height "
+            "0-8/8-16/16-24/24-32/32+ d |")
+    md = [head, "|---|---|---|---|---|---|---|---|---|"]
+    rows = []
+    for spec in args.chains:
+        for label, gamma, piles in chains_of(spec):
+            if not piles:
+                continue
+            ms = [pm.measure(p) for p in piles]
+            K = np.array([m["janssen_K"] for m in ms])
+            side = np.array([0.5 * (m["left_wall_normal"] + m["right_wall_normal"]) for m in ms])
+            floor = np.array([m["floor_normal"] for m in ms])
+            phi = np.array([m["phi"] for m in ms])
+            n = piles[0].n
+            bands = np.array([side_load_bands(p) for p in piles]).mean(axis=0)
+            share = "/".join(f"{b / bands.sum():.2f}" for b in bands)
+            down = int((floor > n).sum())
+            md.append(f"| {label} | {gamma:g} | {len(ms)} | {phi.mean():.3f} [{phi[-1]:.3f}] | "
+                      f"{K.mean():.2f} ± {K.std(ddof=1) if len(K) > 1 else 0:.2f} [{K.min():.2f}, {K.max():.2f}] | "
+                      f"{side.mean():.0f} [{side.min():.0f}, {side.max():.0f}] | {floor.mean():.0f} [{floor.min():.0f}, "
+                      f"{floor.max():.0f}] | {down} of {len(ms)} | {share} |")
+            for m, p in zip(ms, piles):
+                rows.append([label, gamma, p.tap if p.tap is not None else "", m["phi"], m["janssen_K"],
+                             m["left_wall_normal"], m["right_wall_normal"], m["floor_normal"], m["side_friction_up"]]
+                            + side_load_bands(p))
+    if len(rows) > 2:
+        K = np.array([r[4] for r in rows])
+        up = np.array([r[8] for r in rows])
+        ph = np.array([r[3] for r in rows])
+        md += ["", f"All {len(rows)} taps above pooled: Pearson r(K, side-wall friction holding grains up) = "
+               f"{np.corrcoef(K, up)[0, 1]:.2f}, r(K, phi) = {np.corrcoef(K, ph)[0, 1]:.2f}."]
+    hyd = [((40.0 - lo) ** 2 - (40.0 - min(hi, 40.0)) ** 2) / 1600.0 for lo, hi in BANDS]
+    md += ["", "K = mean side-wall normal load / (phi 4/pi H^2 / 2), H = free-surface height; the share of a "
+           "hydrostatic load (sigma_xx proportional to the depth) in a 40 d column would be "
+           + "/".join(f"{h:.2f}" for h in hyd) + "."]
+    with open(args.out + ".md", "w") as f:
+        f.write("\n".join(md) + "\n")
+    with open(args.out + ".csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["chain", "gamma", "tap", "phi", "janssen_K", "left_wall_normal", "right_wall_normal",
+                    "floor_normal", "side_friction_up"] + [f"side_load_{int(lo)}_{int(hi) if hi < 1e8 else ''}"
+                                                          for lo, hi in BANDS])
+        for r in rows:
+            w.writerow([f"{v:.6g}" if isinstance(v, float) else v for v in r])
+    print("\n".join(md))
+    return 0
+
+
 # --------------------------------------------------------------------------------- main
 
 def cmd_run(args):
@@ -435,8 +560,11 @@ def cmd_run(args):
 
 
 def cmd_compare(args):
-    la, lb = args.labels.split(",")
-    md = compare(read_rows(args.a), read_rows(args.b), la, lb, args.out, args.title or f"{la} vs {lb}")
+    labels = args.labels.split(",")
+    la, lb = labels[0], labels[1]
+    lc = labels[2] if len(labels) > 2 else "baseline"
+    md = compare(read_rows(args.a), read_rows(args.b), la, lb, args.out, args.title or f"{la} vs {lb}",
+                 rows_c=read_rows(args.baseline) if args.baseline else None, label_c=lc)
     print(open(md).read())
     return 0
 
@@ -462,11 +590,15 @@ def main():
     c = sub.add_parser("compare", help="compare two measure tables")
     c.add_argument("a")
     c.add_argument("b")
-    c.add_argument("--labels", default="a,b")
+    c.add_argument("--labels", default="a,b", help="NAME_A,NAME_B[,NAME_BASELINE]")
+    c.add_argument("--baseline", help="a third measure table, compared with A as the chance difference")
     c.add_argument("--out", required=True, help="output prefix (PREFIX.csv, PREFIX.md)")
     c.add_argument("--title")
+    lo = sub.add_parser("loads", help="wall loads and Janssen K chain by chain")
+    lo.add_argument("chains", nargs="+", help="NAME=arches:RUN_DIR or NAME=lammps:LAMMPS_DIR")
+    lo.add_argument("--out", required=True, help="output prefix (PREFIX.csv, PREFIX.md)")
     args = ap.parse_args()
-    return cmd_run(args) if args.cmd == "run" else cmd_compare(args)
+    return {"run": cmd_run, "compare": cmd_compare, "loads": cmd_loads}[args.cmd](args)
 
 
 if __name__ == "__main__":
