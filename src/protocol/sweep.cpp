@@ -343,6 +343,9 @@ private:
         const int64_t chunk = std::max<int64_t>(1, 1000000 / std::max<int64_t>(n, 1));  // ~0.04 s of work
         auto last_ck = Clock::now();
         auto last_t = Clock::now();
+        // The rate in the progress line is this session's: a resumed chain's
+        // checkpoint already counts the steps of the sessions before.
+        const int64_t steps_at_start = ck.particle_steps;
         auto save = [&] {
             const auto now = Clock::now();
             ck.wall_seconds += std::chrono::duration<double>(now - last_t).count();
@@ -393,7 +396,7 @@ private:
             } else if (std::chrono::duration<double>(Clock::now() - last_ck).count() >= sc_.output.checkpoint_interval) {
                 save();
             }
-            report_progress(id, runner, ck.particle_steps);
+            report_progress(id, runner, ck.particle_steps - steps_at_start);
         }
         if (!runner.done()) {
             save();  // stopped (another chain failed, or a signal): keep this chain's progress
