@@ -1,6 +1,7 @@
 #!/bin/bash
-# A Gamma sweep as a Slurm job array: task i of n runs the sweep points k with
-# k % n == i (`arches run --shard i/n`), then a merge job joins the shards once
+# A Gamma sweep as a Slurm job array: task i of n runs the chains (point k,
+# replica r; index c = r * points + k) with c % n == i (`arches run --shard i/n`),
+# then a merge job joins the shards once
 # every task has succeeded. Submit with:
 #
 #   jid=$(sbatch --parsable docs/examples/sweep_array.sbatch)
@@ -9,9 +10,9 @@
 #
 # (docs/scale_out.md explains the choices below.)
 #SBATCH --job-name=arches-sweep
-#SBATCH --array=0-11            # 12 tasks: one per Gamma point of scenarios/paper_n512.json
+#SBATCH --array=0-11            # 12 tasks; scenarios/paper_n512.json has more chains, so each task runs several in turn
 #SBATCH --ntasks=1
-#SBATCH --cpus-per-task=1       # one point per task; raise it (and --jobs) for several points per task
+#SBATCH --cpus-per-task=1       # one chain at a time per task; raise it (and --jobs) to run a task's chains side by side
 #SBATCH --time=24:00:00         # per task; an interrupted task is continued with --resume
 #SBATCH --output=logs/%x_%A_%a.out
 

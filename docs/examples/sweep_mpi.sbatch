@@ -1,16 +1,16 @@
 #!/bin/bash
-# A Gamma sweep as one MPI job: `arches_mpi` runs one sweep point per rank at a
-# time (the next free point goes to whichever rank finishes first) and rank 0
-# merges the result into $OUT when every point is done. Submit with:
+# A Gamma sweep as one MPI job: `arches_mpi` runs one chain (point, replica) per
+# rank at a time (the next free chain goes to whichever rank finishes first) and rank 0
+# merges the result into $OUT when every chain is done. Submit with:
 #
 #   mkdir -p logs && sbatch docs/examples/sweep_mpi.sbatch
 #
 # The ranks may sit on several nodes; $OUT and $OUT.ranks must be on a file
 # system every node sees (shared home or scratch). docs/scale_out.md, "MPI: one
-# sweep point per rank", explains the choices below.
+# chain per rank at a time", explains the choices below.
 #SBATCH --job-name=arches-mpi
-#SBATCH --ntasks=12             # 12 ranks: one per Gamma point of scenarios/paper_n512.json
-#SBATCH --cpus-per-task=1       # a point runs on one core; more ranks than points would idle
+#SBATCH --ntasks=12             # 12 ranks; rank 0 hands out the chains (point, replica) one at a time
+#SBATCH --cpus-per-task=1       # a chain runs on one core; more ranks than chains would idle
 #SBATCH --time=24:00:00         # an interrupted job is continued by submitting it again (--resume)
 #SBATCH --output=logs/%x_%j.out
 
@@ -21,7 +21,7 @@ OUT=${OUT:-results/n512}
 # Open MPI's mpirun reads the Slurm allocation (nodes, tasks) by itself. With a
 # Slurm built with PMIx, `srun --mpi=pmix ./build/bin/arches_mpi run ...`
 # works as well.
-# --resume: a resubmitted job continues every rank's unfinished point from its
+# --resume: a resubmitted job continues every rank's unfinished chain from its
 # last checkpoint (with the same number of ranks), or does nothing if $OUT is
 # already merged.
 mpirun ./build/bin/arches_mpi run "$SCENARIO" --out "$OUT" --resume --quiet
