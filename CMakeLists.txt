@@ -107,6 +107,7 @@ if(BUILD_TESTING)
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(report_python_tests PROPERTIES LABELS "report;python" TIMEOUT 300
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  include(cmake/committed_results.cmake)
   # The paired equilibrium study on a 64-grain pile, one tap: it runs and writes its tables.
   add_test(NAME equilibrium_paired_smoke COMMAND arches_equilibrium_paired --grains 64 --box-width 6 --gamma 3
     --taps 1 --seed 7 --only default,rolling,loose --out ${CMAKE_BINARY_DIR}/equilibrium_paired_smoke)
