@@ -37,9 +37,36 @@ QUANTITIES = ("phi", "psi6", "in_arch_fraction")
 SOKAL_C = 5.0
 
 
-def read_tap_series(run_dir):
-    """{gamma: {replica: {quantity: [values per tap]}}} from tap_series.csv."""
+def read_chain_tables(run_dir):
+    """{gamma: {replica: {quantity: [...]}}} from every chain's own taps.csv (recorded taps).
+
+    For a pilot that is still running (no analysis yet): phi and psi6 only, the
+    in-arch fraction needs the analysis. A chain's series holds the taps it has
+    so far; design() uses the length of the shortest chain of a point.
+    """
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        summary = json.load(f)
     out = {}
+    for p in summary["points"]:
+        for r in p["replicas"]:
+            path = os.path.join(run_dir, r["directory"], "taps.csv")
+            if not os.path.exists(path):
+                continue
+            with open(path, newline="") as f:
+                rows = [x for x in csv.DictReader(f) if x["recorded"] == "1"]
+            if len(rows) < 10:
+                continue
+            out.setdefault(float(p["gamma"]), {})[int(r["replica"])] = {
+                q: [float(x[q]) for x in rows] for q in ("phi", "psi6")}
+    return out
+
+
+def read_tap_series(run_dir):
+    """{gamma: {replica: {quantity: [values per tap]}}} from tap_series.csv,
+    or from the chains' taps.csv if the run has no analysis yet."""
+    out = {}
+    if not os.path.exists(os.path.join(run_dir, "tap_series.csv")):
+        return read_chain_tables(run_dir)
     with open(os.path.join(run_dir, "tap_series.csv"), newline="") as f:
         for row in csv.DictReader(f):
             if int(row["taps_per_entry"]) != 1:
@@ -119,7 +146,7 @@ def design(run_dir, delta):
     for g in sorted(series):
         chains = series[g]
         m = len(chains)
-        for q in QUANTITIES:
+        for q in [q for q in QUANTITIES if q in next(iter(chains.values()))]:
             traces = [chains[r][q] for r in sorted(chains)]
             n_all = min(len(t) for t in traces)
             averaged = [mean([t[k] for t in traces]) for k in range(n_all)]
@@ -131,7 +158,11 @@ def design(run_dir, delta):
             means = [mean(t) for t in post]
             sd_b2 = variance(means) if m > 1 else float("nan")
             inf2 = max(0.0, sd_b2 - 2 * tau * sigma2 / n) if m > 1 else float("nan")
-            rows.append(dict(gamma=g, quantity=q, replicas=m, taps=n_all, t_eq=t_eq, sigma=math.sqrt(sigma2),
+            # MSER searches d <= n/2: a truncation at that bound means the
+            # averaged series was still drifting over the pilot's first half.
+            at_bound = t_eq >= 5 * (n_all // 2 // 5)
+            rows.append(dict(gamma=g, quantity=q, replicas=m, taps=n_all, t_eq=t_eq, at_bound=at_bound,
+                             sigma=math.sqrt(sigma2),
                              tau=tau, sd_between=math.sqrt(sd_b2) if m > 1 else float("nan"),
                              sigma_inf=math.sqrt(inf2) if m > 1 else float("nan")))
     return rows, sec_per_tap, steps_per_tap, grains
@@ -146,14 +177,19 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("dirs", nargs="+")
     ap.add_argument("--delta", type=float, default=0.003, help="difference in phi to resolve between two points")
+    ap.add_argument("--throughput", type=float, default=3.3e7,
+                    help="particle-steps per CPU second on an idle core (docs/performance.md), for the CPU "
+                         "cost from the pilot's steps: its wall seconds are inflated on a loaded machine")
     args = ap.parse_args()
     for d in args.dirs:
         rows, sec, steps, grains = design(d, args.delta)
-        print(f"## {d}: N = {grains}, {sec:.2f} CPU s and {steps:.3g} steps per tap (pilot's own)\n")
+        print(f"## {d}: N = {grains}, {steps:.3g} steps per tap = {steps * grains / args.throughput:.2f} CPU s "
+              f"at {args.throughput:.3g} particle-steps/s ({sec:.2f} wall s per tap in the pilot's own sessions)\n")
         print("| Gamma | quantity | M | taps | t_eq (MSER) | sigma per tap | tau_int | sd of replica means | sigma_inf |")
         print("|---|---|---|---|---|---|---|---|---|")
         for r in rows:
-            print(f"| {r['gamma']:g} | {r['quantity']} | {r['replicas']} | {r['taps']} | {r['t_eq']} | "
+            t_eq = f"{r['t_eq']} (bound: not steady)" if r["at_bound"] else f"{r['t_eq']}"
+            print(f"| {r['gamma']:g} | {r['quantity']} | {r['replicas']} | {r['taps']} | {t_eq} | "
                   f"{r['sigma']:.4g} | {r['tau']:.3g} | {r['sd_between']:.3g} | {r['sigma_inf']:.3g} |")
         print()
         phi = [r for r in rows if r["quantity"] == "phi"]
