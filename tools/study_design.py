@@ -42,7 +42,8 @@ def read_chain_tables(run_dir):
 
     For a pilot that is still running (no analysis yet): phi and psi6 only, the
     in-arch fraction needs the analysis. A chain's series holds the taps it has
-    so far; design() uses the length of the shortest chain of a point.
+    so far; only finished chains are read, since design() cuts a point's
+    chains to the shortest.
     """
     with open(os.path.join(run_dir, "summary.json")) as f:
         summary = json.load(f)
@@ -50,8 +51,8 @@ def read_chain_tables(run_dir):
     for p in summary["points"]:
         for r in p["replicas"]:
             path = os.path.join(run_dir, r["directory"], "taps.csv")
-            if not os.path.exists(path):
-                continue
+            if r.get("status") != "done" or not os.path.exists(path):
+                continue  # a running chain would cut every chain of its point to its length
             with open(path, newline="") as f:
                 rows = [x for x in csv.DictReader(f) if x["recorded"] == "1"]
             if len(rows) < 10:
@@ -177,6 +178,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("dirs", nargs="+")
     ap.add_argument("--delta", type=float, default=0.003, help="difference in phi to resolve between two points")
+    ap.add_argument("--design", default="6,50", help="M,R of the chosen design, for its resolvable delta and cost")
+    ap.add_argument("--discard", type=int, default=100, help="discarded taps per chain of the chosen design")
     ap.add_argument("--throughput", type=float, default=3.3e7,
                     help="particle-steps per CPU second on an idle core (docs/performance.md), for the CPU "
                          "cost from the pilot's steps: its wall seconds are inflated on a loaded machine")
@@ -199,6 +202,18 @@ def main():
         for r in phi:
             print(f"| {r['gamma']:g} | " + " | ".join(f"{2 * math.sqrt(2) * sem(r, m, rr):.4f}"
                                                     for m in (3, 4, 6) for rr in (100, 200, 400)) + " |")
+        print()
+        dm, dr = (int(v) for v in args.design.split(","))
+        cpu_chain_h = (1 + args.discard + dr) * steps * grains / args.throughput / 3600
+        print(f"Replicas needed for delta = {args.delta} (2 sqrt(2) sem < delta) with R = {dr} recorded taps, "
+              f"and the smallest delta the design M = {dm}, R = {dr} resolves "
+              f"({cpu_chain_h:.2f} CPU-h per chain of 1 + {args.discard} + {dr} taps):\n")
+        print("| Gamma | replicas needed | CPU-h for them | resolvable delta at the design |")
+        print("|---|---|---|---|")
+        for r in phi:
+            var1 = (r["sigma_inf"] ** 2 if math.isfinite(r["sigma_inf"]) else 0.0) + 2 * r["tau"] * r["sigma"] ** 2 / dr
+            need = math.ceil(8 * var1 / args.delta ** 2)
+            print(f"| {r['gamma']:g} | {need} | {need * cpu_chain_h:.0f} | {2 * math.sqrt(2) * sem(r, dm, dr):.4f} |")
         print()
 
 
