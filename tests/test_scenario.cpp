@@ -140,10 +140,14 @@ TEST(Scenario, ShippedScenariosValidate) {
     const std::string dir = std::string(ARCHES_SOURCE_DIR) + "/scenarios/";
     const Scenario quick = load_scenario(dir + "quick.json");
     EXPECT_EQ(quick.point.deposition.grain_count, 512);
+    // The design of docs/reproduction.md: replicas (the error of a point is their
+    // spread), at least 100 taps discarded (the pilot's chains crystallized
+    // within 15-100 taps at N = 512), and the Gamma points the claims are read at.
     for (const char* name : {"paper_n512.json", "paper_n2048.json"}) {
         const Scenario p = load_scenario(dir + name);
-        EXPECT_EQ(p.point.taps_discard, 500);
-        EXPECT_EQ(p.point.taps_record, 500);
+        EXPECT_GE(p.replicas, 4) << name;
+        EXPECT_GE(p.point.taps_discard, 100) << name;
+        EXPECT_GE(p.point.taps_record, 50) << name;
         for (double g : {2.19, 4.93, 6.59, 15.39})
             EXPECT_NE(std::find(p.gammas.begin(), p.gammas.end(), g), p.gammas.end()) << name << " lacks " << g;
     }
