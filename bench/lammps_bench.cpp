@@ -1,6 +1,6 @@
 #include "lammps_bench.h"
 
-#include "engine/state_hash.h"
+#include "arches/state_hash.h"
 
 #include <unistd.h>
 

@@ -9,7 +9,7 @@
 #include <iterator>
 
 #include "arches/scene.h"
-#include "io/pile_state_codec.h"
+#include "arches/pile_state_codec.h"
 
 // Under `valgrind --tool=callgrind --instr-atstart=no` only the timed static steps are instrumented
 // (the settling run would otherwise dominate the profile); outside valgrind these are no-ops.

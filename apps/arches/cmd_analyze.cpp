@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "arches/analysis_report.h"
-#include "arches/run_analysis.h"
+#include "arches/analysis_files.h"
+#include "arches/run_directory_analysis.h"
 #include "arches/run_lock.h"
 #include "commands.h"
 

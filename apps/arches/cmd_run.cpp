@@ -6,9 +6,10 @@
 #include <thread>
 #include <vector>
 
-#include "arches/analysis_report.h"
+#include "arches/analysis_files.h"
 #include "arches/errors.h"
 #include "arches/run_analysis.h"
+#include "arches/run_directory_analysis.h"
 #include "arches/scenario.h"
 #include "arches/sweep.h"
 #include "commands.h"
@@ -85,7 +86,7 @@ void add_run_command(CLI::App& app) {
                     if (opt.resume)
                         std::fprintf(stderr, "arches: warning: resumed without saved configurations: analysis.json "
                                              "covers only the taps recorded after the resume\n");
-                    analysis->write(dir);
+                    write_analysis(dir, analysis->summarize());
                 }
             };
         }

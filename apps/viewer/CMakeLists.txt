@@ -13,15 +13,10 @@ if(NOT (OpenGL_FOUND AND glfw3_FOUND AND IMGUI_FOUND))
   message(STATUS "arches_viewer: not built (needs OpenGL, glfw3 and pkg-config imgui: libgl-dev libglfw3-dev libimgui-dev)")
   return()
 endif()
-# It draws the analysis (supports, arches, per-grain stress of src/analysis/).
-foreach(header arch_finder.h supports.h stress.h)
-  if(NOT EXISTS ${CMAKE_SOURCE_DIR}/include/arches/${header})
-    message(STATUS "arches_viewer: not built (include/arches/${header} is missing)")
-    return()
-  endif()
-endforeach()
+# It draws the analysis (supports, arches, per-grain stress) over an embedded pile.
 add_executable(arches_viewer main.cpp demo_scene.cpp pile_view.cpp screenshot.cpp)
-target_link_libraries(arches_viewer PRIVATE arches_box2d CLI11::CLI11 PkgConfig::IMGUI glfw OpenGL::GL)
+arches_program(arches_viewer apps)
+target_link_libraries(arches_viewer PRIVATE CLI11::CLI11 PkgConfig::IMGUI glfw OpenGL::GL)
 add_executable(arches_viewer_check check_screenshot.cpp)
 target_link_libraries(arches_viewer_check PRIVATE PkgConfig::IMGUI)  # imgui.pc brings stb (stb_image)
 
@@ -33,5 +28,5 @@ if(BUILD_TESTING AND XVFB_RUN)
     COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:arches_viewer>
       -DCHECK=$<TARGET_FILE:arches_viewer_check> -DPNG=${CMAKE_CURRENT_BINARY_DIR}/viewer_test.png
       -P ${CMAKE_CURRENT_SOURCE_DIR}/headless_test.cmake)
-  set_tests_properties(viewer_headless_screenshot PROPERTIES TIMEOUT 300)
+  set_tests_properties(viewer_headless_screenshot PROPERTIES TIMEOUT 300 LABELS "cli")
 endif()

@@ -1,13 +1,11 @@
-// analysis.json and the figure CSVs (see arches/analysis_report.h, docs/outputs.md).
+// analysis.json and the figure CSVs as data (see arches/analysis_report.h,
+// docs/outputs.md); arches/analysis_files.h writes them.
 #include "arches/analysis_report.h"
-#include "arches/checkpoint.h"
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <map>
 #include <sstream>
-#include <stdexcept>
 
 namespace arches {
 namespace {
@@ -24,10 +22,8 @@ nlohmann::json by_size(const std::map<int32_t, T>& m) {
     return j;
 }
 
-// A CSV file with a header; values written with 10 significant digits. The
-// text is collected in `files` (name -> bytes) when the Csv goes out of scope,
-// and write_figure_csvs writes every file atomically at the end, so an error
-// names the file and leaves no half-written table.
+// A CSV table with a header; values written with 10 significant digits. The
+// text is collected in `files` (name -> bytes) when the Csv goes out of scope.
 class Csv {
 public:
     Csv(std::map<std::string, std::string>& files, const std::string& name, const std::string& header)
@@ -212,10 +208,7 @@ double rhat_of(const PointResult& p, const std::string& name) {
 
 }  // namespace
 
-namespace {
-
-// The figure tables by file name.
-std::map<std::string, std::string> figure_csvs(const std::vector<PointResult>& points) {
+std::map<std::string, std::string> figure_tables(const std::vector<PointResult>& points) {
     std::map<std::string, std::string> files;
     {
         Csv c(files, "fig2_phi_arches.csv",
@@ -402,20 +395,10 @@ std::map<std::string, std::string> figure_csvs(const std::vector<PointResult>& p
     return files;
 }
 
-}  // namespace
-
-void write_figure_csvs(const std::string& dir, const std::vector<PointResult>& points) {
-    std::filesystem::create_directories(dir);
-    const std::map<std::string, std::string> files = figure_csvs(points);
-    write_files_atomically(dir, {files.begin(), files.end()});
-}
-
-void write_analysis(const std::string& dir, const std::vector<PointResult>& points) {
-    // All or nothing: analysis.json and every table, analysis.json renamed first.
-    std::filesystem::create_directories(dir);
+std::vector<std::pair<std::string, std::string>> analysis_files(const std::vector<PointResult>& points) {
     std::vector<std::pair<std::string, std::string>> files = {{"analysis.json", analysis_json(points).dump(2) + "\n"}};
-    for (auto& [name, text] : figure_csvs(points)) files.emplace_back(name, std::move(text));
-    write_files_atomically(dir, files);
+    for (auto& [name, text] : figure_tables(points)) files.emplace_back(name, std::move(text));
+    return files;
 }
 
 }  // namespace arches

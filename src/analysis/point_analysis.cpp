@@ -565,8 +565,6 @@ PointResult PointAnalysis::pool(const std::vector<const PointAnalysis*>& replica
     return r;
 }
 
-void PointAnalysis::write_csvs(const std::string& dir) const { write_figure_csvs(dir, {summarize()}); }
-
 std::size_t PointAnalysis::memory_bytes() const {
     auto heap = [](const auto& member) { return member.memory_bytes() - sizeof(member); };
     std::size_t bytes = sizeof(*this);

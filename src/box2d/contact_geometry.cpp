@@ -1,4 +1,4 @@
-#include "box2d/contact_geometry.h"
+#include "contact_geometry.h"
 
 #include <algorithm>
 #include <cmath>

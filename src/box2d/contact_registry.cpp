@@ -1,4 +1,4 @@
-#include "box2d/contact_registry.h"
+#include "contact_registry.h"
 
 #include <algorithm>
 

@@ -11,8 +11,8 @@
 #include <unordered_map>
 
 #include "arches/errors.h"
-#include "box2d/contact_geometry.h"
-#include "box2d/contact_registry.h"
+#include "contact_geometry.h"
+#include "contact_registry.h"
 
 namespace arches::box2d {
 

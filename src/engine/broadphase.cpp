@@ -1,4 +1,4 @@
-#include "engine/broadphase.h"
+#include "broadphase.h"
 
 #include <algorithm>
 #include <cmath>

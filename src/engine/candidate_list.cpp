@@ -2,7 +2,7 @@
 // the row-by-row rewrite after a few re-insertions, and the two index lists the
 // pair loop walks. pile_impl.h documents each function and the layout (rows,
 // spans, holes).
-#include "engine/pile_impl.h"
+#include "pile_impl.h"
 
 namespace arches {
 

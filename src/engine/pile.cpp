@@ -15,7 +15,7 @@
 // Event and summation order is fixed: pairs in ascending (i, j), then for each
 // grain in ascending order its floor, left-wall and right-wall contacts. With
 // -ffp-contract=off the trajectory is a pure function of the inputs.
-#include "engine/pile_impl.h"
+#include "pile_impl.h"
 
 namespace arches {
 
@@ -107,6 +107,11 @@ int32_t Pile::contact_count(int32_t i) const {
 }
 
 void Pile::set_contact_observer(ContactObserver* observer) { impl_->observer = observer; }
+
+PileState::AnchorBox anchor_box(double x, double z, double radius) {
+    const detail::FloatBox a = detail::tight_box(x, z, radius);
+    return {a.lo_x, a.lo_z, a.hi_x, a.hi_z};
+}
 
 int32_t Pile::candidate_pair_count() const { return static_cast<int32_t>(impl_->live_pairs()); }
 int64_t Pile::broadphase_moves() const { return impl_->broadphase.moves(); }

@@ -17,7 +17,7 @@
 
 #include "arches/errors.h"
 #include "arches/pile.h"
-#include "engine/broadphase.h"
+#include "broadphase.h"
 
 namespace arches {
 

@@ -4,7 +4,7 @@
 // below (name, group, the vector); the totals, the per-grain and per-pair
 // figures and the test's layout check pick it up from there.
 #include "arches/pile_memory.h"
-#include "engine/pile_impl.h"
+#include "pile_impl.h"
 
 namespace arches {
 

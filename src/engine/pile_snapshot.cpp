@@ -1,8 +1,8 @@
 // The pile's read-only views (snapshot, formation order, statistics, state
 // hash) and its exact save/restore. None of these change the simulation: they
 // read the state the last step left.
-#include "engine/pile_impl.h"
-#include "engine/state_hash.h"
+#include "pile_impl.h"
+#include "arches/state_hash.h"
 
 namespace arches {
 

@@ -1,8 +1,8 @@
 // Binary checkpoint format with version and checksum, written atomically.
 #include "arches/checkpoint.h"
-#include "engine/state_hash.h"
-#include "io/byte_codec.h"
-#include "io/pile_state_codec.h"
+#include "arches/state_hash.h"
+#include "arches/byte_codec.h"
+#include "arches/pile_state_codec.h"
 
 #include <fcntl.h>
 #include <unistd.h>

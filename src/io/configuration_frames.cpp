@@ -1,6 +1,6 @@
 // Streaming reader of configurations.bin (see arches/configuration_frames.h).
 #include "arches/configuration_frames.h"
-#include "io/byte_codec.h"
+#include "arches/byte_codec.h"
 
 #include <cstring>
 #include <string>

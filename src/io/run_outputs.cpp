@@ -1,6 +1,6 @@
 // Per-tap table, configuration frames, LAMMPS and VTK snapshots.
 #include "arches/run_outputs.h"
-#include "io/byte_codec.h"
+#include "arches/byte_codec.h"
 
 #include <cerrno>
 #include <cstdio>

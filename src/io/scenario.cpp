@@ -16,7 +16,7 @@
 #include "arches/contact_law.h"
 #include "arches/errors.h"
 #include "arches/start_configuration.h"
-#include "engine/state_hash.h"
+#include "arches/state_hash.h"
 
 namespace arches {
 namespace {

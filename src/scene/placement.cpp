@@ -11,8 +11,7 @@
 
 #include "arches/errors.h"
 #include "arches/scene.h"
-#include "arches/start_configuration.h"
-#include "engine/broadphase.h"
+#include "arches/start_validation.h"
 
 namespace arches {
 
@@ -38,8 +37,7 @@ void place_configuration(Pile& pile, const Configuration& start, const std::stri
         st.fx.push_back(def.gravity_x * def.grain_mass);
         st.fz.push_back(def.gravity_z * def.grain_mass);
         st.torque.push_back(0.0);
-        const detail::FloatBox a = detail::tight_box(g.x, z, R);
-        st.anchors.push_back({a.lo_x, a.lo_z, a.hi_x, a.hi_z});
+        st.anchors.push_back(anchor_box(g.x, z, R));
     }
     pile.restore_state(st);
 }

@@ -1,0 +1,7 @@
+# box2d: a granular pile inside an application's b2World (the only module with Box2D
+# types in its public headers).
+arches_module(box2d SOURCES
+  contact_geometry.cpp
+  contact_registry.cpp
+  granular_pile.cpp)
+target_link_libraries(arches_box2d PUBLIC box2d::box2d)
