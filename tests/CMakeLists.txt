@@ -151,6 +151,8 @@ add_test(NAME report_python_tests
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(report_python_tests PROPERTIES LABELS "unit;report;python" TIMEOUT 300
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# The reports published under docs/results/ regenerate byte for byte (uses ARCHES_REPORT_PYTHON).
+include(${CMAKE_SOURCE_DIR}/cmake/committed_results.cmake)
 # The paired equilibrium study on a 64-grain pile, one tap: it runs and writes its tables.
 add_test(NAME equilibrium_paired_smoke COMMAND arches_equilibrium_paired --grains 64 --box-width 6 --gamma 3
   --taps 1 --seed 7 --only default,rolling,loose --out ${CMAKE_BINARY_DIR}/equilibrium_paired_smoke)

@@ -1,6 +1,7 @@
 # Study and performance tools: every program here is a target, built by default
 # (and so in CI) into bin/.
 #   arches_equilibrium_paired   the paired equilibrium study (docs/equilibrium.md)
+#   arches_locked_stress_relax  wall loads of each tap settled further (docs/model.md, section 10)
 #   arches_pile_memory_table    Pile::memory_usage() over a real run (docs/performance.md, "Memory")
 #   arches_analysis_memory      heap of PointAnalysis as frames accumulate (same section)
 #   arches_tiled_pile_timing    one cached tiled bench pile timed (A/B of two builds)
@@ -9,6 +10,10 @@
 add_executable(arches_equilibrium_paired equilibrium_paired.cpp)
 arches_program(arches_equilibrium_paired tools)
 target_link_libraries(arches_equilibrium_paired PRIVATE CLI11::CLI11)
+
+# arches_locked_stress_relax: the wall loads of each tap's packing settled further (docs/model.md, section 10).
+add_executable(arches_locked_stress_relax locked_stress_relax.cpp)
+arches_program(arches_locked_stress_relax tools)
 
 add_executable(arches_pile_memory_table perf/pile_memory_table.cpp)
 arches_program(arches_pile_memory_table tools)

@@ -3,9 +3,8 @@
 // prints malloc's bytes in use every `every` frames (docs/performance.md, Memory).
 // This is what makes `arches run`'s resident memory grow with the recorded taps.
 //
-// Build (after the library): g++ -O2 -std=c++17 -ffp-contract=off -Iinclude \
-//   tools/perf/analysis_memory.cpp build/libarches.a -lbox2d -o build/analysis_memory
-// Run:   build/analysis_memory DIR/point_000/configurations.bin [every=50]
+// Build: cmake --build build --target arches_analysis_memory (built by default)
+// Run:   build/bin/arches_analysis_memory DIR/point_000/configurations.bin [every=50]
 #include <malloc.h>
 
 #include <cstdio>

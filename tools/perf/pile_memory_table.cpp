@@ -3,9 +3,8 @@
 // `taps` taps at Gamma), printed after every settled tap: bytes per grain, per
 // candidate pair and per contact, and the bytes of each group and container.
 //
-// Build (after the library): g++ -O2 -std=c++17 -ffp-contract=off -Iinclude \
-//   tools/perf/pile_memory_table.cpp build/libarches.a -lbox2d -o build/pile_memory_table
-// Run:   build/pile_memory_table N [taps=1] [gamma=4.93]      (box width 12.39 sqrt(N/512) d;
+// Build: cmake --build build --target arches_pile_memory_table (built by default)
+// Run:   build/bin/arches_pile_memory_table N [taps=1] [gamma=4.93]      (box width 12.39 sqrt(N/512) d;
 //        taps = 0 stops after the deposition)
 #include <cmath>
 #include <cstdio>

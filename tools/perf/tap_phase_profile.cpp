@@ -1,14 +1,15 @@
-// Per-phase profile of one tap (docs/performance.md, items 11, 12 and 14): a Gamma = 5 tap on the cached tiled
+// Per-phase profile of one tap (docs/performance.md, "Profiles"): a Gamma = 5 tap on the cached tiled
 // bench pile of COLUMNS x ROWS N = 512 tiles (arches_bench --scaling makes them: k x k for --shape square,
 // k x 1 for --shape wide); instruments steps [warm, warm + timed) under
 // `valgrind --tool=callgrind --instr-atstart=no`, and with a library built with -DARCHES_PROFILE_STEP the
-// pile prints its update_pairs and force cycles per step when destroyed. Build (from the repository root):
-//   cmake -S . -B build-prof -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-DARCHES_PROFILE_STEP && cmake --build build-prof --target arches arches_box2d
-//   g++ -O2 -std=c++17 -Iinclude -Isrc -Ibench tools/perf/tap_phase_profile.cpp bench/our_pile_bench.cpp \
-//       build-prof/libarches.a build-prof/libarches_box2d.a -lbox2d -o tap_phase_profile
-//   ./tap_phase_profile 8 8 0 23183      # columns, rows, warm steps, timed steps
-//   valgrind --tool=callgrind --instr-atstart=no ./tap_phase_profile 64 1 5000 1000   # item 14's flight window
-// (A normal build, build/libarches.a, gives the same callgrind counts without the cycle print.)
+// pile prints its update_pairs and force cycles per step when destroyed. Build (from the repository root;
+// a target of every build where valgrind/callgrind.h is installed):
+//   cmake -S . -B build-prof -DCMAKE_BUILD_TYPE=Release -DARCHES_PROFILE_STEP=ON
+//   cmake --build build-prof --target arches_tap_phase_profile
+//   build-prof/bin/arches_tap_phase_profile 8 8 0 23183      # columns, rows, warm steps, timed steps
+//   valgrind --tool=callgrind --instr-atstart=no build-prof/bin/arches_tap_phase_profile 64 1 5000 1000
+//       # the flight of a wide pile: every grain moves, so every row of the candidate list is rewritten
+// (A normal build gives the same callgrind counts without the cycle print.)
 #include <cstdio>
 #include <cstdlib>
 #include <valgrind/callgrind.h>

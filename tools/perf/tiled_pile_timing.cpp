@@ -1,10 +1,8 @@
 // Times one cached tiled bench pile (COLUMNS x ROWS copies of the settled N = 512 pile, made by
 // arches_bench --scaling): S static steps and, optionally, the Gamma = 5 tap (bench::time_static,
-// bench::time_tap). For an A/B of two engine libraries on the same pile (docs/performance.md, item 14):
-// build it once against each library, then run the two alternately. From a checkout of each version:
-//   g++ -O2 -std=c++17 -Iinclude -Isrc -Ibench tools/perf/tiled_pile_timing.cpp bench/our_pile_bench.cpp \
-//       build/libarches.a build/libarches_box2d.a -lbox2d -o /tmp/timing_NEW
-//   for r in 1 2 3; do /tmp/timing_OLD 64 1 5000 1; /tmp/timing_NEW 64 1 5000 1; done
+// bench::time_tap). For an A/B of two engine versions on the same pile (docs/performance.md): build the
+// target arches_tiled_pile_timing in a checkout of each version, then run the two alternately:
+//   for r in 1 2 3; do OLD/build/bin/arches_tiled_pile_timing 64 1 5000 1; NEW/build/bin/arches_tiled_pile_timing 64 1 5000 1; done
 // (CACHE_DIR defaults to build/bench-work/ours of the current directory; use one cache for both.)
 #include <cstdio>
 #include <cstdlib>
