@@ -21,7 +21,6 @@ endif()
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
 
 find_package(box2d REQUIRED)
-find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)

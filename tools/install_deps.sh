@@ -2,7 +2,7 @@
 # Installs the Debian packages arches needs, if any is missing (run as root on a
 # fresh Debian 12 machine; a no-op when everything is present).
 set -euo pipefail
-PACKAGES=(cmake g++ make libbox2d-dev libeigen3-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+PACKAGES=(cmake g++ make libbox2d-dev libcli11-dev nlohmann-json3-dev libgtest-dev
           libbenchmark-dev python3 python3-numpy python3-matplotlib python3-pytest)
 # The viewer (apps/viewer) and its headless screenshot test: GLFW, Dear ImGui (+stb), OpenGL, Xvfb.
 PACKAGES+=(pkg-config libglfw3-dev libimgui-dev libstb-dev libgl-dev libglx-mesa0 libgl1-mesa-dri xvfb xauth)
