@@ -4,6 +4,7 @@
 // continuation equals the uninterrupted run bit for bit, also in the middle of a tap.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -11,9 +12,11 @@
 #include "arches/errors.h"
 #include "arches/chronology.h"
 #include "arches/state_hash.h"
+#include "pile_diff.h"
 #include "pile_fixture.h"
 
 using namespace arches;
+using arches::testing::first_divergence;
 using arches::testing::PileContext;
 using arches::testing::refusal_of;
 
@@ -26,8 +29,10 @@ DepositionDef small_deposit(uint64_t seed) {
     return dep;
 }
 
-// Hashes after each of the given step counts (cumulative).
-std::vector<uint64_t> hashes_at(uint64_t seed, const std::vector<int64_t>& checkpoints, bool read_every_step) {
+// Hashes after each of the given step counts (cumulative); the saved states too, when
+// `states` is given, so that a mismatch can name the first field that diverged.
+std::vector<uint64_t> hashes_at(uint64_t seed, const std::vector<int64_t>& checkpoints, bool read_every_step,
+                                std::vector<PileState>* states = nullptr) {
     PileContext ctx;
     ctx.deposit(small_deposit(seed));
     std::vector<uint64_t> out;
@@ -43,8 +48,18 @@ std::vector<uint64_t> hashes_at(uint64_t seed, const std::vector<int64_t>& check
             }
         }
         out.push_back(ctx.pile().state_hash());
+        if (states) states->push_back(ctx.pile().save_state());
     }
     return out;
+}
+
+// Twin traces must agree at every checkpoint; a mismatch names the first diverging field.
+void expect_same_trace(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b,
+                       const std::vector<PileState>& sa, const std::vector<PileState>& sb,
+                       const std::vector<int64_t>& checkpoints) {
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t k = 0; k < a.size(); ++k)
+        EXPECT_EQ(a[k], b[k]) << "at step " << checkpoints[k] << ", first divergence: " << first_divergence(sa[k], sb[k]);
 }
 
 const std::vector<int64_t> kCheckpoints = {1, 1000, 5000, 20000};
@@ -52,15 +67,30 @@ const std::vector<int64_t> kCheckpoints = {1, 1000, 5000, 20000};
 }  // namespace
 
 TEST(Determinism, TwinRunsAreBitIdentical) {
-    const std::vector<uint64_t> a = hashes_at(7, kCheckpoints, false), b = hashes_at(7, kCheckpoints, false);
-    EXPECT_EQ(a, b);
+    std::vector<PileState> sa, sb;
+    const std::vector<uint64_t> a = hashes_at(7, kCheckpoints, false, &sa), b = hashes_at(7, kCheckpoints, false, &sb);
+    expect_same_trace(a, b, sa, sb, kCheckpoints);
     // Hashes change as the pile moves (the hash is not stuck on a constant).
     for (size_t k = 1; k < a.size(); ++k) EXPECT_NE(a[k], a[k - 1]);
 }
 
+// The message of a twin-run mismatch names the field: one ulp in one grain's vx is found.
+TEST(Determinism, FirstDivergenceNamesTheField) {
+    PileContext ctx;
+    ctx.deposit(small_deposit(7));
+    ctx.pile().step(100);
+    const PileState a = ctx.pile().save_state();
+    PileState b = a;
+    EXPECT_EQ(first_divergence(a, b), "");
+    b.vx[3] = std::nextafter(b.vx[3], 1e9);
+    const std::string d = first_divergence(a, b);
+    EXPECT_EQ(d.rfind("vx[3]: ", 0), 0u) << d;
+}
+
 TEST(Determinism, ReadingTheStateDoesNotChangeIt) {
     const std::vector<int64_t> early = {1, 500, 3000};
-    EXPECT_EQ(hashes_at(7, early, true), hashes_at(7, early, false));
+    std::vector<PileState> read, untouched;
+    expect_same_trace(hashes_at(7, early, true, &read), hashes_at(7, early, false, &untouched), read, untouched, early);
 }
 
 TEST(Determinism, DifferentSeedsDiffer) {
@@ -106,10 +136,10 @@ TEST(Determinism, SignByMaskIsTheSameTrajectory) {
 }
 
 // The chronology (every birth and death, its step, order number and pair) and the state
-// of a 512-grain deposit falling and landing, 30000 steps, ~700 births, pinned from the
-// engine before the pair loop walked gaps and contacts in two lists (item 11 of
-// docs/performance.md): that engine walked all candidates in ascending (i, j), so these
-// constants say the two lists give the same events in the same order and the same bits.
+// of a 512-grain deposit falling and landing, 30000 steps, ~700 births, pinned from an
+// engine that walked all candidates in ascending (i, j) in one loop: these constants
+// hold the invariant that splitting the walk into gap and contact lists gives the same
+// events in the same order and the same bits.
 // With the sign of F_s by branch and by mask.
 TEST(Determinism, PinnedChronologyOfALargerDeposit) {
     struct EventHash : ContactObserver {
@@ -159,11 +189,13 @@ void expect_resume_is_exact(PileContext& reference, PileContext& resumed, int64_
                             const std::vector<int64_t>& later) {
     reference.pile().step(save_at - reference.pile().step_count());
     resumed.pile().restore_state(reference.pile().save_state());
-    EXPECT_EQ(resumed.pile().state_hash(), reference.pile().state_hash());
+    EXPECT_EQ(resumed.pile().state_hash(), reference.pile().state_hash())
+        << "first divergence: " << first_divergence(resumed.pile(), reference.pile());
     for (int64_t target : later) {
         reference.pile().step(target - reference.pile().step_count());
         resumed.pile().step(target - resumed.pile().step_count());
-        EXPECT_EQ(resumed.pile().state_hash(), reference.pile().state_hash()) << "at step " << target;
+        EXPECT_EQ(resumed.pile().state_hash(), reference.pile().state_hash())
+            << "at step " << target << ", first divergence: " << first_divergence(resumed.pile(), reference.pile());
         EXPECT_EQ(resumed.pile().stats().births_total, reference.pile().stats().births_total);
     }
 }
@@ -199,10 +231,12 @@ TEST(Determinism, RewindReplaysTheSameTrajectory) {
     const PileState saved = ctx.pile().save_state();
     ctx.pile().step(4000);
     const uint64_t first = ctx.pile().state_hash();
+    const PileState first_state = ctx.pile().save_state();
     ctx.pile().restore_state(saved);
     EXPECT_EQ(ctx.pile().step_count(), 8000);
     ctx.pile().step(4000);
-    EXPECT_EQ(ctx.pile().state_hash(), first);
+    EXPECT_EQ(ctx.pile().state_hash(), first)
+        << "first divergence: " << first_divergence(ctx.pile().save_state(), first_state);
 }
 
 // The pair forces are stored only by the last step of each step() call (the one a
