@@ -36,22 +36,24 @@ function(arches_test_binary folder)
   endif()
   target_compile_definitions(${target} PRIVATE
     ARCHES_CLI="$<TARGET_FILE:arches_cli>" ARCHES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  set(slow "")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 LABELS "${T_LABEL}")
+  # The slow ones get `slow` beside their label. gtest_discover_tests cannot pass a
+  # list-valued property, so a file that ctest reads after the discovered tests sets it.
+  set(script ${CMAKE_CURRENT_BINARY_DIR}/${target}_slow_labels.cmake)
+  set(text "")
+  set(slow_rows "")
   foreach(r IN LISTS _slow_rows)
     string(REGEX REPLACE "[ \t]+" ";" f "${r}")
     list(GET f 0 f_folder)
     list(GET f 1 f_test)
     if(f_folder STREQUAL folder)
-      list(APPEND slow ${f_test})
+      list(APPEND slow_rows ${f_test})
+      string(APPEND text "set_tests_properties([=[${f_test}]=] PROPERTIES LABELS \"${T_LABEL};slow\")\n")
     endif()
   endforeach()
-  set(common DISCOVERY_TIMEOUT 60)
-  if(slow)
-    list(JOIN slow ":" filter)
-    gtest_discover_tests(${target} ${common} TEST_FILTER "-${filter}" PROPERTIES TIMEOUT 1200 LABELS "${T_LABEL}")
-    gtest_discover_tests(${target} ${common} TEST_FILTER "${filter}" PROPERTIES TIMEOUT 1200 LABELS "${T_LABEL};slow")
-  else()
-    gtest_discover_tests(${target} ${common} PROPERTIES TIMEOUT 1200 LABELS "${T_LABEL}")
+  if(slow_rows)
+    file(GENERATE OUTPUT ${script} CONTENT "${text}")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
   endif()
 endfunction()
 
@@ -131,7 +133,9 @@ add_test(NAME layering_probe_control
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target arches_layering_control)
 add_test(NAME layering_upward_include_refused
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target arches_layering_upward)
-set_tests_properties(layering_upward_include_refused PROPERTIES WILL_FAIL TRUE)
+# It passes only if the compile fails for the reason under test (not, say, a broken tree).
+set_tests_properties(layering_upward_include_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "arches/scenario\\.h: No such file")
 set_tests_properties(layering_table layering_probe_control layering_upward_include_refused PROPERTIES
   LABELS "unit;layering" TIMEOUT 300)
 # The two probes build in the same tree: one after the other.
@@ -149,7 +153,7 @@ find_program(ARCHES_REPORT_PYTHON NAMES python3)
 add_test(NAME report_python_tests
   COMMAND ${ARCHES_REPORT_PYTHON} -m pytest -q -p no:cacheprovider tools/report/tests
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(report_python_tests PROPERTIES LABELS "unit;report;python" TIMEOUT 300
+set_tests_properties(report_python_tests PROPERTIES LABELS "unit;slow;report;python" TIMEOUT 300
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 # The reports published under docs/results/ regenerate byte for byte (uses ARCHES_REPORT_PYTHON).
 include(${CMAKE_SOURCE_DIR}/cmake/committed_results.cmake)

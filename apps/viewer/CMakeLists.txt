@@ -28,5 +28,5 @@ if(BUILD_TESTING AND XVFB_RUN)
     COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:arches_viewer>
       -DCHECK=$<TARGET_FILE:arches_viewer_check> -DPNG=${CMAKE_CURRENT_BINARY_DIR}/viewer_test.png
       -P ${CMAKE_CURRENT_SOURCE_DIR}/headless_test.cmake)
-  set_tests_properties(viewer_headless_screenshot PROPERTIES TIMEOUT 300 LABELS "cli")
+  set_tests_properties(viewer_headless_screenshot PROPERTIES TIMEOUT 300 LABELS "cli;slow")
 endif()
