@@ -9,11 +9,11 @@ normal force and the force on i, and each wall's force on each grain. Two reader
   arches_piles(configurations.bin)         every recorded frame (via tools/read_arches.py)
   lammps_pile(tap_T.dump, tap_T.pairs, L)  one tap written by bench/lammps/xval_tap.in
 and `measure(pile)` computes, with the definitions of the C++ code they mirror:
-  phi            include/arches/packing_fraction.h: slab of 50% of the column height (floor to
+  phi            src/model/include/arches/packing_fraction.h: slab of 50% of the column height (floor to
                  the top of the highest grain) centred on the centre of mass, clipped to the floor,
                  full width, disk areas clipped exactly; summed in grain order as the C++ does
   contacts, wall_contacts, coordination = (2 C_gg + C_w)/N      (taps.csv; overlap xi > 0)
-  wall loads     include/arches/wall_loads.h: floor_normal, floor_shear, {left,right}_wall_normal
+  wall loads     src/model/include/arches/wall_loads.h: floor_normal, floor_shear, {left,right}_wall_normal
                  and _shear [mg], normal compressive positive, a side wall's shear along +z
   F_n(depth)     src/analysis/point_analysis.cpp: grain-grain contacts, depth = free-surface
                  height (arches/pile_depth.h, columns of ~1 d) - contact point z, bins of 1 d
@@ -60,7 +60,7 @@ def arches_piles(path):
         p = Pile(g["x"], g["z"], fr["box_width"], fr["box_z"], fr["grain_diameter"])
         p.tap = fr["tap"]
         nx, nz, fn, ft = c["nx"], c["nz"], c["fn"], c["ft"]
-        # force on i: -F_n n + F_t t, t = (-n_z, n_x)   (include/arches/configuration.h)
+        # force on i: -F_n n + F_t t, t = (-n_z, n_x)   (src/model/include/arches/configuration.h)
         fx, fz = -fn * nx - ft * nz, -fn * nz + ft * nx
         gg = c["j"] >= 0
         p.gi, p.gj = c["i"][gg].astype(int), c["j"][gg].astype(int)
@@ -155,7 +155,7 @@ def disk_area_in_band(zc, r, lo, hi):
 
 
 def packing_fraction(p, slab_fraction=0.5):
-    """src/analysis/packing_fraction.cpp, operation for operation (same sums in the same order)."""
+    """src/model/packing_fraction.cpp, operation for operation (same sums in the same order)."""
     r = 0.5 * p.d
     top, sum_z = p.box_z, 0.0
     for z in p.z.tolist():
@@ -173,7 +173,7 @@ def packing_fraction(p, slab_fraction=0.5):
 
 
 def free_surface_height(p, column_width=1.0):
-    """src/analysis/pile_depth.cpp."""
+    """src/model/pile_depth.cpp."""
     columns = max(1, int(math.floor(p.L / column_width)))
     width = p.L / columns
     r = 0.5 * p.d

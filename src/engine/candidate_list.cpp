@@ -41,8 +41,8 @@ void Pile::Impl::merge_all(uint32_t slack) {
     const size_t old_count = pairs.size(), key_count = scratch_keys.size();
     // The scratch vectors only grow (no zero-fill of the whole list each time),
     // and every pair is written and then kept or not without a branch: which
-    // are touching is a coin flip (two thirds), and in a tap at N >= 8192 this
-    // ran on almost every step before update_rows() (docs/performance.md, item 12).
+    // are touching is a coin flip (two thirds). This full merge runs only when
+    // the list is rebuilt or update_rows() cannot rewrite the moved grains' rows in place.
     const size_t need = old_count + key_count;
     if (scratch_pairs.size() < need) scratch_pairs.resize(need);
     if (scratch_formation.size() < need) scratch_formation.resize(need);

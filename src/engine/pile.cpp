@@ -10,7 +10,7 @@
 //   v += F/m dt/2, w += T/I dt/2        (second half kick)
 // The damping forces use the half-step velocity, which makes the scheme second
 // order for the conservative part and first order in the dashpots (measured in
-// tests/test_integrator.cpp and docs/model.md).
+// tests/engine/test_integrator.cpp and docs/model.md).
 //
 // Event and summation order is fixed: pairs in ascending (i, j), then for each
 // grain in ascending order its floor, left-wall and right-wall contacts. With

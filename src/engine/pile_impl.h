@@ -151,9 +151,9 @@ struct Pile::Impl {
     std::vector<int32_t> slot_of;  // grain index -> slot
     bool broadphase_dirty = false;
 #ifdef ARCHES_PROFILE_STEP
-    // Build with -DARCHES_PROFILE_STEP for the per-phase cycle counts of
-    // docs/performance.md, item 12 (tools/perf/tap_phase_profile.cpp); never in a
-    // normal build.
+    // Build with -DARCHES_PROFILE_STEP=ON for the per-phase cycle counts (candidate
+    // list update and force loop, per step) that tools/perf/tap_phase_profile.cpp
+    // reports; never in a normal build, so it cannot change a normal build's bits.
     uint64_t prof_update_cycles = 0, prof_force_cycles = 0, prof_updates = 0, prof_steps = 0;
     ~Impl() { std::fprintf(stderr, "PROFILE N=%d steps %llu updates %llu update cycles/step %.0f force cycles/step %.0f\n", n(), (unsigned long long)prof_steps, (unsigned long long)prof_updates, prof_steps ? double(prof_update_cycles) / prof_steps : 0.0, prof_steps ? double(prof_force_cycles) / prof_steps : 0.0); }
 #endif
@@ -435,7 +435,7 @@ struct Pile::Impl {
         // contacts as of the start of the step (gap_index, contact_index), instead
         // of all of them with a branch on "touches?": in a moving pile that branch
         // is a coin flip (two thirds of the candidates touch) which the predictor
-        // learns only in small piles (docs/performance.md, item 11). In each list the
+        // learns only in small piles. In each list the
         // branch that is left, birth or death, is rarely taken.
         //
         // The gaps: is one born? Rarely, so the branch is predicted. A birth's
@@ -533,10 +533,12 @@ struct Pile::Impl {
     }
 
     // After a pair loop with births or deaths: their bookkeeping and events in
-    // ascending k, interleaved, births numbered in that order (the order of a single
-    // walk over all candidates, so the chronology is that of the engine before
-    // item 11); then the newborn move from the gap list to the contact list and the
-    // dead back, by merges of the index lists (no pass over the pairs).
+    // ascending k, interleaved, births numbered in that order. Invariant: the events
+    // and their order numbers are those of a single walk over all candidates in
+    // ascending k, whatever the split into gap and contact lists (the pinned
+    // chronology of tests/engine/test_determinism.cpp holds this). Then the newborn
+    // move from the gap list to the contact list and the dead back, by merges of the
+    // index lists (no pass over the pairs).
     [[gnu::noinline]] void emit_pair_events() {
         size_t b = 0, e = 0;
         while (b < born.size() || e < died.size()) {

@@ -4,7 +4,7 @@
 // (positions, velocities, angles; forces = gravity; the broadphase anchor = the
 // tight box; no contacts, formation counters at 0), because add_grain refuses a
 // centre closer than d/2 to a wall: a settled grain on the floor sits inside it by
-// its contact's overlap (~1e-4 to 1e-3 d). tests/test_start_configuration.cpp
+// its contact's overlap (~1e-4 to 1e-3 d). tests/io/test_start_configuration.cpp
 // checks that, for grains inside the box, this is bit for bit the pile that
 // add_grain builds, also after steps.
 #include <string>

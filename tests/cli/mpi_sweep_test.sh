@@ -24,7 +24,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 same_tree() { diff -r -x summary.json -x checkpoint.bin -x .arches.lock "$1" "$2" > /dev/null; }
 checksums() { (cd "$1" && find . -type f ! -name .arches.lock | sort | xargs md5sum); }
 
-# The 3-point, 2-replica scenario of tests/test_shard_merge.cpp (40 grains, 2 recorded taps).
+# The 3-point, 2-replica scenario of tests/cli/test_shard_merge.cpp (40 grains, 2 recorded taps).
 cat > tiny.json <<'JSON'
 {"name": "tiny", "system": {"grains": 40, "box_width": 5.0},
  "protocol": {"gamma": [3.0, 5.0, 8.0], "taps_discard": 0, "taps_record": 2, "replicas": 2},
@@ -103,7 +103,7 @@ grep -q '/protocol/start is "previous"' <<<"$out" || fail "no /protocol/start in
 [ ! -e prev ] && [ ! -e prev.ranks ] || fail "start=previous created directories"
 
 # 7. A point that fails while it runs (a soft contact under a tap overlaps
-# beyond max_overlap, as in tests/test_run_cli.cpp): the rank says which point,
+# beyond max_overlap, as in tests/cli/test_run_cli.cpp): the rank says which point,
 # tap and step, every rank exits nonzero, nothing is merged.
 if out=$(mpi_run tiny.json --out soft --set contact_law.normal_stiffness=50 --set system.max_overlap=0.05 2>&1); then
   fail "a failing point gave exit 0"

@@ -93,7 +93,7 @@ TEST(Chronology, ScriptedCollisionsFormBreakAndReform) {
     EXPECT_EQ(log[0].order, 0u);
     EXPECT_EQ(std::make_pair(log[0].i, log[0].j), std::make_pair(0, 1));
     // 2. ...and ends after the contact duration: 94.7 steps analytic, the engine's is
-    // shorter by 0.25 dt (tests/test_collisions.cpp), so 94 or 95 steps of overlap.
+    // shorter by 0.25 dt (tests/scene/test_collisions.cpp), so 94 or 95 steps of overlap.
     EXPECT_EQ(log[1].kind, ContactEvent::Kind::End);
     EXPECT_EQ(log[1].order, 0u);
     const HeadOnCollision exact = analytic_head_on(def.contact_law, 0.5);

@@ -1,4 +1,4 @@
-// Pile::memory_usage() (include/arches/pile_memory.h): the byte counts follow
+// Pile::memory_usage() (src/engine/include/arches/pile_memory.h): the byte counts follow
 // from the engine's layout, grow linearly in N, and agree with what the heap
 // actually holds for the pile.
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Fabric with and without wall contacts against hand calculations, and the noise
 // floor of the deviator fraction against a Monte Carlo of isotropic normals.
-// (The grain-grain basics are in tests/test_stress.cpp, Fabric.IsotropicAndUniaxial.)
+// (The grain-grain basics are in tests/model/test_stress.cpp, Fabric.IsotropicAndUniaxial.)
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -147,7 +147,7 @@ TEST(WallLoads, PileBalancesItsWeightFallingAndSettled) {
     EXPECT_NEAR(falling.z, falling.net_z, falling.tolerance);
     EXPECT_NEAR(falling.x, falling.net_x, falling.tolerance);
 
-    // Settled until every held grain is below 1e-7 mg (as tests/test_settled_pile.cpp):
+    // Settled until every held grain is below 1e-7 mg (as tests/engine/test_settled_pile.cpp):
     // then sum_i m a_i is below 150 * 1e-7 = 1.5e-5 mg, 1e-7 of the weight, plus
     // whatever the rattlers (< 2 contacts, not in the criterion) carry.
     RestCriterion criterion;

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Prints one JSON line per PNG: pixel size, grey-level variance and the fraction
-of coloured pixels. Used by tests/test_report.cpp to tell a real plot from a
+of coloured pixels. Used by tests/cli/test_report.cpp to tell a real plot from a
 blank (or axes-only) image. Usage: image_stats.py FILE.png [...]"""
 import json
 import sys

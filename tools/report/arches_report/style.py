@@ -16,7 +16,7 @@ GAMMA_COLOURS = ("#2c7bb6", "#1a9641", "#d7191c")
 
 DPI = 100
 # Every figure has a fixed size (inches at DPI), so the PNG's pixel size is known
-# in advance (tests/test_report.cpp checks it). No bbox_inches="tight".
+# in advance (tests/cli/test_report.cpp checks it). No bbox_inches="tight".
 FIGURE_SIZES = {
     "fig1_snapshots": (12.0, 7.5),
     "fig2_phi_arches": (12.0, 4.0),

@@ -21,7 +21,7 @@
 // order. What remains is the scatter of that bin's values about the even spread
 // (it dominates: ~0.003 in alpha for 8500 tail values, at h = 1e-4 to 0.1), small against the
 // statistical error of alpha
-// (tests/test_binned_samples.cpp bounds it on synthetic draws; docs/performance.md
+// (tests/analysis/test_binned_samples.cpp bounds it on synthetic draws; docs/performance.md
 // gives the change on a real run).
 //
 // The interval of alpha comes from a moving-block bootstrap over the sample's

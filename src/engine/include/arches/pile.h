@@ -50,8 +50,8 @@ struct PileDef {
     /// a mask instead of a branch (arches::SignSelect); 0: always by the mask
     /// [pairs]. Not a model choice: both give the same bits. The default sits
     /// between N = 2048 (~5.5e3 candidates; the branch is 4-6% faster) and N = 8192
-    /// (~2.2e4; the mask is 5% faster at rest and 60% during a tap),
-    /// docs/performance.md, item 9.
+    /// (~2.2e4; the mask is 5% faster at rest and 60% during a tap), as measured in
+    /// docs/performance.md ("The sign of F_s without a branch").
     int64_t sign_mask_min_pairs = 12000;
 };
 
@@ -163,7 +163,7 @@ public:
     int32_t candidate_pair_count() const;
     /// Broadphase re-insertions since creation (diagnostics).
     int64_t broadphase_moves() const;
-    /// Allocated bytes of the pile's containers, by group (include/arches/pile_memory.h).
+    /// Allocated bytes of the pile's containers, by group (src/engine/include/arches/pile_memory.h).
     PileMemory memory_usage() const;
 
 private:

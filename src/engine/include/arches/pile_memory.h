@@ -45,7 +45,7 @@ struct PileMemory {
     int32_t candidate_pairs = 0;    ///< grain-grain pairs whose fat boxes overlap
     int32_t contacts = 0;           ///< touching contacts, grain-grain + grain-wall
     /// Spare entries of the pair list: the slack its rows get once grains start moving, so
-    /// that a step rewrites only the rows of the moved grains (docs/performance.md, item 14).
+    /// that a step rewrites only the rows of the moved grains in place.
     int32_t pair_list_holes = 0;
 
     // Allocated bytes per group [bytes]; total is their sum.

@@ -9,7 +9,7 @@
 // velocity, relative tangential velocity and the contact's tangential history.
 //
 // The law is split into two families chosen by name (see law_table in
-// src/contact_law/law_table.cpp and docs/model.md):
+// src/model/law_table.cpp and docs/model.md):
 //   normal:     "linear_dashpot"            F_n = k_n xi - gamma_n v_n (paper; may turn tensile)
 //               "linear_dashpot_no_tension" same, clamped at F_n >= 0
 //   tangential: "paper_literal"             F_t = -min(mu|F_n|, |F_s|) sign(zeta), zeta never cut
@@ -81,10 +81,10 @@ inline double with_sign_of(double m, double s) {
 }
 }  // namespace detail
 
-/// How evaluate_contact takes the sign of F_s. Both give the same bits; which is
-/// faster depends on whether the CPU can predict the sign (docs/performance.md,
-/// item 9): a branch costs nothing while it is predicted and ~15 cycles when it is
-/// not, the mask costs a few instructions always.
+/// How evaluate_contact takes the sign of F_s. Both give the same bits (the mask
+/// selects between the same two values the branch would); which is faster depends
+/// on whether the CPU can predict the sign: a branch costs nothing while it is
+/// predicted and ~15 cycles when it is not, the mask costs a few instructions always.
 enum class SignSelect {
     Branch,  // predicted well in small piles (N <= 2048), at rest or tapped
     Mask     // a coin flip the predictor cannot learn in large moving piles
@@ -139,7 +139,7 @@ inline ContactForces evaluate_contact(const ContactLawDef& law, const ContactKin
     return out;
 }
 
-// ---- names, validation and derived quantities (src/contact_law/law_table.cpp) ----
+// ---- names, validation and derived quantities (src/model/law_table.cpp) ----
 
 /// One row of the checked-in table of law families.
 struct LawFamilyInfo {

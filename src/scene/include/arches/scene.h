@@ -86,7 +86,7 @@ RestResult run_until_rest(Pile& pile, const RestCriterion& criterion = {});
 /// `entry_phase` in [0, 1) places the first touch that fraction of a step after a
 /// step boundary. The forces switch on only at step boundaries, so the result
 /// carries a phase-dependent error of the integrator's order; averaging over
-/// phases (tests/test_collisions.cpp) removes that scatter.
+/// phases (tests/scene/test_collisions.cpp) removes that scatter.
 struct MeasuredCollision {
     double duration = 0.0;     ///< time the grains overlap [sqrt(d/g)]
     double restitution = 0.0;  ///< separation speed / approach speed [-]
