@@ -2,6 +2,10 @@
 // the row-by-row rewrite after a few re-insertions, and the two index lists the
 // pair loop walks. pile_impl.h documents each function and the layout (rows,
 // spans, holes).
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
 #include "pile_impl.h"
 
 namespace arches {
@@ -35,6 +39,13 @@ void Pile::Impl::update_pairs() {
     moved.clear();
     rebuild_pairs = false;
     broadphase_dirty = false;
+#ifndef NDEBUG
+    if (const std::string broken = validate_candidates(); !broken.empty()) {
+        std::fprintf(stderr, "arches: candidate list invariant broken at step %lld: %s\n",
+                     static_cast<long long>(step), broken.c_str());
+        std::abort();
+    }
+#endif
 }
 
 void Pile::Impl::merge_all(uint32_t slack) {
@@ -260,5 +271,50 @@ void Pile::Impl::move_indices(std::vector<uint32_t>& list, size_t& count, const 
     list.swap(scratch_index);
     count = m;
 }
+
+std::string Pile::Impl::validate_candidates() const {
+    if (rebuild_pairs) return "";  // grains added or the broadphase rebuilt: the next update merges anew
+    const int32_t N = n();
+    const auto fail = [](const std::string& what, size_t at) { return what + " (entry " + std::to_string(at) + ")"; };
+    if (row_start.size() != static_cast<size_t>(N) + 1) return fail("row_start has not N + 1 entries", row_start.size());
+    if (row_start[0] != 0 || row_start[N] != pairs.size()) return fail("row_start does not span the pairs", 0);
+    if (formation.size() != pairs.size()) return fail("formation is not parallel to pairs", formation.size());
+    size_t listed = 0;
+    for (int32_t r = 0; r < N; ++r) {
+        if (row_start[r] > row_start[r + 1]) return fail("row_start descends at row " + std::to_string(r), row_start[r]);
+        bool in_holes = true;
+        for (size_t k = row_start[r]; k < row_start[r + 1]; ++k) {
+            const Pair& p = pairs[k];
+            if (is_hole(p)) {
+                if (!in_holes || p.i != r) return fail("a hole that does not lead row " + std::to_string(r), k);
+                if (p.touching) return fail("a touching hole", k);
+                continue;
+            }
+            in_holes = false;
+            if (p.i != r || p.j <= r || p.j >= N) return fail("a pair outside its row " + std::to_string(r), k);
+            if (k > row_start[r] && !is_hole(pairs[k - 1]) && pairs[k - 1].j >= p.j)
+                return fail("row " + std::to_string(r) + " not strictly ascending in j", k);
+            ++listed;
+        }
+    }
+    const auto check_list = [&](const std::vector<uint32_t>& list, size_t count, bool touching,
+                                const char* name) -> std::string {
+        if (count > list.size()) return fail(std::string(name) + " count beyond its vector", count);
+        for (size_t a = 0; a < count; ++a) {
+            const uint32_t k = list[a];
+            if (k >= pairs.size()) return fail(std::string(name) + " names no entry", a);
+            if (a > 0 && list[a - 1] >= k) return fail(std::string(name) + " not strictly ascending", a);
+            if (is_hole(pairs[k])) return fail(std::string(name) + " names a hole", a);
+            if ((pairs[k].touching != 0) != touching) return fail(std::string(name) + " names an entry of the other list", a);
+        }
+        return "";
+    };
+    if (std::string e = check_list(gap_index, gap_count, false, "gap_index"); !e.empty()) return e;
+    if (std::string e = check_list(contact_index, contact_count, true, "contact_index"); !e.empty()) return e;
+    if (gap_count + contact_count != listed) return fail("the index lists do not name every pair", gap_count + contact_count);
+    return "";
+}
+
+std::string Pile::validate_candidate_list() const { return impl_->validate_candidates(); }
 
 }  // namespace arches

@@ -313,6 +313,20 @@ struct Pile::Impl {
     // same bits.
     void update_pairs();
 
+    // The layout invariants of the candidate list (the comments at `pairs`,
+    // `row_start`, `gap_index`): "" if they hold, else the first that fails.
+    //   - row_start has N + 1 entries, ascending, from 0 to pairs.size();
+    //     formation is parallel to pairs;
+    //   - the span of row r holds leading holes (i == j == r, not touching), then
+    //     pairs (r, j) with r < j < N, strictly ascending in j;
+    //   - gap_index[0, gap_count) and contact_index[0, contact_count) are strictly
+    //     ascending, name every non-hole entry exactly once between them, the
+    //     not-touching ones in the gaps and the touching ones in the contacts.
+    // Run after every update_pairs() in a debug build and by the tests
+    // (Pile::validate_candidate_list()); never in a release build. Vacuous while
+    // rebuild_pairs is set (the next update lays the list out anew).
+    std::string validate_candidates() const;
+
     // The whole list: old pairs kept or not, reported ones merged in, holes dropped;
     // then laid out with `slack` holes leading every row.
     void merge_all(uint32_t slack);

@@ -33,17 +33,23 @@ int32_t fat_overlap_pairs(const PileState& s) {
     return count;
 }
 
+// The pile of a fresh dilute deposition of `grains` grains drawn with `seed`.
+Pile& deposited(testing::PileContext& ctx, int32_t grains, uint64_t seed) {
+    DepositionDef dep;
+    dep.grain_count = grains;
+    dep.seed = seed;
+    ctx.deposit(dep);
+    return ctx.pile();
+}
+
 TEST(CandidateList, IsTheSetOfFatBoxOverlapsWhileAPileFallsAndIsTapped) {
     testing::PileContext ctx;
-    DepositionDef dep;
-    dep.grain_count = 300;
-    dep.seed = 3;
-    ctx.deposit(dep);
-    Pile& pile = ctx.pile();
+    Pile& pile = deposited(ctx, 300, 3);
     int checks = 0, with_holes = 0;
     auto check = [&] {
         const PileState s = pile.save_state();
         ASSERT_EQ(pile.candidate_pair_count(), fat_overlap_pairs(s)) << "at step " << pile.step_count();
+        ASSERT_EQ(pile.validate_candidate_list(), "") << "at step " << pile.step_count();
         const PileMemory m = pile.memory_usage();
         with_holes += m.pair_list_holes > 0 ? 1 : 0;
         ++checks;
@@ -63,6 +69,19 @@ TEST(CandidateList, IsTheSetOfFatBoxOverlapsWhileAPileFallsAndIsTapped) {
     // The rows got their slack (a full merge after a row outgrew its span), so the steps in
     // between took the row-by-row path that this test is about.
     EXPECT_GT(with_holes, 60);
+}
+
+// The layout invariants (rows, leading holes, the gap and contact index lists) hold
+// after every single step while a small pile lands and is tapped, each step one
+// update of the list and one pair loop with its births and deaths.
+TEST(CandidateList, LayoutInvariantsHoldAfterEveryStep) {
+    testing::PileContext ctx;
+    Pile& pile = deposited(ctx, 64, 5);
+    for (int k = 0; k < 3000; ++k) {
+        pile.step(1);
+        ASSERT_EQ(pile.validate_candidate_list(), "") << "at step " << pile.step_count();
+        if (k == 1000) pile.set_box_pulse(BoxPulse::tap(5.0, pile.time()));
+    }
 }
 
 }  // namespace
