@@ -1,6 +1,6 @@
 #!/bin/bash
 # A/B of two engine builds on one and the same cached pile, runs alternating so that both see the same
-# machine load (docs/performance.md, items 8 and 9). Prints each run's static and tap rates and the means.
+# machine load (docs/performance.md). Prints each run's static and tap rates and the means.
 #
 #   tools/perf/ab_bench.sh OLD/arches_bench NEW/arches_bench N [pairs] [steps] [work_dir]
 #
