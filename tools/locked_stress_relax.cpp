@@ -6,9 +6,8 @@
 // box at rest. The base trajectory is not touched, so each row compares the same packing: do
 // the wall loads that the default criterion accepts still relax?
 //
-// Build (after the library): g++ -O2 -std=c++17 -ffp-contract=off -Iinclude \
-//   tools/locked_stress_relax.cpp build/libarches.a -lbox2d -o build/locked_stress_relax
-// Run:   nice -n 10 build/locked_stress_relax START.data [gamma=15.39] [taps=20] [extra=20]
+// Build: cmake --build build --target arches_locked_stress_relax (built by default)
+// Run:   nice -n 10 build/bin/arches_locked_stress_relax START.data [gamma=15.39] [taps=20] [extra=20]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -4,15 +4,14 @@
 // (positions, velocities, angles; forces = gravity; the broadphase anchor = the
 // tight box; no contacts, formation counters at 0), because add_grain refuses a
 // centre closer than d/2 to a wall: a settled grain on the floor sits inside it by
-// its contact's overlap (~1e-4 to 1e-3 d). tests/test_start_configuration.cpp
+// its contact's overlap (~1e-4 to 1e-3 d). tests/io/test_start_configuration.cpp
 // checks that, for grains inside the box, this is bit for bit the pile that
 // add_grain builds, also after steps.
 #include <string>
 
 #include "arches/errors.h"
 #include "arches/scene.h"
-#include "arches/start_configuration.h"
-#include "engine/broadphase.h"
+#include "arches/start_validation.h"
 
 namespace arches {
 
@@ -38,8 +37,7 @@ void place_configuration(Pile& pile, const Configuration& start, const std::stri
         st.fx.push_back(def.gravity_x * def.grain_mass);
         st.fz.push_back(def.gravity_z * def.grain_mass);
         st.torque.push_back(0.0);
-        const detail::FloatBox a = detail::tight_box(g.x, z, R);
-        st.anchors.push_back({a.lo_x, a.lo_z, a.hi_x, a.hi_z});
+        st.anchors.push_back(anchor_box(g.x, z, R));
     }
     pile.restore_state(st);
 }
