@@ -22,9 +22,19 @@ struct GranularDef {
     int32_t velocity_iterations = 8;  ///< Box2D solver iterations, used by the application's bodies only [-]
     int32_t position_iterations = 3;  ///< [-]
     double max_overlap = 0.1;         ///< overlap that declares the run blown up [d]
+    /// A grain-grain contact must last at least this many steps, checked when the
+    /// pile is created (as PileDef does: validate(PileDef) on the same law, m and dt) [-].
+    double min_steps_per_contact = 10.0;
+    /// GranularPile::advance takes at most this many sub-steps in one frame and
+    /// drops the rest (spiral-of-death guard, arches/box2d/game_loop.h) [-]. The
+    /// default lets one frame cover 1 time unit of the soft preset (dt = 1e-3) or
+    /// 0.1 of the paper's (dt = 1e-4); a 60 fps frame of either needs far fewer.
+    int32_t max_substeps_per_frame = 1000;
 };
 
-/// Throws InvalidParameter naming the first bad field.
+/// Throws InvalidParameter naming the first bad field; time_step is refused
+/// (with the bound) when a grain-grain contact would span fewer than
+/// min_steps_per_contact steps, or more than 1e4.
 void validate(const GranularDef& def);
 
 /// The classic box of the paper as three two-sided edges of zero skin radius on
