@@ -40,6 +40,45 @@ ContactRecord* ContactRegistry::find(int32_t a, int32_t b) {
     return it == live_.end() ? nullptr : &it->second;
 }
 
+void ContactRegistry::rename_grain(int32_t from, int32_t to, int64_t step) {
+    auto take = [&](std::unordered_map<uint64_t, ContactRecord>& records) {
+        std::vector<ContactRecord> out;
+        for (auto it = records.begin(); it != records.end();) {
+            if (it->second.i == from || it->second.j == from || it->second.i == to || it->second.j == to) {
+                if (it->second.i == from || it->second.j == from) out.push_back(it->second);
+                it = records.erase(it);
+            } else {
+                ++it;
+            }
+        }
+        std::sort(out.begin(), out.end(),
+                  [](const ContactRecord& x, const ContactRecord& y) { return x.formed_order < y.formed_order; });
+        for (ContactRecord& r : out) {
+            int32_t a = r.i == from ? to : r.i, b = r.j == from ? to : r.j;
+            canonical_pair(a, b);
+            r.i = a;
+            r.j = b;
+        }
+        return out;
+    };
+    for (ContactRecord& r : take(pending_)) pending_[key(r.i, r.j)] = r;
+    std::vector<ContactRecord> moved = take(live_);
+    for (const ContactRecord& r : moved) {
+        ++deaths_;
+        const int32_t oi = r.i == to ? from : r.i, oj = r.j == to ? from : r.j;
+        int32_t a = oi, b = oj;
+        canonical_pair(a, b);
+        emit({ContactEvent::Kind::End, step, r.formed_order, a, b}, false);
+    }
+    for (ContactRecord& r : moved) {
+        ++births_;
+        r.formed_step = step;
+        r.formed_order = next_order_++;
+        live_[key(r.i, r.j)] = r;
+        emit({ContactEvent::Kind::Begin, step, r.formed_order, r.i, r.j}, false);
+    }
+}
+
 void ContactRegistry::preload(const ContactState& c) {
     int32_t a = c.i, b = c.j;
     canonical_pair(a, b);

@@ -36,6 +36,10 @@ public:
     /// A contact no longer touching (or destroyed).
     void end(int32_t a, int32_t b, int64_t step);
     ContactRecord* find(int32_t a, int32_t b);
+    /// Grain `from` now has index `to` (a removal moved it): its live contacts end
+    /// under the old ids and begin under the new ones, in formation order, with new
+    /// formation numbers and their springs kept; pending histories follow it.
+    void rename_grain(int32_t from, int32_t to, int64_t step);
 
     /// A history to adopt if the pair begins touching before drop_pending().
     void preload(const ContactState& contact);

@@ -5,12 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 #include <string>
 #include <unordered_map>
 
 #include "arches/errors.h"
+#include "arches/arch_finder.h"
+#include "arches/pile.h"
+#include "arches/stress.h"
+#include "arches/supports.h"
 #include "box2d/contact_geometry.h"
 #include "box2d/contact_registry.h"
 
@@ -26,6 +31,19 @@ void validate(const GranularDef& def) {
         throw InvalidParameter("granular.velocity_iterations", std::to_string(def.velocity_iterations), ">= 1");
     if (def.position_iterations < 0)
         throw InvalidParameter("granular.position_iterations", std::to_string(def.position_iterations), ">= 0");
+    if (def.max_substeps_per_frame < 1)
+        throw InvalidParameter("granular.max_substeps_per_frame", std::to_string(def.max_substeps_per_frame), ">= 1");
+    // dt against the contact: the engine's own checks (steps per grain-grain contact,
+    // tangential half period, dashpots resolved) on the same law, mass and dt.
+    PileDef engine;
+    engine.grain_diameter = def.grain_diameter;
+    engine.grain_mass = def.grain_mass;
+    engine.box_width = def.grain_diameter;
+    engine.time_step = def.time_step;
+    engine.contact_law = def.contact_law;
+    engine.max_overlap = def.max_overlap;
+    engine.min_steps_per_contact = def.min_steps_per_contact;
+    validate(engine);
 }
 
 struct GranularPile::Impl : public b2ContactListener {
@@ -44,12 +62,27 @@ struct GranularPile::Impl : public b2ContactListener {
     int64_t step = 0;
     bool first_step_pending = false;  // histories preloaded, not yet adopted
     std::string fault;                // a blow-up seen inside Step (Box2D is locked there)
+    // Steps of the world not made by this pile (docs/embedding.md, "Misuse"): law-driven
+    // contact callbacks outside our Step, and a kinematic sentinel body without
+    // fixtures that only our steps move back and forth between x = 0 and x = dt.
+    bool in_step = false;
+    int64_t foreign_callbacks = 0;
+    bool foreign_reported = false;
+    b2Body* sentinel = nullptr;
+    float sentinel_x = 0.0f;          // where our last step left it
+    FrameClock clock;
+    std::vector<float> prev_xz, prev_angle;  // before the last sub-step of the last advance
 
-    Impl(b2World* w, const GranularDef& d) : def(d), world(w), radius(0.5 * d.grain_diameter) {
+    Impl(b2World* w, const GranularDef& d)
+        : def(d), world(w), radius(0.5 * d.grain_diameter), clock(d.time_step, d.max_substeps_per_frame) {
         if (!world) throw InvalidParameter("world", "nullptr", "a b2World");
         validate(def);
         world->SetContinuousPhysics(false);
         world->SetContactListener(this);
+        b2BodyDef bd;
+        bd.type = b2_kinematicBody;
+        bd.allowSleep = false;
+        sentinel = world->CreateBody(&bd);
     }
     ~Impl() override {
         // The pile takes its bodies with it; the application's listener gets the
@@ -59,6 +92,18 @@ struct GranularPile::Impl : public b2ContactListener {
         if (world->IsLocked()) return;  // destroyed from inside a callback: leave the bodies
         for (b2Body* b : grains) world->DestroyBody(b);
         if (box) world->DestroyBody(box);
+        world->DestroyBody(sentinel);
+    }
+
+    // A law-driven contact updated by a b2World::Step that is not ours: the contact
+    // stays Box2D's (rigid), and the next step()/advance() throws.
+    void note_foreign_step() {
+        ++foreign_callbacks;
+        if (foreign_reported) return;
+        foreign_reported = true;
+        std::fprintf(stderr,
+                     "arches: b2World::Step was called directly on a world with a GranularPile: its grain contacts "
+                     "were not applied; call GranularPile::step() or advance() instead\n");
     }
 
     // Both fixtures law-driven (grain-grain or grain-wall)? Sets their ids.
@@ -74,10 +119,14 @@ struct GranularPile::Impl : public b2ContactListener {
 
     void BeginContact(b2Contact* c) override {
         int32_t a, b;
-        if (law_driven(c, a, b))
-            registry.begin(a, b, step);
-        else if (app_listener)
+        if (law_driven(c, a, b)) {
+            if (in_step)
+                registry.begin(a, b, step);
+            else
+                note_foreign_step();  // PreSolve makes the record in our next step
+        } else if (app_listener) {
             app_listener->BeginContact(c);
+        }
     }
     void EndContact(b2Contact* c) override {
         int32_t a, b;
@@ -94,6 +143,10 @@ struct GranularPile::Impl : public b2ContactListener {
         int32_t a, b;
         if (!law_driven(c, a, b)) {
             if (app_listener) app_listener->PreSolve(c, old_manifold);
+            return;
+        }
+        if (!in_step) {
+            note_foreign_step();
             return;
         }
         // Box2D re-enables every contact at each update: disabling here, every
@@ -139,7 +192,16 @@ struct GranularPile::Impl : public b2ContactListener {
         }
     }
 
-    void check_world() const {
+    void check_world() {
+        if (foreign_callbacks > 0 || sentinel->GetPosition().x != sentinel_x) {
+            const std::string seen = foreign_callbacks > 0
+                                         ? std::to_string(foreign_callbacks) + " grain contact updates outside the pile's steps"
+                                         : "the world's bodies moved since the pile's last step";
+            foreign_callbacks = 0;  // reported once: an application that catches this may go on
+            sentinel_x = sentinel->GetPosition().x;
+            throw InvalidParameter("b2World::Step", "called by the application (" + seen + ")",
+                                   "GranularPile::step() or advance() only: a direct Step skips the contact law");
+        }
         if (world->GetContinuousPhysics())
             throw InvalidParameter("b2World continuous physics", "on",
                                    "off: a TOI sub-step updates the granular contacts twice in one step");
@@ -318,8 +380,12 @@ void GranularPile::step(int64_t steps) {
             s.box->SetLinearVelocity(b2Vec2(0.0f, static_cast<float>(vz)));
         }
         ++s.step;
+        s.sentinel->SetLinearVelocity(b2Vec2(s.sentinel_x > 0.0f ? -1.0f : 1.0f, 0.0f));  // x: 0 <-> float(dt)
         s.registry.set_deferring(true);
+        s.in_step = true;
         s.world->Step(static_cast<float>(dt), s.def.velocity_iterations, s.def.position_iterations);
+        s.in_step = false;
+        s.sentinel_x = s.sentinel->GetPosition().x;
         s.registry.set_deferring(false);
         s.registry.flush();
         if (s.first_step_pending) {
@@ -327,6 +393,102 @@ void GranularPile::step(int64_t steps) {
             s.first_step_pending = false;
         }
         if (!s.fault.empty()) throw SimulationFault(s.fault);
+    }
+}
+
+FrameReport GranularPile::advance(double frame_dt) {
+    Impl& s = *impl_;
+    const FrameReport r = s.clock.advance(frame_dt);
+    s.check_world();
+    if (r.substeps > 1) step(r.substeps - 1);
+    if (r.substeps >= 1) {
+        // The state one sub-step before the frame's end, for prev + alpha (curr - prev).
+        s.prev_xz.resize(2 * s.grains.size());
+        s.prev_angle.resize(s.grains.size());
+        for (size_t i = 0; i < s.grains.size(); ++i) {
+            s.prev_xz[2 * i] = s.grains[i]->GetPosition().x;
+            s.prev_xz[2 * i + 1] = s.grains[i]->GetPosition().y;
+            s.prev_angle[i] = s.grains[i]->GetAngle();
+        }
+        step(1);
+    }
+    return r;
+}
+
+int64_t GranularPile::dropped_steps_total() const { return impl_->clock.dropped_steps_total(); }
+
+namespace {
+float lerp(float prev, float curr, double alpha) {
+    return static_cast<float>(prev + alpha * (static_cast<double>(curr) - prev));
+}
+}  // namespace
+
+void GranularPile::fill_positions(float* xz, double alpha) const {
+    const Impl& s = *impl_;
+    for (size_t i = 0; i < s.grains.size(); ++i) {
+        const b2Vec2 p = s.grains[i]->GetPosition();
+        const bool old = 2 * i + 1 < s.prev_xz.size();
+        xz[2 * i] = old ? lerp(s.prev_xz[2 * i], p.x, alpha) : p.x;
+        xz[2 * i + 1] = old ? lerp(s.prev_xz[2 * i + 1], p.y, alpha) : p.y;
+    }
+}
+
+void GranularPile::fill_angles(float* angle, double alpha) const {
+    const Impl& s = *impl_;
+    for (size_t i = 0; i < s.grains.size(); ++i) {
+        const float a = s.grains[i]->GetAngle();
+        angle[i] = i < s.prev_angle.size() ? lerp(s.prev_angle[i], a, alpha) : a;
+    }
+}
+
+void GranularPile::fill_scalars(GrainScalar scalar, float* out) const {
+    const Impl& s = *impl_;
+    const size_t n = s.grains.size();
+    if (scalar == GrainScalar::Speed) {
+        for (size_t i = 0; i < n; ++i) out[i] = s.grains[i]->GetLinearVelocity().Length();
+        return;
+    }
+    const Configuration c = configuration();
+    if (scalar == GrainScalar::StressTrace) {
+        const std::vector<StressTensor> sigma = grain_stresses(c);
+        for (size_t i = 0; i < n; ++i) out[i] = static_cast<float>(sigma[i].trace());
+        return;
+    }
+    const ArchStructure arches = find_arches(c, find_supports(c));
+    for (size_t i = 0; i < n; ++i) out[i] = static_cast<float>(arches.arch_of_grain[i]);
+}
+
+void GranularPile::remove_grain(int32_t i) {
+    Impl& s = *impl_;
+    const int32_t n = static_cast<int32_t>(s.grains.size());
+    if (i < 0 || i >= n)
+        throw InvalidParameter("remove_grain index", std::to_string(i), "a grain index in [0, " + std::to_string(n) + ")");
+    if (s.world->IsLocked()) throw InvalidParameter("remove_grain", "inside b2World::Step", "a call between steps");
+    b2Body* gone = s.grains[static_cast<size_t>(i)];
+    const b2Fixture* gone_fixture = gone->GetFixtureList();
+    s.world->DestroyBody(gone);  // EndContact for each of its touching contacts (End events, now)
+    s.grain_of_body.erase(gone);
+    s.id_of_fixture.erase(gone_fixture);
+    const int32_t last = n - 1;
+    if (i != last) {
+        b2Body* moved = s.grains[static_cast<size_t>(last)];
+        s.grains[static_cast<size_t>(i)] = moved;
+        s.grain_of_body[moved] = i;
+        s.id_of_fixture[moved->GetFixtureList()] = i;
+        s.registry.rename_grain(last, i, s.step);
+        if (static_cast<size_t>(2 * last + 1) < s.prev_xz.size()) {
+            s.prev_xz[2 * i] = s.prev_xz[2 * last];
+            s.prev_xz[2 * i + 1] = s.prev_xz[2 * last + 1];
+            s.prev_angle[i] = s.prev_angle[last];
+        } else if (static_cast<size_t>(2 * i + 1) < s.prev_xz.size()) {
+            s.prev_xz.resize(2 * static_cast<size_t>(i));  // the moved grain has no previous state
+            s.prev_angle.resize(static_cast<size_t>(i));
+        }
+    }
+    s.grains.pop_back();
+    if (s.prev_xz.size() > 2 * s.grains.size()) {
+        s.prev_xz.resize(2 * s.grains.size());
+        s.prev_angle.resize(s.grains.size());
     }
 }
 

@@ -36,6 +36,7 @@
 #include <memory>
 #include <vector>
 
+#include "arches/box2d/game_loop.h"
 #include "arches/box2d/granular_def.h"
 #include "arches/box_motion.h"
 #include "arches/chronology.h"
@@ -85,6 +86,11 @@ public:
     /// contact that Box2D reports as touching in the first step keeps its zeta
     /// and formation order. The pile must be empty. The box floor is expected at z = 0.
     void add_configuration(const Configuration& config);
+    /// Removes grain i (between steps): its contacts end (End events), and the
+    /// last grain takes index i, its contacts reported as ended under the old
+    /// index and begun under the new one (new formation numbers, tangential
+    /// springs kept). Indices above i other than the last are unchanged.
+    void remove_grain(int32_t i);
     int32_t grain_count() const;
     b2Body* grain_body(int32_t i) const;
     /// Grain index of a body, or -1 if it is not a grain of this pile.
@@ -98,6 +104,28 @@ public:
     void step(int64_t steps = 1);
     int64_t step_count() const;
     double time() const;
+
+    /// Game loop (arches/box2d/game_loop.h): frame_dt [time] of the application's
+    /// frame, taken as whole sub-steps of def().time_step, at most
+    /// def().max_substeps_per_frame of them. Same checks as step(), plus the
+    /// positions and angles before the frame's last sub-step for fill_positions.
+    FrameReport advance(double frame_dt);
+    int64_t dropped_steps_total() const;
+
+    /// Bulk buffers for rendering, index i = grain i, written to caller-owned
+    /// arrays: xz[2i], xz[2i+1] (2 grain_count() floats) [length]; angle[i] [rad];
+    /// each prev + alpha (curr - prev) over the last sub-step of the last advance
+    /// (alpha = 1: the current state; a grain added since: its current state).
+    void fill_positions(float* xz, double alpha = 1.0) const;
+    void fill_angles(float* angle, double alpha = 1.0) const;
+    enum class GrainScalar {
+        Speed,        ///< |v| [velocity]
+        StressTrace,  ///< Tr sigma of arches/stress.h (grain_stresses of configuration()) [force/length]
+        ArchId        ///< index of the grain's arch (find_arches of configuration()), -1 in none [-]
+    };
+    /// grain_count() floats; StressTrace and ArchId build a configuration()
+    /// and run the analysis (O(contacts log contacts)): call them per frame, not per sub-step.
+    void fill_scalars(GrainScalar scalar, float* out) const;
 
     /// Receives Box2D callbacks for contacts that are not law-driven (not owned).
     void set_application_listener(b2ContactListener* listener);
