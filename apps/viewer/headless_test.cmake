@@ -1,15 +1,19 @@
-# ctest helper: run the viewer under Xvfb for 60 frames (a box dropped at frame
-# 5, arches colouring), write a PNG, judge it with arches_viewer_check.
+# ctest helper: run the viewer under Xvfb on a large pile (N = 5000 in a box of
+# L = 100: it aborted at N >= 650 with ImGui's 16-bit draw lists), a box dropped
+# at frame 5, coloured by Tr sigma; write a PNG and judge it with
+# arches_viewer_check: not blank, grains drawn, and coloured pixels counted. The
+# fresh pile settles 12 time units (most grains have landed) in the double engine and takes 20 frames
+# of 10 steps in the b2World, so that the test stays well under a minute.
 file(REMOVE ${PNG})
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x900x24" ${VIEWER} --grains 150 --frames 60
-    --steps-per-frame 500 --drop-box-at 5 --colour arches --screenshot ${PNG}
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x900x24" ${VIEWER} --grains 5000 --box-width 100
+    --presettle 12 --frames 20 --steps-per-frame 10 --drop-box-at 5 --colour stress --screenshot ${PNG}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "arches_viewer failed (${rc})")
 endif()
-execute_process(COMMAND ${CHECK} ${PNG} 100 0.05 RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+execute_process(COMMAND ${CHECK} ${PNG} 100 0.05 0.05 RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 message("${out}")
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the screenshot is blank or shows no grains")
+  message(FATAL_ERROR "the screenshot is blank, shows no grains or too few coloured pixels")
 endif()

@@ -9,6 +9,7 @@
 #include <backends/imgui_impl_opengl2.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -23,6 +24,8 @@ namespace {
 
 struct Options {
     int grains = 200;
+    double box_width = 12.39;     // L of a fresh pile [d]
+    double presettle = 20.0;      // settling of a fresh pile in the double engine [sqrt(d/g)]
     uint64_t seed = 1;
     std::string load;             // LAMMPS-style dump of a run (last frame)
     int frames = 0;               // 0: run until the window is closed
@@ -43,6 +46,9 @@ struct Ui {
     char path[512] = {0};
     std::string message;
     arches::viewer::ViewOptions view;
+    arches::viewer::ColourScale scale;
+    double ms_per_step = 0.0;     // wall time of the last frame's steps (and snapshot) per step [ms]
+    double ms_per_frame = 0.0;    // the same for the whole frame's simulation [ms]
 };
 
 void panel(Ui& ui, std::unique_ptr<arches::viewer::DemoScene>& scene) {
@@ -55,6 +61,8 @@ void panel(Ui& ui, std::unique_ptr<arches::viewer::DemoScene>& scene) {
     ImGui::Text("t = %.2f   N = %zu   contacts %zu", scene->time(), c.grains.size(), c.contacts.size());
     ImGui::Text("arches %zu (%d grains), births %lld", a.arches.size(), a.grains_in_arches,
                 static_cast<long long>(scene->contact_births()));
+    ImGui::Text("%.1f fps  sim %.1f ms/frame  %.3f ms/step", ImGui::GetIO().Framerate, ui.ms_per_frame,
+                ui.ms_per_step);
     ImGui::Separator();
     ImGui::Checkbox("pause", &ui.paused);
     ImGui::SameLine();
@@ -76,6 +84,10 @@ void panel(Ui& ui, std::unique_ptr<arches::viewer::DemoScene>& scene) {
     ImGui::Checkbox("arch segments", &ui.view.show_arches);
     ImGui::SameLine();
     ImGui::Checkbox("forces", &ui.view.show_forces);
+    float fw = static_cast<float>(ui.view.force_width);
+    ImGui::SliderFloat("force width [R]", &fw, 0.05f, 0.8f, "%.2f");
+    ui.view.force_width = fw;
+    ImGui::Checkbox("fixed colour scale", &ui.scale.fixed);
     ImGui::Separator();
     ImGui::InputText("file", ui.path, sizeof(ui.path));
     if (ImGui::Button("load")) {
@@ -96,6 +108,9 @@ int main(int argc, char** argv) {
     Options opt;
     CLI::App app{"arches_viewer: a live granular pile in a b2World"};
     app.add_option("-n,--grains", opt.grains, "grains of a fresh pile")->capture_default_str();
+    app.add_option("--box-width", opt.box_width, "box width L of a fresh pile [d]")->capture_default_str();
+    app.add_option("--presettle", opt.presettle, "settling of a fresh pile in the double engine [sqrt(d/g)]")
+        ->capture_default_str();
     app.add_option("--seed", opt.seed, "seed of the dilute start")->capture_default_str();
     app.add_option("--load", opt.load, "start from a run's configurations.bin (last frame, with contact histories) or LAMMPS-style dump");
     app.add_option("--frames", opt.frames, "stop after this many frames (0: until closed)")->capture_default_str();
@@ -136,6 +151,8 @@ int main(int argc, char** argv) {
         else {
             arches::viewer::DemoDef def;
             def.grains = opt.grains;
+            def.box_width = opt.box_width;
+            def.presettle_time = opt.presettle;
             def.seed = opt.seed;
             scene = std::make_unique<arches::viewer::DemoScene>(def);
         }
@@ -151,12 +168,19 @@ int main(int argc, char** argv) {
                                             : arches::viewer::ColourBy::StressTrace;
 
     int exit_code = 0;
+    arches::viewer::TriangleBatch batch;
     for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
         glfwPollEvents();
         if (frame == opt.drop_box_at) scene->drop_box(ui.box_x);
         if (frame == opt.tap_at) scene->tap(ui.gamma);
         try {
-            if (!ui.paused) scene->step(ui.steps_per_frame);
+            if (!ui.paused) {
+                const auto t0 = std::chrono::steady_clock::now();
+                scene->step(ui.steps_per_frame);
+                ui.ms_per_frame =
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                ui.ms_per_step = ui.ms_per_frame / ui.steps_per_frame;
+            }
         } catch (const std::exception& e) {
             std::fprintf(stderr, "arches_viewer: %s\n", e.what());
             ui.paused = true;
@@ -168,13 +192,16 @@ int main(int argc, char** argv) {
         panel(ui, scene);
         int w = 0, h = 0;
         glfwGetFramebufferSize(window, &w, &h);
-        arches::viewer::draw_pile(ImGui::GetBackgroundDrawList(), ImVec2(320.0f, 10.0f),
+        batch.clear();
+        arches::viewer::draw_pile(batch, ImVec2(320.0f, 10.0f),
                                   ImVec2(static_cast<float>(w) - 10.0f, static_cast<float>(h) - 10.0f),
-                                  scene->configuration(), scene->boxes(), ui.view);
+                                  scene->configuration(), scene->boxes(), ui.view, ui.scale);
+        arches::viewer::draw_legend(ui.view, ui.scale);
         ImGui::Render();
         glViewport(0, 0, w, h);
         glClearColor(0.12f, 0.13f, 0.16f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
+        batch.draw(w, h);  // the pile under the panels
         ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
         const bool last = opt.frames > 0 && frame + 1 >= opt.frames;
         if (last && !opt.screenshot.empty()) {

@@ -12,88 +12,142 @@ namespace arches::viewer {
 namespace {
 
 // A blue-white-red ramp for s in [0, 1].
-ImU32 ramp(double s) {
+Rgba ramp(double s) {
     s = std::clamp(s, 0.0, 1.0);
     const double r = s < 0.5 ? 2.0 * s : 1.0, b = s < 0.5 ? 1.0 : 2.0 * (1.0 - s);
     const double g = s < 0.5 ? 2.0 * s : 2.0 * (1.0 - s);
-    return IM_COL32(static_cast<int>(40 + 215 * r), static_cast<int>(40 + 200 * g), static_cast<int>(40 + 215 * b), 255);
+    return {static_cast<uint8_t>(40 + 215 * r), static_cast<uint8_t>(40 + 200 * g), static_cast<uint8_t>(40 + 215 * b),
+            255};
 }
 
 // Distinct colours for arches (by index), grey for grains in no arch.
-ImU32 arch_colour(int32_t arch) {
-    static const ImU32 palette[] = {IM_COL32(230, 85, 13, 255),  IM_COL32(49, 130, 189, 255), IM_COL32(49, 163, 84, 255),
-                                    IM_COL32(117, 107, 177, 255), IM_COL32(214, 39, 40, 255),  IM_COL32(188, 189, 34, 255),
-                                    IM_COL32(23, 190, 207, 255),  IM_COL32(227, 119, 194, 255)};
-    return arch < 0 ? IM_COL32(150, 150, 150, 255) : palette[arch % 8];
-}
+const Rgba kPalette[] = {{230, 85, 13, 255},  {49, 130, 189, 255}, {49, 163, 84, 255},  {117, 107, 177, 255},
+                         {214, 39, 40, 255},  {188, 189, 34, 255}, {23, 190, 207, 255}, {227, 119, 194, 255}};
+Rgba arch_colour(int32_t arch) { return arch < 0 ? Rgba{150, 150, 150, 255} : kPalette[arch % 8]; }
+
+ImU32 to_imgui(Rgba c) { return IM_COL32(c.r, c.g, c.b, c.a); }
 
 }  // namespace
 
-void draw_pile(ImDrawList* list, ImVec2 lo, ImVec2 hi, const Configuration& c, const std::vector<b2Body*>& boxes,
-               const ViewOptions& o) {
+void ColourScale::update(double target) {
+    if (fixed || !(target > 0.0)) return;
+    value = value > 0.0 ? value + rate * (target - value) : target;
+}
+
+void draw_pile(TriangleBatch& batch, ImVec2 lo, ImVec2 hi, const Configuration& c, const std::vector<b2Body*>& boxes,
+               const ViewOptions& o, ColourScale& scale_) {
     double top = 4.0;
     for (const GrainState& g : c.grains) top = std::max(top, g.z + 1.0);
     for (const b2Body* b : boxes) top = std::max<double>(top, b->GetPosition().y + 1.5);
     const double margin = 0.5, width = c.box_width + 2 * margin, height = top + margin;
     const double scale = std::min((hi.x - lo.x) / width, (hi.y - lo.y) / height);
     const double x0 = lo.x + 0.5 * ((hi.x - lo.x) - scale * width) + scale * margin, y0 = hi.y - scale * margin;
-    auto screen = [&](double x, double z) {
-        return ImVec2(static_cast<float>(x0 + scale * x), static_cast<float>(y0 - scale * (z - 0.0)));
-    };
+    auto sx = [&](double x) { return static_cast<float>(x0 + scale * x); };
+    auto sy = [&](double z) { return static_cast<float>(y0 - scale * z); };
     const float R = static_cast<float>(0.5 * c.grain_diameter * scale);
+    // Fewer segments for small disks: 8 below 3 px, up to 24 (the old look) above 12 px.
+    const int segments = std::clamp(static_cast<int>(2.0f * R), 8, 24);
 
     // Box: floor and side walls, moved with the box during a tap.
-    const ImU32 wall = IM_COL32(220, 220, 220, 255);
-    list->AddLine(screen(0, c.box_z), screen(c.box_width, c.box_z), wall, 3.0f);
-    list->AddLine(screen(0, c.box_z), screen(0, top), wall, 3.0f);
-    list->AddLine(screen(c.box_width, c.box_z), screen(c.box_width, top), wall, 3.0f);
+    const Rgba wall{220, 220, 220, 255};
+    batch.add_segment(sx(0), sy(c.box_z), sx(c.box_width), sy(c.box_z), 3.0f, wall);
+    batch.add_segment(sx(0), sy(c.box_z), sx(0), sy(top), 3.0f, wall);
+    batch.add_segment(sx(c.box_width), sy(c.box_z), sx(c.box_width), sy(top), 3.0f, wall);
 
     const Supports supports = find_supports(c);
     const ArchStructure arches = find_arches(c, supports);
-    std::vector<ImU32> fill(c.grains.size());
+    std::vector<Rgba> fill(c.grains.size());
     if (o.colour == ColourBy::StressTrace) {
         const std::vector<StressTensor> sigma = grain_stresses(c);
-        double hi_trace = 1e-9;
-        for (const StressTensor& s : sigma) hi_trace = std::max(hi_trace, s.trace());
+        std::vector<double> traces;
+        traces.reserve(sigma.size());
+        for (const StressTensor& s : sigma)
+            if (s.trace() > 0.0) traces.push_back(s.trace());  // grains in flight carry none
+        if (!traces.empty()) {
+            const size_t k = (traces.size() * 95) / 100;
+            std::nth_element(traces.begin(), traces.begin() + static_cast<std::ptrdiff_t>(std::min(k, traces.size() - 1)),
+                             traces.end());
+            scale_.update(traces[std::min(k, traces.size() - 1)]);
+        }
+        const double hi_trace = scale_.value > 0.0 ? scale_.value : 1.0;
         for (size_t i = 0; i < sigma.size(); ++i) fill[i] = ramp(sigma[i].trace() / hi_trace);
     } else {
         for (size_t i = 0; i < c.grains.size(); ++i) fill[i] = arch_colour(arches.arch_of_grain[i]);
     }
+    const bool outline = R >= 3.0f;  // a dark rim one pixel wide, as the old circles
     for (size_t i = 0; i < c.grains.size(); ++i) {
-        const ImVec2 p = screen(c.grains[i].x, c.grains[i].z);
-        list->AddCircleFilled(p, R, fill[i], 24);
-        list->AddCircle(p, R, IM_COL32(20, 20, 20, 255), 24, 1.0f);
+        const float px = sx(c.grains[i].x), py = sy(c.grains[i].z);
+        if (outline) batch.add_disk(px, py, R, {20, 20, 20, 255}, segments);
+        batch.add_disk(px, py, outline ? R - 1.0f : R, fill[i], segments);
     }
     if (o.show_forces) {
+        double sum = 0.0;
+        int64_t n = 0;
+        for (const ContactState& k : c.contacts)
+            if (k.normal_force > 0.0) {
+                sum += k.normal_force;
+                ++n;
+            }
+        const double mean = n > 0 ? sum / static_cast<double>(n) : 1.0;
         for (const ContactState& k : c.contacts) {
             if (!(k.normal_force > 0.0)) continue;
-            const float w = static_cast<float>(std::min(0.8 * R, k.normal_force / o.force_per_pixel));
+            const float w = static_cast<float>(std::min(0.8 * R, o.force_width * R * k.normal_force / mean));
             if (w < 0.3f) continue;
-            const ImVec2 a = screen(c.grains[k.i].x, c.grains[k.i].z);
-            const ImVec2 b = k.j >= 0 ? screen(c.grains[k.j].x, c.grains[k.j].z) : screen(k.px, k.pz);
-            list->AddLine(a, b, IM_COL32(10, 10, 10, 200), w);
+            const float bx = k.j >= 0 ? sx(c.grains[k.j].x) : sx(k.px), by = k.j >= 0 ? sy(c.grains[k.j].z) : sy(k.pz);
+            batch.add_segment(sx(c.grains[k.i].x), sy(c.grains[k.i].z), bx, by, w, {10, 10, 10, 200});
         }
     }
     if (o.show_arches) {
         for (size_t k = 0; k < c.contacts.size(); ++k) {
             if (!arches.is_msc[k]) continue;
             const ContactState& m = c.contacts[k];
-            list->AddLine(screen(c.grains[m.i].x, c.grains[m.i].z), screen(c.grains[m.j].x, c.grains[m.j].z),
-                          IM_COL32(255, 230, 0, 255), std::max(2.0f, 0.25f * R));
+            batch.add_segment(sx(c.grains[m.i].x), sy(c.grains[m.i].z), sx(c.grains[m.j].x), sy(c.grains[m.j].z),
+                              std::max(2.0f, 0.25f * R), {255, 230, 0, 255});
         }
     }
     for (const b2Body* b : boxes) {
         const b2Fixture* f = b->GetFixtureList();
         if (!f || f->GetType() != b2Shape::e_polygon) continue;
         const auto* poly = static_cast<const b2PolygonShape*>(f->GetShape());
-        ImVec2 pts[b2_maxPolygonVertices];
+        float pts[2 * b2_maxPolygonVertices];
         for (int v = 0; v < poly->m_count; ++v) {
             const b2Vec2 w = b->GetWorldPoint(poly->m_vertices[v]);
-            pts[v] = screen(w.x, w.y);
+            pts[2 * v] = sx(w.x);
+            pts[2 * v + 1] = sy(w.y);
         }
-        list->AddConvexPolyFilled(pts, poly->m_count, IM_COL32(120, 80, 40, 255));
-        list->AddPolyline(pts, poly->m_count, IM_COL32(250, 250, 250, 255), ImDrawFlags_Closed, 2.0f);
+        batch.add_convex(pts, poly->m_count, {120, 80, 40, 255});
+        for (int v = 0; v < poly->m_count; ++v) {
+            const int u = (v + 1) % poly->m_count;
+            batch.add_segment(pts[2 * v], pts[2 * v + 1], pts[2 * u], pts[2 * u + 1], 2.0f, {250, 250, 250, 255});
+        }
     }
+}
+
+void draw_legend(const ViewOptions& o, const ColourScale& scale) {
+    ImGui::SetNextWindowPos(ImVec2(10, 560), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin("legend");
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float w = ImGui::GetContentRegionAvail().x, h = 14.0f;
+    if (o.colour == ColourBy::StressTrace) {
+        const int steps = 32;
+        for (int k = 0; k < steps; ++k) {
+            const float a = w * k / steps, b = w * (k + 1) / steps;
+            list->AddRectFilled(ImVec2(p.x + a, p.y), ImVec2(p.x + b, p.y + h), to_imgui(ramp((k + 0.5) / steps)));
+        }
+        ImGui::Dummy(ImVec2(w, h));
+        ImGui::Text("Tr sigma: 0 ... %.3g mg/d%s", scale.value, scale.fixed ? " (fixed)" : "");
+    } else {
+        for (int k = 0; k < 8; ++k)
+            list->AddRectFilled(ImVec2(p.x + w * k / 9, p.y), ImVec2(p.x + w * (k + 1) / 9 - 2, p.y + h),
+                                to_imgui(kPalette[k]));
+        list->AddRectFilled(ImVec2(p.x + w * 8 / 9, p.y), ImVec2(p.x + w, p.y + h), to_imgui(arch_colour(-1)));
+        ImGui::Dummy(ImVec2(w, h));
+        ImGui::Text("arch index mod 8; grey: in no arch");
+    }
+    ImGui::Text("force line: %.2f R at the mean F_n", o.force_width);
+    ImGui::End();
 }
 
 }  // namespace arches::viewer

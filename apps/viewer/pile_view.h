@@ -1,7 +1,8 @@
-// Draws a Configuration with Dear ImGui's draw lists: disks as filled circles
-// coloured by Tr sigma or by arch membership, arches as segments between the
+// Draws a Configuration as coloured triangles (gl_batch.h: no vertex limit):
+// disks coloured by Tr sigma or by arch membership, arches as segments between the
 // centres of grains joined by mutually stabilizing contacts, contact forces as
-// lines whose width grows with F_n, and the application's boxes as polygons.
+// lines whose width is proportional to F_n relative to the pile's mean contact
+// force, and the application's boxes as polygons.
 #pragma once
 
 #include <box2d/box2d.h>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "arches/configuration.h"
+#include "gl_batch.h"
 
 namespace arches::viewer {
 
@@ -19,12 +21,30 @@ struct ViewOptions {
     ColourBy colour = ColourBy::StressTrace;
     bool show_arches = true;
     bool show_forces = true;
-    double force_per_pixel = 3.0;  ///< F_n [mg] drawn as one pixel of line width
+    /// Line width of a contact carrying the pile's mean normal force, in grain
+    /// radii [-]; a force k times the mean is k times wider, up to 0.8 R. Scaled to
+    /// the pile's own pressure, so that N = 512 does not saturate every line.
+    double force_width = 0.25;
 };
 
-/// Draws into `list` inside the screen rectangle [lo, hi] (pixels), the box
-/// fitted with its open top above the pile.
-void draw_pile(ImDrawList* list, ImVec2 lo, ImVec2 hi, const Configuration& c,
-               const std::vector<b2Body*>& boxes, const ViewOptions& options);
+/// The Tr sigma colour scale: red at `value` [mg/d], relaxed towards the 95th
+/// percentile of the grains' Tr sigma by `rate` of the gap per frame (1/60: a time
+/// constant of one second at 60 fps), so colours hold still during a tap instead
+/// of jumping with each frame's maximum; `fixed` keeps the value.
+struct ColourScale {
+    double value = 0.0;  ///< [mg/d]; 0: take the first frame's percentile
+    double rate = 1.0 / 60.0;  ///< [-] per frame
+    bool fixed = false;
+    void update(double target);
+};
+
+/// Adds the pile to `batch` inside the screen rectangle [lo, hi] (pixels), the box
+/// fitted with its open top above the pile; updates `scale`.
+void draw_pile(TriangleBatch& batch, ImVec2 lo, ImVec2 hi, const Configuration& c,
+               const std::vector<b2Body*>& boxes, const ViewOptions& options, ColourScale& scale);
+
+/// An ImGui window with the colour legend: the ramp from 0 to scale.value, or the
+/// arch palette.
+void draw_legend(const ViewOptions& options, const ColourScale& scale);
 
 }  // namespace arches::viewer
