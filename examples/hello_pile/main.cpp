@@ -1,6 +1,8 @@
 // hello_pile: an application's b2World with a granular pile in it and one of
 // the application's own bodies (a box, solved by Box2D) dropped on the pile.
 // Headless; prints the pile's state and exits non-zero if something is off.
+// The pile runs in a game loop: frames of 1/60 time unit, each pile.advance(),
+// which takes the whole sub-steps of dt (1e-4) that the frame covers.
 #include <box2d/box2d.h>
 
 #include <cstdio>
@@ -20,7 +22,8 @@ int main() {
     // 60 grains on a loose lattice above the floor, with a little sideways spin.
     for (int k = 0; k < 60; ++k)
         pile.add_grain({0.8 + 1.05 * (k % 10) + 0.1 * (k / 10 % 2), 0.7 + 1.2 * (k / 10), 0.0, 0.0, 0.1 * (k % 3 - 1)});
-    pile.step(100000);  // 10 time units: the grains fall and settle
+    const double frame = 1.0 / 60.0;                 // [sqrt(d/g)]
+    for (int f = 0; f < 600; ++f) pile.advance(frame);  // 10 time units: the grains fall and settle
 
     // The application's own body: a 2 d x 1 d box dropped from above.
     b2BodyDef bd;
@@ -34,7 +37,7 @@ int main() {
     fd.density = 1.0f;
     fd.friction = 0.5f;
     box->CreateFixture(&fd);
-    pile.step(100000);  // 10 more: the box lands and settles
+    for (int f = 0; f < 600; ++f) pile.advance(frame);  // 10 more: the box lands and settles
 
     const arches::Configuration c = pile.configuration();
     const arches::Supports supports = arches::find_supports(c);
@@ -44,6 +47,6 @@ int main() {
                 arches.arches.size(), static_cast<long long>(chronology.births()));
     std::printf("hello_pile: box at z = %.3f d, speed %.1e sqrt(gd)\n", box->GetPosition().y,
                 box->GetLinearVelocity().Length());
-    const bool ok = c.contacts.size() > 60 && box->GetPosition().y > 3.0 && box->GetLinearVelocity().Length() < 0.05;
+    const bool ok = pile.step_count() == 200000 && c.contacts.size() > 60 && box->GetPosition().y > 3.0 && box->GetLinearVelocity().Length() < 0.05;
     return ok ? 0 : 1;
 }
