@@ -11,8 +11,8 @@
 #include <string>
 #include <unordered_map>
 
-#include "arches/errors.h"
 #include "arches/arch_finder.h"
+#include "arches/errors.h"
 #include "arches/pile.h"
 #include "arches/stress.h"
 #include "arches/supports.h"
@@ -196,7 +196,7 @@ struct GranularPile::Impl : public b2ContactListener {
         if (foreign_callbacks > 0 || sentinel->GetPosition().x != sentinel_x) {
             const std::string seen = foreign_callbacks > 0
                                          ? std::to_string(foreign_callbacks) + " grain contact updates outside the pile's steps"
-                                         : "the world's bodies moved since the pile's last step";
+                                         : "the pile's sentinel body moved since the pile's last step";
             foreign_callbacks = 0;  // reported once: an application that catches this may go on
             sentinel_x = sentinel->GetPosition().x;
             throw InvalidParameter("b2World::Step", "called by the application (" + seen + ")",
