@@ -14,7 +14,7 @@ if(NOT (OpenGL_FOUND AND glfw3_FOUND AND IMGUI_FOUND))
   return()
 endif()
 # It draws the analysis (supports, arches, per-grain stress) over an embedded pile.
-add_executable(arches_viewer main.cpp demo_scene.cpp pile_view.cpp screenshot.cpp)
+add_executable(arches_viewer main.cpp demo_scene.cpp gl_batch.cpp pile_view.cpp screenshot.cpp)
 arches_program(arches_viewer apps)
 target_link_libraries(arches_viewer PRIVATE CLI11::CLI11 PkgConfig::IMGUI glfw OpenGL::GL)
 add_executable(arches_viewer_check check_screenshot.cpp)

@@ -3,5 +3,8 @@
 arches_module(box2d SOURCES
   contact_geometry.cpp
   contact_registry.cpp
-  granular_pile.cpp)
+  emitter.cpp
+  game_loop.cpp
+  granular_pile.cpp
+  presets.cpp)
 target_link_libraries(arches_box2d PUBLIC box2d::box2d)
