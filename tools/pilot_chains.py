@@ -7,10 +7,12 @@ its last `--last` taps, and the first tap at which psi6 exceeds `--ordered`
 Usage: tools/pilot_chains.py RUN_DIR [--last 50] [--ordered 0.8]
 """
 import argparse
-import csv
-import json
 import math
 import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study_design import finished_chains  # noqa: E402  (the same chains the design reads)
 
 
 def main():
@@ -19,25 +21,18 @@ def main():
     ap.add_argument("--last", type=int, default=50)
     ap.add_argument("--ordered", type=float, default=0.8)
     a = ap.parse_args()
-    with open(os.path.join(a.run, "summary.json")) as f:
-        summary = json.load(f)
     print(f"| Γ | replica | taps | φ, ψ6 after deposition | φ over the last {a.last} (mean ± sd) | "
           f"ψ6 over the last {a.last} | first tap with ψ6 > {a.ordered} |")
     print("|---|---|---|---|---|---|---|")
-    for p in summary["points"]:
-        for r in p["replicas"]:
-            if r.get("status") != "done":
-                continue
-            with open(os.path.join(a.run, r["directory"], "taps.csv"), newline="") as f:
-                rows = list(csv.DictReader(f))
-            phi = [float(x["phi"]) for x in rows]
-            psi = [float(x["psi6"]) for x in rows]
-            tail, ptail = phi[-a.last:], psi[-a.last:]
-            m = sum(tail) / len(tail)
-            sd = math.sqrt(sum((v - m) ** 2 for v in tail) / (len(tail) - 1))
-            first = next((int(x["tap"]) for x in rows if float(x["psi6"]) > a.ordered), None)
-            print(f"| {p['gamma']:g} | {r['replica']} | {len(rows) - 1} | {phi[0]:.4f}, {psi[0]:.2f} | "
-                  f"{m:.4f} ± {sd:.4f} | {sum(ptail) / len(ptail):.2f} | {first if first is not None else 'never'} |")
+    for gamma, replica, rows in finished_chains(a.run):
+        phi = [float(x["phi"]) for x in rows]
+        psi = [float(x["psi6"]) for x in rows]
+        tail, ptail = phi[-a.last:], psi[-a.last:]
+        m = sum(tail) / len(tail)
+        sd = math.sqrt(sum((v - m) ** 2 for v in tail) / (len(tail) - 1))
+        first = next((int(x["tap"]) for x in rows if float(x["psi6"]) > a.ordered), None)
+        print(f"| {gamma:g} | {replica} | {len(rows) - 1} | {phi[0]:.4f}, {psi[0]:.2f} | "
+              f"{m:.4f} ± {sd:.4f} | {sum(ptail) / len(ptail):.2f} | {first if first is not None else 'never'} |")
 
 
 if __name__ == "__main__":

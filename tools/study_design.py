@@ -37,28 +37,33 @@ QUANTITIES = ("phi", "psi6", "in_arch_fraction")
 SOKAL_C = 5.0
 
 
-def read_chain_tables(run_dir):
-    """{gamma: {replica: {quantity: [...]}}} from every chain's own taps.csv (recorded taps).
-
-    For a pilot that is still running (no analysis yet): phi and psi6 only, the
-    in-arch fraction needs the analysis. A chain's series holds the taps it has
-    so far; only finished chains are read, since design() cuts a point's
-    chains to the shortest.
-    """
+def finished_chains(run_dir):
+    """(gamma, replica, rows of taps.csv) of every finished chain of a run, in
+    summary order. A running chain is left out: its table is still growing."""
     with open(os.path.join(run_dir, "summary.json")) as f:
         summary = json.load(f)
-    out = {}
     for p in summary["points"]:
         for r in p["replicas"]:
             path = os.path.join(run_dir, r["directory"], "taps.csv")
             if r.get("status") != "done" or not os.path.exists(path):
-                continue  # a running chain would cut every chain of its point to its length
-            with open(path, newline="") as f:
-                rows = [x for x in csv.DictReader(f) if x["recorded"] == "1"]
-            if len(rows) < 10:
                 continue
-            out.setdefault(float(p["gamma"]), {})[int(r["replica"])] = {
-                q: [float(x[q]) for x in rows] for q in ("phi", "psi6")}
+            with open(path, newline="") as f:
+                yield float(p["gamma"]), int(r["replica"]), list(csv.DictReader(f))
+
+
+def read_chain_tables(run_dir):
+    """{gamma: {replica: {quantity: [...]}}} from every chain's own taps.csv (recorded taps).
+
+    For a pilot that is still running (no analysis yet): phi and psi6 only, the
+    in-arch fraction needs the analysis. Only finished chains are read, since
+    design() cuts a point's chains to the shortest.
+    """
+    out = {}
+    for gamma, replica, table in finished_chains(run_dir):
+        rows = [x for x in table if x["recorded"] == "1"]
+        if len(rows) < 10:
+            continue
+        out.setdefault(gamma, {})[replica] = {q: [float(x[q]) for x in rows] for q in ("phi", "psi6")}
     return out
 
 
