@@ -60,10 +60,12 @@ endfunction()
 arches_test_binary(core LABEL unit SOURCES core/test_core.cpp)
 arches_test_binary(stats LABEL unit SOURCES
   stats/test_bounded_series.cpp
+  stats/test_convergence.cpp
   stats/test_normal_distribution.cpp
   stats/test_replica_statistics.cpp
   stats/test_split_rhat.cpp
   stats/test_steady_state.cpp
+  stats/test_student_t.cpp
   stats/test_tap_series.cpp)
 arches_test_binary(model LABEL unit SOURCES
   model/test_bond_order.cpp

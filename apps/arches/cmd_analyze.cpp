@@ -42,6 +42,15 @@ void add_analysis_options(CLI::App* cmd, PointAnalysisDef& def) {
     cmd->add_option("--sample-blocks", def.sample_blocks,
                     "tap blocks kept per force population for the tail bootstrap (even >= 2; 0: no interval)")
         ->capture_default_str();
+    cmd->add_option_function<std::string>(
+           "--convergence",
+           [&def](const std::string& name) { def.convergence.rule = parse_convergence_rule(name, "--convergence"); },
+           "when a point is steady: ensemble-stationary (the replicas' mean change over the recorded taps "
+           "is insignificant by a t-test over replicas and below the mean's sem), replicas-agree (split-R-hat "
+           "below /convergence/max_rhat and no drift of the replica average) or each-replica-stationary "
+           "(every replica's own drift test); docs/outputs.md, Convergence")
+        ->check(CLI::IsMember({"ensemble-stationary", "replicas-agree", "each-replica-stationary"}))
+        ->default_str(convergence_rule_name(def.convergence.rule));
     cmd->add_option("--series-capacity", def.series_capacity,
                     "entries kept per tap series (even >= 2); beyond it neighbouring taps merge")
         ->capture_default_str();

@@ -73,7 +73,10 @@ void add_run_command(CLI::App& app) {
         // which hold the taps recorded before the resume too.
         std::unique_ptr<RunAnalysis> analysis;
         PointAnalysisDef def = a->analysis;
-        def.convergence = sc.convergence;  // the scenario's, like the per-tap table's psi6
+        // The bounds are the scenario's (like the per-tap table's psi6), the rule the option's.
+        const ConvergenceRule rule = def.convergence.rule;
+        def.convergence = sc.convergence;
+        def.convergence.rule = rule;
         def.bond_order = sc.point.bond_order;
         if (!a->no_analysis) {
             validate(def);

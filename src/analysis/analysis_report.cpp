@@ -110,12 +110,29 @@ nlohmann::json to_json(const PointResult& r) {
     nlohmann::json rhat = nlohmann::json::object();
     for (const auto& [name, v] : r.convergence.rhat) rhat[name] = num(v);
     const SteadyStateReport& d = r.convergence.drift;
-    j["convergence"] = {{"rhat", rhat},
+    // Each replica's own drift test, per quantity: what each-replica-stationary reads.
+    nlohmann::json own = nlohmann::json::object();
+    for (const auto& [name, tests] : r.convergence.replica_drift) {
+        nlohmann::json per = nlohmann::json::array();
+        for (const SteadyStateReport& t : tests)
+            per.push_back({{"taps", t.n}, {"drift_sigma", num(t.drift_sigma)}, {"slope_sigma", num(t.slope_sigma)},
+                           {"steady", t.steady}});
+        own[name] = per;
+    }
+    nlohmann::json ensemble = nlohmann::json::object();
+    for (const auto& [name, e] : r.convergence.ensemble_drift)
+        ensemble[name] = {{"replicas", e.replicas}, {"change", num(e.change)}, {"change_sem", num(e.change_sem)},
+                          {"t", num(e.t)}, {"t_bound", num(e.t_bound)}, {"mean_sem", num(e.mean_sem)},
+                          {"steady", e.steady}};
+    j["convergence"] = {{"rule", convergence_rule_name(r.def.convergence.rule)},
+                        {"rhat", rhat},
                         {"max_rhat", r.def.convergence.max_rhat},
                         {"max_drift_sigma", r.def.convergence.max_drift_sigma},
                         {"replica_averaged_phi",
                          {{"block_means", d.block_means}, {"drift_sigma", num(d.drift_sigma)},
                           {"slope_per_tap", num(d.slope)}, {"slope_sigma", num(d.slope_sigma)}, {"steady", d.steady}}},
+                        {"ensemble_drift", ensemble},
+                        {"replica_drift", own},
                         {"steady", r.convergence.steady},
                         {"reason", r.convergence.reason}};
     nlohmann::json reps = nlohmann::json::array();
@@ -149,7 +166,8 @@ nlohmann::json to_json(const PointAnalysisDef& d) {
             {"tail", {{"threshold", d.tail.threshold}, {"min_tail_samples", d.tail.min_tail_samples},
                       {"bootstrap_replicates", d.tail.bootstrap_replicates}, {"block_length", d.tail.block_length},
                       {"confidence", d.tail.confidence}}},
-            {"convergence", {{"max_rhat", d.convergence.max_rhat}, {"max_drift_sigma", d.convergence.max_drift_sigma}}},
+            {"convergence", {{"rule", convergence_rule_name(d.convergence.rule)},
+                             {"max_rhat", d.convergence.max_rhat}, {"max_drift_sigma", d.convergence.max_drift_sigma}}},
             {"sample_bin_width", d.sample_bin_width},
             {"sample_blocks", d.sample_blocks},
             {"series_capacity", d.series_capacity}};

@@ -348,42 +348,6 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
     return f;
 }
 
-// The convergence report of pooled replicas: R-hat of the convergence
-// quantities over the replicas' per-tap series, drift of the averaged phi.
-ConvergenceReport convergence_report(const std::map<std::string, std::vector<std::vector<double>>>& series,
-                                     const ConvergenceDef& def) {
-    ConvergenceReport c;
-    std::string reason;
-    auto number = [](double v) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.4g", v);
-        return std::string(buf);
-    };
-    bool rhat_ok = true;
-    for (const auto& [name, chains] : series) {
-        const double r = split_rhat_or_nan(chains);
-        c.rhat[name] = r;
-        if (!(r < def.max_rhat)) {
-            rhat_ok = false;
-            reason += (reason.empty() ? "" : "; ") + std::string("R-hat of ") + name + " " +
-                      (std::isfinite(r) ? number(r) : std::string("undefined")) + " >= " + number(def.max_rhat);
-        }
-    }
-    const auto& phi = series.at("phi");
-    size_t n = std::numeric_limits<size_t>::max();
-    for (const auto& chain : phi) n = std::min(n, chain.size());
-    std::vector<double> average(phi.empty() ? 0 : n, 0.0);
-    for (const auto& chain : phi)
-        for (size_t t = 0; t < average.size(); ++t) average[t] += chain[t] / static_cast<double>(phi.size());
-    c.drift = steady_state_report(average, 4, def.max_drift_sigma);
-    if (!c.drift.steady)
-        reason += (reason.empty() ? "" : "; ") + std::string("the replica-averaged phi drifts by ") +
-                  number(c.drift.drift_sigma) + " sigma (slope " + number(c.drift.slope_sigma) + " sigma)";
-    c.steady = rhat_ok && c.drift.steady;
-    c.reason = reason;
-    return c;
-}
-
 }  // namespace
 
 PointResult PointAnalysis::pool(const std::vector<const PointAnalysis*>& replicas) {
@@ -561,7 +525,7 @@ PointResult PointAnalysis::pool(const std::vector<const PointAnalysis*>& replica
         const auto it = p->measures_.find("psi6");
         series["psi6"].push_back(it != p->measures_.end() ? it->second.entry_means() : std::vector<double>{});
     }
-    r.convergence = convergence_report(series, def.convergence);
+    r.convergence = assess_convergence(series, def.convergence);
     return r;
 }
 

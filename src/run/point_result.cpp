@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 
+#include "arches/convergence.h"
 #include "arches/replica_statistics.h"
 #include "arches/split_rhat.h"
 #include "arches/steady_state.h"
@@ -90,42 +92,27 @@ json pooled_point_result(const Scenario& sc, size_t point, const std::vector<std
     j["capped_taps"] = capped;
     j["mean_settle_time_recorded"] = recorded_taps ? settle / static_cast<double>(recorded_taps) : 0.0;
     json rhat = json::object();
-    double phi_rhat = std::numeric_limits<double>::quiet_NaN();
     for (const Quantity& q : kPooled) {
         std::vector<std::vector<double>> chains;
         for (const auto& chain : replicas) chains.push_back(recorded(chain, q.field));
         j[q.name] = to_json(summarize_replica_series(chains));
-        const double r = split_rhat_or_nan(chains);
-        rhat[q.name] = num(r);
-        if (q.field == &TapRecord::phi) phi_rhat = r;
+        rhat[q.name] = num(split_rhat_or_nan(chains));
     }
     j["rhat"] = rhat;
-    // The drift test on the replica-averaged phi series (the taps all replicas have).
-    std::vector<std::vector<double>> phi;
-    size_t n = std::numeric_limits<size_t>::max();
-    for (const auto& chain : replicas) {
-        phi.push_back(recorded(chain, &TapRecord::phi));
-        n = std::min(n, phi.back().size());
-    }
-    std::vector<double> average(replicas.empty() ? 0 : n, 0.0);
-    for (const auto& chain : phi)
-        for (size_t t = 0; t < average.size(); ++t) average[t] += chain[t] / static_cast<double>(phi.size());
-    const SteadyStateReport d = steady_state_report(average, 4, sc.convergence.max_drift_sigma);
-    const bool rhat_ok = std::isfinite(phi_rhat) && phi_rhat < sc.convergence.max_rhat;
-    std::string reason;
-    if (!rhat_ok) reason = "R-hat of phi " + (std::isfinite(phi_rhat) ? short_number(phi_rhat) : std::string("undefined")) +
-                           " is not below " + short_number(sc.convergence.max_rhat);
-    if (!d.steady)
-        reason += (reason.empty() ? "" : "; ") + std::string("the replica-averaged phi drifts (drift ") +
-                  short_number(d.drift_sigma) + " sigma, slope " + short_number(d.slope_sigma) + " sigma)";
-    j["steady_state"] = {{"max_rhat", sc.convergence.max_rhat},
+    // The point's verdict on phi alone (the analysis adds the in-arch fraction).
+    std::map<std::string, std::vector<std::vector<double>>> phi;
+    for (const auto& chain : replicas) phi["phi"].push_back(recorded(chain, &TapRecord::phi));
+    const ConvergenceReport c = assess_convergence(phi, sc.convergence);
+    const SteadyStateReport& d = c.drift;
+    j["steady_state"] = {{"rule", convergence_rule_name(sc.convergence.rule)},
+                         {"max_rhat", sc.convergence.max_rhat},
                          {"max_drift_sigma", sc.convergence.max_drift_sigma},
-                         {"rhat_phi", num(phi_rhat)},
+                         {"rhat_phi", num(c.rhat.at("phi"))},
                          {"replica_averaged_phi",
                           {{"block_means", d.block_means}, {"drift_sigma", d.drift_sigma},
                            {"slope_per_tap", d.slope}, {"slope_sigma", d.slope_sigma}, {"steady", d.steady}}},
-                         {"steady", rhat_ok && d.steady},
-                         {"reason", reason}};
+                         {"steady", c.steady},
+                         {"reason", c.reason}};
     return j;
 }
 

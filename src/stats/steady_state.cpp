@@ -28,13 +28,6 @@ double autocorrelation_time(const std::vector<double>& x, double m, double var) 
 
 }  // namespace
 
-void validate(const ConvergenceDef& def) {
-    if (!(def.max_rhat > 1.0 && def.max_rhat <= 10.0))
-        throw InvalidParameter("convergence.max_rhat", format_value(def.max_rhat), "1 < max_rhat <= 10");
-    if (!(def.max_drift_sigma > 0.0 && std::isfinite(def.max_drift_sigma)))
-        throw InvalidParameter("convergence.max_drift_sigma", format_value(def.max_drift_sigma), "a finite number > 0");
-}
-
 SteadyStateReport steady_state_report(const std::vector<double>& x, int blocks, double max_sigma) {
     SteadyStateReport r;
     r.n = static_cast<int>(x.size());

@@ -124,6 +124,26 @@ TEST(AnalyzeCli, RecomputesFromSavedConfigurations) {
     const CliResult blocks = run_cli({"analyze", dir.string(), "--quiet", "--sample-blocks", "3"});
     EXPECT_EQ(blocks.exit_code, 2);
     EXPECT_NE(blocks.err.find("analysis.sample_blocks = 3"), std::string::npos) << blocks.err;
+
+    // The convergence rule is an analysis option. One replica of frames that do not
+    // change: neither R-hat nor an ensemble drift is defined, so the default
+    // (ensemble-stationary) cannot call the point steady, while its one chain does
+    // not drift, so each-replica-stationary does.
+    EXPECT_EQ(j["parameters"]["convergence"]["rule"], "ensemble-stationary");
+    EXPECT_FALSE(j["points"][0]["convergence"]["steady"].get<bool>());
+    const CliResult own = run_cli({"analyze", dir.string(), "--quiet", "--slab-depth", "0", "--slab-width", "100",
+                                   "--bootstrap", "0", "--convergence", "each-replica-stationary", "--out",
+                                   (dir / "rule").string()});
+    ASSERT_EQ(own.exit_code, 0) << own.err;
+    const nlohmann::json k = nlohmann::json::parse(read_bytes(dir / "rule" / "analysis.json"));
+    EXPECT_EQ(k["parameters"]["convergence"]["rule"], "each-replica-stationary");
+    EXPECT_EQ(k["points"][0]["convergence"]["rule"], "each-replica-stationary");
+    EXPECT_TRUE(k["points"][0]["convergence"]["steady"].get<bool>()) << k["points"][0]["convergence"].dump();
+    EXPECT_EQ(k["points"][0]["convergence"]["replica_drift"]["phi"][0]["taps"].get<int>(), 3);
+    const CliResult rule = run_cli({"analyze", dir.string(), "--quiet", "--convergence", "per-replica"});
+    EXPECT_NE(rule.exit_code, 0);
+    EXPECT_NE(rule.err.find("--convergence"), std::string::npos) << rule.err;
+    EXPECT_NE(rule.err.find("per-replica"), std::string::npos) << rule.err;
 }
 
 namespace {

@@ -66,10 +66,29 @@ def convergence_header(run):
         text += ("Errors are the analysis's: sem = max(between-replica, within-chain), %g %% intervals Student-t "
                  "with M − 1 = %d degrees of freedom (t = %.2f, i.e. ±%.2f sem). " % (
                      100 * CONFIDENCE, m - 1, t_factor(m - 1), t_factor(m - 1)))
-    text += ("A point is steady when the split-R̂ of φ, coordination, ψ6 and the in-arch fraction over its "
-             "replicas are all below %s and the replica-averaged φ drifts by less than %s σ "
-             "(analysis.json parameters.convergence): **%d of %d points are steady**."
-             % (_num(limit, "%g"), _num(drift, "%g"), len(steady), len(run.points)))
+    rule = run.parameter("convergence", "rule") or "replicas-agree"  # analysis.json before the rule was named
+    if rule == "ensemble-stationary":
+        text += ("A point is steady when, for φ, coordination, ψ6 and the in-arch fraction, the replicas' mean "
+                 "change over the recorded taps is insignificant (a t-test over the M replicas at the normal "
+                 "probability of %s σ) and smaller than the sem of the point's mean (rule ensemble-stationary, "
+                 "analysis.json parameters.convergence): **%d of %d points are steady**. The replicas need not "
+                 "agree: chains that crystallize settle into different packings and stay there, so R̂ (reported, "
+                 "not required) measures how far apart the deposits end, and the between-replica sem carries "
+                 "that spread into every error bar."
+                 % (_num(drift, "%g"), len(steady), len(run.points)))
+    elif rule == "each-replica-stationary":
+        text += ("A point is steady when every replica's own series of φ, coordination, ψ6 and the in-arch "
+                 "fraction drifts by less than %s σ, between its first and last quarter and in its slope "
+                 "(rule each-replica-stationary, analysis.json parameters.convergence): **%d of %d points are "
+                 "steady**. The replicas need not agree: chains that crystallize settle into different packings "
+                 "and stay there, so R̂ (reported, not required) measures how far apart the deposits end, and the "
+                 "between-replica sem carries that spread into every error bar."
+                 % (_num(drift, "%g"), len(steady), len(run.points)))
+    else:
+        text += ("A point is steady when the split-R̂ of φ, coordination, ψ6 and the in-arch fraction over its "
+                 "replicas are all below %s and the replica-averaged φ drifts by less than %s σ "
+                 "(analysis.json parameters.convergence): **%d of %d points are steady**."
+                 % (_num(limit, "%g"), _num(drift, "%g"), len(steady), len(run.points)))
     skip = run.parameter("skip_taps")
     if skip:
         text += " The analysis left out the first %d recorded taps of every chain (parameters.skip_taps)." % skip
@@ -166,7 +185,7 @@ METHOD = (
     "interval of the number (Student-t with the summary's M − 1 degrees of freedom; for tail exponents the "
     "analysis's bootstrap interval) lies inside the range; **not reproduced** — it lies wholly outside; **not "
     "resolved** — it crosses an edge of the range (the reason gives the half-width against the distance), or a "
-    "point the claim reads is not steady (convergence.steady; the reason quotes its R̂), or has one replica, or "
+    "point the claim reads is not steady (convergence.steady; the reason quotes the failing test), or has one replica, or "
     "the error is only a lower bound. Rule for M = 1: the within-chain sem misses the spread between "
     "depositions, so nothing is called reproduced or not reproduced on it. “In all packings” claims are judged "
     "on the per-packing maximum over every tap and replica of the steady points, not on a mean; a fabric "

@@ -1,6 +1,9 @@
 """The verdict rules on hand-written analysis files (tests/fixtures/*.json):
 each test asserts the verdict and a number of the reason."""
+import os
 import statistics
+
+import pytest
 
 from conftest import claim
 
@@ -119,3 +122,28 @@ def test_every_spec_names_a_reader_and_a_rule():
         assert s.reader[0] in evaluation.READERS, s.key
     keys = [s.key for s in claims.SPECS + claims.BOUND_SPECS]
     assert len(keys) == len(set(keys))
+
+
+@pytest.mark.parametrize("rule,why", [
+    ("each-replica-stationary", "replica 2: phi drifts by 4.1 sigma (slope 3.6 sigma)"),
+    ("ensemble-stationary", "the replicas' phi changes by 0.006 over the window (t = 2.1, bound 9.2, "
+                            "the mean's sem 0.0044)")])
+def test_drift_rules_quote_the_drift_not_rhat(tmp_path, rule, why):
+    """Under the drift rules a point fails on a drift, not on R-hat: the reason
+    quotes the drift, even when an R-hat is above its bound."""
+    import json
+    from arches_report.run_data import RunData
+    from conftest import FIXTURES
+    data = json.load(open(os.path.join(FIXTURES, "not_steady.json")))
+    data["parameters"]["convergence"]["rule"] = rule
+    for p in data["points"]:
+        p["convergence"]["rule"] = rule
+    bad = next(p for p in data["points"] if p["gamma"] == 4.93)
+    bad["convergence"]["reason"] = why
+    d = tmp_path / "rule"
+    d.mkdir()
+    (d / "analysis.json").write_text(json.dumps(data))
+    c = claim(RunData(str(d)), "phi_minimum")
+    assert c.verdict == verdicts.NOT_RESOLVED
+    assert why in c.reason
+    assert "R-hat" not in c.reason

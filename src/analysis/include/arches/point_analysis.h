@@ -34,9 +34,9 @@
 #include "arches/bond_order.h"
 #include "arches/bounded_series.h"
 #include "arches/configuration.h"
+#include "arches/convergence.h"
 #include "arches/force_statistics.h"
 #include "arches/packing_fraction.h"
-#include "arches/steady_state.h"
 #include "arches/supports.h"
 #include "arches/tail_fit.h"
 #include "arches/tap_series.h"
@@ -76,8 +76,8 @@ struct PointAnalysisDef {
     double support_margin_overlaps = 1.0;
     BondOrderDef bond_order;  ///< psi6 of the grains in the phi slab
     TailFitDef tail;
-    /// When a pooled point counts as steady (R-hat and drift bounds; `arches run`
-    /// and `arches analyze` take it from the scenario's /convergence).
+    /// When a pooled point counts as steady: the bounds come from the scenario's
+    /// /convergence, the rule from the --convergence option (arches/convergence.h).
     ConvergenceDef convergence;
 };
 /// Throws InvalidParameter naming the first bad field.
@@ -91,16 +91,6 @@ struct Snapshot {
     std::vector<Grain> grains;
     std::vector<Segment> segments;
     double box_width = 0.0, box_z = 0.0, surface = 0.0;  ///< [d]
-};
-
-/// Whether a point's replicas have converged to one steady state (ConvergenceDef).
-struct ConvergenceReport {
-    /// Rank-normalised split-R-hat over the replicas, per quantity ("phi",
-    /// "coordination", "psi6", "in_arch_fraction"); NaN where undefined.
-    std::map<std::string, double> rhat;
-    SteadyStateReport drift;  ///< drift test of the replica-averaged phi series
-    bool steady = false;      ///< every R-hat below max_rhat and no drift
-    std::string reason;       ///< why not steady, with the numbers ("" if steady)
 };
 
 struct PointResult;

@@ -16,7 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arches/chain.h"
-#include "arches/steady_state.h"
+#include "arches/convergence.h"
 #include "arches/tapping.h"
 
 namespace arches {

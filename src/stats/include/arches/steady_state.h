@@ -16,16 +16,6 @@
 
 namespace arches {
 
-/// When a Gamma point counts as steady (scenario keys /convergence/...): its
-/// replicas agree (rank-normalised split-R-hat below max_rhat, for phi and the
-/// other convergence quantities) and the replica-averaged phi series does not
-/// drift (steady_state_report with max_drift_sigma).
-struct ConvergenceDef {
-    double max_rhat = 1.05;        ///< bound on split-R-hat [-] (Vehtari et al. 2021 recommend 1.01-1.05)
-    double max_drift_sigma = 3.0;  ///< bound on |drift_sigma| and |slope_sigma| [-]
-};
-void validate(const ConvergenceDef& def);
-
 struct SteadyStateReport {
     int n = 0;                     ///< samples
     double mean = 0.0, std_dev = 0.0;
