@@ -6,6 +6,7 @@ import html
 import math
 import os
 
+from . import model_findings
 from . import verdicts as V
 from .captions import captions
 from .claims import PAPER_BOUNDS
@@ -282,6 +283,8 @@ def blocks(runs, figures, claim_sets, bound_sets):
                          "verdict", "reason"], _bound_rows(runs, bound_sets, many))))
     b.append(("h2", "What this run did not reproduce"))
     b.append(("ul", _not_reproduced(runs, claim_sets)))
+    b.append(("h2", "What the model says that the paper does not"))
+    b.extend(model_findings.section(runs))
     b.append(("h2", "Figures"))
     caps = captions(runs)
     for name in figures:
@@ -303,6 +306,8 @@ def to_markdown(bl, fig_dir_rel):
             out.append("# " + x + "\n")
         elif kind == "h2":
             out.append("## " + x + "\n")
+        elif kind == "h3":
+            out.append("### " + x + "\n")
         elif kind == "p":
             out.append(x + "\n")
         elif kind == "ul":
@@ -348,6 +353,8 @@ def to_html(bl, fig_dir_rel):
             out.append("<h1>%s</h1>" % _inline_html(x))
         elif kind == "h2":
             out.append("<h2>%s</h2>" % _inline_html(x))
+        elif kind == "h3":
+            out.append("<h3>%s</h3>" % _inline_html(x))
         elif kind == "p":
             out.append("<p>%s</p>" % _inline_html(x))
         elif kind == "ul":

@@ -1,0 +1,64 @@
+"""The section "What the model says that the paper does not" on hand-made
+analysis files whose answers are known: the numbers in its sentences are
+computed from the data, not typed in."""
+import json
+
+from arches_report import model_findings
+from arches_report.run_data import RunData
+
+
+def _summary(means):
+    m = sum(means) / len(means)
+    sd = (sum((x - m) ** 2 for x in means) / (len(means) - 1)) ** 0.5
+    return {"mean": m, "sem": sd / len(means) ** 0.5, "sd_between": sd, "replica_means": means,
+            "replicas": len(means)}
+
+
+def _point(gamma, grains, psi6, shift=0.0, side=1.4):
+    # phi = 0.7 + 0.2 psi6 exactly, replica by replica.
+    p = {"gamma": gamma, "grains": grains, "replicas": len(psi6), "convergence": {"steady": True},
+         "psi6": _summary(psi6), "phi": _summary([0.7 + 0.2 * x + shift for x in psi6]),
+         "crystalline_fraction": _summary([0.5, 0.6, 0.7]),
+         "floor_normal": _summary([grains * 1.0] * 3),
+         "left_wall_normal": _summary([grains * side, grains * side * 1.1, grains * side * 0.9]),
+         "right_wall_normal": _summary([grains * side] * 3),
+         "left_wall_shear": _summary([0.0, 1.0, -1.0]), "right_wall_shear": _summary([0.0, 1.0, -1.0]),
+         "in_arch_fraction": _summary([0.30, 0.32, 0.34]),
+         "in_arch_fraction_no_margin": _summary([0.45, 0.48, 0.51]),
+         "in_arch_fraction_history_free": _summary([0.2, 0.2, 0.2]),
+         "near_tied_fraction": _summary([0.3, 0.3, 0.3])}
+    return p
+
+
+def _run(tmp_path, name, points):
+    d = tmp_path / name
+    d.mkdir()
+    (d / "analysis.json").write_text(json.dumps({"format": "arches-analysis", "version": 2, "points": points}))
+    return RunData(str(d))
+
+
+def test_findings_are_computed_from_the_data(tmp_path):
+    small = _run(tmp_path, "n512", [_point(2.19, 512, [0.6, 0.7, 0.8]), _point(4.93, 512, [0.8, 0.85, 0.9])])
+    _, text = model_findings.crystallization(small)
+    assert "6 replicas" in text and "rises with" in text
+    assert "dφ/dψ6 = 0.200" in text and "r = 1.00" in text
+    _, text = model_findings.wall_loads(small)
+    assert "1.400 ±" in text                       # (1.4 + 1.4) / 2 of the weight at both Gamma
+    assert "the same within 2 sem" in text
+    _, text = model_findings.near_tie(small)
+    assert "0.32–0.32 of the grains" in text and "0.48–0.48" in text
+    assert "1.5–1.5 times as many" in text         # 0.48 / 0.32
+    # The larger system: phi higher by 0.01 at 4.93, psi6 unchanged.
+    large = _run(tmp_path, "n2048", [_point(4.93, 2048, [0.8, 0.85, 0.9], shift=0.01)])
+    table, text = model_findings.sizes([small, large])
+    assert "at the 1 Γ points both ran" in text
+    assert table[1][0][1].startswith("0.0100 ±")
+    _, single = model_findings.sizes([small])
+    assert "Only one system size" in single
+
+
+def test_a_point_that_is_not_steady_is_marked(tmp_path):
+    p = _point(4.93, 512, [0.8, 0.85, 0.9])
+    p["convergence"]["steady"] = False
+    table, _ = model_findings.crystallization(_run(tmp_path, "r", [p, _point(2.19, 512, [0.6, 0.7, 0.8])]))
+    assert [row[0] for row in table[1]] == ["2.19", "4.93†"]
