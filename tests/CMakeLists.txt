@@ -87,6 +87,7 @@ target_link_libraries(arches_tests_engine PRIVATE box2d::box2d)  # the private h
 arches_test_binary(box2d LABEL unit SOURCES box2d/test_box2d_embedding.cpp box2d/test_game_loop.cpp)
 arches_test_binary(scene LABEL unit SOURCES
   scene/test_collisions.cpp
+  scene/test_size_distribution.cpp
   scene/test_tiling.cpp)
 arches_test_binary(protocol LABEL unit SOURCES protocol/test_equilibrium.cpp)
 arches_test_binary(analysis LABEL unit SOURCES

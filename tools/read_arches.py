@@ -19,27 +19,31 @@ HEADER = np.dtype([
     ("n_grains", "<i4"), ("n_contacts", "<i4"),
 ])
 GRAIN = np.dtype([("x", "<f8"), ("z", "<f8"), ("theta", "<f8"), ("vx", "<f8"), ("vz", "<f8"), ("omega", "<f8")])
+# Version 2 frames (a polydisperse pile) add each grain's diameter [d] and mass [m].
+SIZED_GRAIN = np.dtype(GRAIN.descr + [("diameter", "<f8"), ("mass", "<f8")])
 CONTACT = np.dtype([
     ("i", "<i4"), ("j", "<i4"), ("px", "<f8"), ("pz", "<f8"), ("nx", "<f8"), ("nz", "<f8"),
     ("overlap", "<f8"), ("zeta", "<f8"), ("fn", "<f8"), ("ft", "<f8"),
     ("formed_step", "<i8"), ("formed_order", "<u8"), ("sliding", "u1"), ("pad", "V7"),
 ])
-assert HEADER.itemsize == 72 and GRAIN.itemsize == 48 and CONTACT.itemsize == 96
+assert HEADER.itemsize == 72 and GRAIN.itemsize == 48 and SIZED_GRAIN.itemsize == 64 and CONTACT.itemsize == 96
 WALL_IDS = {-1: "floor", -2: "left wall", -3: "right wall"}
 
 
 def read_configurations(path):
-    """Yields one dict per recorded tap: header fields, 'grains' and 'contacts' arrays."""
+    """Yields one dict per recorded tap: header fields, 'grains' and 'contacts' arrays.
+    Grains of a polydisperse frame (magic ARCHCFG2) have 'diameter' and 'mass' columns too."""
     data = np.fromfile(path, dtype=np.uint8)
     pos = 0
     while pos < data.size:
         head = np.frombuffer(data, HEADER, count=1, offset=pos)[0]
-        if head["magic"] != b"ARCHCFG1":
+        if head["magic"] not in (b"ARCHCFG1", b"ARCHCFG2"):
             raise ValueError(f"{path}: bad frame magic at byte {pos}")
+        grain = SIZED_GRAIN if head["magic"] == b"ARCHCFG2" else GRAIN
         pos += HEADER.itemsize
         n, c = int(head["n_grains"]), int(head["n_contacts"])
-        grains = np.frombuffer(data, GRAIN, count=n, offset=pos)
-        pos += n * GRAIN.itemsize
+        grains = np.frombuffer(data, grain, count=n, offset=pos)
+        pos += n * grain.itemsize
         contacts = np.frombuffer(data, CONTACT, count=c, offset=pos)
         pos += c * CONTACT.itemsize
         frame = {name: head[name].item() for name in HEADER.names if name != "magic"}

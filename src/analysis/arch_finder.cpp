@@ -5,6 +5,25 @@
 
 namespace arches {
 
+double arch_span(const Configuration& config, const std::vector<int32_t>& grains) {
+    if (grains.empty()) return 0.0;
+    if (config.diameters.empty()) {  // one diameter: centres' extent + d, the arithmetic of published results
+        double lo = config.grains[static_cast<size_t>(grains.front())].x, hi = lo;
+        for (int32_t g : grains) {
+            lo = std::min(lo, config.grains[static_cast<size_t>(g)].x);
+            hi = std::max(hi, config.grains[static_cast<size_t>(g)].x);
+        }
+        return hi - lo + config.grain_diameter;
+    }
+    double lo = 1.0e300, hi = -1.0e300;  // each grain's own edges
+    for (int32_t g : grains) {
+        const double x = config.grains[static_cast<size_t>(g)].x, r = radius_of(config, static_cast<size_t>(g));
+        lo = std::min(lo, x - r);
+        hi = std::max(hi, x + r);
+    }
+    return hi - lo;
+}
+
 ArchStructure find_arches(const Configuration& config, const Supports& supports, SupportRule rule) {
     const size_t n = config.grains.size();
     ArchStructure out;
@@ -47,12 +66,7 @@ ArchStructure find_arches(const Configuration& config, const Supports& supports,
         }
         std::sort(arch.grains.begin(), arch.grains.end());
         std::sort(arch.msc_contacts.begin(), arch.msc_contacts.end());
-        double lo = config.grains[static_cast<size_t>(arch.grains.front())].x, hi = lo;
-        for (int32_t g : arch.grains) {
-            lo = std::min(lo, config.grains[static_cast<size_t>(g)].x);
-            hi = std::max(hi, config.grains[static_cast<size_t>(g)].x);
-        }
-        arch.span = hi - lo + config.grain_diameter;
+        arch.span = arch_span(config, arch.grains);
         out.grains_in_arches += arch.size();
         out.arches.push_back(std::move(arch));
     }

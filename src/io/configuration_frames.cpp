@@ -13,6 +13,7 @@ namespace {
 
 constexpr size_t kHeaderBytes = 72;   // magic 8, point 4, tap 4, step 8, 5 doubles, 2 counts
 constexpr size_t kGrainBytes = 48;    // x, z, theta, vx, vz, omega
+constexpr size_t kSizedGrainBytes = 64;  // version 2 (polydisperse): and diameter, mass
 constexpr size_t kContactBytes = 96;  // i, j, 8 doubles, formed_step, formed_order, sliding + 7 pad
 constexpr int32_t kMaxCount = 100000000;
 
@@ -54,7 +55,9 @@ int64_t read_configuration_frames(const std::string& path, const std::function<v
         in.read(buf.data(), static_cast<std::streamsize>(kHeaderBytes));
         if (in.gcount() == 0) break;
         if (static_cast<size_t>(in.gcount()) != kHeaderBytes) fail(offset, "truncated frame header (72 bytes expected)");
-        if (std::memcmp(buf.data(), "ARCHCFG1", 8) != 0) fail(offset, "magic \"ARCHCFG1\" expected");
+        const bool sized = std::memcmp(buf.data(), "ARCHCFG2", 8) == 0;
+        if (!sized && std::memcmp(buf.data(), "ARCHCFG1", 8) != 0)
+            fail(offset, "magic \"ARCHCFG1\" or \"ARCHCFG2\" expected");
         detail::ByteReader h(buf.data() + 8, kHeaderBytes - 8, path + ": truncated frame header");
         f.point = h.get<int32_t>();
         f.tap = h.get<int32_t>();
@@ -70,20 +73,31 @@ int64_t read_configuration_frames(const std::string& path, const std::function<v
         if (grains < 0 || grains > kMaxCount || contacts < 0 || contacts > kMaxCount)
             fail(offset, "grain/contact counts " + std::to_string(grains) + "/" + std::to_string(contacts) +
                              " (expected 0.." + std::to_string(kMaxCount) + ")");
-        const size_t body = kGrainBytes * static_cast<size_t>(grains) + kContactBytes * static_cast<size_t>(contacts);
+        const size_t body = (sized ? kSizedGrainBytes : kGrainBytes) * static_cast<size_t>(grains) +
+                            kContactBytes * static_cast<size_t>(contacts);
         buf.resize(body);
         in.read(buf.data(), static_cast<std::streamsize>(body));
         if (static_cast<size_t>(in.gcount()) != body)
             fail(offset, "truncated frame (" + std::to_string(body) + " body bytes expected after the header)");
         detail::ByteReader b(buf.data(), body, path + ": truncated frame");
         c.grains.resize(static_cast<size_t>(grains));
-        for (GrainState& g : c.grains) {
+        c.diameters.assign(sized ? static_cast<size_t>(grains) : 0, 0.0);
+        c.masses.assign(sized ? static_cast<size_t>(grains) : 0, 0.0);
+        for (size_t i = 0; i < c.grains.size(); ++i) {
+            GrainState& g = c.grains[i];
             g.x = b.get<double>();
             g.z = b.get<double>();
             g.theta = b.get<double>();
             g.vx = b.get<double>();
             g.vz = b.get<double>();
             g.omega = b.get<double>();
+            if (sized) {
+                c.diameters[i] = b.get<double>();
+                c.masses[i] = b.get<double>();
+                if (!(c.diameters[i] > 0.0 && c.masses[i] > 0.0))
+                    fail(offset, "grain " + std::to_string(i) + ": diameter " + std::to_string(c.diameters[i]) +
+                                     " and mass " + std::to_string(c.masses[i]) + " (expected both > 0)");
+            }
         }
         c.contacts.resize(static_cast<size_t>(contacts));
         for (ContactState& k : c.contacts) {

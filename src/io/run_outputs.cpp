@@ -42,9 +42,13 @@ std::string tap_table_row(const TapRecord& r) {
 }
 
 std::string configuration_frame(int32_t point, int32_t tap, double gamma, const Configuration& c) {
+    // A monodisperse frame is version 1; a polydisperse one is version 2, whose
+    // grain rows add the diameter and the mass (so monodisperse files keep their bytes).
+    validate_sizes(c);
+    const bool sized = !c.diameters.empty();
     detail::ByteWriter out;
-    out.reserve(72 + 48 * c.grains.size() + 96 * c.contacts.size());
-    out.put_raw("ARCHCFG1", 8);
+    out.reserve(72 + (sized ? 64 : 48) * c.grains.size() + 96 * c.contacts.size());
+    out.put_raw(sized ? "ARCHCFG2" : "ARCHCFG1", 8);
     out.put<int32_t>(point);
     out.put<int32_t>(tap);
     out.put<int64_t>(c.step);
@@ -55,8 +59,14 @@ std::string configuration_frame(int32_t point, int32_t tap, double gamma, const 
     out.put<double>(c.grain_diameter);
     out.put<int32_t>(static_cast<int32_t>(c.grains.size()));
     out.put<int32_t>(static_cast<int32_t>(c.contacts.size()));
-    for (const GrainState& g : c.grains)
+    for (size_t i = 0; i < c.grains.size(); ++i) {
+        const GrainState& g = c.grains[i];
         for (double v : {g.x, g.z, g.theta, g.vx, g.vz, g.omega}) out.put<double>(v);
+        if (sized) {
+            out.put<double>(c.diameters[i]);
+            out.put<double>(c.masses[i]);
+        }
+    }
     for (const ContactState& k : c.contacts) {
         out.put<int32_t>(k.i);
         out.put<int32_t>(k.j);
@@ -73,8 +83,8 @@ std::string configuration_frame(int32_t point, int32_t tap, double gamma, const 
 std::string lammps_dump_frame(int32_t tap, const Configuration& c) {
     std::ostringstream os;
     double top = c.box_z;
-    for (const GrainState& g : c.grains) top = std::max(top, g.z + c.grain_diameter);
-    const double r = 0.5 * c.grain_diameter;
+    const double d_max = largest_diameter(c);
+    for (const GrainState& g : c.grains) top = std::max(top, g.z + d_max);
     os << "ITEM: TIMESTEP\n" << tap << "\nITEM: NUMBER OF ATOMS\n" << c.grains.size()
        << "\nITEM: BOX BOUNDS ff ff pp\n0 " << g17(c.box_width) << '\n' << g17(c.box_z) << ' ' << g17(top)
        << "\n-0.5 0.5\nITEM: ATOMS id type x y z radius vx vy vz omegaz theta contacts\n";
@@ -86,7 +96,7 @@ std::string lammps_dump_frame(int32_t tap, const Configuration& c) {
     for (size_t i = 0; i < c.grains.size(); ++i) {
         const GrainState& g = c.grains[i];
         // LAMMPS' 2D plane is x-y: our vertical z is written as y.
-        os << i + 1 << " 1 " << g17(g.x) << ' ' << g17(g.z) << " 0 " << g17(r) << ' ' << g17(g.vx) << ' '
+        os << i + 1 << " 1 " << g17(g.x) << ' ' << g17(g.z) << " 0 " << g17(radius_of(c, i)) << ' ' << g17(g.vx) << ' '
            << g17(g.vz) << " 0 " << g17(g.omega) << ' ' << g17(g.theta) << ' ' << count[i] << '\n';
     }
     return os.str();
@@ -101,7 +111,7 @@ std::string vtk_polydata(int32_t tap, const Configuration& c) {
     os << "VERTICES " << n << ' ' << 2 * n << '\n';
     for (size_t i = 0; i < n; ++i) os << "1 " << i << '\n';
     os << "POINT_DATA " << n << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
-    for (size_t i = 0; i < n; ++i) os << g17(0.5 * c.grain_diameter) << '\n';
+    for (size_t i = 0; i < n; ++i) os << g17(radius_of(c, i)) << '\n';
     os << "SCALARS omega double 1\nLOOKUP_TABLE default\n";
     for (const GrainState& g : c.grains) os << g17(g.omega) << '\n';
     os << "VECTORS velocity double\n";

@@ -4,6 +4,7 @@
 arches_module(model SOURCES
   bond_order.cpp
   chronology.cpp
+  configuration.cpp
   fabric.cpp
   law_table.cpp
   packing_fraction.cpp

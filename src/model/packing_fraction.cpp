@@ -29,11 +29,11 @@ PackingFraction measure_packing_fraction(const Configuration& config, const Pack
         throw InvalidParameter("packing_fraction.slab_fraction", format_value(def.slab_fraction), "0 < f <= 1");
     PackingFraction out;
     if (config.grains.empty() || !(config.box_width > 0.0)) return out;
-    const double r = 0.5 * config.grain_diameter;
+    validate_sizes(config);
     double top = config.box_z, sum_z = 0.0;
-    for (const GrainState& g : config.grains) {
-        top = std::max(top, g.z + r);
-        sum_z += g.z;
+    for (size_t i = 0; i < config.grains.size(); ++i) {
+        top = std::max(top, config.grains[i].z + radius_of(config, i));
+        sum_z += config.grains[i].z;
     }
     out.centre_of_mass_z = sum_z / static_cast<double>(config.grains.size());
     out.column_height = top - config.box_z;
@@ -43,8 +43,8 @@ PackingFraction measure_packing_fraction(const Configuration& config, const Pack
     const double slab_area = (out.slab_top - out.slab_bottom) * config.box_width;
     if (!(slab_area > 0.0)) return out;
     double covered = 0.0;
-    for (const GrainState& g : config.grains)
-        covered += disk_area_in_band(g.z, r, out.slab_bottom, out.slab_top);
+    for (size_t i = 0; i < config.grains.size(); ++i)
+        covered += disk_area_in_band(config.grains[i].z, radius_of(config, i), out.slab_bottom, out.slab_top);
     out.phi = covered / slab_area;
     return out;
 }

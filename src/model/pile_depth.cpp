@@ -15,11 +15,12 @@ double free_surface_height(const Configuration& config, double column_width) {
     if (config.grains.empty() || !(config.box_width > 0.0)) return config.box_z;
     const int columns = std::max(1, static_cast<int>(std::floor(config.box_width / column_width)));
     const double width = config.box_width / columns;
-    const double r = 0.5 * config.grain_diameter;
+    validate_sizes(config);
     std::vector<double> top(static_cast<size_t>(columns), -1.0e300);
-    for (const GrainState& g : config.grains) {
+    for (size_t i = 0; i < config.grains.size(); ++i) {
+        const GrainState& g = config.grains[i];
         const int k = std::clamp(static_cast<int>(std::floor(g.x / width)), 0, columns - 1);
-        top[static_cast<size_t>(k)] = std::max(top[static_cast<size_t>(k)], g.z + r);
+        top[static_cast<size_t>(k)] = std::max(top[static_cast<size_t>(k)], g.z + radius_of(config, i));
     }
     double sum = 0.0;
     int used = 0;

@@ -82,9 +82,6 @@ SettleOutcome EquilibriumDetector::evaluate(const Pile& pile, const Configuratio
     const int64_t step = pile.step_count();
     ++state_.checks;
     const std::vector<bool> rattler = rattlers(config, def_.min_contacts, def_.min_bearing_force);
-    const double radius = 0.5 * config.grain_diameter;
-    const double mass = config.grain_mass;
-    const double inertia = mass * config.grain_diameter * config.grain_diameter / 8.0;
 
     EquilibriumCheck c;
     for (bool r : rattler) c.rattlers += r ? 1 : 0;
@@ -100,6 +97,8 @@ SettleOutcome EquilibriumDetector::evaluate(const Pile& pile, const Configuratio
     double kinetic = 0.0;
     for (int32_t i = 0; i < static_cast<int32_t>(config.grains.size()); ++i) {
         const GrainState& g = config.grains[static_cast<size_t>(i)];
+        const double mass = mass_of(config, static_cast<size_t>(i)), diameter = diameter_of(config, static_cast<size_t>(i));
+        const double radius = 0.5 * diameter, inertia = mass * diameter * diameter / 8.0;  // m r^2 / 2
         kinetic += 0.5 * mass * (g.vx * g.vx + g.vz * g.vz) + 0.5 * inertia * g.omega * g.omega;
         if (rattler[static_cast<size_t>(i)]) continue;
         double fx, fz, torque;

@@ -194,3 +194,34 @@ TEST(Arches, NoArchInASequentiallyDepositedColumn) {
 
 }  // namespace
 }  // namespace arches
+
+namespace arches {
+namespace {
+
+TEST(Arches, ArchOfTwoSizesBetweenWalls) {
+    // Small (d = 1), large (d = 1.4), small, side by side at one height in a box
+    // exactly 1 + 1.4 + 1 = 3.4 wide: every contact point is level with the
+    // centres, so each grain is held by its two level neighbours (wall or grain),
+    // as in the monodisperse arch; the span is the box.
+    HandMadeConfiguration h(3.4);
+    const int a = h.grain(0.5, 4.0, 1.0), b = h.grain(1.7, 4.0, 1.4), c = h.grain(2.9, 4.0, 1.0);
+    h.contact(a, kLeftWall, 0);
+    h.contact(c, kRightWall, 1);
+    h.contact(a, b, 2);
+    h.contact(b, c, 3);
+    for (const ContactState& k : h.get().contacts) EXPECT_NEAR(k.overlap, 0.0, 1e-12);
+    EXPECT_NEAR(h.get().contacts[2].px, 1.0, 1e-12);  // the small-large contact point: 0.5 from a's centre
+    const Supports s = find_supports(h.get());
+    EXPECT_EQ(s.grains[a].other[0], kLeftWall);
+    EXPECT_EQ(s.grains[a].other[1], b);
+    EXPECT_EQ(s.grains[b].other[0], a);
+    EXPECT_EQ(s.grains[b].other[1], c);
+    const ArchStructure arches = find_arches(h.get(), s);
+    ASSERT_EQ(arches.arches.size(), 1u);
+    EXPECT_EQ(arches.arches[0].size(), 3);
+    EXPECT_EQ(arches.msc_count, 2);
+    EXPECT_NEAR(arches.arches[0].span, 3.4, 1e-12);  // left edge 0 to right edge 3.4
+}
+
+}  // namespace
+}  // namespace arches

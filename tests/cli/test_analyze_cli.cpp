@@ -74,6 +74,32 @@ TEST(ConfigurationFrames, RoundTripIsExact) {
     }
 }
 
+TEST(ConfigurationFrames, PolydisperseFramesCarryEachGrainsSizeAndMonodisperseOnesKeepTheirBytes) {
+    const fs::path dir = fresh_dir("frames_sized");
+    const arches::Configuration mono = bridge(2.0);
+    arches::Configuration sized = mono;
+    for (size_t g = 0; g < sized.grains.size(); ++g) {
+        sized.diameters.push_back(1.0 + 0.1 * static_cast<double>(g));
+        sized.masses.push_back(sized.diameters.back() * sized.diameters.back());
+    }
+    const std::string one = arches::configuration_frame(0, 1, 2.19, mono);
+    const std::string two = arches::configuration_frame(0, 2, 2.19, sized);
+    EXPECT_EQ(one.substr(0, 8), "ARCHCFG1");  // version 1: 48 bytes a grain, as before
+    EXPECT_EQ(two.substr(0, 8), "ARCHCFG2");
+    EXPECT_EQ(two.size() - one.size(), 16 * mono.grains.size());  // + diameter and mass per grain
+    write_file(dir / "configurations.bin", one + two);  // both versions in one file are read
+    std::vector<arches::ConfigurationFrame> frames;
+    arches::read_configuration_frames((dir / "configurations.bin").string(),
+                                      [&](const arches::ConfigurationFrame& f) { frames.push_back(f); });
+    ASSERT_EQ(frames.size(), 2u);
+    EXPECT_TRUE(frames[0].config.diameters.empty());
+    EXPECT_EQ(frames[1].config.diameters, sized.diameters);
+    EXPECT_EQ(frames[1].config.masses, sized.masses);
+    EXPECT_EQ(frames[1].config.contacts.size(), sized.contacts.size());
+    // The dump and VTK write each grain's radius.
+    EXPECT_NE(arches::lammps_dump_frame(2, sized).find(" 0 0.55000000000000004 "), std::string::npos);
+}
+
 TEST(AnalyzeCli, RecomputesFromSavedConfigurations) {
     const fs::path dir = fresh_dir("analyze");
     // A run directory by hand: the resolved scenario (Gamma list, one replica) and

@@ -19,13 +19,23 @@ public:
     }
     int32_t grain(double x, double z) {
         config_.grains.push_back({x, z, 0.0, 0.0, 0.0, 0.0});
+        if (!config_.diameters.empty()) add_size(config_.grain_diameter);
+        return static_cast<int32_t>(config_.grains.size()) - 1;
+    }
+    /// A grain of its own diameter [d]: the configuration becomes polydisperse
+    /// (masses proportional to area, grain_mass at grain_diameter).
+    int32_t grain(double x, double z, double diameter) {
+        if (config_.diameters.empty())
+            for (size_t k = 0; k < config_.grains.size(); ++k) add_size(config_.grain_diameter);
+        config_.grains.push_back({x, z, 0.0, 0.0, 0.0, 0.0});
+        add_size(diameter);
         return static_cast<int32_t>(config_.grains.size()) - 1;
     }
     /// Contact of grain i with grain or wall j, born at `order`; F_n, F_t in mg.
     ContactState& contact(int32_t i, int32_t j, uint64_t order, double fn = 0.0, double ft = 0.0) {
         if (j >= 0 && j < i) std::swap(i, j);  // F_n, F_t are unchanged by the swap (n and t flip)
         const GrainState& a = config_.grains[static_cast<size_t>(i)];
-        const double r = 0.5 * config_.grain_diameter;
+        const double r = radius_of(config_, static_cast<size_t>(i));
         ContactState c{};
         c.i = i;
         c.j = j;
@@ -34,7 +44,7 @@ public:
             const double dx = b.x - a.x, dz = b.z - a.z, d = std::sqrt(dx * dx + dz * dz);
             c.nx = dx / d;
             c.nz = dz / d;
-            c.overlap = config_.grain_diameter - d;
+            c.overlap = r + radius_of(config_, static_cast<size_t>(j)) - d;
         } else if (j == kFloor) {
             c.nx = 0.0;
             c.nz = -1.0;
@@ -61,6 +71,11 @@ public:
     Configuration& get() { return config_; }
 
 private:
+    void add_size(double diameter) {
+        config_.diameters.push_back(diameter);
+        const double ratio = diameter / config_.grain_diameter;
+        config_.masses.push_back(config_.grain_mass * ratio * ratio);
+    }
     Configuration config_;
 };
 

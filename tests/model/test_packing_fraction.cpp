@@ -55,3 +55,21 @@ TEST(PackingFraction, ClippingCountsOnlyTheInsideOfCutDisks) {
     EXPECT_LT(p.phi, (M_PI / 4 + 0.2) / 1.2);
     EXPECT_THROW(measure_packing_fraction(c, {0.0}), InvalidParameter);
 }
+
+TEST(PackingFraction, MixedRadiiAreClippedEachWithItsOwnRadius) {
+    // A small disk (d = 1) at z = 1 and a large one (d = 1.4) at z = 3 in a box
+    // 10 wide on the floor z = 0: the column's top is 3.7, the centre of mass 2.
+    // A slab fraction 2 / 3.7 makes the slab [1, 3]: it cuts both disks through
+    // their centres, so it holds half of each, pi (0.5^2 + 0.7^2) / 2, in 2 x 10.
+    Configuration c;
+    c.box_width = 10.0;
+    c.grains.push_back({2.0, 1.0, 0, 0, 0, 0});
+    c.grains.push_back({6.0, 3.0, 0, 0, 0, 0});
+    c.diameters = {1.0, 1.4};
+    c.masses = {1.0, 1.96};
+    const PackingFraction p = measure_packing_fraction(c, {2.0 / 3.7});
+    EXPECT_NEAR(p.column_height, 3.7, 1e-14);
+    EXPECT_NEAR(p.slab_bottom, 1.0, 1e-14);
+    EXPECT_NEAR(p.slab_top, 3.0, 1e-14);
+    EXPECT_NEAR(p.phi, M_PI * (0.25 + 0.49) / 2.0 / 20.0, 1e-14);
+}

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "arches/errors.h"
 #include "arches/fabric.h"
 #include "arches/rng.h"
 #include "arches/stress.h"
@@ -119,6 +120,56 @@ TEST(Fabric, IsotropicAndUniaxial) {
     EXPECT_NEAR(contact_fabric(w.get()).deviator_fraction(), 0.5, kRoundOff);
     EXPECT_NEAR(contact_fabric(w.get()).vertical_excess(), 0.5, kRoundOff);
     EXPECT_NEAR(f.vertical_excess(), 0.0, kRoundOff);
+}
+
+}  // namespace
+}  // namespace arches
+
+namespace arches {
+namespace {
+
+TEST(Stress, UnequalDisksUseTheirOwnAreaAndBranchVectors) {
+    // A large grain (d = 1.4) at the origin and a small one (d = 1) at 60 deg,
+    // centres 1.199 apart (overlap 0.001), F_n = 2, F_t = 0.5. Hand calculation:
+    //   n = (1/2, sqrt3/2), t = (-sqrt3/2, 1/2), f on the large grain = -2 n + 0.5 t;
+    //   b_large = (0.7 - 0.0005) n, b_small = -(0.5 - 0.0005) n;
+    //   sigma_large = -f (x) b_large / (pi 0.7^2), sigma_small = -(-f) (x) b_small / (pi 0.5^2).
+    HandMadeConfiguration h(10.0, -10.0);
+    h.grain(0.0, 0.0, 1.4);
+    const auto [x1, z1] = polar(0.0, 0.0, 1.199, 60.0);
+    h.grain(x1, z1, 1.0);
+    h.contact(0, 1, 0, 2.0, 0.5);
+    ASSERT_NEAR(h.get().contacts[0].overlap, 0.001, kRoundOff);
+    const std::vector<StressTensor> s = grain_stresses(h.get());
+    const double nx = 0.5, nz = std::sqrt(3.0) / 2.0, tx = -nz, tz = nx;
+    const double fx = -2.0 * nx + 0.5 * tx, fz = -2.0 * nz + 0.5 * tz;
+    const double bl = 0.6995, bs = 0.4995;
+    const double al = M_PI * 0.49, as = M_PI * 0.25;
+    EXPECT_NEAR(s[0].xx, -fx * bl * nx / al, kRoundOff);
+    EXPECT_NEAR(s[0].xz, -fx * bl * nz / al, kRoundOff);
+    EXPECT_NEAR(s[0].zx, -fz * bl * nx / al, kRoundOff);
+    EXPECT_NEAR(s[0].zz, -fz * bl * nz / al, kRoundOff);
+    EXPECT_NEAR(s[1].xx, -fx * bs * nx / as, kRoundOff);
+    EXPECT_NEAR(s[1].zz, -fz * bs * nz / as, kRoundOff);
+    // The identity sum_i area_i sigma_i = -f (x) (r_j - r_i): the centre separation,
+    // whatever the sizes (the contact point drops out).
+    const double sep = 1.199;
+    EXPECT_NEAR(al * s[0].xx + as * s[1].xx, -fx * sep * nx, kRoundOff);
+    EXPECT_NEAR(al * s[0].xz + as * s[1].xz, -fx * sep * nz, kRoundOff);
+    EXPECT_NEAR(al * s[0].zx + as * s[1].zx, -fz * sep * nx, kRoundOff);
+    EXPECT_NEAR(al * s[0].zz + as * s[1].zz, -fz * sep * nz, kRoundOff);
+}
+
+TEST(Stress, SizesThatDoNotMatchTheGrainsAreRefused) {
+    HandMadeConfiguration h(10.0);
+    h.grain(1.0, 1.0, 1.2);
+    h.grain(3.0, 1.0, 0.8);
+    Configuration c = h.get();
+    c.masses.pop_back();
+    EXPECT_THROW(grain_stresses(c), InvalidParameter);
+    c = h.get();
+    c.diameters[1] = -1.0;
+    EXPECT_THROW(grain_stresses(c), InvalidParameter);
 }
 
 }  // namespace

@@ -6,8 +6,9 @@
 // of two or more grains, of the graph whose edges are the MSCs; a grain in no
 // arch counts as an "arch" of size s = 1 in n(s).
 //
-// Horizontal span of an arch: the x-extent of its grain centres plus one
-// diameter, span = max x - min x + d [d] (the horizontal room the arch covers).
+// Horizontal span of an arch: the horizontal room it covers, from the left
+// edge of its leftmost grain to the right edge of its rightmost one [d]; with
+// one diameter d that is max x - min x + d.
 #pragma once
 
 #include <cstdint>
@@ -21,7 +22,7 @@ namespace arches {
 struct Arch {
     std::vector<int32_t> grains;        ///< ascending grain indices
     std::vector<int32_t> msc_contacts;  ///< indices in Configuration::contacts, ascending
-    double span = 0.0;                  ///< max x - min x + d [d]
+    double span = 0.0;                  ///< arch_span() [d]
     int32_t size() const { return static_cast<int32_t>(grains.size()); }
 };
 
@@ -32,6 +33,9 @@ struct ArchStructure {
     int32_t grains_in_arches = 0;
     int32_t msc_count = 0;
 };
+
+/// Span of the grains `grains` of `config` [d] (see above).
+double arch_span(const Configuration& config, const std::vector<int32_t>& grains);
 
 /// MSCs and arches of `config` given its supports (by default the chronological ones).
 ArchStructure find_arches(const Configuration& config, const Supports& supports,

@@ -16,6 +16,7 @@
 //   b_j = -(R_j - overlap/2) n.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -59,10 +60,28 @@ struct Configuration {
     double box_width = 0.0;     ///< L [d]
     double box_z = 0.0;         ///< current floor height [d] (the box moves during a tap)
     double box_vz = 0.0;        ///< current box velocity [sqrt(gd)]
-    double grain_diameter = 1.0;///< d [d]
-    double grain_mass = 1.0;    ///< m [m]
+    double grain_diameter = 1.0;///< d [d]: every grain's, or the mean of `diameters`
+    double grain_mass = 1.0;    ///< m [m]: every grain's, or the mass of a grain of diameter d
     std::vector<GrainState> grains;
     std::vector<ContactState> contacts;  ///< touching contacts, ordered by (i, j)
+    /// Per-grain diameters [d] and masses [m], index-aligned with `grains`, for
+    /// a polydisperse pile; both empty for a monodisperse one (every grain
+    /// grain_diameter and grain_mass). Read them through diameter_of / mass_of.
+    std::vector<double> diameters, masses;
 };
+
+/// Diameter of grain i [d].
+inline double diameter_of(const Configuration& c, std::size_t i) {
+    return c.diameters.empty() ? c.grain_diameter : c.diameters[i];
+}
+/// Radius of grain i [d].
+inline double radius_of(const Configuration& c, std::size_t i) { return 0.5 * diameter_of(c, i); }
+/// Mass of grain i [m].
+inline double mass_of(const Configuration& c, std::size_t i) { return c.masses.empty() ? c.grain_mass : c.masses[i]; }
+/// The largest grain diameter [d].
+double largest_diameter(const Configuration& c);
+/// Throws InvalidParameter unless `diameters` and `masses` are both empty or
+/// both hold one finite positive value per grain.
+void validate_sizes(const Configuration& c);
 
 }  // namespace arches

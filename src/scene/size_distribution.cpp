@@ -1,0 +1,119 @@
+// Grain-size distributions (arches/size_distribution.h).
+#include "arches/size_distribution.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "arches/errors.h"
+#include "arches/normal_distribution.h"
+
+namespace arches {
+
+namespace {
+
+// Lognormal with median 1 truncated at +-cut sigma: E[D^k] up to the common
+// factor 1 / (Phi(cut) - Phi(-cut)), i.e. exp(k^2 s^2 / 2) (Phi(cut - k s) - Phi(-cut - k s)).
+double lognormal_moment(double sigma, double cut, int k) {
+    const double ks = k * sigma;
+    return std::exp(0.5 * ks * ks) * (normal_cdf(cut - ks) - normal_cdf(-cut - ks));
+}
+
+}  // namespace
+
+const char* size_distribution_name(SizeDistributionKind kind) {
+    switch (kind) {
+        case SizeDistributionKind::Monodisperse: return "monodisperse";
+        case SizeDistributionKind::Bidisperse: return "bidisperse";
+        case SizeDistributionKind::Uniform: return "uniform";
+        case SizeDistributionKind::Lognormal: return "lognormal";
+    }
+    return "unknown";
+}
+
+void validate(const SizeDistributionDef& def) {
+    switch (def.kind) {
+        case SizeDistributionKind::Monodisperse: return;
+        case SizeDistributionKind::Bidisperse:
+            if (!(def.ratio > 1.0 && std::isfinite(def.ratio)))
+                throw InvalidParameter("size_distribution.ratio", format_value(def.ratio),
+                                       "a finite number > 1 (large / small diameter)");
+            if (!(def.fraction >= 0.0 && def.fraction <= 1.0))
+                throw InvalidParameter("size_distribution.fraction", format_value(def.fraction), "0 <= fraction <= 1");
+            return;
+        case SizeDistributionKind::Uniform:
+            if (!(def.min > 0.0 && std::isfinite(def.min)))
+                throw InvalidParameter("size_distribution.min", format_value(def.min), "a finite number > 0 [d]");
+            if (!(def.max >= def.min && std::isfinite(def.max)))
+                throw InvalidParameter("size_distribution.max", format_value(def.max),
+                                       ">= size_distribution.min = " + format_value(def.min) + " [d]");
+            return;
+        case SizeDistributionKind::Lognormal:
+            if (!(def.sigma >= 0.0 && def.sigma <= 2.0))
+                throw InvalidParameter("size_distribution.sigma", format_value(def.sigma), "0 <= sigma <= 2");
+            if (!(def.cut > 0.0 && def.cut <= 10.0))
+                throw InvalidParameter("size_distribution.cut", format_value(def.cut), "0 < cut <= 10 [sigma]");
+            return;
+    }
+    throw InvalidParameter("size_distribution.kind", std::to_string(static_cast<int>(def.kind)),
+                           "monodisperse, bidisperse, uniform or lognormal");
+}
+
+std::vector<double> draw_diameters(const SizeDistributionDef& def, int32_t count, double mean_diameter, Rng& rng) {
+    validate(def);
+    if (count < 0) throw InvalidParameter("grain count", std::to_string(count), ">= 0");
+    if (!(mean_diameter > 0.0 && std::isfinite(mean_diameter)))
+        throw InvalidParameter("mean diameter", format_value(mean_diameter), "a finite number > 0 [d]");
+    std::vector<double> d(static_cast<size_t>(count), 1.0);
+    const double lo = normal_cdf(-def.cut), hi = normal_cdf(def.cut);
+    for (double& x : d) {
+        switch (def.kind) {
+            case SizeDistributionKind::Monodisperse: break;
+            case SizeDistributionKind::Bidisperse: x = rng.uniform() < def.fraction ? def.ratio : 1.0; break;
+            case SizeDistributionKind::Uniform: x = rng.uniform(def.min, def.max); break;
+            case SizeDistributionKind::Lognormal:
+                x = std::exp(def.sigma * normal_quantile(lo + (hi - lo) * rng.uniform()));
+                break;
+        }
+    }
+    double sum = 0.0;
+    for (double x : d) sum += x;
+    const double scale = count > 0 ? mean_diameter * count / sum : 1.0;
+    for (double& x : d) x *= scale;
+    return d;
+}
+
+double size_distribution_cv(const SizeDistributionDef& def) {
+    validate(def);
+    switch (def.kind) {
+        case SizeDistributionKind::Monodisperse: return 0.0;
+        case SizeDistributionKind::Bidisperse: {
+            const double f = def.fraction, m = 1.0 + f * (def.ratio - 1.0);
+            return (def.ratio - 1.0) * std::sqrt(f * (1.0 - f)) / m;
+        }
+        case SizeDistributionKind::Uniform:
+            return (def.max - def.min) / std::sqrt(12.0) / (0.5 * (def.min + def.max));
+        case SizeDistributionKind::Lognormal: {
+            const double z = normal_cdf(def.cut) - normal_cdf(-def.cut);
+            const double m1 = lognormal_moment(def.sigma, def.cut, 1) / z, m2 = lognormal_moment(def.sigma, def.cut, 2) / z;
+            return std::sqrt(std::max(0.0, m2 / (m1 * m1) - 1.0));
+        }
+    }
+    return 0.0;
+}
+
+double smallest_relative_diameter(const SizeDistributionDef& def) {
+    validate(def);
+    switch (def.kind) {
+        case SizeDistributionKind::Monodisperse: return 1.0;
+        case SizeDistributionKind::Bidisperse:
+            return def.fraction >= 1.0 ? 1.0 : 1.0 / (1.0 + def.fraction * (def.ratio - 1.0));
+        case SizeDistributionKind::Uniform: return def.min / (0.5 * (def.min + def.max));
+        case SizeDistributionKind::Lognormal: {
+            const double z = normal_cdf(def.cut) - normal_cdf(-def.cut);
+            return std::exp(-def.cut * def.sigma) / (lognormal_moment(def.sigma, def.cut, 1) / z);
+        }
+    }
+    return 1.0;
+}
+
+}  // namespace arches
