@@ -44,19 +44,15 @@ int32_t Pile::add_grain(const GrainInit& g) {
                                    format_value(s.def.box_width - R));
     if (g.z < s.box.z + R)
         throw InvalidParameter(idx + ".z", format_value(g.z), "the grain above the floor, z >= " + format_value(s.box.z + R));
-    s.g.push_back({g.x, g.z, g.vx, g.vz, g.omega, s.def.gravity_x * s.def.grain_mass,
-                   s.def.gravity_z * s.def.grain_mass, 0.0});
-    s.th.push_back(g.theta);
-    s.walls.resize(s.walls.size() + kWallsPerGrain);
-    s.wall_touching.push_back(0);
+    const int32_t slot = s.grains.add();
+    s.grains.dyn[slot] = {
+        g.x, g.z, g.vx, g.vz, g.omega, s.def.gravity_x * s.def.grain_mass, s.def.gravity_z * s.def.grain_mass, 0.0};
+    s.grains.theta[slot] = g.theta;
     s.broadphase.add(detail::tight_box(g.x, g.z, R));
-    s.stay.emplace_back();
-    s.id_of.push_back(s.n() - 1);
-    s.slot_of.push_back(s.n() - 1);
-    s.refresh_stay(s.n() - 1);
+    s.refresh_stay(slot);
     s.broadphase_dirty = true;
     s.rebuild_pairs = true;
-    return s.n() - 1;
+    return slot;
 }
 
 int32_t Pile::grain_count() const { return impl_->n(); }
@@ -84,13 +80,13 @@ double Pile::time() const { return impl_->time(); }
 
 GrainState Pile::grain(int32_t i) const {
     const Impl& s = *impl_;
-    const int32_t k = s.slot_of[i];
-    const Impl::GrainDyn& d = s.g[k];
-    return {d.x, d.z, s.th[k], d.vx, d.vz, d.om};
+    const int32_t k = s.grains.slot_of[i];
+    const Impl::GrainDyn& d = s.grains.dyn[k];
+    return {d.x, d.z, s.grains.theta[k], d.vx, d.vz, d.om};
 }
 
 void Pile::net_force(int32_t i, double& fx, double& fz, double& torque) const {
-    const Impl::GrainDyn& d = impl_->g[impl_->slot_of[i]];
+    const Impl::GrainDyn& d = impl_->grains.dyn[impl_->grains.slot_of[i]];
     fx = d.fx;
     fz = d.fz;
     torque = d.tq;
@@ -98,11 +94,11 @@ void Pile::net_force(int32_t i, double& fx, double& fz, double& torque) const {
 
 int32_t Pile::contact_count(int32_t i) const {
     const Impl& s = *impl_;
-    const int32_t slot = s.slot_of[i];
+    const int32_t slot = s.grains.slot_of[i];
     int32_t c = 0;
     for (const Pair& p : s.pairs)
         if (p.touching && (p.i == slot || p.j == slot)) ++c;
-    for (int k = 0; k < kWallsPerGrain; ++k) c += (s.wall_touching[slot] >> k) & 1u;
+    for (int k = 0; k < kWallsPerGrain; ++k) c += (s.grains.wall_touching[slot] >> k) & 1u;
     return c;
 }
 

@@ -2,7 +2,8 @@
 // pile.cpp (integration, contact loop, grain set-up), candidate_list.cpp (the
 // candidate pair list and its index lists) and pile_snapshot.cpp (read-only
 // snapshots, statistics, hash, save/restore). See pile.cpp for the step's
-// structure and the fixed event order.
+// structure and the fixed event order. The per-grain columns are the grain
+// store's (grain_store.h).
 #pragma once
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include "arches/errors.h"
 #include "arches/pile.h"
 #include "broadphase.h"
+#include "grain_store.h"
 
 namespace arches {
 
@@ -40,28 +42,6 @@ struct PairFormation {
     double fn = 0.0, ft = 0.0;  // forces of the last stored evaluation [mg]
 };
 
-// History of one grain-wall contact. Whether it is touching lives in the grain's
-// wall bit mask (Impl::wall_touching), which the wall pass reads for every grain
-// without touching these 48-byte slots.
-struct WallSlot {
-    double zeta = 0.0, fn = 0.0, ft = 0.0;
-    int64_t formed_step = 0;
-    uint64_t formed_order = 0;
-    uint8_t sliding = 0;
-};
-
-// Region in which a grain's centre may move without its tight box leaving its fat
-// box, shrunk by kStayMargin so that "inside" here implies the exact float test
-// passes; only grains outside it take the exact test (which alone decides).
-struct StayBox {
-    double lo_x, lo_z, hi_x, hi_z;  // [d]
-};
-constexpr double kStayMargin = 1.0e-6;  // [d], far above double rounding at these coordinates
-
-constexpr int kWallsPerGrain = 3;  // floor, left, right
-constexpr int32_t kWallIds[kWallsPerGrain] = {kFloor, kLeftWall, kRightWall};
-inline int wall_slot_of(int32_t wall_id) { return wall_id == kFloor ? 0 : (wall_id == kLeftWall ? 1 : 2); }
-
 }  // namespace detail
 
 struct Pile::Impl {
@@ -69,6 +49,7 @@ struct Pile::Impl {
     using PairFormation = detail::PairFormation;
     using WallSlot = detail::WallSlot;
     using StayBox = detail::StayBox;
+    using GrainDyn = detail::GrainDyn;
     static constexpr int kWallsPerGrain = detail::kWallsPerGrain;
     PileDef def;
     double radius, diameter, inv_mass, inv_inertia, dt;
@@ -78,21 +59,10 @@ struct Pile::Impl {
     BoxPulse pulse;
     BoxKinematics box{0.0, 0.0};
 
-    // Everything the force loop reads or writes for one grain, in one cache line:
-    // a candidate pair touches two lines instead of sixteen scattered ones.
-    struct alignas(64) GrainDyn {
-        double x, z;      // [d]
-        double vx, vz;    // [sqrt(gd)]
-        double om;        // [sqrt(g/d)]
-        double fx, fz;    // [mg], last force evaluation
-        double tq;        // [mgd]
-    };
-    std::vector<GrainDyn> g;
-    std::vector<double> th;                  // [rad], never read by the force loop
-    std::vector<Pair> pairs;                 // candidates, sorted by (i, j), and holes (see row_start)
-    std::vector<WallSlot> walls;             // kWallsPerGrain per grain
-    std::vector<uint8_t> wall_touching;      // per grain, bit k set while wall slot k touches
-    std::vector<StayBox> stay;               // per grain, see StayBox
+    // Grains are stored in slots; the grain store and the pair list are indexed by
+    // slot, the API by grain index (see reorder()).
+    detail::GrainStore grains;
+    std::vector<Pair> pairs;  // candidates, sorted by (i, j), and holes (see row_start)
     // Slots the wall pass must visit this step, ascending: those touching a wall or
     // within detail::kStayMargin of one, found by advance() while it has the grain in
     // cache. Every other grain is skipped, so the wall pass no longer streams the
@@ -145,10 +115,6 @@ struct Pile::Impl {
     std::vector<PairFormation> row_formation;
     std::vector<uint32_t> scratch_index;     // for the merges of emit_pair_events()
     std::vector<PairFormation> scratch_formation;
-    // Grains are stored in slots; every per-grain vector above and the pair list
-    // are indexed by slot, the API by grain index (see reorder()).
-    std::vector<int32_t> id_of;    // slot -> grain index
-    std::vector<int32_t> slot_of;  // grain index -> slot
     bool broadphase_dirty = false;
 #ifdef ARCHES_PROFILE_STEP
     // Build with -DARCHES_PROFILE_STEP=ON for the per-phase cycle counts (candidate
@@ -168,30 +134,17 @@ struct Pile::Impl {
         dt = def.time_step;
     }
 
-    int32_t n() const { return static_cast<int32_t>(g.size()); }
+    int32_t n() const { return grains.size(); }
     // Candidate pairs (entries of `pairs` that are not holes).
     size_t live_pairs() const { return gap_count + contact_count; }
 
-    // One field of every grain in grain-index order, as the public state and the hash see it.
-    std::vector<double> column(double GrainDyn::*field) const {
-        std::vector<double> out;
-        out.reserve(g.size());
-        for (const int32_t k : slot_of) out.push_back(g[k].*field);
-        return out;
-    }
-    std::vector<double> theta_column() const {
-        std::vector<double> out;
-        out.reserve(th.size());
-        for (const int32_t k : slot_of) out.push_back(th[k]);
-        return out;
-    }
     double time() const { return static_cast<double>(step) * dt; }
 
     // Slots i, j (j may be a wall id) as grain indices, the lower one first.
     void public_pair(int32_t& i, int32_t& j) const {
-        i = id_of[i];
+        i = grains.id_of[i];
         if (j >= 0) {
-            j = id_of[j];
+            j = grains.id_of[j];
             if (j < i) std::swap(i, j);
         }
     }
@@ -207,7 +160,8 @@ struct Pile::Impl {
         std::ostringstream os;
         os << "simulation blew up at step " << step << " (t = " << time() << "): " << what;
         if (slot >= 0 && slot < n())
-            os << " at grain " << id_of[slot] << " (x = " << g[slot].x << ", z = " << g[slot].z << ")";
+            os << " at grain " << grains.id_of[slot] << " (x = " << grains.dyn[slot].x << ", z = " << grains.dyn[slot].z
+               << ")";
         throw SimulationFault(os.str());
     }
 
@@ -229,8 +183,8 @@ struct Pile::Impl {
         };
         std::vector<Key> keys(static_cast<size_t>(N));
         for (int32_t k = 0; k < N; ++k)
-            keys[k] = {static_cast<int64_t>(std::floor(g[k].z / diameter)),
-                       static_cast<int64_t>(std::floor(g[k].x / diameter)), id_of[k], k};
+            keys[k] = {static_cast<int64_t>(std::floor(grains.dyn[k].z / diameter)),
+                       static_cast<int64_t>(std::floor(grains.dyn[k].x / diameter)), grains.id_of[k], k};
         std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
             if (a.row != b.row) return a.row < b.row;
             if (a.col != b.col) return a.col < b.col;
@@ -249,20 +203,7 @@ struct Pile::Impl {
         const int32_t N = n();
         std::vector<int32_t> to(static_cast<size_t>(N));  // old slot -> new slot
         for (int32_t k = 0; k < N; ++k) to[from[k]] = k;
-        auto gather = [&](auto& v, size_t stride) {
-            std::remove_reference_t<decltype(v)> out(v.size());
-            for (int32_t k = 0; k < N; ++k)
-                std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(from[k] * stride), stride,
-                            out.begin() + static_cast<std::ptrdiff_t>(k * stride));
-            v.swap(out);
-        };
-        gather(g, 1);
-        gather(th, 1);
-        gather(walls, kWallsPerGrain);
-        gather(wall_touching, 1);
-        gather(stay, 1);
-        gather(id_of, 1);
-        for (int32_t k = 0; k < N; ++k) slot_of[id_of[k]] = k;
+        grains.permute(from);
 
         std::vector<detail::FloatBox> anchors(static_cast<size_t>(N));
         for (int32_t k = 0; k < N; ++k) anchors[k] = broadphase.anchor(from[k]);
@@ -411,7 +352,7 @@ struct Pile::Impl {
         // to reload the vectors' data pointers after each of them. (Not restrict:
         // the cold paths call the observer, which may read the pile.)
         // advance() has set every grain's force to its weight and its torque to zero.
-        GrainDyn* const G = g.data();
+        GrainDyn* const G = grains.dyn.data();
         const double R = radius, d = diameter, d2 = diameter * diameter, max_ov = def.max_overlap, h = dt;
 
         Pair* const P = pairs.data();
@@ -495,14 +436,14 @@ struct Pile::Impl {
         if (__builtin_expect(born_count + died.size() > 0, 0)) emit_pair_events();
 
         const double L = def.box_width, zb = box.z, vb = box.vz;
-        uint8_t* const WT = wall_touching.data();
+        uint8_t* const WT = grains.wall_touching.data();
         const int32_t* const NW = near_wall.data();
         for (int32_t w_k = 0; w_k < near_wall_count; ++w_k) {
             const int32_t i = NW[w_k];
             const double ov_floor = R - (G[i].z - zb);
             const double ov_left = R - G[i].x;
             const double ov_right = R - (L - G[i].x);
-            WallSlot* w = &walls[static_cast<size_t>(i) * kWallsPerGrain];
+            WallSlot* w = &grains.walls[static_cast<size_t>(i) * kWallsPerGrain];
             // Floor: n = (0, -1), t = (1, 0).
             if (ov_floor > 0.0) {
                 const double vn = G[i].vz - vb;
@@ -615,8 +556,8 @@ struct Pile::Impl {
 
     void refresh_stay(int32_t i) {
         const detail::FloatBox& f = broadphase.fat(i);
-        stay[i] = {f.lo_x + radius + detail::kStayMargin, f.lo_z + radius + detail::kStayMargin, f.hi_x - radius - detail::kStayMargin,
-                   f.hi_z - radius - detail::kStayMargin};
+        grains.stay[i] = {f.lo_x + radius + detail::kStayMargin, f.lo_z + radius + detail::kStayMargin,
+                          f.hi_x - radius - detail::kStayMargin, f.hi_z - radius - detail::kStayMargin};
     }
 
     // The second half kick of step n and the first of step n+1 use the same
@@ -649,10 +590,10 @@ struct Pile::Impl {
         near_wall.resize(static_cast<size_t>(N));
         int32_t* const NW = near_wall.data();
         int32_t listed = 0;
-        const uint8_t* const WT = wall_touching.data();
-        GrainDyn* const G = g.data();
-        double* const TH = th.data();
-        const StayBox* const S = stay.data();
+        const uint8_t* const WT = grains.wall_touching.data();
+        GrainDyn* const G = grains.dyn.data();
+        double* const TH = grains.theta.data();
+        const StayBox* const S = grains.stay.data();
 #if defined(__SSE2__)
         // The same operations on the (x, z), (vx, vz) and (fx, fz) pairs, two lanes at
         // a time: each lane is the scalar loop's IEEE operation, so the same bits.
@@ -733,7 +674,7 @@ struct Pile::Impl {
 
     void finish_kick() {
         const double h = 0.5 * dt, im = inv_mass, ii = inv_inertia;
-        for (GrainDyn& a : g) {
+        for (GrainDyn& a : grains.dyn) {
             a.vx += a.fx * im * h;
             a.vz += a.fz * im * h;
             a.om += a.tq * ii * h;
@@ -742,8 +683,8 @@ struct Pile::Impl {
 
     // Exact test: re-insert grain i when its tight float box left its fat box.
     [[gnu::noinline]] void check_broadphase(int32_t i) {
-        if (!(std::fabs(g[i].x) < 1e12 && std::fabs(g[i].z) < 1e12)) fault("non-finite position", i);
-        const detail::FloatBox tight = detail::tight_box(g[i].x, g[i].z, radius);
+        if (!(std::fabs(grains.dyn[i].x) < 1e12 && std::fabs(grains.dyn[i].z) < 1e12)) fault("non-finite position", i);
+        const detail::FloatBox tight = detail::tight_box(grains.dyn[i].x, grains.dyn[i].z, radius);
         if (!detail::contains(broadphase.fat(i), tight)) {
             moved.push_back({i, broadphase.fat(i)});
             broadphase.move(i, tight);
@@ -759,13 +700,13 @@ struct Pile::Impl {
     // and the torque are the same bits).
     ContactState contact_state(int32_t i, int32_t j, double zeta, double fn, double ft, bool sliding,
                                int64_t formed_step, uint64_t formed_order) const {
-        if (j >= 0 && id_of[j] < id_of[i]) std::swap(i, j);
+        if (j >= 0 && grains.id_of[j] < grains.id_of[i]) std::swap(i, j);
         ContactState c{};
-        c.i = id_of[i];
-        c.j = j >= 0 ? id_of[j] : j;
+        c.i = grains.id_of[i];
+        c.j = j >= 0 ? grains.id_of[j] : j;
         double nx, nz, overlap;
         if (j >= 0) {
-            const double dx = g[j].x - g[i].x, dz = g[j].z - g[i].z;
+            const double dx = grains.dyn[j].x - grains.dyn[i].x, dz = grains.dyn[j].z - grains.dyn[i].z;
             const double r = std::sqrt(dx * dx + dz * dz);
             nx = dx / r;
             nz = dz / r;
@@ -773,21 +714,21 @@ struct Pile::Impl {
         } else if (j == kFloor) {
             nx = 0.0;
             nz = -1.0;
-            overlap = radius - (g[i].z - box.z);
+            overlap = radius - (grains.dyn[i].z - box.z);
         } else if (j == kLeftWall) {
             nx = -1.0;
             nz = 0.0;
-            overlap = radius - g[i].x;
+            overlap = radius - grains.dyn[i].x;
         } else {
             nx = 1.0;
             nz = 0.0;
-            overlap = radius - (def.box_width - g[i].x);
+            overlap = radius - (def.box_width - grains.dyn[i].x);
         }
         c.nx = nx;
         c.nz = nz;
         c.overlap = overlap;
-        c.px = g[i].x + (radius - 0.5 * overlap) * nx;
-        c.pz = g[i].z + (radius - 0.5 * overlap) * nz;
+        c.px = grains.dyn[i].x + (radius - 0.5 * overlap) * nx;
+        c.pz = grains.dyn[i].z + (radius - 0.5 * overlap) * nz;
         c.zeta = zeta;
         c.normal_force = fn;
         c.tangential_force = ft;
@@ -807,8 +748,8 @@ struct Pile::Impl {
         }
         for (int32_t i = 0; i < n(); ++i)
             for (int k = 0; k < kWallsPerGrain; ++k) {
-                const WallSlot& w = walls[static_cast<size_t>(i) * kWallsPerGrain + k];
-                if ((wall_touching[i] >> k) & 1u)
+                const WallSlot& w = grains.walls[static_cast<size_t>(i) * kWallsPerGrain + k];
+                if ((grains.wall_touching[i] >> k) & 1u)
                     f(contact_state(i, detail::kWallIds[k], w.zeta, w.fn, w.ft, w.sliding, w.formed_step, w.formed_order));
             }
     }

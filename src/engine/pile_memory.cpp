@@ -1,8 +1,10 @@
 // Pile::memory_usage(): allocated bytes of every container of Pile::Impl.
 //
 // To account for a new container of Impl, add one line to list_containers()
-// below (name, group, the vector); the totals, the per-grain and per-pair
-// figures and the test's layout check pick it up from there.
+// below (name, group, the vector); a new per-grain column is listed by
+// GrainStore::for_each_column() (grain_store.h) and needs nothing here. The
+// totals, the per-grain and per-pair figures and the test's layout check pick
+// it up from there.
 #include "arches/pile_memory.h"
 #include "pile_impl.h"
 
@@ -35,8 +37,8 @@ public:
     explicit MemorySink(PileMemory& out) : out_(out) {}
 
     template <typename T>
-    void vector(const char* name, PileMemoryGroup group, const std::vector<T>& v) {
-        add({name, group, sizeof(T), v.size(), v.capacity(), v.capacity() * sizeof(T), false});
+    void vector(std::string name, PileMemoryGroup group, const std::vector<T>& v) {
+        add({std::move(name), group, sizeof(T), v.size(), v.capacity(), v.capacity() * sizeof(T), false});
     }
     /// A container we cannot read the capacity of: `elements` in use, `capacity` inferred.
     void estimated(const char* name, PileMemoryGroup group, std::size_t element_bytes, std::size_t elements,
@@ -64,13 +66,9 @@ template <typename Impl>
 void list_containers(const Impl& s, MemorySink& sink) {
     using G = PileMemoryGroup;
     sink.object("sizeof(Pile::Impl)", sizeof(Impl));
-    sink.vector("Impl::g (GrainDyn)", G::Grain, s.g);
-    sink.vector("Impl::th", G::Grain, s.th);
-    sink.vector("Impl::wall_touching", G::Grain, s.wall_touching);
-    sink.vector("Impl::stay (StayBox)", G::Grain, s.stay);
-    sink.vector("Impl::id_of (slot -> grain)", G::Grain, s.id_of);
-    sink.vector("Impl::slot_of (grain -> slot)", G::Grain, s.slot_of);
-    sink.vector("Impl::walls (WallSlot)", G::WallSlots, s.walls);
+    s.grains.for_each_column(
+        [&](const detail::GrainColumn& c, const auto& v) { sink.vector(std::string("Impl::") + c.name, c.group, v); });
+    sink.vector("Impl::slot_of (grain -> slot)", G::Grain, s.grains.slot_of);
     sink.vector("Impl::pairs (Pair)", G::PairList, s.pairs);
     sink.vector("Impl::formation (PairFormation)", G::Formation, s.formation);
     sink.vector("Impl::gap_index", G::PairList, s.gap_index);
@@ -120,7 +118,7 @@ PileMemory Pile::memory_usage() const {
     m.pair_list_holes = static_cast<int32_t>(s.pairs.size() - s.live_pairs());
     int32_t contacts = 0;
     for (const detail::Pair& p : s.pairs) contacts += p.touching ? 1 : 0;
-    for (uint8_t bits : s.wall_touching) contacts += __builtin_popcount(bits);
+    for (uint8_t bits : s.grains.wall_touching) contacts += __builtin_popcount(bits);
     m.contacts = contacts;
 
     MemorySink sink(m);

@@ -58,7 +58,7 @@ PileStats Pile::stats() const {
     });
     const double m = s.def.grain_mass, I = m * s.diameter * s.diameter / 8.0;
     for (int32_t i = 0; i < N; ++i) {
-        const Impl::GrainDyn& d = s.g[s.slot_of[i]];
+        const Impl::GrainDyn& d = s.grains.dyn[s.grains.slot_of[i]];
         const double v2 = d.vx * d.vx + d.vz * d.vz;
         const double ke = 0.5 * m * v2 + 0.5 * I * d.om * d.om;
         st.kinetic_energy += ke;
@@ -82,15 +82,15 @@ uint64_t Pile::state_hash() const {
     h.add(s.step);
     h.add(s.next_order);
     using G = Impl::GrainDyn;
-    h.add(s.column(&G::x));
-    h.add(s.column(&G::z));
-    h.add(s.theta_column());
-    h.add(s.column(&G::vx));
-    h.add(s.column(&G::vz));
-    h.add(s.column(&G::om));
-    h.add(s.column(&G::fx));
-    h.add(s.column(&G::fz));
-    h.add(s.column(&G::tq));
+    h.add(s.grains.in_grain_order(&G::x));
+    h.add(s.grains.in_grain_order(&G::z));
+    h.add(s.grains.theta_in_grain_order());
+    h.add(s.grains.in_grain_order(&G::vx));
+    h.add(s.grains.in_grain_order(&G::vz));
+    h.add(s.grains.in_grain_order(&G::om));
+    h.add(s.grains.in_grain_order(&G::fx));
+    h.add(s.grains.in_grain_order(&G::fz));
+    h.add(s.grains.in_grain_order(&G::tq));
     // Contacts in a fixed order whatever the storage order: grain pairs by (i, j),
     // then each grain's floor, left and right walls. The storage order itself is
     // not hashed: it is a function of the trajectory, and it only decides the
@@ -123,22 +123,22 @@ PileState Pile::save_state() const {
     st.deaths_total = s.deaths;
     st.pulse = s.pulse;
     using G = Impl::GrainDyn;
-    st.x = s.column(&G::x);
-    st.z = s.column(&G::z);
-    st.theta = s.theta_column();
-    st.vx = s.column(&G::vx);
-    st.vz = s.column(&G::vz);
-    st.omega = s.column(&G::om);
-    st.fx = s.column(&G::fx);
-    st.fz = s.column(&G::fz);
-    st.torque = s.column(&G::tq);
+    st.x = s.grains.in_grain_order(&G::x);
+    st.z = s.grains.in_grain_order(&G::z);
+    st.theta = s.grains.theta_in_grain_order();
+    st.vx = s.grains.in_grain_order(&G::vx);
+    st.vz = s.grains.in_grain_order(&G::vz);
+    st.omega = s.grains.in_grain_order(&G::om);
+    st.fx = s.grains.in_grain_order(&G::fx);
+    st.fz = s.grains.in_grain_order(&G::fz);
+    st.torque = s.grains.in_grain_order(&G::tq);
     st.anchors.reserve(s.n());
     for (int32_t i = 0; i < s.n(); ++i) {
-        const detail::FloatBox& a = s.broadphase.anchor(s.slot_of[i]);
+        const detail::FloatBox& a = s.broadphase.anchor(s.grains.slot_of[i]);
         st.anchors.push_back({a.lo_x, a.lo_z, a.hi_x, a.hi_z});
     }
     s.for_each_contact([&](const ContactState& c) { st.contacts.push_back(c); });
-    st.storage_order = s.id_of;
+    st.storage_order = s.grains.id_of;
     return st;
 }
 
@@ -184,19 +184,12 @@ void Pile::restore_state(const PileState& st) {
     s.deaths = st.deaths_total;
     s.pulse = st.pulse;
     s.box = s.pulse.at(s.time());
-    s.id_of = id_of;
-    s.slot_of.resize(N);
-    for (size_t k = 0; k < N; ++k) s.slot_of[id_of[k]] = static_cast<int32_t>(k);
-    s.g.resize(N);
-    s.th.resize(N);
+    s.grains.reset(id_of);
     for (size_t k = 0; k < N; ++k) {
         const size_t i = static_cast<size_t>(id_of[k]);
-        s.g[k] = {st.x[i], st.z[i], st.vx[i], st.vz[i], st.omega[i], st.fx[i], st.fz[i], st.torque[i]};
-        s.th[k] = st.theta[i];
+        s.grains.dyn[k] = {st.x[i], st.z[i], st.vx[i], st.vz[i], st.omega[i], st.fx[i], st.fz[i], st.torque[i]};
+        s.grains.theta[k] = st.theta[i];
     }
-    s.walls.assign(N * kWallsPerGrain, WallSlot{});
-    s.wall_touching.assign(N, 0);
-    s.stay.resize(N);
     for (size_t k = 0; k < N; ++k) {
         const auto& a = st.anchors[static_cast<size_t>(id_of[k])];
         s.broadphase.add({a.lo_x, a.lo_z, a.hi_x, a.hi_z});
@@ -207,15 +200,15 @@ void Pile::restore_state(const PileState& st) {
         if (c.i < 0 || static_cast<size_t>(c.i) >= N || c.j >= static_cast<int32_t>(N) || c.j < kRightWall)
             throw InvalidParameter("pile state contact", std::to_string(c.i) + "-" + std::to_string(c.j),
                                    "grain indices below " + std::to_string(N) + " or a wall id");
-        const int32_t a = s.slot_of[c.i];
+        const int32_t a = s.grains.slot_of[c.i];
         if (c.j < 0) {
-            WallSlot& w = s.walls[static_cast<size_t>(a) * kWallsPerGrain + wall_slot_of(c.j)];
+            WallSlot& w = s.grains.walls[static_cast<size_t>(a) * kWallsPerGrain + wall_slot_of(c.j)];
             w = {c.zeta, c.normal_force, c.tangential_force, c.formed_step, c.formed_order,
                  static_cast<uint8_t>(c.sliding)};
-            s.wall_touching[a] |= static_cast<uint8_t>(1u << wall_slot_of(c.j));
+            s.grains.wall_touching[a] |= static_cast<uint8_t>(1u << wall_slot_of(c.j));
             continue;
         }
-        const int32_t b = s.slot_of[c.j];
+        const int32_t b = s.grains.slot_of[c.j];
         const uint64_t key = detail::pair_key(std::min(a, b), std::max(a, b));
         auto it = std::lower_bound(s.pairs.begin(), s.pairs.end(), key, [](const Pair& p, uint64_t k) {
             return detail::pair_key(p.i, p.j) < k;
