@@ -51,7 +51,7 @@ int32_t Pile::add_grain(const GrainInit& g) {
     s.broadphase.add(detail::tight_box(g.x, g.z, R));
     s.refresh_stay(slot);
     s.broadphase_dirty = true;
-    s.rebuild_pairs = true;
+    s.candidates.invalidate();
     return slot;
 }
 
@@ -96,7 +96,7 @@ int32_t Pile::contact_count(int32_t i) const {
     const Impl& s = *impl_;
     const int32_t slot = s.grains.slot_of[i];
     int32_t c = 0;
-    for (const Pair& p : s.pairs)
+    for (const Pair& p : s.candidates.pairs())
         if (p.touching && (p.i == slot || p.j == slot)) ++c;
     for (int k = 0; k < kWallsPerGrain; ++k) c += (s.grains.wall_touching[slot] >> k) & 1u;
     return c;
@@ -110,6 +110,7 @@ PileState::AnchorBox anchor_box(double x, double z, double radius) {
 }
 
 int32_t Pile::candidate_pair_count() const { return static_cast<int32_t>(impl_->live_pairs()); }
+std::string Pile::validate_candidate_list() const { return impl_->candidates.broken_invariant(); }
 int64_t Pile::broadphase_moves() const { return impl_->broadphase.moves(); }
 
 }  // namespace arches

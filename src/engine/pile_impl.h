@@ -1,9 +1,9 @@
 // Internal to the engine: the pile's state and its hot loop, shared by
-// pile.cpp (integration, contact loop, grain set-up), candidate_list.cpp (the
-// candidate pair list and its index lists) and pile_snapshot.cpp (read-only
-// snapshots, statistics, hash, save/restore). See pile.cpp for the step's
-// structure and the fixed event order. The per-grain columns are the grain
-// store's (grain_store.h).
+// pile.cpp (integration, contact loop, grain set-up) and pile_snapshot.cpp
+// (read-only snapshots, statistics, hash, save/restore). See pile.cpp for the
+// step's structure and the fixed event order. The per-grain columns are the
+// grain store's (grain_store.h), the candidate pairs the candidate list's
+// (candidate_list.h).
 #pragma once
 
 #include <algorithm>
@@ -19,30 +19,10 @@
 #include "arches/errors.h"
 #include "arches/pile.h"
 #include "broadphase.h"
+#include "candidate_list.h"
 #include "grain_store.h"
 
 namespace arches {
-
-namespace detail {
-
-// A candidate pair as the force loop streams it (24 bytes): only what feeds the
-// dynamics back (the spring) and the flags. Its formation data and the forces of
-// the last evaluation, which nothing in the step reads, sit in a parallel array:
-// the forces are stored only by the last step of a Pile::step() call, the one a
-// snapshot can see, so most steps stream 24 bytes a pair instead of 40.
-struct Pair {
-    int32_t i, j;
-    double zeta;          // tangential spring [d]
-    uint8_t touching;
-    uint8_t sliding;
-};
-struct PairFormation {
-    int64_t formed_step = 0;  // valid while touching
-    uint64_t formed_order = 0;
-    double fn = 0.0, ft = 0.0;  // forces of the last stored evaluation [mg]
-};
-
-}  // namespace detail
 
 struct Pile::Impl {
     using Pair = detail::Pair;
@@ -62,7 +42,6 @@ struct Pile::Impl {
     // Grains are stored in slots; the grain store and the pair list are indexed by
     // slot, the API by grain index (see reorder()).
     detail::GrainStore grains;
-    std::vector<Pair> pairs;  // candidates, sorted by (i, j), and holes (see row_start)
     // Slots the wall pass must visit this step, ascending: those touching a wall or
     // within detail::kStayMargin of one, found by advance() while it has the grain in
     // cache. Every other grain is skipped, so the wall pass no longer streams the
@@ -71,50 +50,10 @@ struct Pile::Impl {
     std::vector<int32_t> near_wall;
     int32_t near_wall_count = 0;
     detail::Broadphase broadphase;
-    std::vector<uint64_t> scratch_keys;
-    std::vector<Pair> scratch_pairs;
-    std::vector<PairFormation> formation;    // parallel to pairs
-    // The candidates split by "touching?" as of the start of the step, each list in
-    // ascending k: the pair loop walks the gaps (is one born?) and then the
-    // contacts (does one die?), so neither walk has a coin-flip branch on
-    // "touches?". Rebuilt from the touching flags by index_pairs() after a full
-    // merge of the candidate list; update_rows() splices in the rows it rewrote
-    // (splice_index()), and after a step with births or deaths only those entries
-    // move (move_indices()). The vectors only grow (their first *_count
-    // entries are the lists), so that rebuilding them never zero-fills.
-    std::vector<uint32_t> gap_index, contact_index;
-    size_t gap_count = 0, contact_count = 0;
-    std::vector<uint32_t> born, died;        // scratch of one step, ascending k
-    // Row i of the candidate list, the pairs (i, j > i), owns the span
-    // [row_start[i], row_start[i + 1]) of `pairs`: leading holes, then its pairs
-    // sorted by j. A hole is an entry with i == j (no pair has that key, and its key
-    // (i, i) keeps the list sorted); it is in neither index list, so the force loop
-    // never reads it. A step that re-inserts a few grains rewrites only their rows
-    // and their partners' rows, each inside its span (update_rows()); a full merge
-    // (merge_all()) runs when a row outgrows its span and the next row's leading
-    // holes, and lays the list out with kRowSlack holes per row then.
-    std::vector<uint32_t> row_start;         // N + 1 entries
-    // Grains re-inserted into the broadphase since the last update_pairs(), with
-    // the fat box each had before: their old partners overlap it.
-    struct MovedGrain {
-        int32_t slot;
-        detail::FloatBox old_fat;
-    };
-    std::vector<MovedGrain> moved;
-    // The next update_pairs() must merge the whole list: grains were added, or the
-    // broadphase was rebuilt (permute_slots(), restore_state()).
-    bool rebuild_pairs = true;
-    struct RowEdit {
-        int32_t row;
-        uint32_t lo, hi;      // the row's span
-        uint32_t begin, count;  // its new pairs in row_pairs / row_formation
-    };
-    std::vector<int32_t> touched_rows, query_hits;  // scratch of update_rows()
-    std::vector<RowEdit> row_edits;
-    std::vector<Pair> row_pairs;
-    std::vector<PairFormation> row_formation;
-    std::vector<uint32_t> scratch_index;     // for the merges of emit_pair_events()
-    std::vector<PairFormation> scratch_formation;
+    detail::CandidateList candidates;
+    std::vector<uint32_t> born, died;  // scratch of one pair loop, ascending k
+    // Grains re-inserted into the broadphase since the last update_pairs().
+    std::vector<detail::MovedGrain> moved;
     bool broadphase_dirty = false;
 #ifdef ARCHES_PROFILE_STEP
     // Build with -DARCHES_PROFILE_STEP=ON for the per-phase cycle counts (candidate
@@ -135,8 +74,8 @@ struct Pile::Impl {
     }
 
     int32_t n() const { return grains.size(); }
-    // Candidate pairs (entries of `pairs` that are not holes).
-    size_t live_pairs() const { return gap_count + contact_count; }
+    // Candidate pairs (entries of the candidate list that are not holes).
+    size_t live_pairs() const { return candidates.live(); }
 
     double time() const { return static_cast<double>(step) * dt; }
 
@@ -212,88 +151,18 @@ struct Pile::Impl {
 
         // Touching pairs carry their history; update_pairs() adds the rest of the
         // candidates (every pair is new to the rebuilt tree).
-        struct Carried {
-            uint64_t key;
-            Pair pair;
-            PairFormation formation;
-        };
-        std::vector<Carried> carried;
-        for (size_t k = 0; k < pairs.size(); ++k) {
-            if (!pairs[k].touching) continue;
-            Pair p = pairs[k];
-            p.i = to[p.i];
-            p.j = to[p.j];
-            if (p.j < p.i) std::swap(p.i, p.j);
-            carried.push_back({detail::pair_key(p.i, p.j), p, formation[k]});
-        }
-        std::sort(carried.begin(), carried.end(), [](const Carried& a, const Carried& b) { return a.key < b.key; });
-        pairs.clear();
-        formation.clear();
-        for (const Carried& m : carried) {
-            pairs.push_back(m.pair);
-            formation.push_back(m.formation);
-        }
-        rebuild_pairs = true;
+        candidates.relabel(to);
         moved.clear();
         update_pairs();
     }
 
-    // Holes a row gets in a full merge after a row outgrew its span: one is enough
-    // for a grain to gain a partner in a step, and the list grows by N entries
-    // (a third at ~3 candidates a grain).
-    static constexpr uint32_t kRowSlack = 1;
-
-    // ---- The candidate list (engine/candidate_list.cpp) ----
-    // The candidate list after the broadphase re-inserted grains: newly reported
-    // pairs merged in, pairs whose fat boxes no longer overlap dropped (never a
-    // touching one: a touching pair's tight boxes, hence fat boxes, overlap).
-    // Only the pairs of moved grains can change, so only their rows and their
-    // partners' rows are rewritten, unless the broadphase was rebuilt, a tenth of
-    // the grains moved, or a row outgrew its span and the next row's holes. Both
-    // ways give the same candidates in the same order (holes aside), hence the
-    // same bits.
-    void update_pairs();
-
-    // The layout invariants of the candidate list (the comments at `pairs`,
-    // `row_start`, `gap_index`): "" if they hold, else the first that fails.
-    //   - row_start has N + 1 entries, ascending, from 0 to pairs.size();
-    //     formation is parallel to pairs;
-    //   - the span of row r holds leading holes (i == j == r, not touching), then
-    //     pairs (r, j) with r < j < N, strictly ascending in j;
-    //   - gap_index[0, gap_count) and contact_index[0, contact_count) are strictly
-    //     ascending, name every non-hole entry exactly once between them, the
-    //     not-touching ones in the gaps and the touching ones in the contacts.
-    // Run after every update_pairs() in a debug build and by the tests
-    // (Pile::validate_candidate_list()); never in a release build. Vacuous while
-    // rebuild_pairs is set (the next update lays the list out anew).
-    std::string validate_candidates() const;
-
-    // The whole list: old pairs kept or not, reported ones merged in, holes dropped;
-    // then laid out with `slack` holes leading every row.
-    void merge_all(uint32_t slack);
-
-    // The rows that can change after the re-insertion of the `moved` grains, each
-    // rewritten inside its span: the moved grains' own rows; the rows of their
-    // partners of lower slot, old (whose fat boxes overlap the moved grain's old
-    // one; the broadphase finds them) or new (reported). Returns false, having
-    // changed nothing but row_start (which merge_all() rebuilds), when a row
-    // outgrows its span and the next row's leading holes.
-    bool update_rows();
-
-    // After update_rows(): the entries of `list` inside each edited span replaced by
-    // the positions of the span's new pairs with touching == `touching`. The list's
-    // runs between spans are copied whole.
-    void splice_index(std::vector<uint32_t>& list, size_t& count, uint8_t touching);
-
-    // gap_index and contact_index from the touching flags (holes in neither),
-    // without a branch.
-    void index_pairs();
-
-    // list' = (list without `out`) merged with `in`; all three ascending, `out` a
-    // subset of list, `in` disjoint from it. The new list replaces the old one in
-    // `list` (swapped with scratch_index), its length in `count`.
-    void move_indices(std::vector<uint32_t>& list, size_t& count, const std::vector<uint32_t>& out,
-                      const std::vector<uint32_t>& in);
+    // The candidate list after the broadphase re-inserted the `moved` grains
+    // (CandidateList::update()).
+    void update_pairs() {
+        candidates.update(broadphase, moved, n());
+        moved.clear();
+        broadphase_dirty = false;
+    }
 
     // One force evaluation. The law's families are dispatched once here, to a loop
     // compiled for them, so evaluate_contact's family switches fold away inside
@@ -355,8 +224,8 @@ struct Pile::Impl {
         GrainDyn* const G = grains.dyn.data();
         const double R = radius, d = diameter, d2 = diameter * diameter, max_ov = def.max_overlap, h = dt;
 
-        Pair* const P = pairs.data();
-        PairFormation* const PF = formation.data();
+        Pair* const P = candidates.pair_data();
+        PairFormation* const PF = candidates.formation_data();
         // The force of touching pair k (r2 = dx^2 + dz^2 < d^2) on its two grains; a
         // birth has been handled (history reset) before.
         auto touching_pair = [&](size_t k, int32_t i, int32_t j, double dx, double dz, double r2) {
@@ -396,8 +265,8 @@ struct Pile::Impl {
         // The gaps: is one born? Rarely, so the branch is predicted. A birth's
         // history is reset here; its order number and its event wait for
         // emit_pair_events(), which numbers births in ascending k as before.
-        const uint32_t* const GI = gap_index.data();
-        const size_t gaps = gap_count, contacts = contact_count;
+        const uint32_t* const GI = candidates.gaps();
+        const size_t gaps = candidates.gap_count(), contacts = candidates.contact_count();
         born.clear();
         for (size_t t = 0; t < gaps; ++t) {
             const uint32_t k = GI[t];
@@ -409,7 +278,7 @@ struct Pile::Impl {
         // grain sums its forces in ascending k as in the one-pass loop. That a
         // contact dies is rare too. (One code path for both, so the force is
         // inlined once and the law's families fold away.)
-        const uint32_t* const CI = contact_index.data();
+        const uint32_t* const CI = candidates.contacts();
         const uint32_t* const B = born.data();
         const size_t born_count = born.size();
         died.clear();
@@ -495,23 +364,24 @@ struct Pile::Impl {
     // move from the gap list to the contact list and the dead back, by merges of the
     // index lists (no pass over the pairs).
     [[gnu::noinline]] void emit_pair_events() {
+        const Pair* const P = candidates.pair_data();
+        PairFormation* const PF = candidates.formation_data();
         size_t b = 0, e = 0;
         while (b < born.size() || e < died.size()) {
             if (e == died.size() || (b < born.size() && born[b] < died[e])) {
                 const uint32_t k = born[b++];
-                begin_contact(formation[k].formed_step, formation[k].formed_order, pairs[k].i, pairs[k].j);
+                begin_contact(PF[k].formed_step, PF[k].formed_order, P[k].i, P[k].j);
             } else {
                 death(died[e++]);
             }
         }
-        move_indices(contact_index, contact_count, died, born);
-        move_indices(gap_index, gap_count, born, died);
+        candidates.move_events(born, died);
     }
 
     // A grain-grain contact ends (history cleared, chronology, observer).
     void death(size_t k) {
-        Pair& p = pairs[k];
-        PairFormation& f = formation[k];
+        Pair& p = candidates.pair_data()[k];
+        PairFormation& f = candidates.formation_data()[k];
         p.touching = 0;
         end_contact(p.zeta, f.fn, f.ft, p.sliding, f.formed_order, p.i, p.j);
     }
@@ -740,6 +610,8 @@ struct Pile::Impl {
 
     template <typename F>
     void for_each_contact(F&& f) const {
+        const std::vector<Pair>& pairs = candidates.pairs();
+        const std::vector<PairFormation>& formation = candidates.formation();
         for (size_t k = 0; k < pairs.size(); ++k) {
             const Pair& p = pairs[k];
             if (p.touching)

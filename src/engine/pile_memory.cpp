@@ -69,25 +69,12 @@ void list_containers(const Impl& s, MemorySink& sink) {
     s.grains.for_each_column(
         [&](const detail::GrainColumn& c, const auto& v) { sink.vector(std::string("Impl::") + c.name, c.group, v); });
     sink.vector("Impl::slot_of (grain -> slot)", G::Grain, s.grains.slot_of);
-    sink.vector("Impl::pairs (Pair)", G::PairList, s.pairs);
-    sink.vector("Impl::formation (PairFormation)", G::Formation, s.formation);
-    sink.vector("Impl::gap_index", G::PairList, s.gap_index);
-    sink.vector("Impl::contact_index", G::PairList, s.contact_index);
-    sink.vector("Impl::scratch_keys", G::Scratch, s.scratch_keys);
-    sink.vector("Impl::scratch_pairs", G::Scratch, s.scratch_pairs);
-    sink.vector("Impl::scratch_formation", G::Scratch, s.scratch_formation);
-    sink.vector("Impl::near_wall", G::Scratch, s.near_wall);
+    s.candidates.for_each_container(
+        [&](const char* name, G group, const auto& v) { sink.vector(std::string("Impl::") + name, group, v); });
     sink.vector("Impl::born", G::Scratch, s.born);
     sink.vector("Impl::died", G::Scratch, s.died);
-    sink.vector("Impl::scratch_index", G::Scratch, s.scratch_index);
-    sink.vector("Impl::row_start", G::PairList, s.row_start);
+    sink.vector("Impl::near_wall", G::Scratch, s.near_wall);
     sink.vector("Impl::moved (MovedGrain)", G::Scratch, s.moved);
-    sink.vector("Impl::touched_rows", G::Scratch, s.touched_rows);
-    sink.vector("Impl::query_hits", G::Scratch, s.query_hits);
-    sink.vector("Impl::row_edits (RowEdit)", G::Scratch, s.row_edits);
-    sink.vector("Impl::row_pairs (Pair)", G::Scratch, s.row_pairs);
-    sink.vector("Impl::row_formation (PairFormation)", G::Scratch, s.row_formation);
-
     // The broadphase wrapper's vectors are private: one proxy id and two float
     // boxes (fat, anchor) per grain, counted at their size (push_back growth
     // can add up to as much again). Box2D: 2N - 1 tree nodes for N proxies (a
@@ -115,9 +102,9 @@ PileMemory Pile::memory_usage() const {
     PileMemory m;
     m.grains = s.n();
     m.candidate_pairs = static_cast<int32_t>(s.live_pairs());
-    m.pair_list_holes = static_cast<int32_t>(s.pairs.size() - s.live_pairs());
+    m.pair_list_holes = static_cast<int32_t>(s.candidates.size() - s.live_pairs());
     int32_t contacts = 0;
-    for (const detail::Pair& p : s.pairs) contacts += p.touching ? 1 : 0;
+    for (const detail::Pair& p : s.candidates.pairs()) contacts += p.touching ? 1 : 0;
     for (uint8_t bits : s.grains.wall_touching) contacts += __builtin_popcount(bits);
     m.contacts = contacts;
 

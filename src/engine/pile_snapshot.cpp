@@ -209,23 +209,21 @@ void Pile::restore_state(const PileState& st) {
             continue;
         }
         const int32_t b = s.grains.slot_of[c.j];
-        const uint64_t key = detail::pair_key(std::min(a, b), std::max(a, b));
-        auto it = std::lower_bound(s.pairs.begin(), s.pairs.end(), key, [](const Pair& p, uint64_t k) {
-            return detail::pair_key(p.i, p.j) < k;
-        });
-        if (it == s.pairs.end() || detail::pair_key(it->i, it->j) != key)
+        const size_t k = s.candidates.find(std::min(a, b), std::max(a, b));
+        if (k == s.candidates.size())
             throw InvalidParameter("pile state contact", std::to_string(c.i) + "-" + std::to_string(c.j),
                                    "a pair whose broadphase boxes overlap");
-        it->zeta = c.zeta;
-        it->sliding = c.sliding;
-        PairFormation& formed = s.formation[static_cast<size_t>(it - s.pairs.begin())];
+        Pair& p = s.candidates.pair_data()[k];
+        p.zeta = c.zeta;
+        p.sliding = c.sliding;
+        PairFormation& formed = s.candidates.formation_data()[k];
         formed.fn = c.normal_force;
         formed.ft = c.tangential_force;
         formed.formed_step = c.formed_step;
         formed.formed_order = c.formed_order;
-        it->touching = 1;
+        p.touching = 1;
     }
-    s.index_pairs();
+    s.candidates.reindex();
     impl_ = std::move(fresh);
 }
 

@@ -163,7 +163,7 @@ public:
     int32_t candidate_pair_count() const;
     /// The candidate list's layout invariants checked (diagnostics, O(pairs)): "" if
     /// they hold, else the first that fails. A debug build (no NDEBUG) also checks
-    /// them after every update of the list and aborts on a failure.
+    /// them after every update of the list and throws std::logic_error on a failure.
     std::string validate_candidate_list() const;
     /// Broadphase re-insertions since creation (diagnostics).
     int64_t broadphase_moves() const;
