@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "arches/contact_kinematics.h"
+
 namespace arches::box2d::detail {
 
 namespace {
@@ -13,10 +15,21 @@ struct Point {
 Point position(const b2Body& b) { return {b.GetPosition().x, b.GetPosition().y}; }
 Point velocity(const b2Body& b) { return {b.GetLinearVelocity().x, b.GetLinearVelocity().y}; }
 
-// Contact point in the middle of the overlap, as the double engine reports it.
-void finish(ContactGeometry& g, Point ci, double radius) {
-    g.px = ci.x + (radius - 0.5 * g.overlap) * g.nx;
-    g.pz = ci.z + (radius - 0.5 * g.overlap) * g.nz;
+// The normal, the overlap and the contact point (in the middle of the overlap, as
+// the double engine reports it) of grain i centred at ci.
+void set_geometry(ContactGeometry& g, const ContactFrame& n, double overlap, Point ci, double radius) {
+    g.nx = n.nx;
+    g.nz = n.nz;
+    g.overlap = overlap;
+    const ContactPoint p = contact_point(ci.x, ci.z, radius, overlap, n.nx, n.nz);
+    g.px = p.x;
+    g.pz = p.z;
+}
+// v_n and v_t from the relative velocity (dvx, dvz) and the rolling term.
+void set_velocities(ContactGeometry& g, const ContactFrame& n, double dvx, double dvz, double rolling) {
+    const ContactKinematics k = contact_kinematics(n, g.overlap, dvx, dvz, rolling);
+    g.vn = k.normal_velocity;
+    g.vt = k.tangential_velocity;
 }
 
 }  // namespace
@@ -30,14 +43,11 @@ ContactGeometry grain_grain(const b2Body& i, const b2Body& j, double radius) {
         g.degenerate = true;
         return g;
     }
-    g.nx = dx / r;
-    g.nz = dz / r;
-    g.overlap = 2.0 * radius - r;
+    const ContactFrame n = frame_along<Normalise::ByDivision>(dx, dz, r);
+    set_geometry(g, n, pair_overlap(2.0 * radius, r), pi, radius);
     const Point vi = velocity(i), vj = velocity(j);
-    const double dvx = vi.x - vj.x, dvz = vi.z - vj.z;
-    g.vn = -(dvx * g.nx + dvz * g.nz);
-    g.vt = -dvx * g.nz + dvz * g.nx + radius * (static_cast<double>(i.GetAngularVelocity()) + j.GetAngularVelocity());
-    finish(g, pi, radius);
+    set_velocities(g, n, vi.x - vj.x, vi.z - vj.z,
+                   radius * (static_cast<double>(i.GetAngularVelocity()) + j.GetAngularVelocity()));
     return g;
 }
 
@@ -58,19 +68,15 @@ ContactGeometry grain_wall(const b2Body& i, const EdgeWall& w, double radius) {
         g.degenerate = true;
         return g;
     }
-    g.nx = dx / dist;
-    g.nz = dz / dist;
-    g.overlap = radius + w.skin - dist;
-    finish(g, p, radius);
+    const ContactFrame n = frame_along<Normalise::ByDivision>(dx, dz, dist);
+    set_geometry(g, n, pair_overlap(radius + w.skin, dist), p, radius);
     // Velocity of the wall's material point at the contact: v_b + w_b x (c - c_b).
     const b2Vec2 vb = w.body->GetLinearVelocity();
     const double wb = w.body->GetAngularVelocity();
     const b2Vec2 cb = w.body->GetWorldCenter();
     const double vwx = vb.x - wb * (g.pz - cb.y), vwz = vb.y + wb * (g.px - cb.x);
     const Point vi = velocity(i);
-    const double dvx = vi.x - vwx, dvz = vi.z - vwz;
-    g.vn = -(dvx * g.nx + dvz * g.nz);
-    g.vt = -dvx * g.nz + dvz * g.nx + radius * static_cast<double>(i.GetAngularVelocity());
+    set_velocities(g, n, vi.x - vwx, vi.z - vwz, radius * static_cast<double>(i.GetAngularVelocity()));
     return g;
 }
 

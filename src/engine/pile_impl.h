@@ -16,6 +16,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "arches/contact_kinematics.h"
 #include "arches/errors.h"
 #include "arches/pile.h"
 #include "broadphase.h"
@@ -231,22 +232,20 @@ struct Pile::Impl {
         auto touching_pair = [&](size_t k, int32_t i, int32_t j, double dx, double dz, double r2) {
             Pair& p = P[k];
             const double r = std::sqrt(r2);
-            const double inv = 1.0 / r;
-            const double nx = dx * inv, nz = dz * inv;
-            const double overlap = d - r;
+            const ContactFrame n = frame_along<Normalise::ByReciprocal>(dx, dz, r);
+            const double overlap = pair_overlap(d, r);
             if (__builtin_expect(!(overlap <= max_ov), 0)) overlap_fault("grain-grain", overlap, i);
-            const double dvx = G[i].vx - G[j].vx, dvz = G[i].vz - G[j].vz;
-            const double vn = -(dvx * nx + dvz * nz);
-            const double vt = -dvx * nz + dvz * nx + R * (G[i].om + G[j].om);
-            const ContactForces f = evaluate_contact<kSign>(law, {overlap, vn, vt}, p.zeta, h);
+            const ContactKinematics kin =
+                contact_kinematics(n, overlap, G[i].vx - G[j].vx, G[i].vz - G[j].vz, R * (G[i].om + G[j].om));
+            const ContactForces f = evaluate_contact<kSign>(law, kin, p.zeta, h);
             p.zeta = f.zeta;
             p.sliding = f.sliding;
             if (kStore) {
                 PF[k].fn = f.normal;
                 PF[k].ft = f.tangential;
             }
-            const double Fx = -f.normal * nx - f.tangential * nz;
-            const double Fz = -f.normal * nz + f.tangential * nx;
+            const double Fx = n.force_x(f.normal, f.tangential);
+            const double Fz = n.force_z(f.normal, f.tangential);
             G[i].fx += Fx;
             G[i].fz += Fz;
             G[j].fx -= Fx;
@@ -307,48 +306,31 @@ struct Pile::Impl {
         const double L = def.box_width, zb = box.z, vb = box.vz;
         uint8_t* const WT = grains.wall_touching.data();
         const int32_t* const NW = near_wall.data();
+        // Wall slot `slot` (wall `wall_id`, frame `frame`) of grain i: its force, or the
+        // end of its contact. Every wall moves with the box, at (0, vb) [sqrt(gd)].
+        auto wall = [&](auto frame, int slot, int32_t wall_id, int32_t i, double overlap, WallSlot& w) {
+            using Frame = decltype(frame);
+            const uint8_t bit = static_cast<uint8_t>(1u << slot);
+            if (overlap > 0.0) {
+                const ContactKinematics kin = contact_kinematics(frame, overlap, G[i].vx, G[i].vz - vb, R * G[i].om);
+                const ContactForces f = wall_contact<kSign>(law, w, WT[i], bit, kin, i, wall_id);
+                G[i].fx += Frame::force_x(f.normal, f.tangential);
+                G[i].fz += Frame::force_z(f.normal, f.tangential);
+                G[i].tq += R * f.tangential;
+            } else if (WT[i] & bit) {
+                WT[i] &= static_cast<uint8_t>(~bit);
+                end_contact(w.zeta, w.fn, w.ft, w.sliding, w.formed_order, i, wall_id);
+            }
+        };
         for (int32_t w_k = 0; w_k < near_wall_count; ++w_k) {
             const int32_t i = NW[w_k];
-            const double ov_floor = R - (G[i].z - zb);
-            const double ov_left = R - G[i].x;
-            const double ov_right = R - (L - G[i].x);
+            const double ov_floor = floor_overlap(R, G[i].z, zb);
+            const double ov_left = left_wall_overlap(R, G[i].x);
+            const double ov_right = right_wall_overlap(R, G[i].x, L);
             WallSlot* w = &grains.walls[static_cast<size_t>(i) * kWallsPerGrain];
-            // Floor: n = (0, -1), t = (1, 0).
-            if (ov_floor > 0.0) {
-                const double vn = G[i].vz - vb;
-                const double vt = G[i].vx + R * G[i].om;
-                const ContactForces f = wall_contact<kSign>(law, w[0], WT[i], 0, ov_floor, vn, vt, i, kFloor);
-                G[i].fx += f.tangential;
-                G[i].fz += f.normal;
-                G[i].tq += R * f.tangential;
-            } else if (WT[i] & 1u) {
-                WT[i] &= static_cast<uint8_t>(~1u);
-                end_contact(w[0].zeta, w[0].fn, w[0].ft, w[0].sliding, w[0].formed_order, i, kFloor);
-            }
-            // Left wall at x = 0: n = (-1, 0), t = (0, -1).
-            if (ov_left > 0.0) {
-                const double vn = G[i].vx;
-                const double vt = -(G[i].vz - vb) + R * G[i].om;
-                const ContactForces f = wall_contact<kSign>(law, w[1], WT[i], 1, ov_left, vn, vt, i, kLeftWall);
-                G[i].fx += f.normal;
-                G[i].fz -= f.tangential;
-                G[i].tq += R * f.tangential;
-            } else if (WT[i] & 2u) {
-                WT[i] &= static_cast<uint8_t>(~2u);
-                end_contact(w[1].zeta, w[1].fn, w[1].ft, w[1].sliding, w[1].formed_order, i, kLeftWall);
-            }
-            // Right wall at x = L: n = (1, 0), t = (0, 1).
-            if (ov_right > 0.0) {
-                const double vn = -G[i].vx;
-                const double vt = (G[i].vz - vb) + R * G[i].om;
-                const ContactForces f = wall_contact<kSign>(law, w[2], WT[i], 2, ov_right, vn, vt, i, kRightWall);
-                G[i].fx -= f.normal;
-                G[i].fz += f.tangential;
-                G[i].tq += R * f.tangential;
-            } else if (WT[i] & 4u) {
-                WT[i] &= static_cast<uint8_t>(~4u);
-                end_contact(w[2].zeta, w[2].fn, w[2].ft, w[2].sliding, w[2].formed_order, i, kRightWall);
-            }
+            wall(FloorFrame{}, 0, kFloor, i, ov_floor, w[0]);
+            wall(LeftWallFrame{}, 1, kLeftWall, i, ov_left, w[1]);
+            wall(RightWallFrame{}, 2, kRightWall, i, ov_right, w[2]);
         }
     }
 
@@ -387,16 +369,15 @@ struct Pile::Impl {
     }
 
     template <SignSelect kSign>
-    ContactForces wall_contact(const ContactLawDef& law, WallSlot& w, uint8_t& touching_bits, int slot, double overlap,
-                               double vn, double vt, int32_t i, int32_t wall) {
-        if (__builtin_expect(!(overlap <= def.max_overlap), 0)) overlap_fault("grain-wall", overlap, i);
-        const uint8_t bit = static_cast<uint8_t>(1u << slot);
+    ContactForces wall_contact(const ContactLawDef& law, WallSlot& w, uint8_t& touching_bits, uint8_t bit,
+                               const ContactKinematics& kin, int32_t i, int32_t wall) {
+        if (__builtin_expect(!(kin.overlap <= def.max_overlap), 0)) overlap_fault("grain-wall", kin.overlap, i);
         if (!(touching_bits & bit)) {
             touching_bits |= bit;
             w.zeta = 0.0;
             begin_contact(w.formed_step, w.formed_order, i, wall);
         }
-        const ContactForces f = evaluate_contact<kSign>(law, {overlap, vn, vt}, w.zeta, dt);
+        const ContactForces f = evaluate_contact<kSign>(law, kin, w.zeta, dt);
         w.zeta = f.zeta;
         w.fn = f.normal;
         w.ft = f.tangential;
@@ -574,31 +555,34 @@ struct Pile::Impl {
         ContactState c{};
         c.i = grains.id_of[i];
         c.j = j >= 0 ? grains.id_of[j] : j;
+        const GrainDyn& a = grains.dyn[i];
         double nx, nz, overlap;
         if (j >= 0) {
-            const double dx = grains.dyn[j].x - grains.dyn[i].x, dz = grains.dyn[j].z - grains.dyn[i].z;
+            const double dx = grains.dyn[j].x - a.x, dz = grains.dyn[j].z - a.z;
             const double r = std::sqrt(dx * dx + dz * dz);
-            nx = dx / r;
-            nz = dz / r;
-            overlap = diameter - r;
+            const ContactFrame n = frame_along<Normalise::ByDivision>(dx, dz, r);
+            nx = n.nx;
+            nz = n.nz;
+            overlap = pair_overlap(diameter, r);
         } else if (j == kFloor) {
-            nx = 0.0;
-            nz = -1.0;
-            overlap = radius - (grains.dyn[i].z - box.z);
+            nx = FloorFrame::nx;
+            nz = FloorFrame::nz;
+            overlap = floor_overlap(radius, a.z, box.z);
         } else if (j == kLeftWall) {
-            nx = -1.0;
-            nz = 0.0;
-            overlap = radius - grains.dyn[i].x;
+            nx = LeftWallFrame::nx;
+            nz = LeftWallFrame::nz;
+            overlap = left_wall_overlap(radius, a.x);
         } else {
-            nx = 1.0;
-            nz = 0.0;
-            overlap = radius - (def.box_width - grains.dyn[i].x);
+            nx = RightWallFrame::nx;
+            nz = RightWallFrame::nz;
+            overlap = right_wall_overlap(radius, a.x, def.box_width);
         }
         c.nx = nx;
         c.nz = nz;
         c.overlap = overlap;
-        c.px = grains.dyn[i].x + (radius - 0.5 * overlap) * nx;
-        c.pz = grains.dyn[i].z + (radius - 0.5 * overlap) * nz;
+        const ContactPoint point = contact_point(a.x, a.z, radius, overlap, nx, nz);
+        c.px = point.x;
+        c.pz = point.z;
         c.zeta = zeta;
         c.normal_force = fn;
         c.tangential_force = ft;
