@@ -1,6 +1,7 @@
 // The pile: construction, grain set-up, stepping and cheap accessors. The
-// integrator and contact loop themselves live in engine/pile_impl.h (shared with
-// pile_snapshot.cpp, the read-only views and save/restore).
+// integrator's per-grain passes are in engine/integrator.h, the step and the
+// contact loop in engine/pile_impl.h (shared with pile_snapshot.cpp, the
+// read-only views and save/restore).
 //
 // One step of velocity Verlet (as LAMMPS' nve/sphere does it):
 //   v += F/m dt/2, w += T/I dt/2        (half kick, forces of the previous step)

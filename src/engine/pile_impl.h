@@ -12,16 +12,13 @@
 #include <cstring>
 #include <sstream>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "arches/contact_kinematics.h"
 #include "arches/errors.h"
 #include "arches/pile.h"
 #include "broadphase.h"
 #include "candidate_list.h"
 #include "grain_store.h"
+#include "integrator.h"
 
 namespace arches {
 
@@ -411,99 +408,37 @@ struct Pile::Impl {
                           f.hi_x - radius - detail::kStayMargin, f.hi_z - radius - detail::kStayMargin};
     }
 
-    // The second half kick of step n and the first of step n+1 use the same
-    // forces and run back to back on each grain in one pass (the same two
-    // additions, in the same order, as two passes); step() finishes with
-    // finish_kick(), so between calls the velocities are full-step values.
-    // `last`: the last step of a Pile::step() call (it stores the pair forces).
+    // One step (integrator.h): the kicks and the drift, then the candidate list and
+    // the force evaluation. kPendingKick: the second half kick of the previous step
+    // is still to do. `last`: the last step of a Pile::step() call (it stores the
+    // pair forces).
     template <bool kPendingKick>
     void advance(bool last) {
         // At the start of the step, so the re-sort is a function of the step
         // number alone: how the caller splits step() calls does not matter.
         if (def.reorder_interval > 0 && step % def.reorder_interval == 0) reorder();
-        const int32_t N = n();
-        const double h = 0.5 * dt, full = dt;
-        const double im = inv_mass, ii = inv_inertia;
         // The box where the coming force evaluation sees it (the same bits as time()
         // after ++step).
         const BoxKinematics next_box = pulse.at(static_cast<double>(step + 1) * dt);
-        // This pass also does the two per-grain jobs of the force evaluation, so that
-        // it and the wall pass do not each stream the grain array again: it resets
-        // the force to the weight and the torque to zero (after the kick has used
-        // them), and it lists the grains the wall pass must visit (near_wall). A grain
-        // that touched no wall and is clear of all three by detail::kStayMargin cannot
-        // overlap one (this implies the wall pass's exact tests all fail); NaN
-        // positions are listed, and fault there or in check_broadphase().
-        const double gx = def.gravity_x * def.grain_mass, gz = def.gravity_z * def.grain_mass;
-        const double floor_clear = next_box.z + radius + detail::kStayMargin,
-                     left_clear = radius + detail::kStayMargin,
-                     right_clear = def.box_width - radius - detail::kStayMargin;
-        near_wall.resize(static_cast<size_t>(N));
-        int32_t* const NW = near_wall.data();
-        int32_t listed = 0;
-        const uint8_t* const WT = grains.wall_touching.data();
-        GrainDyn* const G = grains.dyn.data();
-        double* const TH = grains.theta.data();
-        const StayBox* const S = grains.stay.data();
-#if defined(__SSE2__)
-        // The same operations on the (x, z), (vx, vz) and (fx, fz) pairs, two lanes at
-        // a time: each lane is the scalar loop's IEEE operation, so the same bits.
-        const __m128d im2 = _mm_set1_pd(im), h2 = _mm_set1_pd(h), full2 = _mm_set1_pd(full);
-        const __m128d weight = _mm_set_pd(gz, gx), clear_lo = _mm_set_pd(floor_clear, left_clear);
-        for (int32_t i = 0; i < N; ++i) {
-            GrainDyn& a = G[i];
-            const __m128d k = _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(&a.fx), im2), h2);
-            const double kw = a.tq * ii * h;
-            _mm_storeu_pd(&a.fx, weight);
-            a.tq = 0.0;
-            __m128d v = _mm_loadu_pd(&a.vx);
-            if (kPendingKick) {
-                v = _mm_add_pd(v, k);
-                a.om += kw;
-            }
-            v = _mm_add_pd(v, k);
-            a.om += kw;
-            _mm_storeu_pd(&a.vx, v);
-            const __m128d x = _mm_add_pd(_mm_loadu_pd(&a.x), _mm_mul_pd(v, full2));
-            _mm_storeu_pd(&a.x, x);
-            TH[i] += a.om * full;
-            // lo <= (x, z) <= hi in both lanes; false for NaN, which takes the exact test.
-            const __m128d inside = _mm_and_pd(_mm_cmpge_pd(x, _mm_loadu_pd(&S[i].lo_x)),
-                                              _mm_cmple_pd(x, _mm_loadu_pd(&S[i].hi_x)));
-            if (_mm_movemask_pd(inside) != 3) check_broadphase(i);
-            const bool clear = (WT[i] == 0) & (_mm_movemask_pd(_mm_cmpgt_pd(x, clear_lo)) == 3) &
-                               (_mm_cvtsd_f64(x) < right_clear);
-            NW[listed] = i;
-            listed += clear ? 0 : 1;
-        }
-#else
-        for (int32_t i = 0; i < N; ++i) {
-            GrainDyn& a = G[i];
-            const double kx = a.fx * im * h, kz = a.fz * im * h, kw = a.tq * ii * h;
-            a.fx = gx;
-            a.fz = gz;
-            a.tq = 0.0;
-            if (kPendingKick) {
-                a.vx += kx;
-                a.vz += kz;
-                a.om += kw;
-            }
-            a.vx += kx;
-            a.vz += kz;
-            a.om += kw;
-            a.x += a.vx * full;
-            a.z += a.vz * full;
-            TH[i] += a.om * full;
-            // Written so that NaN also takes the exact test (and faults there).
-            if (!(a.x >= S[i].lo_x && a.z >= S[i].lo_z && a.x <= S[i].hi_x && a.z <= S[i].hi_z))
-                check_broadphase(i);
-            // Without a branch: in a pile a tenth of the grains are listed, at random.
-            const bool clear = (WT[i] == 0) & (a.z > floor_clear) & (a.x > left_clear) & (a.x < right_clear);
-            NW[listed] = i;
-            listed += clear ? 0 : 1;
-        }
-#endif
-        near_wall_count = listed;
+        // The drift pass also does the two per-grain jobs of the force evaluation, so
+        // that it and the wall pass do not each stream the grain array again: it
+        // resets the force to the weight and the torque to zero, and it lists the
+        // grains the wall pass must visit (near_wall). A grain that touched no wall and
+        // is clear of all three by detail::kStayMargin cannot overlap one (this
+        // implies the wall pass's exact tests all fail); NaN positions are listed, and
+        // fault there or in check_broadphase().
+        detail::DriftStep drift;
+        drift.dt = dt;
+        drift.inv_mass = inv_mass;
+        drift.inv_inertia = inv_inertia;
+        drift.weight_x = def.gravity_x * def.grain_mass;
+        drift.weight_z = def.gravity_z * def.grain_mass;
+        drift.floor_clear = next_box.z + radius + detail::kStayMargin;
+        drift.left_clear = radius + detail::kStayMargin;
+        drift.right_clear = def.box_width - radius - detail::kStayMargin;
+        near_wall.resize(static_cast<size_t>(n()));
+        near_wall_count = detail::kick_and_drift<kPendingKick>(grains, drift, near_wall.data(),
+                                                               [this](int32_t i) { check_broadphase(i); });
         ++step;
         box = next_box;
 #ifdef ARCHES_PROFILE_STEP
@@ -523,14 +458,7 @@ struct Pile::Impl {
 #endif
     }
 
-    void finish_kick() {
-        const double h = 0.5 * dt, im = inv_mass, ii = inv_inertia;
-        for (GrainDyn& a : grains.dyn) {
-            a.vx += a.fx * im * h;
-            a.vz += a.fz * im * h;
-            a.om += a.tq * ii * h;
-        }
-    }
+    void finish_kick() { detail::finish_kick(grains, dt, inv_mass, inv_inertia); }
 
     // Exact test: re-insert grain i when its tight float box left its fat box.
     [[gnu::noinline]] void check_broadphase(int32_t i) {
