@@ -12,11 +12,11 @@
 #include <cstring>
 #include <sstream>
 
-#include "arches/contact_kinematics.h"
 #include "arches/errors.h"
 #include "arches/pile.h"
 #include "broadphase.h"
 #include "candidate_list.h"
+#include "force_loop.h"
 #include "grain_store.h"
 #include "integrator.h"
 
@@ -49,7 +49,7 @@ struct Pile::Impl {
     int32_t near_wall_count = 0;
     detail::Broadphase broadphase;
     detail::CandidateList candidates;
-    std::vector<uint32_t> born, died;  // scratch of one pair loop, ascending k
+    detail::ForceLoop force_loop;
     // Grains re-inserted into the broadphase since the last update_pairs().
     std::vector<detail::MovedGrain> moved;
     bool broadphase_dirty = false;
@@ -162,224 +162,16 @@ struct Pile::Impl {
         broadphase_dirty = false;
     }
 
-    // One force evaluation. The law's families are dispatched once here, to a loop
-    // compiled for them, so evaluate_contact's family switches fold away inside
-    // the pair loop (the coefficients stay run-time values).
+    // One force evaluation (force_loop.h), at the box's position after the drift.
     // `store_forces`: keep each pair's F_n, F_t (the last step of a step() call).
     void compute_forces(bool store_forces) {
-        // Made once per step from the candidate count (PileDef::sign_mask_min_pairs);
-        // both choices give the same bits.
-        const bool mask = static_cast<int64_t>(live_pairs()) >= def.sign_mask_min_pairs;
-        if (mask) {
-            if (store_forces)
-                compute_forces_store<SignSelect::Mask, true>();
-            else
-                compute_forces_store<SignSelect::Mask, false>();
-        } else {
-            if (store_forces)
-                compute_forces_store<SignSelect::Branch, true>();
-            else
-                compute_forces_store<SignSelect::Branch, false>();
-        }
-    }
-
-    template <SignSelect kSign, bool kStore>
-    void compute_forces_store() {
-        if (def.contact_law.normal == NormalLaw::LinearDashpotNoTension)
-            compute_forces_normal<kSign, NormalLaw::LinearDashpotNoTension, kStore>();
-        else
-            compute_forces_normal<kSign, NormalLaw::LinearDashpot, kStore>();
-    }
-
-    template <SignSelect kSign, NormalLaw kNormal, bool kStore>
-    void compute_forces_normal() {
-        switch (def.contact_law.tangential) {
-            case TangentialLaw::PaperLiteral:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::PaperLiteral, kStore>();
-            case TangentialLaw::UntruncatedSignFs:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::UntruncatedSignFs, kStore>();
-            case TangentialLaw::TruncatedSpring:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::TruncatedSpring, kStore>();
-            case TangentialLaw::TruncatedSpringDashpot:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>();
-        }
-    }
-
-    // The arithmetic, and its order, is exactly that of the plain loop: pairs in
-    // ascending (i, j), then per grain its floor, left and right walls.
-    template <SignSelect kSign, NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
-    void compute_forces_for() {
-        // A local copy with compile-time families: after inlining, the coefficients
-        // live in registers and the switches disappear.
-        ContactLawDef law = def.contact_law;
-        law.normal = kNormal;
-        law.tangential = kTangential;
-        // Raw local pointers: the byte stores into the pair list (sliding,
-        // touching) may alias anything, which would otherwise force the compiler
-        // to reload the vectors' data pointers after each of them. (Not restrict:
-        // the cold paths call the observer, which may read the pile.)
-        // advance() has set every grain's force to its weight and its torque to zero.
-        GrainDyn* const G = grains.dyn.data();
-        const double R = radius, d = diameter, d2 = diameter * diameter, max_ov = def.max_overlap, h = dt;
-
-        Pair* const P = candidates.pair_data();
-        PairFormation* const PF = candidates.formation_data();
-        // The force of touching pair k (r2 = dx^2 + dz^2 < d^2) on its two grains; a
-        // birth has been handled (history reset) before.
-        auto touching_pair = [&](size_t k, int32_t i, int32_t j, double dx, double dz, double r2) {
-            Pair& p = P[k];
-            const double r = std::sqrt(r2);
-            const ContactFrame n = frame_along<Normalise::ByReciprocal>(dx, dz, r);
-            const double overlap = pair_overlap(d, r);
-            if (__builtin_expect(!(overlap <= max_ov), 0)) overlap_fault("grain-grain", overlap, i);
-            const ContactKinematics kin =
-                contact_kinematics(n, overlap, G[i].vx - G[j].vx, G[i].vz - G[j].vz, R * (G[i].om + G[j].om));
-            const ContactForces f = evaluate_contact<kSign>(law, kin, p.zeta, h);
-            p.zeta = f.zeta;
-            p.sliding = f.sliding;
-            if (kStore) {
-                PF[k].fn = f.normal;
-                PF[k].ft = f.tangential;
-            }
-            const double Fx = n.force_x(f.normal, f.tangential);
-            const double Fz = n.force_z(f.normal, f.tangential);
-            G[i].fx += Fx;
-            G[i].fz += Fz;
-            G[j].fx -= Fx;
-            G[j].fz -= Fz;
-            const double torque = R * f.tangential;
-            G[i].tq += torque;
-            G[j].tq += torque;
-        };
-        // The pair loop walks the candidates in two lists, the gaps and then the
-        // contacts as of the start of the step (gap_index, contact_index), instead
-        // of all of them with a branch on "touches?": in a moving pile that branch
-        // is a coin flip (two thirds of the candidates touch) which the predictor
-        // learns only in small piles. In each list the
-        // branch that is left, birth or death, is rarely taken.
-        //
-        // The gaps: is one born? Rarely, so the branch is predicted. A birth's
-        // history is reset here; its order number and its event wait for
-        // emit_pair_events(), which numbers births in ascending k as before.
-        const uint32_t* const GI = candidates.gaps();
-        const size_t gaps = candidates.gap_count(), contacts = candidates.contact_count();
-        born.clear();
-        for (size_t t = 0; t < gaps; ++t) {
-            const uint32_t k = GI[t];
-            const Pair& p = P[k];
-            const double dx = G[p.j].x - G[p.i].x, dz = G[p.j].z - G[p.i].z;
-            if (__builtin_expect(dx * dx + dz * dz < d2, 0)) born.push_back(k);
-        }
-        // The contacts, with the newborn merged in at their place in k, so every
-        // grain sums its forces in ascending k as in the one-pass loop. That a
-        // contact dies is rare too. (One code path for both, so the force is
-        // inlined once and the law's families fold away.)
-        const uint32_t* const CI = candidates.contacts();
-        const uint32_t* const B = born.data();
-        const size_t born_count = born.size();
-        died.clear();
-        for (size_t t = 0, b = 0;;) {
-            uint32_t k;
-            if (__builtin_expect(b < born_count, 0) && (t == contacts || B[b] < CI[t])) {
-                k = B[b++];
-                P[k].touching = 1;
-                P[k].zeta = 0.0;
-            } else if (t < contacts) {
-                k = CI[t++];
-            } else {
-                break;
-            }
-            const Pair& p = P[k];
-            const int32_t i = p.i, j = p.j;
-            const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
-            const double r2 = dx * dx + dz * dz;
-            if (__builtin_expect(r2 < d2, 1))  // always, for the newborn
-                touching_pair(k, i, j, dx, dz, r2);
-            else
-                died.push_back(k);
-        }
-        if (__builtin_expect(born_count + died.size() > 0, 0)) emit_pair_events();
-
-        const double L = def.box_width, zb = box.z, vb = box.vz;
-        uint8_t* const WT = grains.wall_touching.data();
-        const int32_t* const NW = near_wall.data();
-        // Wall slot `slot` (wall `wall_id`, frame `frame`) of grain i: its force, or the
-        // end of its contact. Every wall moves with the box, at (0, vb) [sqrt(gd)].
-        auto wall = [&](auto frame, int slot, int32_t wall_id, int32_t i, double overlap, WallSlot& w) {
-            using Frame = decltype(frame);
-            const uint8_t bit = static_cast<uint8_t>(1u << slot);
-            if (overlap > 0.0) {
-                const ContactKinematics kin = contact_kinematics(frame, overlap, G[i].vx, G[i].vz - vb, R * G[i].om);
-                const ContactForces f = wall_contact<kSign>(law, w, WT[i], bit, kin, i, wall_id);
-                G[i].fx += Frame::force_x(f.normal, f.tangential);
-                G[i].fz += Frame::force_z(f.normal, f.tangential);
-                G[i].tq += R * f.tangential;
-            } else if (WT[i] & bit) {
-                WT[i] &= static_cast<uint8_t>(~bit);
-                end_contact(w.zeta, w.fn, w.ft, w.sliding, w.formed_order, i, wall_id);
-            }
-        };
-        for (int32_t w_k = 0; w_k < near_wall_count; ++w_k) {
-            const int32_t i = NW[w_k];
-            const double ov_floor = floor_overlap(R, G[i].z, zb);
-            const double ov_left = left_wall_overlap(R, G[i].x);
-            const double ov_right = right_wall_overlap(R, G[i].x, L);
-            WallSlot* w = &grains.walls[static_cast<size_t>(i) * kWallsPerGrain];
-            wall(FloorFrame{}, 0, kFloor, i, ov_floor, w[0]);
-            wall(LeftWallFrame{}, 1, kLeftWall, i, ov_left, w[1]);
-            wall(RightWallFrame{}, 2, kRightWall, i, ov_right, w[2]);
-        }
+        const detail::ForceStep s{def.contact_law, radius, diameter, def.max_overlap, dt, def.box_width, box.z,
+                                  box.vz, def.sign_mask_min_pairs, store_forces};
+        force_loop.evaluate(s, detail::ForceTarget<Impl>{grains, candidates, near_wall.data(), near_wall_count, *this});
     }
 
     [[noreturn, gnu::noinline, gnu::cold]] void overlap_fault(const char* kind, double overlap, int32_t i) const {
         fault(std::string(kind) + " overlap " + format_value(overlap), i);
-    }
-
-    // After a pair loop with births or deaths: their bookkeeping and events in
-    // ascending k, interleaved, births numbered in that order. Invariant: the events
-    // and their order numbers are those of a single walk over all candidates in
-    // ascending k, whatever the split into gap and contact lists (the pinned
-    // chronology of tests/engine/test_determinism.cpp holds this). Then the newborn
-    // move from the gap list to the contact list and the dead back, by merges of the
-    // index lists (no pass over the pairs).
-    [[gnu::noinline]] void emit_pair_events() {
-        const Pair* const P = candidates.pair_data();
-        PairFormation* const PF = candidates.formation_data();
-        size_t b = 0, e = 0;
-        while (b < born.size() || e < died.size()) {
-            if (e == died.size() || (b < born.size() && born[b] < died[e])) {
-                const uint32_t k = born[b++];
-                begin_contact(PF[k].formed_step, PF[k].formed_order, P[k].i, P[k].j);
-            } else {
-                death(died[e++]);
-            }
-        }
-        candidates.move_events(born, died);
-    }
-
-    // A grain-grain contact ends (history cleared, chronology, observer).
-    void death(size_t k) {
-        Pair& p = candidates.pair_data()[k];
-        PairFormation& f = candidates.formation_data()[k];
-        p.touching = 0;
-        end_contact(p.zeta, f.fn, f.ft, p.sliding, f.formed_order, p.i, p.j);
-    }
-
-    template <SignSelect kSign>
-    ContactForces wall_contact(const ContactLawDef& law, WallSlot& w, uint8_t& touching_bits, uint8_t bit,
-                               const ContactKinematics& kin, int32_t i, int32_t wall) {
-        if (__builtin_expect(!(kin.overlap <= def.max_overlap), 0)) overlap_fault("grain-wall", kin.overlap, i);
-        if (!(touching_bits & bit)) {
-            touching_bits |= bit;
-            w.zeta = 0.0;
-            begin_contact(w.formed_step, w.formed_order, i, wall);
-        }
-        const ContactForces f = evaluate_contact<kSign>(law, kin, w.zeta, dt);
-        w.zeta = f.zeta;
-        w.fn = f.normal;
-        w.ft = f.tangential;
-        w.sliding = f.sliding;
-        return f;
     }
 
     // A contact is born (the caller has reset its history): its step, its order

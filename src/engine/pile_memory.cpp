@@ -71,8 +71,8 @@ void list_containers(const Impl& s, MemorySink& sink) {
     sink.vector("Impl::slot_of (grain -> slot)", G::Grain, s.grains.slot_of);
     s.candidates.for_each_container(
         [&](const char* name, G group, const auto& v) { sink.vector(std::string("Impl::") + name, group, v); });
-    sink.vector("Impl::born", G::Scratch, s.born);
-    sink.vector("Impl::died", G::Scratch, s.died);
+    s.force_loop.for_each_container(
+        [&](const char* name, G group, const auto& v) { sink.vector(std::string("Impl::") + name, group, v); });
     sink.vector("Impl::near_wall", G::Scratch, s.near_wall);
     sink.vector("Impl::moved (MovedGrain)", G::Scratch, s.moved);
     // The broadphase wrapper's vectors are private: one proxy id and two float

@@ -1,0 +1,277 @@
+// The force evaluation of one step: every touching candidate pair, then every
+// grain near a wall, through the contact law (arches/contact_law.h) and the
+// contact kinematics (arches/contact_kinematics.h).
+//
+// Invariant: the arithmetic, and its order, is that of one plain loop: pairs in
+// ascending k (the candidate list's (i, j) order), each grain summing its pair
+// forces in that order, then for each listed grain in ascending slot its floor,
+// left-wall and right-wall contacts. Contact events (births and deaths) and their
+// order numbers are those of a single walk over all candidates in ascending k,
+// whatever the split into gap and contact lists, then the walls in the same order
+// (the pinned chronology of tests/engine/test_determinism.cpp holds this).
+//
+// The events are the caller's: `Events` has
+//   begin_contact(int64_t& formed_step, uint64_t& formed_order, int32_t i, int32_t j)
+//     a contact is born (its history already reset): number it, count it, report it;
+//   end_contact(double& zeta, double& fn, double& ft, uint8_t& sliding, uint64_t order, int32_t i, int32_t j)
+//     a contact ends (its touching flag already cleared): clear its history, count, report;
+//   overlap_fault(const char* kind, double overlap, int32_t i), [[noreturn]], for an
+//     overlap above ForceStep::max_overlap.
+// i, j are slots (j may be a wall id).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "arches/contact_kinematics.h"
+#include "arches/contact_law.h"
+#include "arches/pile.h"
+#include "candidate_list.h"
+#include "grain_store.h"
+
+namespace arches::detail {
+
+// What one evaluation reads besides the grains and the candidates.
+struct ForceStep {
+    ContactLawDef law;
+    double radius, diameter;      // [d]
+    double max_overlap;           // [d]
+    double dt;                    // [sqrt(d/g)]
+    double box_width;             // L [d]
+    double box_z, box_vz;         // the floor's height [d] and velocity [sqrt(gd)], at the evaluation's time
+    int64_t sign_mask_min_pairs;  // PileDef::sign_mask_min_pairs
+    bool store_forces;            // keep each pair's F_n, F_t (the last step of a Pile::step() call)
+};
+
+// What one evaluation writes: the forces and torques of the grains (which start
+// at the weight and zero), the pairs' and wall slots' histories, the events. The
+// wall pass visits only near_wall[0, near_wall_count), ascending slots.
+template <class Events>
+struct ForceTarget {
+    GrainStore& grains;
+    CandidateList& candidates;
+    const int32_t* near_wall;
+    int32_t near_wall_count;
+    Events& events;
+};
+
+class ForceLoop {
+public:
+    // One force evaluation. The law's families are dispatched once here, to a loop
+    // compiled for them, so evaluate_contact's family switches fold away inside
+    // the pair loop (the coefficients stay run-time values).
+    template <class Events>
+    void evaluate(const ForceStep& s, const ForceTarget<Events>& t) {
+        // Made once per step from the candidate count (PileDef::sign_mask_min_pairs);
+        // both choices give the same bits.
+        const bool mask = static_cast<int64_t>(t.candidates.live()) >= s.sign_mask_min_pairs;
+        if (mask) {
+            if (s.store_forces)
+                for_store<SignSelect::Mask, true>(s, t);
+            else
+                for_store<SignSelect::Mask, false>(s, t);
+        } else {
+            if (s.store_forces)
+                for_store<SignSelect::Branch, true>(s, t);
+            else
+                for_store<SignSelect::Branch, false>(s, t);
+        }
+    }
+
+    // f(name, group, vector) for every container, for the memory report.
+    template <class F>
+    void for_each_container(F&& f) const {
+        f("born", PileMemoryGroup::Scratch, born_);
+        f("died", PileMemoryGroup::Scratch, died_);
+    }
+
+private:
+    template <SignSelect kSign, bool kStore, class Events>
+    void for_store(const ForceStep& s, const ForceTarget<Events>& t) {
+        if (s.law.normal == NormalLaw::LinearDashpotNoTension)
+            for_normal<kSign, NormalLaw::LinearDashpotNoTension, kStore>(s, t);
+        else
+            for_normal<kSign, NormalLaw::LinearDashpot, kStore>(s, t);
+    }
+
+    template <SignSelect kSign, NormalLaw kNormal, bool kStore, class Events>
+    void for_normal(const ForceStep& s, const ForceTarget<Events>& t) {
+        switch (s.law.tangential) {
+            case TangentialLaw::PaperLiteral: return run<kSign, kNormal, TangentialLaw::PaperLiteral, kStore>(s, t);
+            case TangentialLaw::UntruncatedSignFs:
+                return run<kSign, kNormal, TangentialLaw::UntruncatedSignFs, kStore>(s, t);
+            case TangentialLaw::TruncatedSpring:
+                return run<kSign, kNormal, TangentialLaw::TruncatedSpring, kStore>(s, t);
+            case TangentialLaw::TruncatedSpringDashpot:
+                return run<kSign, kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>(s, t);
+        }
+    }
+
+    template <SignSelect kSign, NormalLaw kNormal, TangentialLaw kTangential, bool kStore, class Events>
+    void run(const ForceStep& s, const ForceTarget<Events>& t) {
+        // A local copy with compile-time families: after inlining, the coefficients
+        // live in registers and the switches disappear.
+        ContactLawDef law = s.law;
+        law.normal = kNormal;
+        law.tangential = kTangential;
+        // Raw local pointers: the byte stores into the pair list (sliding,
+        // touching) may alias anything, which would otherwise force the compiler
+        // to reload the vectors' data pointers after each of them. (Not restrict:
+        // the cold paths call the observer, which may read the pile.)
+        GrainDyn* const G = t.grains.dyn.data();
+        const double R = s.radius, d = s.diameter, d2 = s.diameter * s.diameter, max_ov = s.max_overlap, h = s.dt;
+
+        Pair* const P = t.candidates.pair_data();
+        PairFormation* const PF = t.candidates.formation_data();
+        // The force of touching pair k (r2 = dx^2 + dz^2 < d^2) on its two grains; a
+        // birth has been handled (history reset) before.
+        auto touching_pair = [&](size_t k, int32_t i, int32_t j, double dx, double dz, double r2) {
+            Pair& p = P[k];
+            const double r = std::sqrt(r2);
+            const ContactFrame n = frame_along<Normalise::ByReciprocal>(dx, dz, r);
+            const double overlap = pair_overlap(d, r);
+            if (__builtin_expect(!(overlap <= max_ov), 0)) t.events.overlap_fault("grain-grain", overlap, i);
+            const ContactKinematics kin =
+                contact_kinematics(n, overlap, G[i].vx - G[j].vx, G[i].vz - G[j].vz, R * (G[i].om + G[j].om));
+            const ContactForces f = evaluate_contact<kSign>(law, kin, p.zeta, h);
+            p.zeta = f.zeta;
+            p.sliding = f.sliding;
+            if (kStore) {
+                PF[k].fn = f.normal;
+                PF[k].ft = f.tangential;
+            }
+            const double Fx = n.force_x(f.normal, f.tangential);
+            const double Fz = n.force_z(f.normal, f.tangential);
+            G[i].fx += Fx;
+            G[i].fz += Fz;
+            G[j].fx -= Fx;
+            G[j].fz -= Fz;
+            const double torque = R * f.tangential;
+            G[i].tq += torque;
+            G[j].tq += torque;
+        };
+        // The pair loop walks the candidates in two lists, the gaps and then the
+        // contacts as of the start of the step, instead of all of them with a branch
+        // on "touches?": in a moving pile that branch is a coin flip (two thirds of
+        // the candidates touch) which the predictor learns only in small piles. In
+        // each list the branch that is left, birth or death, is rarely taken.
+        //
+        // The gaps: is one born? Rarely, so the branch is predicted. A birth's
+        // history is reset here; its order number and its event wait for
+        // emit_pair_events(), which numbers births in ascending k.
+        const uint32_t* const GI = t.candidates.gaps();
+        const size_t gaps = t.candidates.gap_count(), contacts = t.candidates.contact_count();
+        born_.clear();
+        for (size_t u = 0; u < gaps; ++u) {
+            const uint32_t k = GI[u];
+            const Pair& p = P[k];
+            const double dx = G[p.j].x - G[p.i].x, dz = G[p.j].z - G[p.i].z;
+            if (__builtin_expect(dx * dx + dz * dz < d2, 0)) born_.push_back(k);
+        }
+        // The contacts, with the newborn merged in at their place in k, so every
+        // grain sums its forces in ascending k as in the one-pass loop. That a
+        // contact dies is rare too. (One code path for both, so the force is
+        // inlined once and the law's families fold away.)
+        const uint32_t* const CI = t.candidates.contacts();
+        const uint32_t* const B = born_.data();
+        const size_t born_count = born_.size();
+        died_.clear();
+        for (size_t u = 0, b = 0;;) {
+            uint32_t k;
+            if (__builtin_expect(b < born_count, 0) && (u == contacts || B[b] < CI[u])) {
+                k = B[b++];
+                P[k].touching = 1;
+                P[k].zeta = 0.0;
+            } else if (u < contacts) {
+                k = CI[u++];
+            } else {
+                break;
+            }
+            const Pair& p = P[k];
+            const int32_t i = p.i, j = p.j;
+            const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
+            const double r2 = dx * dx + dz * dz;
+            if (__builtin_expect(r2 < d2, 1))  // always, for the newborn
+                touching_pair(k, i, j, dx, dz, r2);
+            else
+                died_.push_back(k);
+        }
+        if (__builtin_expect(born_count + died_.size() > 0, 0)) emit_pair_events(t);
+
+        const double L = s.box_width, zb = s.box_z, vb = s.box_vz;
+        uint8_t* const WT = t.grains.wall_touching.data();
+        const int32_t* const NW = t.near_wall;
+        // Wall slot `slot` (wall `wall_id`, frame `frame`) of grain i: its force, or the
+        // end of its contact. Every wall moves with the box, at (0, vb) [sqrt(gd)].
+        auto wall = [&](auto frame, int slot, int32_t wall_id, int32_t i, double overlap, WallSlot& w) {
+            using Frame = decltype(frame);
+            const uint8_t bit = static_cast<uint8_t>(1u << slot);
+            if (overlap > 0.0) {
+                const ContactKinematics kin = contact_kinematics(frame, overlap, G[i].vx, G[i].vz - vb, R * G[i].om);
+                const ContactForces f = wall_contact<kSign>(s, law, t.events, w, WT[i], bit, kin, i, wall_id);
+                G[i].fx += Frame::force_x(f.normal, f.tangential);
+                G[i].fz += Frame::force_z(f.normal, f.tangential);
+                G[i].tq += R * f.tangential;
+            } else if (WT[i] & bit) {
+                WT[i] &= static_cast<uint8_t>(~bit);
+                t.events.end_contact(w.zeta, w.fn, w.ft, w.sliding, w.formed_order, i, wall_id);
+            }
+        };
+        for (int32_t w_k = 0; w_k < t.near_wall_count; ++w_k) {
+            const int32_t i = NW[w_k];
+            const double ov_floor = floor_overlap(R, G[i].z, zb);
+            const double ov_left = left_wall_overlap(R, G[i].x);
+            const double ov_right = right_wall_overlap(R, G[i].x, L);
+            WallSlot* w = &t.grains.walls[static_cast<size_t>(i) * kWallsPerGrain];
+            wall(FloorFrame{}, 0, kFloor, i, ov_floor, w[0]);
+            wall(LeftWallFrame{}, 1, kLeftWall, i, ov_left, w[1]);
+            wall(RightWallFrame{}, 2, kRightWall, i, ov_right, w[2]);
+        }
+    }
+
+    // After a pair loop with births or deaths: their bookkeeping and events in
+    // ascending k, interleaved, births numbered in that order. Then the newborn
+    // move from the gap list to the contact list and the dead back, by merges of the
+    // index lists (no pass over the pairs).
+    template <class Events>
+    [[gnu::noinline]] void emit_pair_events(const ForceTarget<Events>& t) {
+        Pair* const P = t.candidates.pair_data();
+        PairFormation* const PF = t.candidates.formation_data();
+        size_t b = 0, e = 0;
+        while (b < born_.size() || e < died_.size()) {
+            if (e == died_.size() || (b < born_.size() && born_[b] < died_[e])) {
+                const uint32_t k = born_[b++];
+                t.events.begin_contact(PF[k].formed_step, PF[k].formed_order, P[k].i, P[k].j);
+            } else {
+                // A grain-grain contact ends (history cleared, chronology, observer).
+                const uint32_t k = died_[e++];
+                P[k].touching = 0;
+                t.events.end_contact(P[k].zeta, PF[k].fn, PF[k].ft, P[k].sliding, PF[k].formed_order, P[k].i, P[k].j);
+            }
+        }
+        t.candidates.move_events(born_, died_);
+    }
+
+    template <SignSelect kSign, class Events>
+    static ContactForces wall_contact(const ForceStep& s, const ContactLawDef& law, Events& events, WallSlot& w,
+                                      uint8_t& touching_bits, uint8_t bit, const ContactKinematics& kin, int32_t i,
+                                      int32_t wall) {
+        if (__builtin_expect(!(kin.overlap <= s.max_overlap), 0)) events.overlap_fault("grain-wall", kin.overlap, i);
+        if (!(touching_bits & bit)) {
+            touching_bits |= bit;
+            w.zeta = 0.0;
+            events.begin_contact(w.formed_step, w.formed_order, i, wall);
+        }
+        const ContactForces f = evaluate_contact<kSign>(law, kin, w.zeta, s.dt);
+        w.zeta = f.zeta;
+        w.fn = f.normal;
+        w.ft = f.tangential;
+        w.sliding = f.sliding;
+        return f;
+    }
+
+    std::vector<uint32_t> born_, died_;  // scratch of one pair loop, ascending k
+};
+
+}  // namespace arches::detail
