@@ -1,8 +1,9 @@
 // Internal to the engine: the pile's state and its hot loop, shared by
-// pile.cpp (integration, contact loop, grain set-up), candidate_list.cpp (the
-// candidate pair list and its index lists) and pile_snapshot.cpp (read-only
-// snapshots, statistics, hash, save/restore). See pile.cpp for the step's
-// structure and the fixed event order.
+// pile.cpp (integration, contact loop, grain set-up) and pile_snapshot.cpp
+// (read-only snapshots, statistics, hash, save/restore). See pile.cpp for the
+// step's structure and the fixed event order. The per-grain columns are the
+// grain store's (grain_store.h), the candidate pairs the candidate list's
+// (candidate_list.h).
 #pragma once
 
 #include <algorithm>
@@ -11,64 +12,22 @@
 #include <cstring>
 #include <sstream>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "arches/errors.h"
 #include "arches/pile.h"
 #include "broadphase.h"
+#include "candidate_list.h"
+#include "force_loop.h"
+#include "grain_store.h"
+#include "integrator.h"
 
 namespace arches {
-
-namespace detail {
-
-// A candidate pair as the force loop streams it (24 bytes): only what feeds the
-// dynamics back (the spring) and the flags. Its formation data and the forces of
-// the last evaluation, which nothing in the step reads, sit in a parallel array:
-// the forces are stored only by the last step of a Pile::step() call, the one a
-// snapshot can see, so most steps stream 24 bytes a pair instead of 40.
-struct Pair {
-    int32_t i, j;
-    double zeta;          // tangential spring [d]
-    uint8_t touching;
-    uint8_t sliding;
-};
-struct PairFormation {
-    int64_t formed_step = 0;  // valid while touching
-    uint64_t formed_order = 0;
-    double fn = 0.0, ft = 0.0;  // forces of the last stored evaluation [mg]
-};
-
-// History of one grain-wall contact. Whether it is touching lives in the grain's
-// wall bit mask (Impl::wall_touching), which the wall pass reads for every grain
-// without touching these 48-byte slots.
-struct WallSlot {
-    double zeta = 0.0, fn = 0.0, ft = 0.0;
-    int64_t formed_step = 0;
-    uint64_t formed_order = 0;
-    uint8_t sliding = 0;
-};
-
-// Region in which a grain's centre may move without its tight box leaving its fat
-// box, shrunk by kStayMargin so that "inside" here implies the exact float test
-// passes; only grains outside it take the exact test (which alone decides).
-struct StayBox {
-    double lo_x, lo_z, hi_x, hi_z;  // [d]
-};
-constexpr double kStayMargin = 1.0e-6;  // [d], far above double rounding at these coordinates
-
-constexpr int kWallsPerGrain = 3;  // floor, left, right
-constexpr int32_t kWallIds[kWallsPerGrain] = {kFloor, kLeftWall, kRightWall};
-inline int wall_slot_of(int32_t wall_id) { return wall_id == kFloor ? 0 : (wall_id == kLeftWall ? 1 : 2); }
-
-}  // namespace detail
 
 struct Pile::Impl {
     using Pair = detail::Pair;
     using PairFormation = detail::PairFormation;
     using WallSlot = detail::WallSlot;
     using StayBox = detail::StayBox;
+    using GrainDyn = detail::GrainDyn;
     static constexpr int kWallsPerGrain = detail::kWallsPerGrain;
     PileDef def;
     double radius, diameter, inv_mass, inv_inertia, dt;
@@ -78,21 +37,9 @@ struct Pile::Impl {
     BoxPulse pulse;
     BoxKinematics box{0.0, 0.0};
 
-    // Everything the force loop reads or writes for one grain, in one cache line:
-    // a candidate pair touches two lines instead of sixteen scattered ones.
-    struct alignas(64) GrainDyn {
-        double x, z;      // [d]
-        double vx, vz;    // [sqrt(gd)]
-        double om;        // [sqrt(g/d)]
-        double fx, fz;    // [mg], last force evaluation
-        double tq;        // [mgd]
-    };
-    std::vector<GrainDyn> g;
-    std::vector<double> th;                  // [rad], never read by the force loop
-    std::vector<Pair> pairs;                 // candidates, sorted by (i, j), and holes (see row_start)
-    std::vector<WallSlot> walls;             // kWallsPerGrain per grain
-    std::vector<uint8_t> wall_touching;      // per grain, bit k set while wall slot k touches
-    std::vector<StayBox> stay;               // per grain, see StayBox
+    // Grains are stored in slots; the grain store and the pair list are indexed by
+    // slot, the API by grain index (see reorder()).
+    detail::GrainStore grains;
     // Slots the wall pass must visit this step, ascending: those touching a wall or
     // within detail::kStayMargin of one, found by advance() while it has the grain in
     // cache. Every other grain is skipped, so the wall pass no longer streams the
@@ -101,54 +48,10 @@ struct Pile::Impl {
     std::vector<int32_t> near_wall;
     int32_t near_wall_count = 0;
     detail::Broadphase broadphase;
-    std::vector<uint64_t> scratch_keys;
-    std::vector<Pair> scratch_pairs;
-    std::vector<PairFormation> formation;    // parallel to pairs
-    // The candidates split by "touching?" as of the start of the step, each list in
-    // ascending k: the pair loop walks the gaps (is one born?) and then the
-    // contacts (does one die?), so neither walk has a coin-flip branch on
-    // "touches?". Rebuilt from the touching flags by index_pairs() after a full
-    // merge of the candidate list; update_rows() splices in the rows it rewrote
-    // (splice_index()), and after a step with births or deaths only those entries
-    // move (move_indices()). The vectors only grow (their first *_count
-    // entries are the lists), so that rebuilding them never zero-fills.
-    std::vector<uint32_t> gap_index, contact_index;
-    size_t gap_count = 0, contact_count = 0;
-    std::vector<uint32_t> born, died;        // scratch of one step, ascending k
-    // Row i of the candidate list, the pairs (i, j > i), owns the span
-    // [row_start[i], row_start[i + 1]) of `pairs`: leading holes, then its pairs
-    // sorted by j. A hole is an entry with i == j (no pair has that key, and its key
-    // (i, i) keeps the list sorted); it is in neither index list, so the force loop
-    // never reads it. A step that re-inserts a few grains rewrites only their rows
-    // and their partners' rows, each inside its span (update_rows()); a full merge
-    // (merge_all()) runs when a row outgrows its span and the next row's leading
-    // holes, and lays the list out with kRowSlack holes per row then.
-    std::vector<uint32_t> row_start;         // N + 1 entries
-    // Grains re-inserted into the broadphase since the last update_pairs(), with
-    // the fat box each had before: their old partners overlap it.
-    struct MovedGrain {
-        int32_t slot;
-        detail::FloatBox old_fat;
-    };
-    std::vector<MovedGrain> moved;
-    // The next update_pairs() must merge the whole list: grains were added, or the
-    // broadphase was rebuilt (permute_slots(), restore_state()).
-    bool rebuild_pairs = true;
-    struct RowEdit {
-        int32_t row;
-        uint32_t lo, hi;      // the row's span
-        uint32_t begin, count;  // its new pairs in row_pairs / row_formation
-    };
-    std::vector<int32_t> touched_rows, query_hits;  // scratch of update_rows()
-    std::vector<RowEdit> row_edits;
-    std::vector<Pair> row_pairs;
-    std::vector<PairFormation> row_formation;
-    std::vector<uint32_t> scratch_index;     // for the merges of emit_pair_events()
-    std::vector<PairFormation> scratch_formation;
-    // Grains are stored in slots; every per-grain vector above and the pair list
-    // are indexed by slot, the API by grain index (see reorder()).
-    std::vector<int32_t> id_of;    // slot -> grain index
-    std::vector<int32_t> slot_of;  // grain index -> slot
+    detail::CandidateList candidates;
+    detail::ForceLoop force_loop;
+    // Grains re-inserted into the broadphase since the last update_pairs().
+    std::vector<detail::MovedGrain> moved;
     bool broadphase_dirty = false;
 #ifdef ARCHES_PROFILE_STEP
     // Build with -DARCHES_PROFILE_STEP=ON for the per-phase cycle counts (candidate
@@ -168,30 +71,17 @@ struct Pile::Impl {
         dt = def.time_step;
     }
 
-    int32_t n() const { return static_cast<int32_t>(g.size()); }
-    // Candidate pairs (entries of `pairs` that are not holes).
-    size_t live_pairs() const { return gap_count + contact_count; }
+    int32_t n() const { return grains.size(); }
+    // Candidate pairs (entries of the candidate list that are not holes).
+    size_t live_pairs() const { return candidates.live(); }
 
-    // One field of every grain in grain-index order, as the public state and the hash see it.
-    std::vector<double> column(double GrainDyn::*field) const {
-        std::vector<double> out;
-        out.reserve(g.size());
-        for (const int32_t k : slot_of) out.push_back(g[k].*field);
-        return out;
-    }
-    std::vector<double> theta_column() const {
-        std::vector<double> out;
-        out.reserve(th.size());
-        for (const int32_t k : slot_of) out.push_back(th[k]);
-        return out;
-    }
     double time() const { return static_cast<double>(step) * dt; }
 
     // Slots i, j (j may be a wall id) as grain indices, the lower one first.
     void public_pair(int32_t& i, int32_t& j) const {
-        i = id_of[i];
+        i = grains.id_of[i];
         if (j >= 0) {
-            j = id_of[j];
+            j = grains.id_of[j];
             if (j < i) std::swap(i, j);
         }
     }
@@ -207,7 +97,8 @@ struct Pile::Impl {
         std::ostringstream os;
         os << "simulation blew up at step " << step << " (t = " << time() << "): " << what;
         if (slot >= 0 && slot < n())
-            os << " at grain " << id_of[slot] << " (x = " << g[slot].x << ", z = " << g[slot].z << ")";
+            os << " at grain " << grains.id_of[slot] << " (x = " << grains.dyn[slot].x << ", z = " << grains.dyn[slot].z
+               << ")";
         throw SimulationFault(os.str());
     }
 
@@ -229,8 +120,8 @@ struct Pile::Impl {
         };
         std::vector<Key> keys(static_cast<size_t>(N));
         for (int32_t k = 0; k < N; ++k)
-            keys[k] = {static_cast<int64_t>(std::floor(g[k].z / diameter)),
-                       static_cast<int64_t>(std::floor(g[k].x / diameter)), id_of[k], k};
+            keys[k] = {static_cast<int64_t>(std::floor(grains.dyn[k].z / diameter)),
+                       static_cast<int64_t>(std::floor(grains.dyn[k].x / diameter)), grains.id_of[k], k};
         std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
             if (a.row != b.row) return a.row < b.row;
             if (a.col != b.col) return a.col < b.col;
@@ -249,20 +140,7 @@ struct Pile::Impl {
         const int32_t N = n();
         std::vector<int32_t> to(static_cast<size_t>(N));  // old slot -> new slot
         for (int32_t k = 0; k < N; ++k) to[from[k]] = k;
-        auto gather = [&](auto& v, size_t stride) {
-            std::remove_reference_t<decltype(v)> out(v.size());
-            for (int32_t k = 0; k < N; ++k)
-                std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(from[k] * stride), stride,
-                            out.begin() + static_cast<std::ptrdiff_t>(k * stride));
-            v.swap(out);
-        };
-        gather(g, 1);
-        gather(th, 1);
-        gather(walls, kWallsPerGrain);
-        gather(wall_touching, 1);
-        gather(stay, 1);
-        gather(id_of, 1);
-        for (int32_t k = 0; k < N; ++k) slot_of[id_of[k]] = k;
+        grains.permute(from);
 
         std::vector<detail::FloatBox> anchors(static_cast<size_t>(N));
         for (int32_t k = 0; k < N; ++k) anchors[k] = broadphase.anchor(from[k]);
@@ -271,326 +149,29 @@ struct Pile::Impl {
 
         // Touching pairs carry their history; update_pairs() adds the rest of the
         // candidates (every pair is new to the rebuilt tree).
-        struct Carried {
-            uint64_t key;
-            Pair pair;
-            PairFormation formation;
-        };
-        std::vector<Carried> carried;
-        for (size_t k = 0; k < pairs.size(); ++k) {
-            if (!pairs[k].touching) continue;
-            Pair p = pairs[k];
-            p.i = to[p.i];
-            p.j = to[p.j];
-            if (p.j < p.i) std::swap(p.i, p.j);
-            carried.push_back({detail::pair_key(p.i, p.j), p, formation[k]});
-        }
-        std::sort(carried.begin(), carried.end(), [](const Carried& a, const Carried& b) { return a.key < b.key; });
-        pairs.clear();
-        formation.clear();
-        for (const Carried& m : carried) {
-            pairs.push_back(m.pair);
-            formation.push_back(m.formation);
-        }
-        rebuild_pairs = true;
+        candidates.relabel(to);
         moved.clear();
         update_pairs();
     }
 
-    // Holes a row gets in a full merge after a row outgrew its span: one is enough
-    // for a grain to gain a partner in a step, and the list grows by N entries
-    // (a third at ~3 candidates a grain).
-    static constexpr uint32_t kRowSlack = 1;
+    // The candidate list after the broadphase re-inserted the `moved` grains
+    // (CandidateList::update()).
+    void update_pairs() {
+        candidates.update(broadphase, moved, n());
+        moved.clear();
+        broadphase_dirty = false;
+    }
 
-    // ---- The candidate list (engine/candidate_list.cpp) ----
-    // The candidate list after the broadphase re-inserted grains: newly reported
-    // pairs merged in, pairs whose fat boxes no longer overlap dropped (never a
-    // touching one: a touching pair's tight boxes, hence fat boxes, overlap).
-    // Only the pairs of moved grains can change, so only their rows and their
-    // partners' rows are rewritten, unless the broadphase was rebuilt, a tenth of
-    // the grains moved, or a row outgrew its span and the next row's holes. Both
-    // ways give the same candidates in the same order (holes aside), hence the
-    // same bits.
-    void update_pairs();
-
-    // The layout invariants of the candidate list (the comments at `pairs`,
-    // `row_start`, `gap_index`): "" if they hold, else the first that fails.
-    //   - row_start has N + 1 entries, ascending, from 0 to pairs.size();
-    //     formation is parallel to pairs;
-    //   - the span of row r holds leading holes (i == j == r, not touching), then
-    //     pairs (r, j) with r < j < N, strictly ascending in j;
-    //   - gap_index[0, gap_count) and contact_index[0, contact_count) are strictly
-    //     ascending, name every non-hole entry exactly once between them, the
-    //     not-touching ones in the gaps and the touching ones in the contacts.
-    // Run after every update_pairs() in a debug build and by the tests
-    // (Pile::validate_candidate_list()); never in a release build. Vacuous while
-    // rebuild_pairs is set (the next update lays the list out anew).
-    std::string validate_candidates() const;
-
-    // The whole list: old pairs kept or not, reported ones merged in, holes dropped;
-    // then laid out with `slack` holes leading every row.
-    void merge_all(uint32_t slack);
-
-    // The rows that can change after the re-insertion of the `moved` grains, each
-    // rewritten inside its span: the moved grains' own rows; the rows of their
-    // partners of lower slot, old (whose fat boxes overlap the moved grain's old
-    // one; the broadphase finds them) or new (reported). Returns false, having
-    // changed nothing but row_start (which merge_all() rebuilds), when a row
-    // outgrows its span and the next row's leading holes.
-    bool update_rows();
-
-    // After update_rows(): the entries of `list` inside each edited span replaced by
-    // the positions of the span's new pairs with touching == `touching`. The list's
-    // runs between spans are copied whole.
-    void splice_index(std::vector<uint32_t>& list, size_t& count, uint8_t touching);
-
-    // gap_index and contact_index from the touching flags (holes in neither),
-    // without a branch.
-    void index_pairs();
-
-    // list' = (list without `out`) merged with `in`; all three ascending, `out` a
-    // subset of list, `in` disjoint from it. The new list replaces the old one in
-    // `list` (swapped with scratch_index), its length in `count`.
-    void move_indices(std::vector<uint32_t>& list, size_t& count, const std::vector<uint32_t>& out,
-                      const std::vector<uint32_t>& in);
-
-    // One force evaluation. The law's families are dispatched once here, to a loop
-    // compiled for them, so evaluate_contact's family switches fold away inside
-    // the pair loop (the coefficients stay run-time values).
+    // One force evaluation (force_loop.h), at the box's position after the drift.
     // `store_forces`: keep each pair's F_n, F_t (the last step of a step() call).
     void compute_forces(bool store_forces) {
-        // Made once per step from the candidate count (PileDef::sign_mask_min_pairs);
-        // both choices give the same bits.
-        const bool mask = static_cast<int64_t>(live_pairs()) >= def.sign_mask_min_pairs;
-        if (mask) {
-            if (store_forces)
-                compute_forces_store<SignSelect::Mask, true>();
-            else
-                compute_forces_store<SignSelect::Mask, false>();
-        } else {
-            if (store_forces)
-                compute_forces_store<SignSelect::Branch, true>();
-            else
-                compute_forces_store<SignSelect::Branch, false>();
-        }
-    }
-
-    template <SignSelect kSign, bool kStore>
-    void compute_forces_store() {
-        if (def.contact_law.normal == NormalLaw::LinearDashpotNoTension)
-            compute_forces_normal<kSign, NormalLaw::LinearDashpotNoTension, kStore>();
-        else
-            compute_forces_normal<kSign, NormalLaw::LinearDashpot, kStore>();
-    }
-
-    template <SignSelect kSign, NormalLaw kNormal, bool kStore>
-    void compute_forces_normal() {
-        switch (def.contact_law.tangential) {
-            case TangentialLaw::PaperLiteral:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::PaperLiteral, kStore>();
-            case TangentialLaw::UntruncatedSignFs:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::UntruncatedSignFs, kStore>();
-            case TangentialLaw::TruncatedSpring:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::TruncatedSpring, kStore>();
-            case TangentialLaw::TruncatedSpringDashpot:
-                return compute_forces_for<kSign, kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>();
-        }
-    }
-
-    // The arithmetic, and its order, is exactly that of the plain loop: pairs in
-    // ascending (i, j), then per grain its floor, left and right walls.
-    template <SignSelect kSign, NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
-    void compute_forces_for() {
-        // A local copy with compile-time families: after inlining, the coefficients
-        // live in registers and the switches disappear.
-        ContactLawDef law = def.contact_law;
-        law.normal = kNormal;
-        law.tangential = kTangential;
-        // Raw local pointers: the byte stores into the pair list (sliding,
-        // touching) may alias anything, which would otherwise force the compiler
-        // to reload the vectors' data pointers after each of them. (Not restrict:
-        // the cold paths call the observer, which may read the pile.)
-        // advance() has set every grain's force to its weight and its torque to zero.
-        GrainDyn* const G = g.data();
-        const double R = radius, d = diameter, d2 = diameter * diameter, max_ov = def.max_overlap, h = dt;
-
-        Pair* const P = pairs.data();
-        PairFormation* const PF = formation.data();
-        // The force of touching pair k (r2 = dx^2 + dz^2 < d^2) on its two grains; a
-        // birth has been handled (history reset) before.
-        auto touching_pair = [&](size_t k, int32_t i, int32_t j, double dx, double dz, double r2) {
-            Pair& p = P[k];
-            const double r = std::sqrt(r2);
-            const double inv = 1.0 / r;
-            const double nx = dx * inv, nz = dz * inv;
-            const double overlap = d - r;
-            if (__builtin_expect(!(overlap <= max_ov), 0)) overlap_fault("grain-grain", overlap, i);
-            const double dvx = G[i].vx - G[j].vx, dvz = G[i].vz - G[j].vz;
-            const double vn = -(dvx * nx + dvz * nz);
-            const double vt = -dvx * nz + dvz * nx + R * (G[i].om + G[j].om);
-            const ContactForces f = evaluate_contact<kSign>(law, {overlap, vn, vt}, p.zeta, h);
-            p.zeta = f.zeta;
-            p.sliding = f.sliding;
-            if (kStore) {
-                PF[k].fn = f.normal;
-                PF[k].ft = f.tangential;
-            }
-            const double Fx = -f.normal * nx - f.tangential * nz;
-            const double Fz = -f.normal * nz + f.tangential * nx;
-            G[i].fx += Fx;
-            G[i].fz += Fz;
-            G[j].fx -= Fx;
-            G[j].fz -= Fz;
-            const double torque = R * f.tangential;
-            G[i].tq += torque;
-            G[j].tq += torque;
-        };
-        // The pair loop walks the candidates in two lists, the gaps and then the
-        // contacts as of the start of the step (gap_index, contact_index), instead
-        // of all of them with a branch on "touches?": in a moving pile that branch
-        // is a coin flip (two thirds of the candidates touch) which the predictor
-        // learns only in small piles. In each list the
-        // branch that is left, birth or death, is rarely taken.
-        //
-        // The gaps: is one born? Rarely, so the branch is predicted. A birth's
-        // history is reset here; its order number and its event wait for
-        // emit_pair_events(), which numbers births in ascending k as before.
-        const uint32_t* const GI = gap_index.data();
-        const size_t gaps = gap_count, contacts = contact_count;
-        born.clear();
-        for (size_t t = 0; t < gaps; ++t) {
-            const uint32_t k = GI[t];
-            const Pair& p = P[k];
-            const double dx = G[p.j].x - G[p.i].x, dz = G[p.j].z - G[p.i].z;
-            if (__builtin_expect(dx * dx + dz * dz < d2, 0)) born.push_back(k);
-        }
-        // The contacts, with the newborn merged in at their place in k, so every
-        // grain sums its forces in ascending k as in the one-pass loop. That a
-        // contact dies is rare too. (One code path for both, so the force is
-        // inlined once and the law's families fold away.)
-        const uint32_t* const CI = contact_index.data();
-        const uint32_t* const B = born.data();
-        const size_t born_count = born.size();
-        died.clear();
-        for (size_t t = 0, b = 0;;) {
-            uint32_t k;
-            if (__builtin_expect(b < born_count, 0) && (t == contacts || B[b] < CI[t])) {
-                k = B[b++];
-                P[k].touching = 1;
-                P[k].zeta = 0.0;
-            } else if (t < contacts) {
-                k = CI[t++];
-            } else {
-                break;
-            }
-            const Pair& p = P[k];
-            const int32_t i = p.i, j = p.j;
-            const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
-            const double r2 = dx * dx + dz * dz;
-            if (__builtin_expect(r2 < d2, 1))  // always, for the newborn
-                touching_pair(k, i, j, dx, dz, r2);
-            else
-                died.push_back(k);
-        }
-        if (__builtin_expect(born_count + died.size() > 0, 0)) emit_pair_events();
-
-        const double L = def.box_width, zb = box.z, vb = box.vz;
-        uint8_t* const WT = wall_touching.data();
-        const int32_t* const NW = near_wall.data();
-        for (int32_t w_k = 0; w_k < near_wall_count; ++w_k) {
-            const int32_t i = NW[w_k];
-            const double ov_floor = R - (G[i].z - zb);
-            const double ov_left = R - G[i].x;
-            const double ov_right = R - (L - G[i].x);
-            WallSlot* w = &walls[static_cast<size_t>(i) * kWallsPerGrain];
-            // Floor: n = (0, -1), t = (1, 0).
-            if (ov_floor > 0.0) {
-                const double vn = G[i].vz - vb;
-                const double vt = G[i].vx + R * G[i].om;
-                const ContactForces f = wall_contact<kSign>(law, w[0], WT[i], 0, ov_floor, vn, vt, i, kFloor);
-                G[i].fx += f.tangential;
-                G[i].fz += f.normal;
-                G[i].tq += R * f.tangential;
-            } else if (WT[i] & 1u) {
-                WT[i] &= static_cast<uint8_t>(~1u);
-                end_contact(w[0].zeta, w[0].fn, w[0].ft, w[0].sliding, w[0].formed_order, i, kFloor);
-            }
-            // Left wall at x = 0: n = (-1, 0), t = (0, -1).
-            if (ov_left > 0.0) {
-                const double vn = G[i].vx;
-                const double vt = -(G[i].vz - vb) + R * G[i].om;
-                const ContactForces f = wall_contact<kSign>(law, w[1], WT[i], 1, ov_left, vn, vt, i, kLeftWall);
-                G[i].fx += f.normal;
-                G[i].fz -= f.tangential;
-                G[i].tq += R * f.tangential;
-            } else if (WT[i] & 2u) {
-                WT[i] &= static_cast<uint8_t>(~2u);
-                end_contact(w[1].zeta, w[1].fn, w[1].ft, w[1].sliding, w[1].formed_order, i, kLeftWall);
-            }
-            // Right wall at x = L: n = (1, 0), t = (0, 1).
-            if (ov_right > 0.0) {
-                const double vn = -G[i].vx;
-                const double vt = (G[i].vz - vb) + R * G[i].om;
-                const ContactForces f = wall_contact<kSign>(law, w[2], WT[i], 2, ov_right, vn, vt, i, kRightWall);
-                G[i].fx -= f.normal;
-                G[i].fz += f.tangential;
-                G[i].tq += R * f.tangential;
-            } else if (WT[i] & 4u) {
-                WT[i] &= static_cast<uint8_t>(~4u);
-                end_contact(w[2].zeta, w[2].fn, w[2].ft, w[2].sliding, w[2].formed_order, i, kRightWall);
-            }
-        }
+        const detail::ForceStep s{def.contact_law, radius, diameter, def.max_overlap, dt, def.box_width, box.z,
+                                  box.vz, def.sign_mask_min_pairs, store_forces};
+        force_loop.evaluate(s, detail::ForceTarget<Impl>{grains, candidates, near_wall.data(), near_wall_count, *this});
     }
 
     [[noreturn, gnu::noinline, gnu::cold]] void overlap_fault(const char* kind, double overlap, int32_t i) const {
         fault(std::string(kind) + " overlap " + format_value(overlap), i);
-    }
-
-    // After a pair loop with births or deaths: their bookkeeping and events in
-    // ascending k, interleaved, births numbered in that order. Invariant: the events
-    // and their order numbers are those of a single walk over all candidates in
-    // ascending k, whatever the split into gap and contact lists (the pinned
-    // chronology of tests/engine/test_determinism.cpp holds this). Then the newborn
-    // move from the gap list to the contact list and the dead back, by merges of the
-    // index lists (no pass over the pairs).
-    [[gnu::noinline]] void emit_pair_events() {
-        size_t b = 0, e = 0;
-        while (b < born.size() || e < died.size()) {
-            if (e == died.size() || (b < born.size() && born[b] < died[e])) {
-                const uint32_t k = born[b++];
-                begin_contact(formation[k].formed_step, formation[k].formed_order, pairs[k].i, pairs[k].j);
-            } else {
-                death(died[e++]);
-            }
-        }
-        move_indices(contact_index, contact_count, died, born);
-        move_indices(gap_index, gap_count, born, died);
-    }
-
-    // A grain-grain contact ends (history cleared, chronology, observer).
-    void death(size_t k) {
-        Pair& p = pairs[k];
-        PairFormation& f = formation[k];
-        p.touching = 0;
-        end_contact(p.zeta, f.fn, f.ft, p.sliding, f.formed_order, p.i, p.j);
-    }
-
-    template <SignSelect kSign>
-    ContactForces wall_contact(const ContactLawDef& law, WallSlot& w, uint8_t& touching_bits, int slot, double overlap,
-                               double vn, double vt, int32_t i, int32_t wall) {
-        if (__builtin_expect(!(overlap <= def.max_overlap), 0)) overlap_fault("grain-wall", overlap, i);
-        const uint8_t bit = static_cast<uint8_t>(1u << slot);
-        if (!(touching_bits & bit)) {
-            touching_bits |= bit;
-            w.zeta = 0.0;
-            begin_contact(w.formed_step, w.formed_order, i, wall);
-        }
-        const ContactForces f = evaluate_contact<kSign>(law, {overlap, vn, vt}, w.zeta, dt);
-        w.zeta = f.zeta;
-        w.fn = f.normal;
-        w.ft = f.tangential;
-        w.sliding = f.sliding;
-        return f;
     }
 
     // A contact is born (the caller has reset its history): its step, its order
@@ -615,103 +196,41 @@ struct Pile::Impl {
 
     void refresh_stay(int32_t i) {
         const detail::FloatBox& f = broadphase.fat(i);
-        stay[i] = {f.lo_x + radius + detail::kStayMargin, f.lo_z + radius + detail::kStayMargin, f.hi_x - radius - detail::kStayMargin,
-                   f.hi_z - radius - detail::kStayMargin};
+        grains.stay[i] = {f.lo_x + radius + detail::kStayMargin, f.lo_z + radius + detail::kStayMargin,
+                          f.hi_x - radius - detail::kStayMargin, f.hi_z - radius - detail::kStayMargin};
     }
 
-    // The second half kick of step n and the first of step n+1 use the same
-    // forces and run back to back on each grain in one pass (the same two
-    // additions, in the same order, as two passes); step() finishes with
-    // finish_kick(), so between calls the velocities are full-step values.
-    // `last`: the last step of a Pile::step() call (it stores the pair forces).
+    // One step (integrator.h): the kicks and the drift, then the candidate list and
+    // the force evaluation. kPendingKick: the second half kick of the previous step
+    // is still to do. `last`: the last step of a Pile::step() call (it stores the
+    // pair forces).
     template <bool kPendingKick>
     void advance(bool last) {
         // At the start of the step, so the re-sort is a function of the step
         // number alone: how the caller splits step() calls does not matter.
         if (def.reorder_interval > 0 && step % def.reorder_interval == 0) reorder();
-        const int32_t N = n();
-        const double h = 0.5 * dt, full = dt;
-        const double im = inv_mass, ii = inv_inertia;
         // The box where the coming force evaluation sees it (the same bits as time()
         // after ++step).
         const BoxKinematics next_box = pulse.at(static_cast<double>(step + 1) * dt);
-        // This pass also does the two per-grain jobs of the force evaluation, so that
-        // it and the wall pass do not each stream the grain array again: it resets
-        // the force to the weight and the torque to zero (after the kick has used
-        // them), and it lists the grains the wall pass must visit (near_wall). A grain
-        // that touched no wall and is clear of all three by detail::kStayMargin cannot
-        // overlap one (this implies the wall pass's exact tests all fail); NaN
-        // positions are listed, and fault there or in check_broadphase().
-        const double gx = def.gravity_x * def.grain_mass, gz = def.gravity_z * def.grain_mass;
-        const double floor_clear = next_box.z + radius + detail::kStayMargin,
-                     left_clear = radius + detail::kStayMargin,
-                     right_clear = def.box_width - radius - detail::kStayMargin;
-        near_wall.resize(static_cast<size_t>(N));
-        int32_t* const NW = near_wall.data();
-        int32_t listed = 0;
-        const uint8_t* const WT = wall_touching.data();
-        GrainDyn* const G = g.data();
-        double* const TH = th.data();
-        const StayBox* const S = stay.data();
-#if defined(__SSE2__)
-        // The same operations on the (x, z), (vx, vz) and (fx, fz) pairs, two lanes at
-        // a time: each lane is the scalar loop's IEEE operation, so the same bits.
-        const __m128d im2 = _mm_set1_pd(im), h2 = _mm_set1_pd(h), full2 = _mm_set1_pd(full);
-        const __m128d weight = _mm_set_pd(gz, gx), clear_lo = _mm_set_pd(floor_clear, left_clear);
-        for (int32_t i = 0; i < N; ++i) {
-            GrainDyn& a = G[i];
-            const __m128d k = _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(&a.fx), im2), h2);
-            const double kw = a.tq * ii * h;
-            _mm_storeu_pd(&a.fx, weight);
-            a.tq = 0.0;
-            __m128d v = _mm_loadu_pd(&a.vx);
-            if (kPendingKick) {
-                v = _mm_add_pd(v, k);
-                a.om += kw;
-            }
-            v = _mm_add_pd(v, k);
-            a.om += kw;
-            _mm_storeu_pd(&a.vx, v);
-            const __m128d x = _mm_add_pd(_mm_loadu_pd(&a.x), _mm_mul_pd(v, full2));
-            _mm_storeu_pd(&a.x, x);
-            TH[i] += a.om * full;
-            // lo <= (x, z) <= hi in both lanes; false for NaN, which takes the exact test.
-            const __m128d inside = _mm_and_pd(_mm_cmpge_pd(x, _mm_loadu_pd(&S[i].lo_x)),
-                                              _mm_cmple_pd(x, _mm_loadu_pd(&S[i].hi_x)));
-            if (_mm_movemask_pd(inside) != 3) check_broadphase(i);
-            const bool clear = (WT[i] == 0) & (_mm_movemask_pd(_mm_cmpgt_pd(x, clear_lo)) == 3) &
-                               (_mm_cvtsd_f64(x) < right_clear);
-            NW[listed] = i;
-            listed += clear ? 0 : 1;
-        }
-#else
-        for (int32_t i = 0; i < N; ++i) {
-            GrainDyn& a = G[i];
-            const double kx = a.fx * im * h, kz = a.fz * im * h, kw = a.tq * ii * h;
-            a.fx = gx;
-            a.fz = gz;
-            a.tq = 0.0;
-            if (kPendingKick) {
-                a.vx += kx;
-                a.vz += kz;
-                a.om += kw;
-            }
-            a.vx += kx;
-            a.vz += kz;
-            a.om += kw;
-            a.x += a.vx * full;
-            a.z += a.vz * full;
-            TH[i] += a.om * full;
-            // Written so that NaN also takes the exact test (and faults there).
-            if (!(a.x >= S[i].lo_x && a.z >= S[i].lo_z && a.x <= S[i].hi_x && a.z <= S[i].hi_z))
-                check_broadphase(i);
-            // Without a branch: in a pile a tenth of the grains are listed, at random.
-            const bool clear = (WT[i] == 0) & (a.z > floor_clear) & (a.x > left_clear) & (a.x < right_clear);
-            NW[listed] = i;
-            listed += clear ? 0 : 1;
-        }
-#endif
-        near_wall_count = listed;
+        // The drift pass also does the two per-grain jobs of the force evaluation, so
+        // that it and the wall pass do not each stream the grain array again: it
+        // resets the force to the weight and the torque to zero, and it lists the
+        // grains the wall pass must visit (near_wall). A grain that touched no wall and
+        // is clear of all three by detail::kStayMargin cannot overlap one (this
+        // implies the wall pass's exact tests all fail); NaN positions are listed, and
+        // fault there or in check_broadphase().
+        detail::DriftStep drift;
+        drift.dt = dt;
+        drift.inv_mass = inv_mass;
+        drift.inv_inertia = inv_inertia;
+        drift.weight_x = def.gravity_x * def.grain_mass;
+        drift.weight_z = def.gravity_z * def.grain_mass;
+        drift.floor_clear = next_box.z + radius + detail::kStayMargin;
+        drift.left_clear = radius + detail::kStayMargin;
+        drift.right_clear = def.box_width - radius - detail::kStayMargin;
+        near_wall.resize(static_cast<size_t>(n()));
+        near_wall_count = detail::kick_and_drift<kPendingKick>(grains, drift, near_wall.data(),
+                                                               [this](int32_t i) { check_broadphase(i); });
         ++step;
         box = next_box;
 #ifdef ARCHES_PROFILE_STEP
@@ -731,19 +250,12 @@ struct Pile::Impl {
 #endif
     }
 
-    void finish_kick() {
-        const double h = 0.5 * dt, im = inv_mass, ii = inv_inertia;
-        for (GrainDyn& a : g) {
-            a.vx += a.fx * im * h;
-            a.vz += a.fz * im * h;
-            a.om += a.tq * ii * h;
-        }
-    }
+    void finish_kick() { detail::finish_kick(grains, dt, inv_mass, inv_inertia); }
 
     // Exact test: re-insert grain i when its tight float box left its fat box.
     [[gnu::noinline]] void check_broadphase(int32_t i) {
-        if (!(std::fabs(g[i].x) < 1e12 && std::fabs(g[i].z) < 1e12)) fault("non-finite position", i);
-        const detail::FloatBox tight = detail::tight_box(g[i].x, g[i].z, radius);
+        if (!(std::fabs(grains.dyn[i].x) < 1e12 && std::fabs(grains.dyn[i].z) < 1e12)) fault("non-finite position", i);
+        const detail::FloatBox tight = detail::tight_box(grains.dyn[i].x, grains.dyn[i].z, radius);
         if (!detail::contains(broadphase.fat(i), tight)) {
             moved.push_back({i, broadphase.fat(i)});
             broadphase.move(i, tight);
@@ -759,35 +271,38 @@ struct Pile::Impl {
     // and the torque are the same bits).
     ContactState contact_state(int32_t i, int32_t j, double zeta, double fn, double ft, bool sliding,
                                int64_t formed_step, uint64_t formed_order) const {
-        if (j >= 0 && id_of[j] < id_of[i]) std::swap(i, j);
+        if (j >= 0 && grains.id_of[j] < grains.id_of[i]) std::swap(i, j);
         ContactState c{};
-        c.i = id_of[i];
-        c.j = j >= 0 ? id_of[j] : j;
+        c.i = grains.id_of[i];
+        c.j = j >= 0 ? grains.id_of[j] : j;
+        const GrainDyn& a = grains.dyn[i];
         double nx, nz, overlap;
         if (j >= 0) {
-            const double dx = g[j].x - g[i].x, dz = g[j].z - g[i].z;
+            const double dx = grains.dyn[j].x - a.x, dz = grains.dyn[j].z - a.z;
             const double r = std::sqrt(dx * dx + dz * dz);
-            nx = dx / r;
-            nz = dz / r;
-            overlap = diameter - r;
+            const ContactFrame n = frame_along<Normalise::ByDivision>(dx, dz, r);
+            nx = n.nx;
+            nz = n.nz;
+            overlap = pair_overlap(diameter, r);
         } else if (j == kFloor) {
-            nx = 0.0;
-            nz = -1.0;
-            overlap = radius - (g[i].z - box.z);
+            nx = FloorFrame::nx;
+            nz = FloorFrame::nz;
+            overlap = floor_overlap(radius, a.z, box.z);
         } else if (j == kLeftWall) {
-            nx = -1.0;
-            nz = 0.0;
-            overlap = radius - g[i].x;
+            nx = LeftWallFrame::nx;
+            nz = LeftWallFrame::nz;
+            overlap = left_wall_overlap(radius, a.x);
         } else {
-            nx = 1.0;
-            nz = 0.0;
-            overlap = radius - (def.box_width - g[i].x);
+            nx = RightWallFrame::nx;
+            nz = RightWallFrame::nz;
+            overlap = right_wall_overlap(radius, a.x, def.box_width);
         }
         c.nx = nx;
         c.nz = nz;
         c.overlap = overlap;
-        c.px = g[i].x + (radius - 0.5 * overlap) * nx;
-        c.pz = g[i].z + (radius - 0.5 * overlap) * nz;
+        const ContactPoint point = contact_point(a.x, a.z, radius, overlap, nx, nz);
+        c.px = point.x;
+        c.pz = point.z;
         c.zeta = zeta;
         c.normal_force = fn;
         c.tangential_force = ft;
@@ -799,6 +314,8 @@ struct Pile::Impl {
 
     template <typename F>
     void for_each_contact(F&& f) const {
+        const std::vector<Pair>& pairs = candidates.pairs();
+        const std::vector<PairFormation>& formation = candidates.formation();
         for (size_t k = 0; k < pairs.size(); ++k) {
             const Pair& p = pairs[k];
             if (p.touching)
@@ -807,8 +324,8 @@ struct Pile::Impl {
         }
         for (int32_t i = 0; i < n(); ++i)
             for (int k = 0; k < kWallsPerGrain; ++k) {
-                const WallSlot& w = walls[static_cast<size_t>(i) * kWallsPerGrain + k];
-                if ((wall_touching[i] >> k) & 1u)
+                const WallSlot& w = grains.walls[static_cast<size_t>(i) * kWallsPerGrain + k];
+                if ((grains.wall_touching[i] >> k) & 1u)
                     f(contact_state(i, detail::kWallIds[k], w.zeta, w.fn, w.ft, w.sliding, w.formed_step, w.formed_order));
             }
     }
