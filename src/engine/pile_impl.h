@@ -42,7 +42,7 @@ struct Pile::Impl {
     detail::GrainStore grains;
     // Slots the wall pass must visit this step, ascending: those touching a wall or
     // within detail::kStayMargin of one, found by advance() while it has the grain in
-    // cache. Every other grain is skipped, so the wall pass no longer streams the
+    // cache. Every other grain is skipped, so the wall pass does not stream the
     // whole grain array (at N = 32768 that is 2 MB, twice the L2). Scratch: rebuilt
     // each step, never saved.
     std::vector<int32_t> near_wall;

@@ -26,7 +26,7 @@ std::unique_ptr<Pile> dilute_pile(int32_t n, int64_t steps) {
     return pile;
 }
 
-// Layout of one grain, as pile_impl.h documents it: the 64-byte dynamics line (x, z, vx, vz,
+// Layout of one grain, as grain_store.h documents it: the 64-byte dynamics line (x, z, vx, vz,
 // omega, fx, fz, torque), theta, the wall bit mask, the stay box and the two int32 maps
 // between storage slot and grain index (PileDef::reorder_interval).
 constexpr std::size_t kGrainLayoutBytes =
