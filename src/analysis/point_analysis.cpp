@@ -155,6 +155,7 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     const BondOrderSummary psi6 = summarize_bond_order(order, in_phi_slab, def_.bond_order);
     measure("psi6", psi6.mean_modulus);
     measure("crystalline_fraction", psi6.crystalline_fraction);
+    if (!config.diameters.empty()) measure_species(config, order, in_phi_slab, arches);
     const double surface = free_surface_height(config, def_.surface_column_width);
     column_height_.push(surface - config.box_z);
     auto in_slab = [&](double z) { return std::fabs((surface - z) - def_.slab_depth) <= 0.5 * def_.slab_width; };
@@ -276,6 +277,30 @@ const std::vector<std::pair<const char*, SeriesSummary PointResult::*>>& point_s
         {"sxz_over_trace", &PointResult::sxz_over_trace},
     };
     return fields;
+}
+
+// A polydisperse pile's species (large: above the mean diameter), measured apart
+// where the paper's plots would distinguish them: psi6 in the phi slab, the
+// fraction of each species in arches, and how the species mix.
+void PointAnalysis::measure_species(const Configuration& config, const std::vector<GrainBondOrder>& order,
+                                    const std::vector<int32_t>& in_phi_slab, const ArchStructure& arches) {
+    const std::vector<uint8_t> large = large_species(config);
+    std::vector<int32_t> slab[2];
+    for (int32_t g : in_phi_slab) slab[large[static_cast<size_t>(g)]].push_back(g);
+    int32_t count[2] = {0, 0}, in_arch[2] = {0, 0};
+    for (size_t g = 0; g < large.size(); ++g) {
+        ++count[large[g]];
+        in_arch[large[g]] += arches.arch_of_grain[g] >= 0;
+    }
+    for (int s = 0; s < 2; ++s) {
+        if (!slab[s].empty())
+            measure(s ? "psi6_large" : "psi6_small", summarize_bond_order(order, slab[s], def_.bond_order).mean_modulus);
+        if (count[s] > 0)
+            measure(s ? "in_arch_fraction_large" : "in_arch_fraction_small",
+                    static_cast<double>(in_arch[s]) / count[s]);
+    }
+    const NeighbourMixing mixing = neighbour_mixing(config, def_.bond_order);
+    if (std::isfinite(mixing.mixing_index)) measure("mixing_index", mixing.mixing_index);
 }
 
 void PointAnalysis::measure(const char* name, double value) {

@@ -57,20 +57,16 @@ CellGrid build_grid(const std::vector<GrainState>& grains, double cutoff) {
     return g;
 }
 
-}  // namespace
-
-void validate(const BondOrderDef& def) {
-    require_positive("bond_order.neighbour_cutoff", def.neighbour_cutoff);
-    if (!(def.crystalline_threshold >= 0.0 && def.crystalline_threshold < 1.0))
-        throw InvalidParameter("bond_order.crystalline_threshold", format_value(def.crystalline_threshold),
-                               "0 <= t < 1 (|psi6| <= 1)");
-}
-
-std::vector<GrainBondOrder> grain_bond_order(const Configuration& config, const BondOrderDef& def) {
+// Calls f(i, near) for every grain i, `near` its neighbours in increasing index.
+// One diameter: |r_ij| < cutoff. Per-grain diameters: |r_ij| < cutoff (d_i + d_j) / 2
+// (the cutoff in units of the pair's contact distance), on cells of cutoff x the
+// largest diameter.
+template <class F>
+void for_each_neighbourhood(const Configuration& config, const BondOrderDef& def, F&& f) {
     validate(def);
+    validate_sizes(config);
     const std::vector<GrainState>& grains = config.grains;
-    std::vector<GrainBondOrder> out(grains.size());
-    if (grains.empty()) return out;
+    if (grains.empty()) return;
     for (size_t i = 0; i < grains.size(); ++i) {
         if (!std::isfinite(grains[i].x))
             throw InvalidParameter("configuration.grains[" + std::to_string(i) + "].x", format_value(grains[i].x),
@@ -79,8 +75,9 @@ std::vector<GrainBondOrder> grain_bond_order(const Configuration& config, const 
             throw InvalidParameter("configuration.grains[" + std::to_string(i) + "].z", format_value(grains[i].z),
                                    "a finite number");
     }
+    const bool sized = !config.diameters.empty();
     const double cut2 = def.neighbour_cutoff * def.neighbour_cutoff;
-    const CellGrid grid = build_grid(grains, def.neighbour_cutoff);
+    const CellGrid grid = build_grid(grains, def.neighbour_cutoff * (sized ? largest_diameter(config) : 1.0));
     std::vector<int32_t> near;
     for (size_t i = 0; i < grains.size(); ++i) {
         const GrainState& a = grains[i];
@@ -94,11 +91,34 @@ std::vector<GrainBondOrder> grain_bond_order(const Configuration& config, const 
                     if (static_cast<size_t>(j) == i) continue;
                     const double dx = grains[static_cast<size_t>(j)].x - a.x;
                     const double dz = grains[static_cast<size_t>(j)].z - a.z;
-                    if (dx * dx + dz * dz < cut2) near.push_back(j);
+                    if (!sized) {
+                        if (dx * dx + dz * dz < cut2) near.push_back(j);
+                    } else {
+                        const double contact = 0.5 * (config.diameters[i] + config.diameters[static_cast<size_t>(j)]);
+                        if (dx * dx + dz * dz < cut2 * contact * contact) near.push_back(j);
+                    }
                 }
             }
         // Increasing j: the same sum, in the same order, whatever the grid.
         std::sort(near.begin(), near.end());
+        f(i, near);
+    }
+}
+
+}  // namespace
+
+void validate(const BondOrderDef& def) {
+    require_positive("bond_order.neighbour_cutoff", def.neighbour_cutoff);
+    if (!(def.crystalline_threshold >= 0.0 && def.crystalline_threshold < 1.0))
+        throw InvalidParameter("bond_order.crystalline_threshold", format_value(def.crystalline_threshold),
+                               "0 <= t < 1 (|psi6| <= 1)");
+}
+
+std::vector<GrainBondOrder> grain_bond_order(const Configuration& config, const BondOrderDef& def) {
+    const std::vector<GrainState>& grains = config.grains;
+    std::vector<GrainBondOrder> out(grains.size());
+    for_each_neighbourhood(config, def, [&](size_t i, const std::vector<int32_t>& near) {
+        const GrainState& a = grains[i];
         std::complex<double> sum(0.0, 0.0);
         for (const int32_t j : near) {
             const double dx = grains[static_cast<size_t>(j)].x - a.x;
@@ -111,8 +131,39 @@ std::vector<GrainBondOrder> grain_bond_order(const Configuration& config, const 
         GrainBondOrder& g = out[i];
         g.neighbours = static_cast<int32_t>(near.size());
         g.psi6 = sum / static_cast<double>(std::max<size_t>(near.size(), 6));
-    }
+    });
     return out;
+}
+
+std::vector<uint8_t> large_species(const Configuration& config) {
+    validate_sizes(config);
+    if (config.diameters.empty()) return {};
+    double mean = 0.0;
+    for (double d : config.diameters) mean += d / static_cast<double>(config.diameters.size());
+    std::vector<uint8_t> large(config.diameters.size());
+    for (size_t i = 0; i < large.size(); ++i) large[i] = config.diameters[i] > mean ? 1 : 0;
+    return large;
+}
+
+NeighbourMixing neighbour_mixing(const Configuration& config, const BondOrderDef& def) {
+    NeighbourMixing m;
+    const std::vector<uint8_t> large = large_species(config);
+    if (large.empty()) return m;
+    int64_t bonds = 0, unlike = 0, n_large = 0;
+    for (uint8_t l : large) n_large += l;
+    for_each_neighbourhood(config, def, [&](size_t i, const std::vector<int32_t>& near) {
+        for (const int32_t j : near)
+            if (static_cast<size_t>(j) > i) {  // each bond once
+                ++bonds;
+                unlike += large[i] != large[static_cast<size_t>(j)];
+            }
+    });
+    const double x = static_cast<double>(n_large) / static_cast<double>(large.size());
+    m.large_fraction = x;
+    m.unlike_fraction = bonds > 0 ? static_cast<double>(unlike) / static_cast<double>(bonds) : m.unlike_fraction;
+    m.random_unlike_fraction = 2.0 * x * (1.0 - x);
+    if (m.random_unlike_fraction > 0.0) m.mixing_index = m.unlike_fraction / m.random_unlike_fraction;
+    return m;
 }
 
 BondOrderSummary summarize_bond_order(const std::vector<GrainBondOrder>& per_grain,

@@ -239,3 +239,35 @@ TEST(GammaMin, ParabolaAroundTheMinimum) {
 
 }  // namespace
 }  // namespace arches
+
+namespace arches {
+namespace {
+
+TEST(PointAnalysis, APolydispersePileIsMeasuredPerSpecies) {
+    // The small-large-small arch between walls (tests/analysis/test_arches.cpp) on
+    // a floor grain of each size that stays out of it: every arch grain is in the
+    // arch, the two floor grains are not, so each species has half its grains in arches.
+    test::HandMadeConfiguration h(3.4);
+    const int a = h.grain(0.5, 4.0, 1.0), b = h.grain(1.7, 4.0, 1.4), c = h.grain(2.9, 4.0, 1.0);
+    const int s = h.grain(0.5, 0.5, 1.0), l = h.grain(2.7, 0.7, 1.4);
+    h.contact(a, kLeftWall, 0);
+    h.contact(c, kRightWall, 1);
+    h.contact(a, b, 2);
+    h.contact(b, c, 3);
+    h.contact(s, kFloor, 4);
+    h.contact(l, kFloor, 5);
+    PointAnalysis p(3.0, whole_pile_slab());
+    p.add(h.get());
+    const PointResult r = p.summarize();
+    // Large: b in the arch, l not (1 / 2); small: a and c in, s not (2 / 3).
+    EXPECT_NEAR(r.measures.at("in_arch_fraction_large").mean, 0.5, 1e-12);
+    EXPECT_NEAR(r.measures.at("in_arch_fraction_small").mean, 2.0 / 3.0, 1e-12);
+    EXPECT_TRUE(r.measures.count("mixing_index"));
+    // A monodisperse pile has no species measures: its analysis.json keeps its keys.
+    PointAnalysis mono(3.0, whole_pile_slab());
+    mono.add(bridge(2.0, 1.0));
+    EXPECT_FALSE(mono.summarize().measures.count("in_arch_fraction_large"));
+}
+
+}  // namespace
+}  // namespace arches

@@ -9,6 +9,7 @@
 #include "arches/bond_order.h"
 #include "arches/errors.h"
 #include "arches/rng.h"
+#include "hand_made_configuration.h"
 
 using namespace arches;
 
@@ -230,3 +231,57 @@ TEST(BondOrder, ValidateNamesTheParameter) {
     EXPECT_TRUE(std::isnan(empty.mean_modulus));
     EXPECT_TRUE(grain_bond_order(Configuration{}).empty());
 }
+
+namespace arches {
+namespace {
+
+TEST(BondOrder, TheCutoffScalesWithThePairsContactDistance) {
+    // A large grain (d = 1.4) ringed by six large ones 1.4 apart (touching), and a
+    // small grain far away that makes the pile polydisperse. The cutoff 1.2 counts
+    // in contact distances: 1.68 for a large pair, so the ring is found and the
+    // centre is perfectly hexagonal; an unscaled 1.2 would find no neighbour.
+    test::HandMadeConfiguration h(40.0);
+    h.grain(10.0, 10.0, 1.4);
+    for (int k = 0; k < 6; ++k) {
+        const auto [x, z] = test::polar(10.0, 10.0, 1.4, 60.0 * k + 15.0);
+        h.grain(x, z, 1.4);
+    }
+    h.grain(30.0, 30.0, 1.0);
+    const std::vector<GrainBondOrder> order = grain_bond_order(h.get());
+    EXPECT_EQ(order[0].neighbours, 6);
+    EXPECT_NEAR(order[0].modulus(), 1.0, 1e-12);
+    EXPECT_EQ(order[7].neighbours, 0);
+    EXPECT_EQ(large_species(h.get()), (std::vector<uint8_t>{1, 1, 1, 1, 1, 1, 1, 0}));
+}
+
+TEST(BondOrder, MixingIndexOfAlternatingAndOfDemixedSpecies) {
+    // A row of touching grains, large and small alternating: every bond is unlike,
+    // twice the random mix's 2 x (1 - x) = 1/2 at x = 1/2.
+    test::HandMadeConfiguration row(40.0);
+    double x = 1.0;
+    for (int k = 0; k < 8; ++k) {
+        const double d = k % 2 ? 1.0 : 1.4;
+        if (k > 0) x += 0.5 * d;
+        row.grain(x, 5.0, d);
+        x += 0.5 * d;
+    }
+    const NeighbourMixing alternating = neighbour_mixing(row.get());
+    EXPECT_DOUBLE_EQ(alternating.large_fraction, 0.5);
+    EXPECT_DOUBLE_EQ(alternating.unlike_fraction, 1.0);
+    EXPECT_DOUBLE_EQ(alternating.mixing_index, 2.0);
+    // Two rows far apart, one of each species: no unlike bond, index 0.
+    test::HandMadeConfiguration apart(40.0);
+    for (int k = 0; k < 4; ++k) apart.grain(1.0 + 1.4 * k, 5.0, 1.4);
+    for (int k = 0; k < 4; ++k) apart.grain(1.0 + 1.0 * k, 20.0, 1.0);
+    const NeighbourMixing demixed = neighbour_mixing(apart.get());
+    EXPECT_DOUBLE_EQ(demixed.unlike_fraction, 0.0);
+    EXPECT_DOUBLE_EQ(demixed.mixing_index, 0.0);
+    // Monodisperse: no species.
+    test::HandMadeConfiguration mono(10.0);
+    mono.grain(1.0, 1.0);
+    mono.grain(2.0, 1.0);
+    EXPECT_TRUE(std::isnan(neighbour_mixing(mono.get()).mixing_index));
+}
+
+}  // namespace
+}  // namespace arches

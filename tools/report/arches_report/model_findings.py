@@ -134,6 +134,26 @@ def near_tie(run):
     return table, text
 
 
+def species(run):
+    """Table and text for a polydisperse run (None for a monodisperse one): psi6 and
+    the in-arch fraction of each species, and the mixing index."""
+    if not any("in_arch_fraction_large" in p for p in run.points):
+        return None, None
+    rows = []
+    for p in run.points:
+        rows.append([_gamma(p), _pm(*mean_sem(p, "psi6_small")), _pm(*mean_sem(p, "psi6_large")),
+                     _pm(*mean_sem(p, "in_arch_fraction_small")), _pm(*mean_sem(p, "in_arch_fraction_large")),
+                     _pm(*mean_sem(p, "mixing_index"))])
+    table = (["Γ", "ψ6 small", "ψ6 large", "in arches, small", "in arches, large",
+              "mixing index (1 random, < 1 demixed)"], rows)
+    mix = [mean_sem(p, "mixing_index")[0] for p in run.points]
+    mix = [m for m in mix if math.isfinite(m)]
+    text = ("%s is polydisperse: its species (larger and smaller than the mean diameter) are measured apart. "
+            "The mixing index, unlike-neighbour bonds over their number in a random mix, lies in %.2f–%.2f."
+            % (run.label, min(mix), max(mix)) if mix else "%s is polydisperse." % run.label)
+    return table, text
+
+
 SIZE_QUANTITIES = (("phi", "φ", "%.4f"), ("psi6", "ψ6", "%.3f"), ("in_arch_fraction", "in-arch fraction", "%.3f"))
 
 
@@ -178,6 +198,12 @@ def section(runs):
         b.append(("h3", title))
         for run in runs:
             table, text = finding(run)
+            b.append(("p", text))
+            b.append(("table", table))
+    for run in runs:
+        table, text = species(run)
+        if table:
+            b.append(("h3", "Species (%s)" % run.label))
             b.append(("p", text))
             b.append(("table", table))
     b.append(("h3", "N = 512 against N = 2048"))

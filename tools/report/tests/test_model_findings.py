@@ -62,3 +62,14 @@ def test_a_point_that_is_not_steady_is_marked(tmp_path):
     p["convergence"]["steady"] = False
     table, _ = model_findings.crystallization(_run(tmp_path, "r", [p, _point(2.19, 512, [0.6, 0.7, 0.8])]))
     assert [row[0] for row in table[1]] == ["2.19", "4.93†"]
+
+
+def test_species_section_only_for_a_polydisperse_run(tmp_path):
+    p = _point(2.19, 512, [0.6, 0.7, 0.8])
+    assert model_findings.species(_run(tmp_path, "mono", [p])) == (None, None)
+    q = dict(p, in_arch_fraction_large=_summary([0.2, 0.3, 0.4]), in_arch_fraction_small=_summary([0.3, 0.4, 0.5]),
+             psi6_large=_summary([0.5, 0.5, 0.5]), psi6_small=_summary([0.4, 0.4, 0.4]),
+             mixing_index=_summary([0.9, 1.0, 1.1]))
+    table, text = model_findings.species(_run(tmp_path, "poly", [q]))
+    assert table[1][0][4].startswith("0.300 ±")
+    assert "lies in 1.00–1.00" in text

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "arches/arch_finder.h"
 #include "arches/binned_samples.h"
 #include "arches/bond_order.h"
 #include "arches/bounded_series.h"
@@ -189,6 +190,8 @@ private:
     /// The per-tap quantities without a member of their own (PointResult::measures).
     std::map<std::string, BoundedSeries> measures_;
     void measure(const char* name, double value);
+    void measure_species(const Configuration& config, const std::vector<GrainBondOrder>& order,
+                         const std::vector<int32_t>& in_phi_slab, const ArchStructure& arches);
     int64_t first_tap_ = -1;
     int64_t skipped_ = 0;  // configurations dropped by def_.skip_taps
     std::map<int32_t, int64_t> units_by_size_;

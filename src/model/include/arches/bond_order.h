@@ -4,7 +4,9 @@
 //
 // Definitions (lengths in d, angles in rad, counter-clockwise from +x):
 //   neighbours of grain i: the other grains j whose centres lie at a distance
-//       |r_j - r_i| < neighbour_cutoff (strictly). Walls are never neighbours.
+//       |r_j - r_i| < neighbour_cutoff (strictly), or, with per-grain diameters,
+//       < neighbour_cutoff (d_i + d_j) / 2: the cutoff counts in units of the
+//       pair's contact distance. Walls are never neighbours.
 //   psi6_i = (1 / max(n_i, 6)) * sum_j exp(6 i theta_ij)                [-]
 //       n_i the number of neighbours, theta_ij the angle of r_j - r_i from the
 //       x axis. psi6_i = 0 for a grain without neighbours.
@@ -78,6 +80,23 @@ std::vector<GrainBondOrder> grain_bond_order(const Configuration& config, const 
 /// index out of range.
 BondOrderSummary summarize_bond_order(const std::vector<GrainBondOrder>& per_grain,
                                       const std::vector<int32_t>& grains, const BondOrderDef& def = {});
+
+/// Species of a polydisperse configuration: 1 for a grain larger than the mean
+/// diameter, 0 otherwise (the two species of a bidisperse mix); empty if monodisperse.
+std::vector<uint8_t> large_species(const Configuration& config);
+
+/// How the species mix among neighbours (the bonds of grain_bond_order):
+///   unlike_fraction         bonds joining a large and a small grain / all bonds [-]
+///   random_unlike_fraction  its value for a random mix, 2 x (1 - x), x the large fraction [-]
+///   mixing_index            unlike / random: 1 random, < 1 demixed (like with like), > 1 alternating
+/// All NaN for a monodisperse configuration.
+struct NeighbourMixing {
+    double large_fraction = std::numeric_limits<double>::quiet_NaN();
+    double unlike_fraction = std::numeric_limits<double>::quiet_NaN();
+    double random_unlike_fraction = std::numeric_limits<double>::quiet_NaN();
+    double mixing_index = std::numeric_limits<double>::quiet_NaN();
+};
+NeighbourMixing neighbour_mixing(const Configuration& config, const BondOrderDef& def = {});
 
 /// Summary over the grains whose centres have z in [z_lo, z_hi] (absolute heights,
 /// edges included; default: every grain). Neighbours are searched in the whole
