@@ -83,7 +83,10 @@ PointAnalysis::PointAnalysis(double gamma, const PointAnalysisDef& def)
       s_non_msc_fn_(force_samples(def), def.series_capacity), s_msc_ft_(force_samples(def), def.series_capacity),
       s_non_msc_ft_(force_samples(def), def.series_capacity), s_in_trace_(stress_samples(def), def.series_capacity),
       s_out_trace_(stress_samples(def), def.series_capacity), s_in_dev_(stress_samples(def), def.series_capacity),
-      s_out_dev_(stress_samples(def), def.series_capacity) {}
+      s_out_dev_(stress_samples(def), def.series_capacity),
+      s_fn_species_{BinnedSamples(force_samples(def), def.series_capacity),
+                    BinnedSamples(force_samples(def), def.series_capacity),
+                    BinnedSamples(force_samples(def), def.series_capacity)} {}
 
 void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     if (skipped_ < def_.skip_taps) {
@@ -182,6 +185,9 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     for (BoundedRatioSeries* r : {&all_fn_, &msc_fn_, &non_msc_fn_, &msc_ft_, &non_msc_ft_}) r->begin_tap();
     for (BinnedSamples* s : {&s_all_fn_, &s_msc_fn_, &s_non_msc_fn_, &s_msc_ft_, &s_non_msc_ft_}) s->begin_tap();
     fn_depth_.begin_tap();
+    const std::vector<uint8_t> large = large_species(config);  // empty if monodisperse
+    if (!large.empty())
+        for (BinnedSamples& s : s_fn_species_) s.begin_tap();
     for (size_t k = 0; k < config.contacts.size(); ++k) {
         const ContactState& c = config.contacts[k];
         if (is_wall(c.j)) continue;  // the paper's force statistics are grain-grain contacts
@@ -190,6 +196,8 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
         const double ft = std::fabs(c.tangential_force);
         all_fn_.add(c.normal_force);
         s_all_fn_.add(c.normal_force);
+        if (!large.empty())
+            s_fn_species_[large[static_cast<size_t>(c.i)] + large[static_cast<size_t>(c.j)]].add(c.normal_force);
         if (arches.is_msc[k]) {
             msc_fn_.add(c.normal_force);
             msc_ft_.add(ft);
@@ -498,6 +506,15 @@ PointResult PointAnalysis::pool(const std::vector<const PointAnalysis*>& replica
         {"all_fn", &PointAnalysis::s_all_fn_},     {"msc_fn", &PointAnalysis::s_msc_fn_},
         {"msc_ft", &PointAnalysis::s_msc_ft_},     {"non_msc_fn", &PointAnalysis::s_non_msc_fn_},
         {"non_msc_ft", &PointAnalysis::s_non_msc_ft_}};
+    // A polydisperse pile's F_n by contact species, each in units of its own mean (PDFs only).
+    const char* species[3] = {"fn_small_small", "fn_small_large", "fn_large_large"};
+    for (int k = 0; k < 3; ++k) {
+        BinnedSamples s = first.s_fn_species_[k];
+        for (size_t q = 1; q < replicas.size(); ++q) s.merge(replicas[q]->s_fn_species_[k]);
+        if (s.count() == 0) continue;
+        r.pdf_units[species[k]] = s.mean();
+        r.force_pdfs[species[k]] = s.pdf(s.mean(), 0.0, def.force_pdf_max, def.force_pdf_bin);
+    }
     uint64_t stream = 0;  // one bootstrap stream per population, fixed by its rank in name order
     for (const auto& [name, member] : forces) {
         const BinnedSamples samples = pooled(member);
@@ -565,7 +582,8 @@ std::size_t PointAnalysis::memory_bytes() const {
                                         &out_trace_, &in_dev_, &out_dev_, &all_trace_, &sxz_over_trace_})
         bytes += heap(*s);
     for (const BinnedSamples* s : {&s_all_fn_, &s_msc_fn_, &s_non_msc_fn_, &s_msc_ft_, &s_non_msc_ft_, &s_in_trace_,
-                                   &s_out_trace_, &s_in_dev_, &s_out_dev_})
+                                   &s_out_trace_, &s_in_dev_, &s_out_dev_, &s_fn_species_[0], &s_fn_species_[1],
+                                   &s_fn_species_[2]})
         bytes += heap(*s);
     bytes += heap(fn_depth_);
     // std::map nodes: a red-black node header (4 words), the key string and the series.

@@ -263,10 +263,15 @@ TEST(PointAnalysis, APolydispersePileIsMeasuredPerSpecies) {
     EXPECT_NEAR(r.measures.at("in_arch_fraction_large").mean, 0.5, 1e-12);
     EXPECT_NEAR(r.measures.at("in_arch_fraction_small").mean, 2.0 / 3.0, 1e-12);
     EXPECT_TRUE(r.measures.count("mixing_index"));
+    // The two grain-grain contacts are small-large: only that species has an F_n PDF.
+    EXPECT_TRUE(r.force_pdfs.count("fn_small_large"));
+    EXPECT_FALSE(r.force_pdfs.count("fn_small_small"));
+    EXPECT_FALSE(r.force_pdfs.count("fn_large_large"));
     // A monodisperse pile has no species measures: its analysis.json keeps its keys.
     PointAnalysis mono(3.0, whole_pile_slab());
     mono.add(bridge(2.0, 1.0));
     EXPECT_FALSE(mono.summarize().measures.count("in_arch_fraction_large"));
+    EXPECT_FALSE(mono.summarize().force_pdfs.count("fn_small_large"));
 }
 
 }  // namespace
