@@ -73,3 +73,12 @@ def test_species_section_only_for_a_polydisperse_run(tmp_path):
     table, text = model_findings.species(_run(tmp_path, "poly", [q]))
     assert table[1][0][4].startswith("0.300 ±")
     assert "lies in 1.00–1.00" in text
+
+
+def test_the_report_states_the_reduced_grid_of_the_larger_system(tmp_path):
+    from arches_report.document import grid_choice
+    small = _run(tmp_path, "s", [_point(g, 512, [0.6, 0.7, 0.8]) for g in (2.19, 3.0, 4.93, 6.59, 15.39)])
+    large = _run(tmp_path, "l", [_point(g, 2048, [0.6, 0.7, 0.8]) for g in (2.19, 6.59, 15.39)])
+    text = grid_choice([large, small])
+    assert "N = 2048 ran 3 of the 5 Γ points of N = 512 (Γ = 2.19, 6.59, 15.39)" in text
+    assert grid_choice([small]) is None
