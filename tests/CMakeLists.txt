@@ -82,6 +82,7 @@ arches_test_binary(engine LABEL unit SOURCES
   engine/test_integrator.cpp
   engine/test_pile_memory.cpp
   engine/test_reorder.cpp
+  engine/test_polydisperse.cpp
   engine/test_settled_pile.cpp)
 target_link_libraries(arches_tests_engine PRIVATE box2d::box2d)  # the private headers use Box2D's
 arches_test_binary(box2d LABEL unit SOURCES box2d/test_box2d_embedding.cpp box2d/test_game_loop.cpp)
@@ -100,6 +101,7 @@ arches_test_binary(analysis LABEL unit SOURCES
 arches_test_binary(io LABEL unit SOURCES
   io/test_analysis_files.cpp
   io/test_lammps_data.cpp
+  io/test_pile_state_codec.cpp
   io/test_scenario.cpp
   io/test_start_configuration.cpp)
 arches_test_binary(run LABEL unit SOURCES run/test_dynamic_assignment.cpp)

@@ -35,7 +35,8 @@ namespace arches::detail {
 // What one evaluation reads besides the grains and the candidates.
 struct ForceStep {
     ContactLawDef law;
-    double radius, diameter;      // [d]
+    double radius, diameter;      // [d], of every grain unless polydisperse
+    bool polydisperse;            // grains of their own shapes (GrainStore::shape)
     double max_overlap;           // [d]
     double dt;                    // [sqrt(d/g)]
     double box_width;             // L [d]
@@ -66,17 +67,10 @@ public:
         // Made once per step from the candidate count (PileDef::sign_mask_min_pairs);
         // both choices give the same bits.
         const bool mask = static_cast<int64_t>(t.candidates.live()) >= s.sign_mask_min_pairs;
-        if (mask) {
-            if (s.store_forces)
-                for_store<SignSelect::Mask, true>(s, t);
-            else
-                for_store<SignSelect::Mask, false>(s, t);
-        } else {
-            if (s.store_forces)
-                for_store<SignSelect::Branch, true>(s, t);
-            else
-                for_store<SignSelect::Branch, false>(s, t);
-        }
+        if (s.polydisperse)
+            with_sign<true>(mask, s, t);
+        else
+            with_sign<false>(mask, s, t);
     }
 
     // f(name, group, vector) for every container, for the memory report.
@@ -87,28 +81,47 @@ public:
     }
 
 private:
-    template <SignSelect kSign, bool kStore, class Events>
-    void for_store(const ForceStep& s, const ForceTarget<Events>& t) {
-        if (s.law.normal == NormalLaw::LinearDashpotNoTension)
-            for_normal<kSign, NormalLaw::LinearDashpotNoTension, kStore>(s, t);
-        else
-            for_normal<kSign, NormalLaw::LinearDashpot, kStore>(s, t);
-    }
-
-    template <SignSelect kSign, NormalLaw kNormal, bool kStore, class Events>
-    void for_normal(const ForceStep& s, const ForceTarget<Events>& t) {
-        switch (s.law.tangential) {
-            case TangentialLaw::PaperLiteral: return run<kSign, kNormal, TangentialLaw::PaperLiteral, kStore>(s, t);
-            case TangentialLaw::UntruncatedSignFs:
-                return run<kSign, kNormal, TangentialLaw::UntruncatedSignFs, kStore>(s, t);
-            case TangentialLaw::TruncatedSpring:
-                return run<kSign, kNormal, TangentialLaw::TruncatedSpring, kStore>(s, t);
-            case TangentialLaw::TruncatedSpringDashpot:
-                return run<kSign, kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>(s, t);
+    // kPoly: each grain's radius and the sum of radii from GrainStore::shape; else
+    // every grain's is ForceStep::radius, and the arithmetic is the monodisperse
+    // one (R (w_i + w_j), d - r), whose bits the pinned hashes hold.
+    template <bool kPoly, class Events>
+    void with_sign(bool mask, const ForceStep& s, const ForceTarget<Events>& t) {
+        if (mask) {
+            if (s.store_forces)
+                for_store<kPoly, SignSelect::Mask, true>(s, t);
+            else
+                for_store<kPoly, SignSelect::Mask, false>(s, t);
+        } else {
+            if (s.store_forces)
+                for_store<kPoly, SignSelect::Branch, true>(s, t);
+            else
+                for_store<kPoly, SignSelect::Branch, false>(s, t);
         }
     }
 
-    template <SignSelect kSign, NormalLaw kNormal, TangentialLaw kTangential, bool kStore, class Events>
+    template <bool kPoly, SignSelect kSign, bool kStore, class Events>
+    void for_store(const ForceStep& s, const ForceTarget<Events>& t) {
+        if (s.law.normal == NormalLaw::LinearDashpotNoTension)
+            for_normal<kPoly, kSign, NormalLaw::LinearDashpotNoTension, kStore>(s, t);
+        else
+            for_normal<kPoly, kSign, NormalLaw::LinearDashpot, kStore>(s, t);
+    }
+
+    template <bool kPoly, SignSelect kSign, NormalLaw kNormal, bool kStore, class Events>
+    void for_normal(const ForceStep& s, const ForceTarget<Events>& t) {
+        switch (s.law.tangential) {
+            case TangentialLaw::PaperLiteral:
+                return run<kPoly, kSign, kNormal, TangentialLaw::PaperLiteral, kStore>(s, t);
+            case TangentialLaw::UntruncatedSignFs:
+                return run<kPoly, kSign, kNormal, TangentialLaw::UntruncatedSignFs, kStore>(s, t);
+            case TangentialLaw::TruncatedSpring:
+                return run<kPoly, kSign, kNormal, TangentialLaw::TruncatedSpring, kStore>(s, t);
+            case TangentialLaw::TruncatedSpringDashpot:
+                return run<kPoly, kSign, kNormal, TangentialLaw::TruncatedSpringDashpot, kStore>(s, t);
+        }
+    }
+
+    template <bool kPoly, SignSelect kSign, NormalLaw kNormal, TangentialLaw kTangential, bool kStore, class Events>
     void run(const ForceStep& s, const ForceTarget<Events>& t) {
         // A local copy with compile-time families: after inlining, the coefficients
         // live in registers and the switches disappear.
@@ -121,6 +134,13 @@ private:
         // the cold paths call the observer, which may read the pile.)
         GrainDyn* const G = t.grains.dyn.data();
         const double R = s.radius, d = s.diameter, d2 = s.diameter * s.diameter, max_ov = s.max_overlap, h = s.dt;
+        const GrainShape* const S = t.grains.shape.data();
+        // The centre distance below which grains i and j touch, squared [d^2].
+        auto touch2 = [&](int32_t i, int32_t j) {
+            if (!kPoly) return d2;
+            const double sum = S[i].radius + S[j].radius;
+            return sum * sum;
+        };
 
         Pair* const P = t.candidates.pair_data();
         PairFormation* const PF = t.candidates.formation_data();
@@ -130,10 +150,11 @@ private:
             Pair& p = P[k];
             const double r = std::sqrt(r2);
             const ContactFrame n = frame_along<Normalise::ByReciprocal>(dx, dz, r);
-            const double overlap = pair_overlap(d, r);
+            const double Ri = kPoly ? S[i].radius : R, Rj = kPoly ? S[j].radius : R;
+            const double overlap = pair_overlap(kPoly ? Ri + Rj : d, r);
             if (__builtin_expect(!(overlap <= max_ov), 0)) t.events.overlap_fault("grain-grain", overlap, i);
-            const ContactKinematics kin =
-                contact_kinematics(n, overlap, G[i].vx - G[j].vx, G[i].vz - G[j].vz, R * (G[i].om + G[j].om));
+            const double rolling = kPoly ? Ri * G[i].om + Rj * G[j].om : R * (G[i].om + G[j].om);
+            const ContactKinematics kin = contact_kinematics(n, overlap, G[i].vx - G[j].vx, G[i].vz - G[j].vz, rolling);
             const ContactForces f = evaluate_contact<kSign>(law, kin, p.zeta, h);
             p.zeta = f.zeta;
             p.sliding = f.sliding;
@@ -147,9 +168,14 @@ private:
             G[i].fz += Fz;
             G[j].fx -= Fx;
             G[j].fz -= Fz;
-            const double torque = R * f.tangential;
-            G[i].tq += torque;
-            G[j].tq += torque;
+            if (kPoly) {
+                G[i].tq += Ri * f.tangential;
+                G[j].tq += Rj * f.tangential;
+            } else {
+                const double torque = R * f.tangential;
+                G[i].tq += torque;
+                G[j].tq += torque;
+            }
         };
         // The pair loop walks the candidates in two lists, the gaps and then the
         // contacts as of the start of the step, instead of all of them with a branch
@@ -167,7 +193,7 @@ private:
             const uint32_t k = GI[u];
             const Pair& p = P[k];
             const double dx = G[p.j].x - G[p.i].x, dz = G[p.j].z - G[p.i].z;
-            if (__builtin_expect(dx * dx + dz * dz < d2, 0)) born_.push_back(k);
+            if (__builtin_expect(dx * dx + dz * dz < touch2(p.i, p.j), 0)) born_.push_back(k);
         }
         // The contacts, with the newborn merged in at their place in k, so every
         // grain sums its forces in ascending k as in the one-pass loop. That a
@@ -192,7 +218,7 @@ private:
             const int32_t i = p.i, j = p.j;
             const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
             const double r2 = dx * dx + dz * dz;
-            if (__builtin_expect(r2 < d2, 1))  // always, for the newborn
+            if (__builtin_expect(r2 < touch2(i, j), 1))  // always, for the newborn
                 touching_pair(k, i, j, dx, dz, r2);
             else
                 died_.push_back(k);
@@ -208,11 +234,12 @@ private:
             using Frame = decltype(frame);
             const uint8_t bit = static_cast<uint8_t>(1u << slot);
             if (overlap > 0.0) {
-                const ContactKinematics kin = contact_kinematics(frame, overlap, G[i].vx, G[i].vz - vb, R * G[i].om);
+                const double Ri = kPoly ? S[i].radius : R;
+                const ContactKinematics kin = contact_kinematics(frame, overlap, G[i].vx, G[i].vz - vb, Ri * G[i].om);
                 const ContactForces f = wall_contact<kSign>(s, law, t.events, w, WT[i], bit, kin, i, wall_id);
                 G[i].fx += Frame::force_x(f.normal, f.tangential);
                 G[i].fz += Frame::force_z(f.normal, f.tangential);
-                G[i].tq += R * f.tangential;
+                G[i].tq += Ri * f.tangential;
             } else if (WT[i] & bit) {
                 WT[i] &= static_cast<uint8_t>(~bit);
                 t.events.end_contact(w.zeta, w.fn, w.ft, w.sliding, w.formed_order, i, wall_id);
@@ -220,9 +247,10 @@ private:
         };
         for (int32_t w_k = 0; w_k < t.near_wall_count; ++w_k) {
             const int32_t i = NW[w_k];
-            const double ov_floor = floor_overlap(R, G[i].z, zb);
-            const double ov_left = left_wall_overlap(R, G[i].x);
-            const double ov_right = right_wall_overlap(R, G[i].x, L);
+            const double Ri = kPoly ? S[i].radius : R;
+            const double ov_floor = floor_overlap(Ri, G[i].z, zb);
+            const double ov_left = left_wall_overlap(Ri, G[i].x);
+            const double ov_right = right_wall_overlap(Ri, G[i].x, L);
             WallSlot* w = &t.grains.walls[static_cast<size_t>(i) * kWallsPerGrain];
             wall(FloorFrame{}, 0, kFloor, i, ov_floor, w[0]);
             wall(LeftWallFrame{}, 1, kLeftWall, i, ov_left, w[1]);

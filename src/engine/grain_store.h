@@ -49,6 +49,22 @@ struct StayBox {
 };
 constexpr double kStayMargin = 1.0e-6;  // [d], far above double rounding at these coordinates
 
+// A grain's size and inertia. A monodisperse pile gives every grain the same
+// shape, the pile's (shape_of(PileDef::grain_diameter, PileDef::grain_mass)),
+// whose radius R = d/2 is exact, so R_i + R_j == d bit for bit.
+struct GrainShape {
+    double radius;       // R [d]
+    double mass;         // m [m]
+    double inv_mass;     // 1/m [1/m]
+    double inv_inertia;  // 1/I = 1/(m d^2/8) [1/(m d^2)]
+};
+inline GrainShape shape_of(double diameter, double mass) {
+    return {0.5 * diameter, mass, 1.0 / mass, 1.0 / (mass * diameter * diameter / 8.0)};
+}
+inline bool operator==(const GrainShape& a, const GrainShape& b) {
+    return a.radius == b.radius && a.mass == b.mass && a.inv_mass == b.inv_mass && a.inv_inertia == b.inv_inertia;
+}
+
 constexpr int kWallsPerGrain = 3;  // floor, left, right
 constexpr int32_t kWallIds[kWallsPerGrain] = {kFloor, kLeftWall, kRightWall};
 inline int wall_slot_of(int32_t wall_id) { return wall_id == kFloor ? 0 : (wall_id == kLeftWall ? 1 : 2); }
@@ -66,6 +82,7 @@ struct GrainStore {
     std::vector<WallSlot> walls;         // kWallsPerGrain per slot, in the order of kWallIds
     std::vector<uint8_t> wall_touching;  // bit k set while wall slot k touches
     std::vector<StayBox> stay;           // see StayBox
+    std::vector<GrainShape> shape;       // see GrainShape
     std::vector<int32_t> id_of;          // slot -> grain index
     std::vector<int32_t> slot_of;        // grain index -> slot: the inverse of id_of, not a slot column
 
@@ -139,6 +156,7 @@ private:
         f(GrainColumn{"walls (WallSlot)", kWallsPerGrain, G::WallSlots}, s.walls);
         f(GrainColumn{"wall_touching", 1, G::Grain}, s.wall_touching);
         f(GrainColumn{"stay (StayBox)", 1, G::Grain}, s.stay);
+        f(GrainColumn{"shape (GrainShape)", 1, G::Grain}, s.shape);
         f(GrainColumn{"id_of (slot -> grain)", 1, G::Grain}, s.id_of);
     }
 };

@@ -23,8 +23,9 @@ namespace arches::detail {
 // What one kick-and-drift pass needs besides the grains.
 struct DriftStep {
     double dt;                     // [sqrt(d/g)]
-    double inv_mass, inv_inertia;  // 1/m [1/m], 1/I [1/(m d^2)]
-    double weight_x, weight_z;     // the force each grain's next evaluation starts from [mg]
+    double inv_mass, inv_inertia;  // 1/m [1/m], 1/I [1/(m d^2)], of every grain unless kPoly
+    double weight_x, weight_z;     // the force each grain's next evaluation starts from [mg], unless kPoly
+    double gravity_x, gravity_z;   // [g]; with kPoly grain i's weight is gravity * m_i
     // A grain that touches no wall and has floor_clear < z, left_clear < x <
     // right_clear [d] cannot overlap a wall in the coming evaluation.
     double floor_clear, left_clear, right_clear;
@@ -36,8 +37,9 @@ struct DriftStep {
 // them). It calls left_stay_box(i) for every grain whose centre left its stay box
 // (a NaN position included), and writes the grains the wall pass must visit (not
 // clear of the walls as DriftStep says, or touching one) to near_wall, ascending;
-// it returns their count. near_wall has room for every grain.
-template <bool kPendingKick, class LeftStayBox>
+// it returns their count. near_wall has room for every grain. kPoly: each grain's
+// 1/m, 1/I and weight from GrainStore::shape (the same operations per grain).
+template <bool kPendingKick, bool kPoly, class LeftStayBox>
 inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* near_wall, LeftStayBox&& left_stay_box) {
     const int32_t N = grains.size();
     const double h = 0.5 * s.dt, full = s.dt;
@@ -50,6 +52,7 @@ inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* n
     GrainDyn* const G = grains.dyn.data();
     double* const TH = grains.theta.data();
     const StayBox* const S = grains.stay.data();
+    const GrainShape* const SH = grains.shape.data();
 #if defined(__SSE2__)
     // The same operations on the (x, z), (vx, vz) and (fx, fz) pairs, two lanes at
     // a time: each lane is the scalar loop's IEEE operation, so the same bits.
@@ -57,9 +60,10 @@ inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* n
     const __m128d weight = _mm_set_pd(gz, gx), clear_lo = _mm_set_pd(floor_clear, left_clear);
     for (int32_t i = 0; i < N; ++i) {
         GrainDyn& a = G[i];
-        const __m128d k = _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(&a.fx), im2), h2);
-        const double kw = a.tq * ii * h;
-        _mm_storeu_pd(&a.fx, weight);
+        const __m128d k =
+            _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(&a.fx), kPoly ? _mm_set1_pd(SH[i].inv_mass) : im2), h2);
+        const double kw = a.tq * (kPoly ? SH[i].inv_inertia : ii) * h;
+        _mm_storeu_pd(&a.fx, kPoly ? _mm_set_pd(s.gravity_z * SH[i].mass, s.gravity_x * SH[i].mass) : weight);
         a.tq = 0.0;
         __m128d v = _mm_loadu_pd(&a.vx);
         if (kPendingKick) {
@@ -84,9 +88,10 @@ inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* n
 #else
     for (int32_t i = 0; i < N; ++i) {
         GrainDyn& a = G[i];
-        const double kx = a.fx * im * h, kz = a.fz * im * h, kw = a.tq * ii * h;
-        a.fx = gx;
-        a.fz = gz;
+        const double mi = kPoly ? SH[i].inv_mass : im, iii = kPoly ? SH[i].inv_inertia : ii;
+        const double kx = a.fx * mi * h, kz = a.fz * mi * h, kw = a.tq * iii * h;
+        a.fx = kPoly ? s.gravity_x * SH[i].mass : gx;
+        a.fz = kPoly ? s.gravity_z * SH[i].mass : gz;
         a.tq = 0.0;
         if (kPendingKick) {
             a.vx += kx;
@@ -111,9 +116,15 @@ inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* n
 }
 
 // The second half kick of the last step, with the forces of its evaluation.
+template <bool kPoly>
 inline void finish_kick(GrainStore& grains, double dt, double inv_mass, double inv_inertia) {
-    const double h = 0.5 * dt, im = inv_mass, ii = inv_inertia;
-    for (GrainDyn& a : grains.dyn) {
+    const double h = 0.5 * dt;
+    const int32_t N = grains.size();
+    GrainDyn* const G = grains.dyn.data();
+    const GrainShape* const SH = grains.shape.data();
+    for (int32_t i = 0; i < N; ++i) {
+        GrainDyn& a = G[i];
+        const double im = kPoly ? SH[i].inv_mass : inv_mass, ii = kPoly ? SH[i].inv_inertia : inv_inertia;
         a.vx += a.fx * im * h;
         a.vz += a.fz * im * h;
         a.om += a.tq * ii * h;

@@ -34,11 +34,21 @@ const PileDef& Pile::def() const { return impl_->def; }
 
 int32_t Pile::add_grain(const GrainInit& g) {
     Impl& s = *impl_;
-    const double R = s.radius;
     const std::string idx = "grain " + std::to_string(s.n());
     for (const auto& [v, name] : {std::pair{g.x, "x"}, {g.z, "z"}, {g.vx, "vx"}, {g.vz, "vz"}, {g.omega, "omega"},
-                                  {g.theta, "theta"}})
+                                  {g.theta, "theta"}, {g.diameter, "diameter"}, {g.mass, "mass"}})
         require_finite(idx + "." + name, v);
+    if (g.diameter < 0.0 || g.mass < 0.0)
+        throw InvalidParameter(idx + (g.diameter < 0.0 ? ".diameter" : ".mass"),
+                               format_value(g.diameter < 0.0 ? g.diameter : g.mass),
+                               "> 0, or 0 for the pile's grain_diameter / grain_mass");
+    const detail::GrainShape shape =
+        g.diameter == 0.0 && g.mass == 0.0
+            ? s.default_shape
+            : detail::shape_of(g.diameter == 0.0 ? s.def.grain_diameter : g.diameter,
+                               g.mass == 0.0 ? s.def.grain_mass : g.mass);
+    if (shape.mass < s.smallest_mass) validate_time_step(s.def, shape.mass);
+    const double R = shape.radius;
     if (g.x < R || g.x > s.def.box_width - R)
         throw InvalidParameter(idx + ".x", format_value(g.x),
                                "the grain inside the box, " + format_value(R) + " <= x <= " +
@@ -46,9 +56,9 @@ int32_t Pile::add_grain(const GrainInit& g) {
     if (g.z < s.box.z + R)
         throw InvalidParameter(idx + ".z", format_value(g.z), "the grain above the floor, z >= " + format_value(s.box.z + R));
     const int32_t slot = s.grains.add();
-    s.grains.dyn[slot] = {
-        g.x, g.z, g.vx, g.vz, g.omega, s.def.gravity_x * s.def.grain_mass, s.def.gravity_z * s.def.grain_mass, 0.0};
+    s.grains.dyn[slot] = {g.x, g.z, g.vx, g.vz, g.omega, s.def.gravity_x * shape.mass, s.def.gravity_z * shape.mass, 0.0};
     s.grains.theta[slot] = g.theta;
+    s.set_shape(slot, shape);
     s.broadphase.add(detail::tight_box(g.x, g.z, R));
     s.refresh_stay(slot);
     s.broadphase_dirty = true;

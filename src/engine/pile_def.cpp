@@ -31,9 +31,15 @@ void validate(const PileDef& def) {
         throw InvalidParameter("sign_mask_min_pairs", std::to_string(def.sign_mask_min_pairs),
                                "a number of candidate pairs >= 0 (0: always take the sign of F_s by a mask)");
     validate(def.contact_law);
+    validate_time_step(def, def.grain_mass);
+}
+
+void validate_time_step(const PileDef& def, double smallest_mass) {
+    require_positive("grain mass", smallest_mass);
     const ContactLawDef& law = def.contact_law;
-    // The stiffer of the two contacts (grain-grain, m_eff = m/2) must span enough steps.
-    const double m_normal = 0.5 * def.grain_mass;
+    // The stiffer of the two contacts (grain-grain, m_eff = m/2, grain-wall m_eff = m)
+    // must span enough steps; the lightest pair is the stiffest.
+    const double m_normal = 0.5 * smallest_mass;
     const HeadOnCollision c = analytic_head_on(law, m_normal);
     const double steps = c.duration / def.time_step;
     if (!(steps >= def.min_steps_per_contact))
@@ -56,7 +62,7 @@ void validate(const PileDef& def) {
     // The tangential spring of a grain-grain contact, with rotation: dv_t/dt = F_t (2/m +
     // 2 R^2/I) = 6 F_t / m, so its effective mass is m/6; its half period must span as
     // many steps as a normal contact.
-    const double m_tangential = def.grain_mass / 6.0;
+    const double m_tangential = smallest_mass / 6.0;
     ContactLawDef spring = law;
     spring.normal = NormalLaw::LinearDashpot;
     spring.normal_stiffness = law.tangential_stiffness;

@@ -30,7 +30,13 @@ struct Pile::Impl {
     using GrainDyn = detail::GrainDyn;
     static constexpr int kWallsPerGrain = detail::kWallsPerGrain;
     PileDef def;
-    double radius, diameter, inv_mass, inv_inertia, dt;
+    double radius, diameter, inv_mass, inv_inertia, dt;  // radius .. inv_inertia: the pile's grain's (PileDef)
+    detail::GrainShape default_shape;  // shape_of(PileDef::grain_diameter, PileDef::grain_mass)
+    // Some grain's shape differs from default_shape: the force loop and the
+    // integrator read every grain's own (GrainStore::shape). Never cleared.
+    bool polydisperse = false;
+    double largest_radius;  // over the grains (radius while there are none) [d]
+    double smallest_mass;   // over the grains (grain_mass while there are none), for the dt check [m]
     int64_t step = 0;
     uint64_t next_order = 0;
     int64_t births = 0, deaths = 0;
@@ -69,9 +75,34 @@ struct Pile::Impl {
         inv_mass = 1.0 / def.grain_mass;
         inv_inertia = 1.0 / (def.grain_mass * diameter * diameter / 8.0);
         dt = def.time_step;
+        default_shape = detail::shape_of(diameter, def.grain_mass);
+        largest_radius = radius;
+        smallest_mass = def.grain_mass;
+    }
+
+    // Slot `slot` gets `shape`; the pile turns polydisperse if it is not the default.
+    void set_shape(int32_t slot, const detail::GrainShape& shape) {
+        grains.shape[slot] = shape;
+        if (!(shape == default_shape)) polydisperse = true;
+        largest_radius = std::max(largest_radius, shape.radius);
+        smallest_mass = std::min(smallest_mass, shape.mass);
     }
 
     int32_t n() const { return grains.size(); }
+
+    // Every grain's diameter [d] and mass [m], by grain index.
+    std::vector<double> diameters_in_grain_order() const {
+        std::vector<double> out;
+        out.reserve(grains.shape.size());
+        for (const int32_t k : grains.slot_of) out.push_back(2.0 * grains.shape[k].radius);
+        return out;
+    }
+    std::vector<double> masses_in_grain_order() const {
+        std::vector<double> out;
+        out.reserve(grains.shape.size());
+        for (const int32_t k : grains.slot_of) out.push_back(grains.shape[k].mass);
+        return out;
+    }
     // Candidate pairs (entries of the candidate list that are not holes).
     size_t live_pairs() const { return candidates.live(); }
 
@@ -165,8 +196,8 @@ struct Pile::Impl {
     // One force evaluation (force_loop.h), at the box's position after the drift.
     // `store_forces`: keep each pair's F_n, F_t (the last step of a step() call).
     void compute_forces(bool store_forces) {
-        const detail::ForceStep s{def.contact_law, radius, diameter, def.max_overlap, dt, def.box_width, box.z,
-                                  box.vz, def.sign_mask_min_pairs, store_forces};
+        const detail::ForceStep s{def.contact_law, radius, diameter, polydisperse, def.max_overlap, dt, def.box_width,
+                                  box.z, box.vz, def.sign_mask_min_pairs, store_forces};
         force_loop.evaluate(s, detail::ForceTarget<Impl>{grains, candidates, near_wall.data(), near_wall_count, *this});
     }
 
@@ -196,6 +227,7 @@ struct Pile::Impl {
 
     void refresh_stay(int32_t i) {
         const detail::FloatBox& f = broadphase.fat(i);
+        const double radius = grains.shape[i].radius;
         grains.stay[i] = {f.lo_x + radius + detail::kStayMargin, f.lo_z + radius + detail::kStayMargin,
                           f.hi_x - radius - detail::kStayMargin, f.hi_z - radius - detail::kStayMargin};
     }
@@ -225,12 +257,19 @@ struct Pile::Impl {
         drift.inv_inertia = inv_inertia;
         drift.weight_x = def.gravity_x * def.grain_mass;
         drift.weight_z = def.gravity_z * def.grain_mass;
-        drift.floor_clear = next_box.z + radius + detail::kStayMargin;
-        drift.left_clear = radius + detail::kStayMargin;
-        drift.right_clear = def.box_width - radius - detail::kStayMargin;
+        drift.gravity_x = def.gravity_x;
+        drift.gravity_z = def.gravity_z;
+        // With the largest radius: a smaller grain is listed a little early, and the
+        // wall pass's exact tests (its own radius) decide.
+        drift.floor_clear = next_box.z + largest_radius + detail::kStayMargin;
+        drift.left_clear = largest_radius + detail::kStayMargin;
+        drift.right_clear = def.box_width - largest_radius - detail::kStayMargin;
         near_wall.resize(static_cast<size_t>(n()));
-        near_wall_count = detail::kick_and_drift<kPendingKick>(grains, drift, near_wall.data(),
-                                                               [this](int32_t i) { check_broadphase(i); });
+        auto left_stay_box = [this](int32_t i) { check_broadphase(i); };
+        near_wall_count =
+            polydisperse
+                ? detail::kick_and_drift<kPendingKick, true>(grains, drift, near_wall.data(), left_stay_box)
+                : detail::kick_and_drift<kPendingKick, false>(grains, drift, near_wall.data(), left_stay_box);
         ++step;
         box = next_box;
 #ifdef ARCHES_PROFILE_STEP
@@ -250,12 +289,17 @@ struct Pile::Impl {
 #endif
     }
 
-    void finish_kick() { detail::finish_kick(grains, dt, inv_mass, inv_inertia); }
+    void finish_kick() {
+        if (polydisperse)
+            detail::finish_kick<true>(grains, dt, inv_mass, inv_inertia);
+        else
+            detail::finish_kick<false>(grains, dt, inv_mass, inv_inertia);
+    }
 
     // Exact test: re-insert grain i when its tight float box left its fat box.
     [[gnu::noinline]] void check_broadphase(int32_t i) {
         if (!(std::fabs(grains.dyn[i].x) < 1e12 && std::fabs(grains.dyn[i].z) < 1e12)) fault("non-finite position", i);
-        const detail::FloatBox tight = detail::tight_box(grains.dyn[i].x, grains.dyn[i].z, radius);
+        const detail::FloatBox tight = detail::tight_box(grains.dyn[i].x, grains.dyn[i].z, grains.shape[i].radius);
         if (!detail::contains(broadphase.fat(i), tight)) {
             moved.push_back({i, broadphase.fat(i)});
             broadphase.move(i, tight);
@@ -276,6 +320,8 @@ struct Pile::Impl {
         c.i = grains.id_of[i];
         c.j = j >= 0 ? grains.id_of[j] : j;
         const GrainDyn& a = grains.dyn[i];
+        // In a monodisperse pile R_i = d/2 exactly, so R_i + R_j is d's bits.
+        const double radius = grains.shape[i].radius;
         double nx, nz, overlap;
         if (j >= 0) {
             const double dx = grains.dyn[j].x - a.x, dz = grains.dyn[j].z - a.z;
@@ -283,7 +329,7 @@ struct Pile::Impl {
             const ContactFrame n = frame_along<Normalise::ByDivision>(dx, dz, r);
             nx = n.nx;
             nz = n.nz;
-            overlap = pair_overlap(diameter, r);
+            overlap = pair_overlap(radius + grains.shape[j].radius, r);
         } else if (j == kFloor) {
             nx = FloorFrame::nx;
             nz = FloorFrame::nz;

@@ -24,6 +24,10 @@ Configuration Pile::configuration() const {
     c.grain_mass = s.def.grain_mass;
     c.grains.reserve(s.n());
     for (int32_t i = 0; i < s.n(); ++i) c.grains.push_back(grain(i));
+    if (s.polydisperse) {
+        c.diameters = s.diameters_in_grain_order();
+        c.masses = s.masses_in_grain_order();
+    }
     s.for_each_contact([&](const ContactState& cs) { c.contacts.push_back(cs); });
     std::sort(c.contacts.begin(), c.contacts.end(),
               [](const ContactState& a, const ContactState& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
@@ -56,9 +60,11 @@ PileStats Pile::stats() const {
         if (cs.sliding) ++st.sliding_contacts;
         st.max_overlap = std::max(st.max_overlap, cs.overlap);
     });
-    const double m = s.def.grain_mass, I = m * s.diameter * s.diameter / 8.0;
     for (int32_t i = 0; i < N; ++i) {
         const Impl::GrainDyn& d = s.grains.dyn[s.grains.slot_of[i]];
+        // A monodisperse pile's d_i = 2 R_i is d exactly: the same bits as m d^2 / 8.
+        const detail::GrainShape& shape = s.grains.shape[s.grains.slot_of[i]];
+        const double m = shape.mass, diameter = 2.0 * shape.radius, I = m * diameter * diameter / 8.0;
         const double v2 = d.vx * d.vx + d.vz * d.vz;
         const double ke = 0.5 * m * v2 + 0.5 * I * d.om * d.om;
         st.kinetic_energy += ke;
@@ -91,6 +97,11 @@ uint64_t Pile::state_hash() const {
     h.add(s.grains.in_grain_order(&G::fx));
     h.add(s.grains.in_grain_order(&G::fz));
     h.add(s.grains.in_grain_order(&G::tq));
+    // Only a polydisperse pile hashes its sizes: a monodisperse one keeps its hash.
+    if (s.polydisperse) {
+        h.add(s.diameters_in_grain_order());
+        h.add(s.masses_in_grain_order());
+    }
     // Contacts in a fixed order whatever the storage order: grain pairs by (i, j),
     // then each grain's floor, left and right walls. The storage order itself is
     // not hashed: it is a function of the trajectory, and it only decides the
@@ -139,6 +150,10 @@ PileState Pile::save_state() const {
     }
     s.for_each_contact([&](const ContactState& c) { st.contacts.push_back(c); });
     st.storage_order = s.grains.id_of;
+    if (s.polydisperse) {
+        st.diameters = s.diameters_in_grain_order();
+        st.masses = s.masses_in_grain_order();
+    }
     return st;
 }
 
@@ -158,6 +173,20 @@ void Pile::restore_state(const PileState& st) {
     check(st.fz.size(), "fz");
     check(st.torque.size(), "torque");
     check(st.anchors.size(), "anchors");
+    const bool sized = !st.diameters.empty() || !st.masses.empty();
+    if (sized) {
+        check(st.diameters.size(), "diameters");
+        check(st.masses.size(), "masses");
+        for (size_t i = 0; i < N; ++i) {
+            if (!(st.diameters[i] > 0.0 && std::isfinite(st.diameters[i])))
+                throw InvalidParameter("pile state diameters[" + std::to_string(i) + "]", format_value(st.diameters[i]),
+                                       "a finite diameter > 0");
+            if (!(st.masses[i] > 0.0 && std::isfinite(st.masses[i])))
+                throw InvalidParameter("pile state masses[" + std::to_string(i) + "]", format_value(st.masses[i]),
+                                       "a finite mass > 0");
+        }
+        validate_time_step(impl_->def, *std::min_element(st.masses.begin(), st.masses.end()));
+    }
     // Slot k holds grain id_of[k]; check that the order is a permutation.
     std::vector<int32_t> id_of(N);
     if (st.storage_order.empty()) {
@@ -189,6 +218,7 @@ void Pile::restore_state(const PileState& st) {
         const size_t i = static_cast<size_t>(id_of[k]);
         s.grains.dyn[k] = {st.x[i], st.z[i], st.vx[i], st.vz[i], st.omega[i], st.fx[i], st.fz[i], st.torque[i]};
         s.grains.theta[k] = st.theta[i];
+        s.set_shape(static_cast<int32_t>(k), sized ? detail::shape_of(st.diameters[i], st.masses[i]) : s.default_shape);
     }
     for (size_t k = 0; k < N; ++k) {
         const auto& a = st.anchors[static_cast<size_t>(id_of[k])];

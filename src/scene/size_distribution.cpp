@@ -116,4 +116,17 @@ double smallest_relative_diameter(const SizeDistributionDef& def) {
     return 1.0;
 }
 
+const char* mass_rule_name(MassRule rule) { return rule == MassRule::Area ? "area" : "constant"; }
+
+std::vector<double> grain_masses(const std::vector<double>& diameters, double mean_diameter, double mass,
+                                 MassRule rule) {
+    std::vector<double> m;
+    m.reserve(diameters.size());
+    for (const double d : diameters) {
+        const double relative = d / mean_diameter;
+        m.push_back(rule == MassRule::Area ? mass * (relative * relative) : mass);
+    }
+    return m;
+}
+
 }  // namespace arches

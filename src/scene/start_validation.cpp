@@ -84,7 +84,11 @@ void validate_start_configuration(const Configuration& c, const PileDef& pile, i
     if (n != static_cast<size_t>(std::max(grain_count, 0)))
         throw InvalidParameter(source + ": grain count", std::to_string(n),
                                std::to_string(grain_count) + " (the grains of the pile it starts)");
-    require_same(source, "grain diameter", c.grain_diameter, pile.grain_diameter, "the engine is monodisperse");
+    require_same(source, "grain diameter", c.grain_diameter, pile.grain_diameter, "the pile's grain diameter");
+    // place_configuration() builds every grain at the pile's size.
+    if (!c.diameters.empty())
+        throw InvalidParameter(source + ": per-grain diameters", std::to_string(c.diameters.size()),
+                               "none: an external start places monosized grains only");
     require_same(source, "box width", c.box_width, pile.box_width, "the pile's side walls");
     require_finite(source + ": floor height box_z", c.box_z);
     for (size_t i = 0; i < n; ++i) {

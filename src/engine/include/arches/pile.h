@@ -1,4 +1,4 @@
-// The granular pile: N monosized disks in a box with a floor, two side walls and
+// The granular pile: N disks (of one size, or each of its own) in a box with a floor, two side walls and
 // an open top, integrated with velocity Verlet in double precision.
 //
 // Box2D 2.4.1 (b2BroadPhase / b2DynamicTree) finds candidate pairs; grain state,
@@ -58,12 +58,24 @@ struct PileDef {
 /// Throws InvalidParameter naming the first bad field of `def`.
 void validate(const PileDef& def);
 
+/// The time-step checks of validate() for a pile whose lightest grain has mass
+/// `smallest_mass` [m]: the stiffest contact is that of two such grains (m_eff =
+/// m/2 normal, m/6 tangential with rotation), and it must span
+/// def.min_steps_per_contact steps. Throws InvalidParameter("time_step", ...) or
+/// the damping's. validate(def) is this with def.grain_mass.
+void validate_time_step(const PileDef& def, double smallest_mass);
+
 /// Initial condition of one grain.
 struct GrainInit {
     double x = 0.0, z = 0.0;             ///< [d]
     double vx = 0.0, vz = 0.0;           ///< [sqrt(gd)]
     double omega = 0.0;                  ///< [sqrt(g/d)]
     double theta = 0.0;                  ///< [rad]
+    /// The grain's own diameter [d] and mass [m]; 0: the pile's grain_diameter,
+    /// grain_mass. Its inertia is m d^2 / 8. A pile with any grain unlike
+    /// PileDef's is polydisperse (its snapshots carry every grain's size).
+    double diameter = 0.0;
+    double mass = 0.0;
 };
 
 /// Aggregate diagnostics of the last completed step. Cheap: computed on request
@@ -99,6 +111,9 @@ struct PileState {
     /// Internal storage order (PileDef::reorder_interval): slot k holds grain
     /// storage_order[k]. Empty means the identity (states saved before it existed).
     std::vector<int32_t> storage_order;
+    /// Per-grain diameters [d] and masses [m] of a polydisperse pile, by grain
+    /// index; both empty: every grain the pile's grain_diameter and grain_mass.
+    std::vector<double> diameters, masses;
 };
 
 /// The broadphase anchor of a grain of radius `radius` [d] centred at (x, z) [d]:

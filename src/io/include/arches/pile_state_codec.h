@@ -1,6 +1,11 @@
 // The byte encoding of a PileState (everything a pile needs to continue bit for
 // bit), shared by checkpoint.bin and the benchmark's cache of settled piles.
 // Header-only: the layout is that of checkpoint.bin's pile (arches/checkpoint.h).
+//
+// A polydisperse pile's diameters and masses follow the storage order; a
+// monodisperse pile writes neither, so its bytes are those of a format without
+// them. That is why the pile state must end its byte stream: the reader takes
+// them from whatever follows.
 #pragma once
 
 #include "arches/pile.h"
@@ -19,6 +24,10 @@ inline void put_pile_state(ByteWriter& w, const PileState& p) {
     w.put_vector(p.anchors);
     w.put_vector(p.contacts);
     w.put_vector(p.storage_order);
+    if (!p.diameters.empty() || !p.masses.empty()) {
+        w.put_vector(p.diameters);
+        w.put_vector(p.masses);
+    }
 }
 
 inline PileState get_pile_state(ByteReader& r) {
@@ -33,6 +42,10 @@ inline PileState get_pile_state(ByteReader& r) {
     p.anchors = r.get_vector<PileState::AnchorBox>();
     p.contacts = r.get_vector<ContactState>();
     p.storage_order = r.get_vector<int32_t>();
+    if (!r.at_end()) {
+        p.diameters = r.get_vector<double>();
+        p.masses = r.get_vector<double>();
+    }
     return p;
 }
 

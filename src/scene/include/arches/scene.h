@@ -5,18 +5,24 @@
 #include <string>
 
 #include "arches/pile.h"
+#include "arches/size_distribution.h"
 
 namespace arches {
 
 /// A dilute, overlap-free random start: grains placed uniformly at random (by
 /// random sequential addition) above the floor at a low packing fraction, with
-/// small random velocities. Deterministic in `seed`.
+/// small random velocities. Deterministic in `seed`. The diameters are drawn
+/// from `sizes` (mean: the pile's grain_diameter) with their own Rng stream
+/// derived from `seed`, so a monodisperse deposition draws the same positions
+/// and velocities as one that knows no sizes; grain k gets the k-th diameter.
 struct DepositionDef {
     int32_t grain_count = 512;           ///< N [-]
     double packing_fraction = 0.35;      ///< area fraction of the dilute region [-]
     double min_gap = 0.05;               ///< minimum surface gap between grains and walls [d]
     double max_speed = 0.1;              ///< each velocity component uniform in +-max_speed [sqrt(gd)]
     uint64_t seed = 1;
+    SizeDistributionDef sizes;           ///< the grains' diameters (monodisperse: every one the pile's)
+    MassRule mass_rule = MassRule::Area; ///< their masses, from the pile's grain_mass
 };
 void validate(const DepositionDef& def);
 

@@ -54,4 +54,18 @@ double size_distribution_cv(const SizeDistributionDef& def);
 /// (for the time-step check: the smallest grain has the shortest contact).
 double smallest_relative_diameter(const SizeDistributionDef& def);
 
+/// How a grain's mass follows from its diameter.
+enum class MassRule {
+    Area,     ///< m_i = m (d_i / d)^2: one areal density, that of a grain of diameter d and mass m
+    Constant  ///< m_i = m whatever d_i (for comparison)
+};
+/// The rule's name ("area", "constant").
+const char* mass_rule_name(MassRule rule);
+
+/// The masses [m] of grains of `diameters` [d] under `rule`, for a pile whose
+/// grain of diameter `mean_diameter` [d] has mass `mass` [m]. Under Area a grain
+/// of diameter exactly mean_diameter gets exactly `mass`.
+std::vector<double> grain_masses(const std::vector<double>& diameters, double mean_diameter, double mass,
+                                 MassRule rule);
+
 }  // namespace arches

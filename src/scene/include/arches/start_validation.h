@@ -17,7 +17,8 @@ namespace arches {
 /// problem, in this order:
 ///   - the grain count differs (names the expected and the found count);
 ///   - the grain diameter or the box width differs from the pile's by more than
-///     1e-12 relative (the engine is monodisperse; the walls are the pile's);
+///     1e-12 relative (the walls are the pile's);
+///   - `c` has per-grain diameters (place_configuration builds monosized grains);
 ///   - a non-finite grain value or floor height (names the grain and the field);
 ///   - a grain outside the box: its centre closer than d/2 - max_overlap to a side
 ///     wall or to the floor z = c.box_z (names the grain, its atom id = index + 1
