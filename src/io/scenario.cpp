@@ -15,6 +15,7 @@
 
 #include "arches/contact_law.h"
 #include "arches/errors.h"
+#include "arches/size_distribution.h"
 #include "arches/start_configuration.h"
 #include "arches/state_hash.h"
 
@@ -105,6 +106,28 @@ const std::vector<Spec>& specs() {
                            "dt, velocity-Verlet step"));
         t.push_back(number("/system/max_overlap", d.pile.max_overlap, "d", 0.0, true, 0.5, false,
                            "an overlap above this stops the run as blown up"));
+        {
+            const SizeDistributionDef z;
+            t.push_back(choice("/system/size_distribution/kind", "monodisperse",
+                               {"monodisperse", "bidisperse", "uniform", "lognormal"},
+                               "grain diameters, drawn with the deposition's seed and scaled to mean d; with "
+                               "\"monodisperse\" the resolved scenario has no /system/size_distribution"));
+            t.push_back(number("/system/size_distribution/ratio", z.ratio, "-", 1.0, true, 10.0, false,
+                               "bidisperse: large / small diameter"));
+            t.push_back(number("/system/size_distribution/fraction", z.fraction, "-", 0.0, false, 1.0, false,
+                               "bidisperse: probability that a grain is large (number fraction)"));
+            t.push_back(number("/system/size_distribution/min", z.min, "d", 0.0, true, 100.0, false,
+                               "uniform: smallest diameter, before the mean is scaled to d"));
+            t.push_back(number("/system/size_distribution/max", z.max, "d", 0.0, true, 100.0, false,
+                               "uniform: largest diameter (>= min), before the mean is scaled to d"));
+            t.push_back(number("/system/size_distribution/sigma", z.sigma, "-", 0.0, false, 2.0, false,
+                               "lognormal: standard deviation of ln(diameter)"));
+            t.push_back(number("/system/size_distribution/cut", z.cut, "-", 0.0, true, 10.0, false,
+                               "lognormal: truncation at median exp(+-cut sigma)"));
+            t.push_back(choice("/system/size_distribution/mass", "area", {"area", "constant"},
+                               "grain mass: proportional to d_i^2 (a grain of diameter d has mass m), or m for "
+                               "every grain"));
+        }
         t.push_back(number("/contact_law/normal_stiffness", d.pile.contact_law.normal_stiffness, "mg/d", 0.0,
                            true, kInf, false, "k_n"));
         t.push_back(number("/contact_law/normal_damping", d.pile.contact_law.normal_damping, "m sqrt(g/d)", 0.0,
@@ -350,12 +373,13 @@ json checked_value(const json& v, const Spec& s, const std::string& src) {
 // Objects that may appear, and the keys each allows.
 std::map<std::string, std::set<std::string>> allowed_children() {
     std::map<std::string, std::set<std::string>> m;
+    // Every object on the way to a key, e.g. "" -> system -> size_distribution -> kind.
     for (const Spec& s : specs()) {
         const std::string& p = s.key.pointer;
-        const size_t cut = p.rfind('/');
-        const std::string parent = p.substr(0, cut), leaf = p.substr(cut + 1);
-        m[parent].insert(leaf);
-        if (!parent.empty()) m[""].insert(parent.substr(1));
+        for (size_t cut = p.rfind('/'); cut != std::string::npos; cut = cut == 0 ? std::string::npos : p.rfind('/', cut - 1)) {
+            const size_t next = p.find('/', cut + 1);
+            m[p.substr(0, cut)].insert(p.substr(cut + 1, next == std::string::npos ? std::string::npos : next - cut - 1));
+        }
     }
     return m;
 }
@@ -627,6 +651,52 @@ const std::vector<ScenarioKey>& scenario_keys() {
 
 void load_external_start(Scenario& sc, const std::string& start, const std::string& file, int32_t tap);
 
+namespace {
+
+// /system/size_distribution of a resolved scenario into d.deposition, with the
+// checks that join its keys: min <= max, and a smallest grain whose contact the
+// time step still resolves (reported at the key that sets that grain's size).
+void read_size_distribution(const json& resolved, const std::string& source, PointDef& d) {
+    const json& z = resolved["system"]["size_distribution"];
+    SizeDistributionDef& sizes = d.deposition.sizes;
+    const std::string kind = z["kind"].get<std::string>();
+    sizes.kind = kind == "bidisperse" ? SizeDistributionKind::Bidisperse
+                 : kind == "uniform"  ? SizeDistributionKind::Uniform
+                                      : SizeDistributionKind::Lognormal;
+    sizes.ratio = z["ratio"].get<double>();
+    sizes.fraction = z["fraction"].get<double>();
+    sizes.min = z["min"].get<double>();
+    sizes.max = z["max"].get<double>();
+    sizes.sigma = z["sigma"].get<double>();
+    sizes.cut = z["cut"].get<double>();
+    d.deposition.mass_rule = z["mass"].get<std::string>() == "constant" ? MassRule::Constant : MassRule::Area;
+    if (sizes.kind == SizeDistributionKind::Uniform && sizes.max < sizes.min)
+        throw ScenarioError(source, "/system/size_distribution/max",
+                            describe(z["max"]) + " is below /system/size_distribution/min = " + describe(z["min"]) +
+                                ": expected max >= min [d]");
+    const char* size_key = sizes.kind == SizeDistributionKind::Bidisperse ? "ratio"
+                           : sizes.kind == SizeDistributionKind::Uniform  ? "min"
+                                                                          : "sigma";
+    const double smallest = smallest_relative_diameter(sizes);  // [d]
+    const double lightest = d.deposition.mass_rule == MassRule::Area ? d.pile.grain_mass * smallest * smallest
+                                                                     : d.pile.grain_mass;
+    try {
+        validate_time_step(d.pile, d.pile.grain_mass);
+    } catch (const InvalidParameter&) {
+        return;  // the time step fails for every grain: validate(PointDef) names /system/time_step
+    }
+    try {
+        validate_time_step(d.pile, lightest);
+    } catch (const InvalidParameter& ex) {
+        throw ScenarioError(source, std::string("/system/size_distribution/") + size_key,
+                            describe(z[size_key]) + " makes the smallest grain " +
+                                format_value(smallest) + " d of mass " + format_value(lightest) +
+                                " m, too light for /system/time_step: " + ex.what());
+    }
+}
+
+}  // namespace
+
 Scenario parse_scenario(const json& raw, const std::string& source) {
     reject_unknown(raw, "", source, allowed_children());
     json resolved = json::object();
@@ -634,6 +704,11 @@ Scenario parse_scenario(const json& raw, const std::string& source) {
         const json::json_pointer p(s.key.pointer);
         resolved[p] = raw.contains(p) ? checked_value(raw[p], s, source) : checked_value(s.key.default_value, s, source);
     }
+    // A monodisperse pile has no sizes to record: the resolved scenario (and so its
+    // hash) is that of a scenario without the key.
+    const json::json_pointer kind_key("/system/size_distribution/kind");
+    const bool monodisperse = resolved[kind_key].get<std::string>() == "monodisperse";
+    if (monodisperse) resolved["system"].erase("size_distribution");
     Scenario sc;
     sc.source = source;
     sc.resolved = resolved;
@@ -660,6 +735,7 @@ Scenario parse_scenario(const json& raw, const std::string& source) {
     d.deposition.min_gap = num("/deposition/min_gap");
     d.deposition.max_speed = num("/deposition/max_speed");
     d.deposition.seed = resolved["deposition"]["seed"].get<uint64_t>();
+    if (!monodisperse) read_size_distribution(resolved, source, d);
     for (const json& g : resolved["protocol"]["gamma"]) sc.gammas.push_back(g.get<double>());
     d.frequency = num("/protocol/frequency");
     d.taps_discard = static_cast<int32_t>(intg("/protocol/taps_discard"));
@@ -868,12 +944,14 @@ json scenario_schema() {
     for (const Spec& s : specs()) {
         const std::string& p = s.key.pointer;
         const size_t cut = p.rfind('/');
+        // The objects on the way to the key, e.g. system, then size_distribution in it.
         json* parent = &schema;
-        if (cut > 0) {
-            const std::string group = p.substr(1, cut - 1);
-            json& g = schema["properties"][group];
+        for (size_t at = 1; at < cut;) {
+            const size_t next = p.find('/', at);
+            json& g = (*parent)["properties"][p.substr(at, next - at)];
             if (g.is_null()) g = {{"type", "object"}, {"additionalProperties", false}, {"properties", json::object()}};
             parent = &g;
+            at = next + 1;
         }
         json prop = {{"description", s.key.description + (s.key.unit == "-" ? "" : " [" + s.key.unit + "]")},
                      {"default", s.key.default_value}};

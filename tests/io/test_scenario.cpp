@@ -37,8 +37,14 @@ TEST(Scenario, EmptyObjectGivesThePapersDefaults) {
     EXPECT_EQ(sc.point.taps_record, 500);
     EXPECT_DOUBLE_EQ(sc.point.frequency, M_PI / 2);
     ASSERT_EQ(sc.gammas.size(), 1u);
-    // Every key of the table is present in the resolved scenario.
-    for (const ScenarioKey& k : scenario_keys()) EXPECT_TRUE(sc.resolved.contains(json::json_pointer(k.pointer))) << k.pointer;
+    // Every key of the table is present in the resolved scenario, but the size
+    // distribution's: a monodisperse scenario resolves without them (its hash is that
+    // of a scenario before the key existed).
+    for (const ScenarioKey& k : scenario_keys()) {
+        const bool sizes = k.pointer.rfind("/system/size_distribution/", 0) == 0;
+        EXPECT_EQ(sc.resolved.contains(json::json_pointer(k.pointer)), !sizes) << k.pointer;
+    }
+    EXPECT_EQ(sc.point.deposition.sizes.kind, SizeDistributionKind::Monodisperse);
     // Point k deposits with seed + k.
     EXPECT_EQ(sc.point_def(0).deposition.seed, 1u);
 }
@@ -128,6 +134,60 @@ TEST(Scenario, MissingAndMalformedFilesAreErrorsNamingTheFile) {
     } catch (const ScenarioError& e) {
         EXPECT_NE(std::string(e.what()).find("malformed JSON"), std::string::npos);
     }
+}
+
+// /system/size_distribution: a monodisperse one (the default, or written out) leaves
+// the resolved scenario and its hash as they were; any other kind is resolved with
+// every parameter and reaches the deposition.
+TEST(Scenario, SizeDistributionIsResolvedOnlyWhenPolydisperse) {
+    const Scenario plain = parse_scenario(json::object(), "a.json");
+    const Scenario written =
+        parse_scenario(json::parse(R"({"system": {"size_distribution": {"kind": "monodisperse", "ratio": 2}}})"), "b.json");
+    EXPECT_EQ(plain.hash(), written.hash());
+    EXPECT_FALSE(written.resolved["system"].contains("size_distribution"));
+    const Scenario bi = parse_scenario(
+        json::parse(R"({"system": {"size_distribution": {"kind": "bidisperse", "ratio": 1.4, "fraction": 0.5}}})"),
+        "c.json");
+    EXPECT_NE(bi.hash(), plain.hash());
+    EXPECT_EQ(bi.resolved["/system/size_distribution/mass"_json_pointer], "area");
+    const DepositionDef& dep = bi.point_def(0).deposition;
+    EXPECT_EQ(dep.sizes.kind, SizeDistributionKind::Bidisperse);
+    EXPECT_EQ(dep.sizes.ratio, 1.4);
+    EXPECT_EQ(dep.sizes.fraction, 0.5);
+    EXPECT_EQ(dep.mass_rule, MassRule::Area);
+    const Scenario constant = parse_scenario(
+        json::parse(R"({"system": {"size_distribution": {"kind": "uniform", "min": 0.9, "max": 1.1, "mass": "constant"}}})"),
+        "d.json");
+    EXPECT_EQ(constant.point.deposition.sizes.kind, SizeDistributionKind::Uniform);
+    EXPECT_EQ(constant.point.deposition.mass_rule, MassRule::Constant);
+}
+
+// Bad size distributions: one line naming the key, the value and the allowed range.
+TEST(Scenario, BadSizeDistributionsNameTheKeyTheValueAndTheRange) {
+    auto sized = [](const char* members) {
+        return json::parse(std::string(R"({"system": {"size_distribution": {)") + members + "}}}");
+    };
+    std::string msg;
+    EXPECT_EQ(error_pointer(sized(R"("kind": "bidisperse", "ratio": 1.0)"), &msg), "/system/size_distribution/ratio");
+    EXPECT_NE(msg.find("1.0 is out of range: expected 1 < x <= 10"), std::string::npos) << msg;
+    EXPECT_EQ(error_pointer(sized(R"("kind": "bidisperse", "fraction": 1.5)"), &msg),
+              "/system/size_distribution/fraction");
+    EXPECT_NE(msg.find("1.5 is out of range: expected 0 <= x <= 1"), std::string::npos) << msg;
+    EXPECT_EQ(error_pointer(sized(R"("kind": "uniform", "min": 1.2, "max": 0.8)"), &msg), "/system/size_distribution/max");
+    EXPECT_NE(msg.find("0.8 is below /system/size_distribution/min = 1.2"), std::string::npos) << msg;
+    EXPECT_EQ(error_pointer(sized(R"("kind": "lognormal", "sigma": -0.1)"), &msg), "/system/size_distribution/sigma");
+    EXPECT_NE(msg.find("-0.1 is out of range: expected 0 <= x <= 2"), std::string::npos) << msg;
+    EXPECT_EQ(error_pointer(sized(R"("kind": "pentadisperse")"), &msg), "/system/size_distribution/kind");
+    // Uniform in [0.05, 1.95]: the smallest grain is 0.05 d of mass 0.0025 m (by area),
+    // m_eff = 0.00125 < gamma_n dt = 0.03: the dashpot would reverse the relative
+    // velocity within a step.
+    EXPECT_EQ(error_pointer(sized(R"("kind": "uniform", "min": 0.05, "max": 1.95)"), &msg),
+              "/system/size_distribution/min");
+    EXPECT_NE(msg.find("0.05 makes the smallest grain 0.05"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("invalid normal_damping = 300"), std::string::npos) << msg;
+    EXPECT_EQ(std::count(msg.begin(), msg.end(), '\n'), 0) << msg;
+    // The same with constant masses: every grain is of mass m, the time step holds.
+    EXPECT_EQ(error_pointer(sized(R"("kind": "uniform", "min": 0.05, "max": 1.95, "mass": "constant")")), "");
 }
 
 TEST(Scenario, CheckedInSchemaMatchesTheKeyTable) {
@@ -380,7 +440,7 @@ TEST(Scenario, MessagesAreOneLine) {
     std::string ptr;
     const std::string msg = text_error(R"({"system": {"a\nb\u001b": 1}})", &ptr);
     EXPECT_EQ(msg, "test.json: /system/a\\nb\\u001b: unknown key: expected one of box_width, grains, max_overlap, "
-                   "time_step");
+                   "size_distribution, time_step");
     EXPECT_EQ(ptr, "/system/a\nb\x1b");  // the pointer itself is exact
 }
 
