@@ -34,7 +34,7 @@ void set_velocities(ContactGeometry& g, const ContactFrame& n, double dvx, doubl
 
 }  // namespace
 
-ContactGeometry grain_grain(const b2Body& i, const b2Body& j, double radius) {
+ContactGeometry grain_grain(const b2Body& i, const b2Body& j, double radius_i, double radius_j) {
     ContactGeometry g;
     const Point pi = position(i), pj = position(j);
     const double dx = pj.x - pi.x, dz = pj.z - pi.z;
@@ -44,10 +44,11 @@ ContactGeometry grain_grain(const b2Body& i, const b2Body& j, double radius) {
         return g;
     }
     const ContactFrame n = frame_along<Normalise::ByDivision>(dx, dz, r);
-    set_geometry(g, n, pair_overlap(2.0 * radius, r), pi, radius);
+    const bool one_size = radius_i == radius_j;
+    set_geometry(g, n, pair_overlap(one_size ? 2.0 * radius_i : radius_i + radius_j, r), pi, radius_i);
     const Point vi = velocity(i), vj = velocity(j);
-    set_velocities(g, n, vi.x - vj.x, vi.z - vj.z,
-                   radius * (static_cast<double>(i.GetAngularVelocity()) + j.GetAngularVelocity()));
+    const double wi = i.GetAngularVelocity(), wj = j.GetAngularVelocity();
+    set_velocities(g, n, vi.x - vj.x, vi.z - vj.z, one_size ? radius_i * (wi + wj) : radius_i * wi + radius_j * wj);
     return g;
 }
 

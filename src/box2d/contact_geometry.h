@@ -25,7 +25,9 @@ struct ContactGeometry {
     bool degenerate = false;    // centres coincide: no normal
 };
 
-ContactGeometry grain_grain(const b2Body& i, const b2Body& j, double radius);
+/// Grains i and j of radii radius_i and radius_j [d]. Equal radii R take the
+/// one-size arithmetic (2R - r, R (w_i + w_j)), so a monosized pile keeps its bits.
+ContactGeometry grain_grain(const b2Body& i, const b2Body& j, double radius_i, double radius_j);
 ContactGeometry grain_wall(const b2Body& i, const EdgeWall& wall, double radius);
 
 }  // namespace arches::box2d::detail

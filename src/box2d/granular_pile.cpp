@@ -21,6 +21,21 @@
 
 namespace arches::box2d {
 
+namespace {
+// The engine's definition with the embedding's law, mass and dt, for the engine's time-step checks.
+PileDef engine_def(const GranularDef& def) {
+    PileDef engine;
+    engine.grain_diameter = def.grain_diameter;
+    engine.grain_mass = def.grain_mass;
+    engine.box_width = def.grain_diameter;
+    engine.time_step = def.time_step;
+    engine.contact_law = def.contact_law;
+    engine.max_overlap = def.max_overlap;
+    engine.min_steps_per_contact = def.min_steps_per_contact;
+    return engine;
+}
+}  // namespace
+
 void validate(const GranularDef& def) {
     validate(def.contact_law);
     require_positive("granular.grain_diameter", def.grain_diameter);
@@ -35,22 +50,19 @@ void validate(const GranularDef& def) {
         throw InvalidParameter("granular.max_substeps_per_frame", std::to_string(def.max_substeps_per_frame), ">= 1");
     // dt against the contact: the engine's own checks (steps per grain-grain contact,
     // tangential half period, dashpots resolved) on the same law, mass and dt.
-    PileDef engine;
-    engine.grain_diameter = def.grain_diameter;
-    engine.grain_mass = def.grain_mass;
-    engine.box_width = def.grain_diameter;
-    engine.time_step = def.time_step;
-    engine.contact_law = def.contact_law;
-    engine.max_overlap = def.max_overlap;
-    engine.min_steps_per_contact = def.min_steps_per_contact;
-    validate(engine);
+    validate(engine_def(def));
 }
 
 struct GranularPile::Impl : public b2ContactListener {
     GranularDef def;
     b2World* world;
-    double radius;
+    double radius;  // GranularDef's grain's [d]
     std::vector<b2Body*> grains;
+    // Each grain's radius [d] and mass [m], by index; polydisperse: some grain is not
+    // GranularDef's (snapshots then carry every grain's size).
+    std::vector<double> radii, masses;
+    bool polydisperse = false;
+    double smallest_mass;
     std::unordered_map<const b2Body*, int32_t> grain_of_body;
     std::unordered_map<const b2Fixture*, int32_t> id_of_fixture;  // grain index or wall id
     std::map<int32_t, detail::EdgeWall> walls;                    // by wall id
@@ -74,7 +86,8 @@ struct GranularPile::Impl : public b2ContactListener {
     std::vector<float> prev_xz, prev_angle;  // before the last sub-step of the last advance
 
     Impl(b2World* w, const GranularDef& d)
-        : def(d), world(w), radius(0.5 * d.grain_diameter), clock(d.time_step, d.max_substeps_per_frame) {
+        : def(d), world(w), radius(0.5 * d.grain_diameter), smallest_mass(d.grain_mass),
+          clock(d.time_step, d.max_substeps_per_frame) {
         if (!world) throw InvalidParameter("world", "nullptr", "a b2World");
         validate(def);
         world->SetContinuousPhysics(false);
@@ -158,8 +171,9 @@ struct GranularPile::Impl : public b2ContactListener {
         if (!r) r = &registry.begin(a, b, step);  // PreSolve without BeginContact cannot happen; be safe
         b2Body* bi = grains[a];
         b2Body* bj = b >= 0 ? grains[b] : walls.at(b).body;
+        const double Ra = radii[a];
         const detail::ContactGeometry g =
-            b >= 0 ? detail::grain_grain(*bi, *bj, radius) : detail::grain_wall(*bi, walls.at(b), radius);
+            b >= 0 ? detail::grain_grain(*bi, *bj, Ra, radii[b]) : detail::grain_wall(*bi, walls.at(b), Ra);
         if (g.degenerate || !(g.overlap > 0.0)) {
             // Box2D's float test says touching, ours (in double, from the same
             // floats) says not: no force, history kept.
@@ -178,15 +192,14 @@ struct GranularPile::Impl : public b2ContactListener {
         r->fn = f.normal;
         r->ft = f.tangential;
         r->sliding = f.sliding;
-        // Force on i: -F_n n + F_t t, t = (-n_z, n_x); torque R F_t on both grains.
+        // Force on i: -F_n n + F_t t, t = (-n_z, n_x); torque R_i F_t on i, R_j F_t on j.
         const float fx = static_cast<float>(-f.normal * g.nx - f.tangential * g.nz);
         const float fz = static_cast<float>(-f.normal * g.nz + f.tangential * g.nx);
-        const float torque = static_cast<float>(radius * f.tangential);
         bi->ApplyForceToCenter(b2Vec2(fx, fz), true);
-        bi->ApplyTorque(torque, true);
+        bi->ApplyTorque(static_cast<float>(Ra * f.tangential), true);
         if (b >= 0) {
             bj->ApplyForceToCenter(b2Vec2(-fx, -fz), true);
-            bj->ApplyTorque(torque, true);
+            bj->ApplyTorque(static_cast<float>(radii[b] * f.tangential), true);
         } else if (bj->GetType() == b2_dynamicBody) {
             bj->ApplyForce(b2Vec2(-fx, -fz), b2Vec2(static_cast<float>(g.px), static_cast<float>(g.pz)), true);
         }
@@ -236,8 +249,8 @@ struct GranularPile::Impl : public b2ContactListener {
 
     ContactState state_of(const detail::ContactRecord& r) const {
         const detail::ContactGeometry g =
-            r.j >= 0 ? detail::grain_grain(*grains[r.i], *grains[r.j], radius)
-                     : detail::grain_wall(*grains[r.i], walls.at(r.j), radius);
+            r.j >= 0 ? detail::grain_grain(*grains[r.i], *grains[r.j], radii[r.i], radii[r.j])
+                     : detail::grain_wall(*grains[r.i], walls.at(r.j), radii[r.i]);
         ContactState c{};
         c.i = r.i;
         c.j = r.j;
@@ -302,9 +315,16 @@ int32_t GranularPile::add_grain(const GrainDef& g) {
     Impl& s = *impl_;
     const std::string idx = "grain " + std::to_string(s.grains.size());
     for (auto [v, name] : {std::pair{g.x, "x"}, {g.z, "z"}, {g.vx, "vx"}, {g.vz, "vz"}, {g.omega, "omega"},
-                           {g.theta, "theta"}})
+                           {g.theta, "theta"}, {g.diameter, "diameter"}, {g.mass, "mass"}})
         require_finite(idx + "." + name, v);
+    if (g.diameter < 0.0 || g.mass < 0.0)
+        throw InvalidParameter(idx + (g.diameter < 0.0 ? ".diameter" : ".mass"),
+                               format_value(g.diameter < 0.0 ? g.diameter : g.mass),
+                               "> 0, or 0 for the pile's grain_diameter / grain_mass");
     if (s.world->IsLocked()) throw InvalidParameter("add_grain", "inside b2World::Step", "a call between steps");
+    const double diameter = g.diameter == 0.0 ? s.def.grain_diameter : g.diameter;
+    const double m = g.mass == 0.0 ? s.def.grain_mass : g.mass;
+    if (m < s.smallest_mass) validate_time_step(engine_def(s.def), m);
     b2BodyDef bd;
     bd.type = b2_dynamicBody;
     bd.position.Set(static_cast<float>(g.x), static_cast<float>(g.z));
@@ -316,7 +336,7 @@ int32_t GranularPile::add_grain(const GrainDef& g) {
     bd.awake = true;
     b2Body* body = s.world->CreateBody(&bd);
     b2CircleShape circle;
-    circle.m_radius = static_cast<float>(s.radius);
+    circle.m_radius = static_cast<float>(0.5 * diameter);
     b2FixtureDef fd;
     fd.shape = &circle;
     fd.density = 1.0f;
@@ -324,12 +344,16 @@ int32_t GranularPile::add_grain(const GrainDef& g) {
     fd.restitution = 0.0f;
     b2Fixture* fixture = body->CreateFixture(&fd);
     b2MassData mass;  // exact m and I = m d^2 / 8, not rounded through a float density
-    mass.mass = static_cast<float>(s.def.grain_mass);
+    mass.mass = static_cast<float>(m);
     mass.center.SetZero();
-    mass.I = static_cast<float>(s.def.grain_mass * s.def.grain_diameter * s.def.grain_diameter / 8.0);
+    mass.I = static_cast<float>(m * diameter * diameter / 8.0);
     body->SetMassData(&mass);
     const int32_t i = static_cast<int32_t>(s.grains.size());
     s.grains.push_back(body);
+    s.radii.push_back(0.5 * diameter);
+    s.masses.push_back(m);
+    s.polydisperse = s.polydisperse || diameter != s.def.grain_diameter || m != s.def.grain_mass;
+    s.smallest_mass = std::min(s.smallest_mass, m);
     s.grain_of_body[body] = i;
     s.id_of_fixture[fixture] = i;
     return i;
@@ -342,7 +366,13 @@ void GranularPile::add_configuration(const Configuration& config) {
     if (std::fabs(config.grain_diameter - s.def.grain_diameter) > 1e-12)
         throw InvalidParameter("configuration.grain_diameter", format_value(config.grain_diameter),
                                format_value(s.def.grain_diameter) + " (the pile's)");
-    for (const GrainState& g : config.grains) add_grain({g.x, g.z, g.vx, g.vz, g.omega, g.theta});
+    validate_sizes(config);
+    for (size_t k = 0; k < config.grains.size(); ++k) {
+        const GrainState& g = config.grains[k];
+        const bool sized = !config.diameters.empty();
+        add_grain({g.x, g.z, g.vx, g.vz, g.omega, g.theta, sized ? config.diameters[k] : 0.0,
+                   sized ? config.masses[k] : 0.0});
+    }
     const int32_t n = static_cast<int32_t>(s.grains.size());
     for (const ContactState& c : config.contacts) {
         if (c.i < 0 || c.i >= n || c.j >= n || (c.j < 0 && !s.walls.count(c.j)))
@@ -473,6 +503,8 @@ void GranularPile::remove_grain(int32_t i) {
     if (i != last) {
         b2Body* moved = s.grains[static_cast<size_t>(last)];
         s.grains[static_cast<size_t>(i)] = moved;
+        s.radii[static_cast<size_t>(i)] = s.radii[static_cast<size_t>(last)];
+        s.masses[static_cast<size_t>(i)] = s.masses[static_cast<size_t>(last)];
         s.grain_of_body[moved] = i;
         s.id_of_fixture[moved->GetFixtureList()] = i;
         s.registry.rename_grain(last, i, s.step);
@@ -486,6 +518,8 @@ void GranularPile::remove_grain(int32_t i) {
         }
     }
     s.grains.pop_back();
+    s.radii.pop_back();
+    s.masses.pop_back();
     if (s.prev_xz.size() > 2 * s.grains.size()) {
         s.prev_xz.resize(2 * s.grains.size());
         s.prev_angle.resize(s.grains.size());
@@ -513,6 +547,10 @@ Configuration GranularPile::configuration() const {
         c.grains.push_back({b->GetPosition().x, b->GetPosition().y, b->GetAngle(), b->GetLinearVelocity().x,
                             b->GetLinearVelocity().y, b->GetAngularVelocity()});
     for (const detail::ContactRecord* r : s.registry.sorted()) c.contacts.push_back(s.state_of(*r));
+    if (s.polydisperse) {
+        for (const double R : s.radii) c.diameters.push_back(2.0 * R);
+        c.masses = s.masses;
+    }
     return c;
 }
 
@@ -520,8 +558,10 @@ GranularStats GranularPile::stats() const {
     const Impl& s = *impl_;
     GranularStats st;
     st.grains = static_cast<int32_t>(s.grains.size());
-    const double m = s.def.grain_mass, I = m * s.def.grain_diameter * s.def.grain_diameter / 8.0;
-    for (const b2Body* b : s.grains) {
+    for (size_t k = 0; k < s.grains.size(); ++k) {
+        const b2Body* b = s.grains[k];
+        // 2 R_k is the diameter's bits (R_k = d_k / 2 exactly).
+        const double m = s.masses[k], d = 2.0 * s.radii[k], I = m * d * d / 8.0;
         const double vx = b->GetLinearVelocity().x, vz = b->GetLinearVelocity().y, w = b->GetAngularVelocity();
         const double v2 = vx * vx + vz * vz;
         st.kinetic_energy += 0.5 * m * v2 + 0.5 * I * w * w;

@@ -42,6 +42,17 @@ void expect_chronology_matches(const arches::ContactChronology& chronology, cons
 // changes the discrete restitution by ~1%).
 constexpr double kHeadOnGap = 1.37e-3;
 
+// Steps until the pile has touched and every contact has ended again.
+void step_through_the_collision(GranularPile& pile) {
+    bool touched = false;
+    for (int k = 0; k < 100000; ++k) {
+        pile.step();
+        const int32_t contacts = pile.stats().contacts;
+        if (contacts > 0) touched = true;
+        if (touched && contacts == 0) break;
+    }
+}
+
 // Head-on collision through the embedding, gravity off: returns the restitution.
 double embedded_head_on(bool wall, double dt, double centre = 5.0, double v0 = 1.0) {
     b2World world(b2Vec2(0.0f, 0.0f));
@@ -55,13 +66,7 @@ double embedded_head_on(bool wall, double dt, double centre = 5.0, double v0 = 1
         pile.add_grain({centre - 0.5 - 0.5 * kHeadOnGap, centre, 0.5 * v0, 0.0});
         pile.add_grain({centre + 0.5 + 0.5 * kHeadOnGap, centre, -0.5 * v0, 0.0});
     }
-    bool touched = false;
-    for (int k = 0; k < 100000; ++k) {
-        pile.step();
-        const int32_t contacts = pile.stats().contacts;
-        if (contacts > 0) touched = true;
-        if (touched && contacts == 0) break;
-    }
+    step_through_the_collision(pile);
     if (wall) return pile.grain_body(0)->GetLinearVelocity().y / v0;
     return (pile.grain_body(1)->GetLinearVelocity().x - pile.grain_body(0)->GetLinearVelocity().x) / v0;
 }
@@ -113,6 +118,31 @@ TEST(Box2dEmbedding, HeadOnRestitutionMatchesAnalytic) {
         EXPECT_NEAR(b_wall, e_wall, 0.03 * e_wall);
         EXPECT_LT(b_pair, e_pair);  // the half-step lag only ever adds dissipation
     }
+}
+
+// Unequal disks through the embedding, near the origin (float spacing 6e-8 d): d = 1
+// and 1.4, masses by area (1 and 1.96), zero total momentum. The embedding is Box2D's
+// scheme driven by the law, so it follows the double-precision recurrence for their
+// m_eff = 0.662 within the 2e-3 of the equal pair at the origin (measured 0.10063
+// against 0.10061); the equal pair's m_eff = 0.5 gives 0.052, far outside it.
+TEST(Box2dEmbedding, UnequalDisksCollideAsTheirEffectiveMass) {
+    const double dt = 1e-4, v0 = 1.0, ma = 1.0, mb = 1.96, m_eff = ma * mb / (ma + mb);
+    b2World world(b2Vec2(0.0f, 0.0f));
+    GranularDef def;
+    def.time_step = dt;
+    GranularPile pile(&world, def);
+    pile.add_grain({-0.5 - 0.5 * kHeadOnGap, 0.0, v0 * mb / (ma + mb), 0.0, 0.0, 0.0, 1.0, ma});
+    pile.add_grain({0.7 + 0.5 * kHeadOnGap, 0.0, -v0 * ma / (ma + mb), 0.0, 0.0, 0.0, 1.4, mb});
+    step_through_the_collision(pile);
+    const double e = (pile.grain_body(1)->GetLinearVelocity().x - pile.grain_body(0)->GetLinearVelocity().x) / v0;
+    const double expected = symplectic_euler_head_on(m_eff, dt);
+    std::printf("unequal disks: restitution b2World %.5f, symplectic Euler %.5f (equal disks %.5f)\n", e, expected,
+                symplectic_euler_head_on(0.5, dt));
+    EXPECT_NEAR(e, expected, 2e-3 * expected);
+    const arches::Configuration c = pile.configuration();
+    ASSERT_EQ(c.diameters.size(), 2u);
+    EXPECT_EQ(c.diameters[1], 1.4);
+    EXPECT_EQ(c.masses[1], mb);
 }
 
 // The force applied in PreSolve acts in the same Step: a grain pressed into the

@@ -53,6 +53,8 @@ struct GrainDef {
     double vx = 0.0, vz = 0.0;   ///< [sqrt(gd)]
     double omega = 0.0;          ///< [sqrt(g/d)], counter-clockwise
     double theta = 0.0;          ///< [rad]
+    double diameter = 0.0;       ///< the grain's own [d]; 0: GranularDef::grain_diameter
+    double mass = 0.0;           ///< the grain's own [m]; 0: GranularDef::grain_mass. I = m d^2 / 8
 };
 
 }  // namespace arches::box2d
