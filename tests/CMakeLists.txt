@@ -84,7 +84,8 @@ arches_test_binary(engine LABEL unit SOURCES
   engine/test_reorder.cpp
   engine/test_settled_pile.cpp)
 target_link_libraries(arches_tests_engine PRIVATE box2d::box2d)  # the private headers use Box2D's
-arches_test_binary(box2d LABEL unit SOURCES box2d/test_box2d_embedding.cpp box2d/test_game_loop.cpp)
+arches_test_binary(box2d LABEL unit SOURCES box2d/test_box2d_embedding.cpp box2d/test_game_loop.cpp
+  box2d/test_set_contact_law.cpp)
 arches_test_binary(scene LABEL unit SOURCES
   scene/test_collisions.cpp
   scene/test_tiling.cpp)

@@ -60,6 +60,10 @@ struct GranularPile::Impl : public b2ContactListener {
     double box_width = 0.0;
     BoxPulse pulse;
     int64_t step = 0;
+    // time() is law_time + (step - law_step) dt: set_contact_law may change dt, and
+    // the time (of the box pulse, of configuration()) must go on from where it was.
+    int64_t law_step = 0;
+    double law_time = 0.0;            // [time] at law_step
     bool first_step_pending = false;  // histories preloaded, not yet adopted
     std::string fault;                // a blow-up seen inside Step (Box2D is locked there)
     // Steps of the world not made by this pile (docs/embedding.md, "Misuse"): law-driven
@@ -234,6 +238,10 @@ struct GranularPile::Impl : public b2ContactListener {
         id_of_fixture[fixture] = id;
     }
 
+    double time_at(int64_t at_step) const {
+        return law_time + static_cast<double>(at_step - law_step) * def.time_step;
+    }
+
     ContactState state_of(const detail::ContactRecord& r) const {
         const detail::ContactGeometry g =
             r.j >= 0 ? detail::grain_grain(*grains[r.i], *grains[r.j], radius)
@@ -351,7 +359,30 @@ void GranularPile::add_configuration(const Configuration& config) {
         s.registry.preload(c);
     }
     s.step = config.step;
+    s.law_step = config.step;
+    s.law_time = static_cast<double>(config.step) * s.def.time_step;
     s.first_step_pending = true;
+}
+
+void GranularPile::set_contact_law(const GranularDef& law) {
+    Impl& s = *impl_;
+    if (s.world->IsLocked()) throw InvalidParameter("set_contact_law", "inside b2World::Step", "a call between steps");
+    // Grain bodies carry their mass and size: a law for other grains would be a different pile.
+    if (law.grain_diameter != s.def.grain_diameter)
+        throw InvalidParameter("set_contact_law grain_diameter", format_value(law.grain_diameter),
+                               format_value(s.def.grain_diameter) + " (the pile's)");
+    if (law.grain_mass != s.def.grain_mass)
+        throw InvalidParameter("set_contact_law grain_mass", format_value(law.grain_mass),
+                               format_value(s.def.grain_mass) + " (the pile's)");
+    GranularDef next = s.def;
+    next.contact_law = law.contact_law;
+    next.time_step = law.time_step;
+    next.max_overlap = law.max_overlap;
+    validate(next);  // before any change: a refused law leaves the pile as it was
+    s.law_time = s.time_at(s.step);
+    s.law_step = s.step;
+    s.def = next;
+    s.clock = FrameClock(next.time_step, next.max_substeps_per_frame);
 }
 
 int32_t GranularPile::grain_count() const { return static_cast<int32_t>(impl_->grains.size()); }
@@ -375,7 +406,7 @@ void GranularPile::step(int64_t steps) {
     for (int64_t k = 0; k < steps; ++k) {
         if (s.box) {
             // Kinematic box: the velocity over the step that lands it on z(t + dt).
-            const double z_next = s.pulse.at(static_cast<double>(s.step + 1) * dt).z;
+            const double z_next = s.pulse.at(s.time_at(s.step + 1)).z;
             const double vz = (z_next - static_cast<double>(s.box->GetPosition().y)) / dt;
             s.box->SetLinearVelocity(b2Vec2(0.0f, static_cast<float>(vz)));
         }
@@ -493,7 +524,7 @@ void GranularPile::remove_grain(int32_t i) {
 }
 
 int64_t GranularPile::step_count() const { return impl_->step; }
-double GranularPile::time() const { return static_cast<double>(impl_->step) * impl_->def.time_step; }
+double GranularPile::time() const { return impl_->time_at(impl_->step); }
 
 void GranularPile::set_application_listener(b2ContactListener* listener) { impl_->app_listener = listener; }
 void GranularPile::set_contact_observer(ContactObserver* observer) { impl_->registry.set_observer(observer); }

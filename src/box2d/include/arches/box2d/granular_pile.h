@@ -100,6 +100,17 @@ public:
     /// its velocity is set before each step so that its position lands on z(t + dt).
     void set_box_pulse(const BoxPulse& pulse);
 
+    /// Switches the live pile to another contact law between steps (a preset
+    /// slider: paper_preset(), soft_preset(), granular_from_preset(...)): adopts
+    /// law.contact_law, law.time_step and law.max_overlap and keeps everything
+    /// else (bodies, contact histories and formation order, iterations, the
+    /// sub-step cap). time() goes on from its value: later steps add the new dt.
+    /// The accumulator's fraction of a sub-step (< one old dt) is dropped. Throws
+    /// InvalidParameter, changing nothing, if law's grain_diameter or grain_mass
+    /// differs from the pile's, if the pile's def with the new law fails
+    /// validate(GranularDef) (e.g. dt too large for the contact), or inside Step.
+    void set_contact_law(const GranularDef& law);
+
     /// One b2World::Step of def().time_step, with the checks listed above.
     void step(int64_t steps = 1);
     int64_t step_count() const;
