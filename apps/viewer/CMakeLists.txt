@@ -14,11 +14,21 @@ if(NOT (OpenGL_FOUND AND glfw3_FOUND AND IMGUI_FOUND))
   return()
 endif()
 # It draws the analysis (supports, arches, per-grain stress) over an embedded pile.
-add_executable(arches_viewer main.cpp demo_scene.cpp gl_batch.cpp pile_view.cpp screenshot.cpp)
+add_executable(arches_viewer main.cpp demo_scene.cpp gl_batch.cpp law_controls.cpp mouse_controls.cpp mouse_drag.cpp
+  pile_view.cpp saved_frames.cpp screenshot.cpp view_transform.cpp)
 arches_program(arches_viewer apps)
 target_link_libraries(arches_viewer PRIVATE CLI11::CLI11 PkgConfig::IMGUI glfw OpenGL::GL)
 add_executable(arches_viewer_check check_screenshot.cpp)
 target_link_libraries(arches_viewer_check PRIVATE PkgConfig::IMGUI)  # imgui.pc brings stb (stb_image)
+
+# The world-to-screen transform (zoom about the cursor, pan, reset): no window needed.
+find_package(GTest QUIET)
+if(BUILD_TESTING AND GTest_FOUND)
+  add_executable(arches_viewer_transform_test view_transform_test.cpp view_transform.cpp)
+  target_link_libraries(arches_viewer_transform_test PRIVATE PkgConfig::IMGUI GTest::gtest GTest::gtest_main)
+  add_test(NAME viewer_transform COMMAND arches_viewer_transform_test)
+  set_tests_properties(viewer_transform PROPERTIES LABELS "unit")
+endif()
 
 # Headless test: a real window under Xvfb, a scenario run for some frames (a box
 # dropped into the pile), a PNG written and judged not blank and showing grains.
@@ -29,4 +39,19 @@ if(BUILD_TESTING AND XVFB_RUN)
       -DCHECK=$<TARGET_FILE:arches_viewer_check> -DPNG=${CMAKE_CURRENT_BINARY_DIR}/viewer_test.png
       -P ${CMAKE_CURRENT_SOURCE_DIR}/headless_test.cmake)
   set_tests_properties(viewer_headless_screenshot PROPERTIES TIMEOUT 300 LABELS "cli;slow")
+endif()
+
+# Headless test of the controls (headless_controls_test.cmake): --frame on a file
+# the test writes (and its range error), a scripted zoom and a scripted mouse drag,
+# judged by the foreground fraction of rectangles of the screenshots.
+if(BUILD_TESTING AND XVFB_RUN)
+  add_executable(arches_viewer_test_frames write_test_frames.cpp)
+  arches_program(arches_viewer_test_frames apps)
+  add_executable(arches_viewer_check_region check_region.cpp)
+  target_link_libraries(arches_viewer_check_region PRIVATE PkgConfig::IMGUI)
+  add_test(NAME viewer_headless_controls
+    COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:arches_viewer>
+      -DWRITE_FRAMES=$<TARGET_FILE:arches_viewer_test_frames> -DCHECK_REGION=$<TARGET_FILE:arches_viewer_check_region>
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/controls_test -P ${CMAKE_CURRENT_SOURCE_DIR}/headless_controls_test.cmake)
+  set_tests_properties(viewer_headless_controls PROPERTIES TIMEOUT 300 LABELS "cli;slow")
 endif()

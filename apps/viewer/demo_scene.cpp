@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "arches/box_motion.h"
-#include "arches/configuration_frames.h"
 #include "arches/errors.h"
 #include "arches/pile.h"
 #include "arches/scene.h"
@@ -26,11 +25,11 @@ Configuration presettled(const DemoDef& def) {
 }
 }  // namespace
 
-DemoScene::DemoScene(const DemoDef& def) { build(presettled(def)); }
-DemoScene::DemoScene(const Configuration& saved) { build(saved); }
+DemoScene::DemoScene(const DemoDef& def) { build(presettled(def), def.law); }
+DemoScene::DemoScene(const Configuration& saved, const box2d::GranularDef& law) { build(saved, law); }
 
-void DemoScene::build(const Configuration& start) {
-    pile_ = std::make_unique<box2d::GranularPile>(&world_, box2d::GranularDef{});
+void DemoScene::build(const Configuration& start, const box2d::GranularDef& law) {
+    pile_ = std::make_unique<box2d::GranularPile>(&world_, law);
     pile_->set_contact_observer(&chronology_);
     box2d::BoxDef box;
     box.width = start.box_width;
@@ -40,6 +39,7 @@ void DemoScene::build(const Configuration& start) {
 }
 
 void DemoScene::step(int64_t steps) {
+    drag_.follow(static_cast<double>(steps) * pile_->def().time_step);  // the target moves with the frame's time
     pile_->step(steps);
     snapshot_ = pile_->configuration();
 }
@@ -68,16 +68,6 @@ void DemoScene::drop_box(double x) {
     fd.friction = 0.5f;
     body->CreateFixture(&fd);
     boxes_.push_back(body);
-}
-
-Configuration read_saved_configuration(const std::string& path) {
-    const bool frames = path.size() > 4 && path.compare(path.size() - 4, 4, ".bin") == 0;
-    if (!frames) return read_dump_last_frame(path);
-    Configuration last;
-    const int64_t n = read_configuration_frames(path, [&](const ConfigurationFrame& f) { last = f.config; });
-    if (n == 0) throw InvalidParameter("--load", path, "a configurations.bin with at least one frame");
-    last.grain_mass = 1.0;
-    return last;
 }
 
 Configuration read_dump_last_frame(const std::string& path) {

@@ -1,8 +1,11 @@
 // arches_viewer: a live pile inside a b2World (the embedding API), drawn with
 // Dear ImGui on GLFW + OpenGL 2. Tap with a chosen Gamma, colour by Tr sigma or
 // arch membership, arches as segments, forces as line widths, pause / step /
-// speed, load a run's saved configuration, drop rigid boxes into the pile.
-// Headless use (the ctest under xvfb-run): --frames N --screenshot out.png.
+// sub-steps per frame, the contact law (paper, soft, or f and zeta), zoom and pan,
+// drag grains and boxes with the mouse, drop rigid boxes, load and replay the
+// recorded taps of a run's configurations.bin.
+// Headless use (the ctests under xvfb-run): --frames N --screenshot out.png, with
+// the view (--zoom, --center), the frame (--frame) and a drag (--drag-*) scripted.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
@@ -12,29 +15,44 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "arches/arch_finder.h"
+#include "arches/errors.h"
 #include "arches/supports.h"
 #include "demo_scene.h"
+#include "law_controls.h"
+#include "mouse_controls.h"
 #include "pile_view.h"
+#include "saved_frames.h"
 #include "screenshot.h"
+#include "view_transform.h"
 
 namespace {
+
+using arches::viewer::DemoScene;
+using arches::viewer::WorldPoint;
 
 struct Options {
     int grains = 200;
     double box_width = 12.39;     // L of a fresh pile [d]
     double presettle = 20.0;      // settling of a fresh pile in the double engine [sqrt(d/g)]
     uint64_t seed = 1;
-    std::string load;             // LAMMPS-style dump of a run (last frame)
+    std::string load;             // a run's configurations.bin or a LAMMPS-style dump
+    int64_t frame = -1;           // frame index of a configurations.bin; -1: the last
+    std::string preset = "paper"; // contact law of the live pile
     int frames = 0;               // 0: run until the window is closed
     std::string screenshot;       // written after the last frame
-    int steps_per_frame = 200;    // speed [time steps per frame]
+    int steps_per_frame = 200;    // sub-steps of dt per frame
     int drop_box_at = -1;         // frame at which a box is dropped (headless scripts)
     int tap_at = -1;              // frame at which a tap starts
     double gamma = 4.0;           // tap intensity
     std::string colour = "stress";
+    double zoom = 1.0;            // of the fitted view [-]
+    std::string centre;           // "x,z" [d] at the middle of the view
+    int drag_at = -1;             // frame at which a scripted drag grabs drag_from
+    std::string drag_from, drag_to;  // "x,z" [d]
     int width = 1200, height = 800;
 };
 
@@ -47,35 +65,67 @@ struct Ui {
     std::string message;
     arches::viewer::ViewOptions view;
     arches::viewer::ColourScale scale;
-    double ms_per_step = 0.0;     // wall time of the last frame's steps (and snapshot) per step [ms]
+    arches::viewer::Camera camera;
+    arches::viewer::LawChoice law;
+    std::optional<arches::viewer::SavedFrames> saved;  // the loaded file, for the frame slider
+    int frame = 0;                // index into saved->frames
+    double ms_per_step = 0.0;     // wall time of the last frame's steps per step [ms]
     double ms_per_frame = 0.0;    // the same for the whole frame's simulation [ms]
 };
 
-void panel(Ui& ui, std::unique_ptr<arches::viewer::DemoScene>& scene) {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
-    ImGui::Begin("arches");
-    const arches::Configuration& c = scene->configuration();
+// "x,z" to a point; throws InvalidParameter naming the option.
+WorldPoint parse_point(const std::string& option, const std::string& text) {
+    double x = 0.0, z = 0.0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%lf,%lf%c", &x, &z, &tail) != 2)
+        throw arches::InvalidParameter(option, text, "x,z: two numbers separated by a comma [d]");
+    return {x, z};
+}
+
+std::unique_ptr<DemoScene> scene_of_frame(const Ui& ui, const arches::box2d::GranularDef& law) {
+    return std::make_unique<DemoScene>(ui.saved->frames.at(static_cast<size_t>(ui.frame)).config, law);
+}
+
+void readouts(const Ui& ui, const DemoScene& scene) {
+    const arches::Configuration& c = scene.configuration();
     const arches::Supports s = arches::find_supports(c);
     const arches::ArchStructure a = arches::find_arches(c, s);
-    ImGui::Text("t = %.2f   N = %zu   contacts %zu", scene->time(), c.grains.size(), c.contacts.size());
+    ImGui::Text("t = %.2f   N = %zu   contacts %zu", scene.time(), c.grains.size(), c.contacts.size());
     ImGui::Text("arches %zu (%d grains), births %lld", a.arches.size(), a.grains_in_arches,
-                static_cast<long long>(scene->contact_births()));
-    ImGui::Text("%.1f fps  sim %.1f ms/frame  %.3f ms/step", ImGui::GetIO().Framerate, ui.ms_per_frame,
-                ui.ms_per_step);
-    ImGui::Separator();
+                static_cast<long long>(scene.contact_births()));
+    const float fps = ImGui::GetIO().Framerate;
+    ImGui::Text("%.1f fps  sim %.1f ms/frame  %.3f ms/step", fps, ui.ms_per_frame, ui.ms_per_step);
+    // Real-time factor: simulated time per wall second at this frame rate [sqrt(d/g) / s].
+    const double per_frame = ui.steps_per_frame * scene.law().time_step;
+    ImGui::Text("%.4g time units/frame: %.3g tau/s%s", per_frame, ui.paused ? 0.0 : per_frame * fps,
+                scene.dragging() ? "  (dragging)" : "");
+}
+
+void run_controls(Ui& ui, DemoScene& scene) {
     ImGui::Checkbox("pause", &ui.paused);
     ImGui::SameLine();
-    if (ImGui::Button("step")) scene->step(1);
+    if (ImGui::Button("step")) scene.step(1);
     ImGui::SameLine();
-    if (ImGui::Button("step frame")) scene->step(ui.steps_per_frame);
-    ImGui::SliderInt("steps/frame", &ui.steps_per_frame, 1, 2000);
-    ImGui::Separator();
+    if (ImGui::Button("step frame")) scene.step(ui.steps_per_frame);
+    ImGui::SliderInt("sub-steps/frame", &ui.steps_per_frame, 1, 2000);
+    if (arches::viewer::law_controls(ui.law, scene.law())) {
+        try {
+            scene.set_contact_law(arches::viewer::law_of(ui.law));
+            ui.message.clear();
+        } catch (const std::exception& e) {
+            ui.message = e.what();
+        }
+    }
+}
+
+void tap_controls(Ui& ui, DemoScene& scene) {
     ImGui::SliderFloat("Gamma", &ui.gamma, 0.5f, 10.0f, "%.2f");
-    if (ImGui::Button(scene->tapping() ? "tapping..." : "tap")) scene->tap(ui.gamma);
-    ImGui::SliderFloat("box x", &ui.box_x, 1.0f, static_cast<float>(c.box_width - 1.0));
-    if (ImGui::Button("drop box")) scene->drop_box(ui.box_x);
-    ImGui::Separator();
+    if (ImGui::Button(scene.tapping() ? "tapping..." : "tap")) scene.tap(ui.gamma);
+    ImGui::SliderFloat("box x", &ui.box_x, 1.0f, static_cast<float>(scene.configuration().box_width - 1.0));
+    if (ImGui::Button("drop box")) scene.drop_box(ui.box_x);
+}
+
+void view_controls(Ui& ui) {
     int colour = ui.view.colour == arches::viewer::ColourBy::StressTrace ? 0 : 1;
     ImGui::RadioButton("colour: Tr sigma", &colour, 0);
     ImGui::SameLine();
@@ -88,18 +138,139 @@ void panel(Ui& ui, std::unique_ptr<arches::viewer::DemoScene>& scene) {
     ImGui::SliderFloat("force width [R]", &fw, 0.05f, 0.8f, "%.2f");
     ui.view.force_width = fw;
     ImGui::Checkbox("fixed colour scale", &ui.scale.fixed);
-    ImGui::Separator();
+    if (ImGui::Button("reset view")) ui.camera.reset();
+    ImGui::SameLine();
+    ImGui::Text("zoom %.2f (wheel; pan: right drag)", ui.camera.zoom);
+}
+
+void file_controls(Ui& ui, std::unique_ptr<DemoScene>& scene) {
     ImGui::InputText("file", ui.path, sizeof(ui.path));
     if (ImGui::Button("load")) {
         try {
-            scene = std::make_unique<arches::viewer::DemoScene>(arches::viewer::read_saved_configuration(ui.path));
+            ui.saved = arches::viewer::read_saved_frames(ui.path);
+            ui.frame = static_cast<int>(ui.saved->frames.size()) - 1;
+            scene = scene_of_frame(ui, scene->law());
             ui.message = "loaded " + std::string(ui.path);
         } catch (const std::exception& e) {
             ui.message = e.what();
         }
     }
+    if (!ui.saved || !ui.saved->has_taps) return;
+    // Replay: a recorded tap, shown paused; un-pause to run the live pile from it.
+    if (ImGui::SliderInt("frame", &ui.frame, 0, static_cast<int>(ui.saved->frames.size()) - 1)) {
+        scene = scene_of_frame(ui, scene->law());
+        ui.paused = true;
+    }
+    ImGui::Text("%s", arches::viewer::describe_frame(*ui.saved, static_cast<size_t>(ui.frame)).c_str());
+}
+
+void panel(Ui& ui, std::unique_ptr<DemoScene>& scene) {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin("arches");
+    readouts(ui, *scene);
+    ImGui::Separator();
+    run_controls(ui, *scene);
+    ImGui::Separator();
+    tap_controls(ui, *scene);
+    ImGui::Separator();
+    view_controls(ui);
+    ImGui::Separator();
+    file_controls(ui, scene);
     if (!ui.message.empty()) ImGui::TextWrapped("%s", ui.message.c_str());
     ImGui::End();
+}
+
+void add_options(CLI::App& app, Options& opt) {
+    app.add_option("-n,--grains", opt.grains, "grains of a fresh pile")->capture_default_str();
+    app.add_option("--box-width", opt.box_width, "box width L of a fresh pile [d]")->capture_default_str();
+    app.add_option("--presettle", opt.presettle, "settling of a fresh pile in the double engine [sqrt(d/g)]")
+        ->capture_default_str();
+    app.add_option("--seed", opt.seed, "seed of the dilute start")->capture_default_str();
+    app.add_option("--load", opt.load,
+                   "start from a run's configurations.bin (a recorded tap, with contact histories) or a LAMMPS-style "
+                   "dump (its last frame)");
+    app.add_option("--frame", opt.frame, "frame index of the --load configurations.bin to start from (-1: the last)")
+        ->capture_default_str();
+    app.add_option("--preset", opt.preset, "contact law of the live pile: paper or soft")->capture_default_str();
+    app.add_option("--frames", opt.frames, "stop after this many frames (0: until closed)")->capture_default_str();
+    app.add_option("--screenshot", opt.screenshot, "write a PNG of the last frame");
+    app.add_option("--steps-per-frame", opt.steps_per_frame, "sub-steps of dt per frame")->capture_default_str();
+    app.add_option("--drop-box-at", opt.drop_box_at, "frame at which a rigid box is dropped");
+    app.add_option("--tap-at", opt.tap_at, "frame at which a tap starts");
+    app.add_option("--gamma", opt.gamma, "tap intensity Gamma")->capture_default_str();
+    app.add_option("--colour", opt.colour, "stress or arches")->check(CLI::IsMember({"stress", "arches"}));
+    app.add_option("--zoom", opt.zoom, "zoom of the fitted view")->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--center", opt.centre, "x,z [d] at the middle of the view (default: the fitted view's)");
+    app.add_option("--drag-at", opt.drag_at, "frame at which a scripted drag grabs the body at --drag-from");
+    app.add_option("--drag-from", opt.drag_from, "x,z [d] of the grain or box the scripted drag grabs");
+    app.add_option("--drag-to", opt.drag_to, "x,z [d] the scripted drag pulls it to (held to the last frame)");
+    app.add_option("--size", opt.width, "window width [px]")->capture_default_str();
+}
+
+// The scene and the state of the UI from the options; throws InvalidParameter.
+std::unique_ptr<DemoScene> start(const Options& opt, Ui& ui) {
+    ui.law = arches::viewer::law_choice_named(opt.preset);
+    const arches::box2d::GranularDef law = arches::viewer::law_of(ui.law);
+    if (opt.frame != -1 && opt.load.empty())
+        throw arches::InvalidParameter("--frame", std::to_string(opt.frame), "-1 without --load (a file to take it from)");
+    ui.camera.zoom = opt.zoom;
+    if (!opt.centre.empty()) {
+        ui.camera.centre = parse_point("--center", opt.centre);
+        ui.camera.centred = true;
+    }
+    if (opt.drag_at >= 0) {
+        parse_point("--drag-from", opt.drag_from);
+        parse_point("--drag-to", opt.drag_to);
+    }
+    ui.steps_per_frame = opt.steps_per_frame;
+    ui.gamma = static_cast<float>(opt.gamma);
+    ui.view.colour = opt.colour == "arches" ? arches::viewer::ColourBy::ArchMembership
+                                            : arches::viewer::ColourBy::StressTrace;
+    if (!opt.load.empty()) {
+        ui.saved = arches::viewer::read_saved_frames(opt.load);
+        ui.frame = static_cast<int>(arches::viewer::frame_index(*ui.saved, opt.frame));
+        std::snprintf(ui.path, sizeof ui.path, "%s", opt.load.c_str());
+        std::printf("arches_viewer: %s: %s\n", opt.load.c_str(),
+                    arches::viewer::describe_frame(*ui.saved, static_cast<size_t>(ui.frame)).c_str());
+        return scene_of_frame(ui, law);
+    }
+    arches::viewer::DemoDef def;
+    def.grains = opt.grains;
+    def.box_width = opt.box_width;
+    def.presettle_time = opt.presettle;
+    def.seed = opt.seed;
+    def.law = law;
+    return std::make_unique<DemoScene>(def);
+}
+
+// The frame's scripted events (headless tests); false if the scripted drag found nothing to grab.
+bool scripted_events(const Options& opt, int frame, Ui& ui, DemoScene& scene) {
+    if (frame == opt.drop_box_at) scene.drop_box(ui.box_x);
+    if (frame == opt.tap_at) scene.tap(ui.gamma);
+    if (opt.drag_at < 0 || frame < opt.drag_at) return true;
+    const WorldPoint from = parse_point("--drag-from", opt.drag_from), to = parse_point("--drag-to", opt.drag_to);
+    if (frame == opt.drag_at && !scene.grab(b2Vec2(static_cast<float>(from.x), static_cast<float>(from.z)))) {
+        std::fprintf(stderr, "arches_viewer: invalid --drag-from = %s: expected a point inside a grain or box\n",
+                     opt.drag_from.c_str());
+        return false;
+    }
+    scene.drag_to(b2Vec2(static_cast<float>(to.x), static_cast<float>(to.z)));
+    return true;
+}
+
+void simulate(Ui& ui, DemoScene& scene) {
+    if (ui.paused) return;
+    try {
+        const auto t0 = std::chrono::steady_clock::now();
+        scene.step(ui.steps_per_frame);
+        ui.ms_per_frame = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        ui.ms_per_step = ui.ms_per_frame / ui.steps_per_frame;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "arches_viewer: %s\n", e.what());
+        ui.paused = true;
+        ui.message = e.what();
+    }
 }
 
 }  // namespace
@@ -107,22 +278,21 @@ void panel(Ui& ui, std::unique_ptr<arches::viewer::DemoScene>& scene) {
 int main(int argc, char** argv) {
     Options opt;
     CLI::App app{"arches_viewer: a live granular pile in a b2World"};
-    app.add_option("-n,--grains", opt.grains, "grains of a fresh pile")->capture_default_str();
-    app.add_option("--box-width", opt.box_width, "box width L of a fresh pile [d]")->capture_default_str();
-    app.add_option("--presettle", opt.presettle, "settling of a fresh pile in the double engine [sqrt(d/g)]")
-        ->capture_default_str();
-    app.add_option("--seed", opt.seed, "seed of the dilute start")->capture_default_str();
-    app.add_option("--load", opt.load, "start from a run's configurations.bin (last frame, with contact histories) or LAMMPS-style dump");
-    app.add_option("--frames", opt.frames, "stop after this many frames (0: until closed)")->capture_default_str();
-    app.add_option("--screenshot", opt.screenshot, "write a PNG of the last frame");
-    app.add_option("--steps-per-frame", opt.steps_per_frame, "time steps per frame")->capture_default_str();
-    app.add_option("--drop-box-at", opt.drop_box_at, "frame at which a rigid box is dropped");
-    app.add_option("--tap-at", opt.tap_at, "frame at which a tap starts");
-    app.add_option("--gamma", opt.gamma, "tap intensity Gamma")->capture_default_str();
-    app.add_option("--colour", opt.colour, "stress or arches")->check(CLI::IsMember({"stress", "arches"}));
-    app.add_option("--size", opt.width, "window width [px]")->capture_default_str();
+    add_options(app, opt);
     CLI11_PARSE(app, argc, argv);
     opt.height = opt.width * 2 / 3;
+
+    // Files and options are checked before a window is opened: a bad --frame is one
+    // line on stderr, with or without a display.
+    Ui ui;
+    std::unique_ptr<DemoScene> scene;
+    try {
+        scene = start(opt, ui);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "arches_viewer: %s\n", e.what());
+        return 1;
+    }
+    ui.box_x = static_cast<float>(0.5 * scene->configuration().box_width);
 
     if (!glfwInit()) {
         std::fprintf(stderr, "arches_viewer: glfwInit failed (no display? run under xvfb-run)\n");
@@ -144,58 +314,28 @@ int main(int argc, char** argv) {
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL2_Init();
 
-    std::unique_ptr<arches::viewer::DemoScene> scene;
-    try {
-        if (!opt.load.empty())
-            scene = std::make_unique<arches::viewer::DemoScene>(arches::viewer::read_saved_configuration(opt.load));
-        else {
-            arches::viewer::DemoDef def;
-            def.grains = opt.grains;
-            def.box_width = opt.box_width;
-            def.presettle_time = opt.presettle;
-            def.seed = opt.seed;
-            scene = std::make_unique<arches::viewer::DemoScene>(def);
-        }
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "arches_viewer: %s\n", e.what());
-        return 1;
-    }
-    Ui ui;
-    ui.steps_per_frame = opt.steps_per_frame;
-    ui.gamma = static_cast<float>(opt.gamma);
-    ui.box_x = static_cast<float>(0.5 * scene->configuration().box_width);
-    ui.view.colour = opt.colour == "arches" ? arches::viewer::ColourBy::ArchMembership
-                                            : arches::viewer::ColourBy::StressTrace;
-
     int exit_code = 0;
     arches::viewer::TriangleBatch batch;
     for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
         glfwPollEvents();
-        if (frame == opt.drop_box_at) scene->drop_box(ui.box_x);
-        if (frame == opt.tap_at) scene->tap(ui.gamma);
-        try {
-            if (!ui.paused) {
-                const auto t0 = std::chrono::steady_clock::now();
-                scene->step(ui.steps_per_frame);
-                ui.ms_per_frame =
-                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                ui.ms_per_step = ui.ms_per_frame / ui.steps_per_frame;
-            }
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "arches_viewer: %s\n", e.what());
-            ui.paused = true;
-            ui.message = e.what();
+        if (!scripted_events(opt, frame, ui, *scene)) {
+            exit_code = 1;
+            break;
         }
+        simulate(ui, *scene);
         ImGui_ImplOpenGL2_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         panel(ui, scene);
         int w = 0, h = 0;
         glfwGetFramebufferSize(window, &w, &h);
+        // The pile's screen rectangle: right of the panel.
+        const ImVec2 lo(320.0f, 10.0f), hi(static_cast<float>(w) - 10.0f, static_cast<float>(h) - 10.0f);
+        const arches::viewer::WorldRect fit = arches::viewer::pile_extent(scene->configuration(), scene->boxes());
+        const arches::viewer::WorldToScreen view = arches::viewer::make_transform(lo, hi, fit, ui.camera);
+        if (opt.drag_at < 0) arches::viewer::handle_mouse(ui.camera, *scene, view, lo, hi);  // a script holds its own drag
         batch.clear();
-        arches::viewer::draw_pile(batch, ImVec2(320.0f, 10.0f),
-                                  ImVec2(static_cast<float>(w) - 10.0f, static_cast<float>(h) - 10.0f),
-                                  scene->configuration(), scene->boxes(), ui.view, ui.scale);
+        arches::viewer::draw_pile(batch, view, fit.z_max, scene->configuration(), scene->boxes(), ui.view, ui.scale);
         arches::viewer::draw_legend(ui.view, ui.scale);
         ImGui::Render();
         glViewport(0, 0, w, h);

@@ -34,16 +34,19 @@ void ColourScale::update(double target) {
     value = value > 0.0 ? value + rate * (target - value) : target;
 }
 
-void draw_pile(TriangleBatch& batch, ImVec2 lo, ImVec2 hi, const Configuration& c, const std::vector<b2Body*>& boxes,
-               const ViewOptions& o, ColourScale& scale_) {
+WorldRect pile_extent(const Configuration& c, const std::vector<b2Body*>& boxes) {
     double top = 4.0;
     for (const GrainState& g : c.grains) top = std::max(top, g.z + 1.0);
     for (const b2Body* b : boxes) top = std::max<double>(top, b->GetPosition().y + 1.5);
-    const double margin = 0.5, width = c.box_width + 2 * margin, height = top + margin;
-    const double scale = std::min((hi.x - lo.x) / width, (hi.y - lo.y) / height);
-    const double x0 = lo.x + 0.5 * ((hi.x - lo.x) - scale * width) + scale * margin, y0 = hi.y - scale * margin;
-    auto sx = [&](double x) { return static_cast<float>(x0 + scale * x); };
-    auto sy = [&](double z) { return static_cast<float>(y0 - scale * z); };
+    const double margin = 0.5;
+    return {-margin, c.box_width + margin, -margin, top};
+}
+
+void draw_pile(TriangleBatch& batch, const WorldToScreen& view, double top, const Configuration& c,
+               const std::vector<b2Body*>& boxes, const ViewOptions& o, ColourScale& scale_) {
+    const double scale = view.pixels_per_length();
+    auto sx = [&](double x) { return view.to_screen(x, 0.0).x; };
+    auto sy = [&](double z) { return view.to_screen(0.0, z).y; };
     const float R = static_cast<float>(0.5 * c.grain_diameter * scale);
     // Fewer segments for small disks: 8 below 3 px, up to 24 (the old look) above 12 px.
     const int segments = std::clamp(static_cast<int>(2.0f * R), 8, 24);

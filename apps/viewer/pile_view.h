@@ -12,6 +12,7 @@
 
 #include "arches/configuration.h"
 #include "gl_batch.h"
+#include "view_transform.h"
 
 namespace arches::viewer {
 
@@ -38,9 +39,13 @@ struct ColourScale {
     void update(double target);
 };
 
-/// Adds the pile to `batch` inside the screen rectangle [lo, hi] (pixels), the box
-/// fitted with its open top above the pile; updates `scale`.
-void draw_pile(TriangleBatch& batch, ImVec2 lo, ImVec2 hi, const Configuration& c,
+/// What the automatic fit shows: the box with half a grain of margin, up to one
+/// grain above the highest grain or 1.5 d above the highest body (at least 4 d) [d].
+WorldRect pile_extent(const Configuration& c, const std::vector<b2Body*>& boxes);
+
+/// Adds the pile to `batch` through `view`, the side walls drawn up to `wall_top`
+/// [d]; updates `scale`.
+void draw_pile(TriangleBatch& batch, const WorldToScreen& view, double wall_top, const Configuration& c,
                const std::vector<b2Body*>& boxes, const ViewOptions& options, ColourScale& scale);
 
 /// An ImGui window with the colour legend: the ramp from 0 to scale.value, or the
