@@ -18,6 +18,7 @@
 
 #include "arches/errors.h"
 #include "lammps_bench.h"
+#include "machine.h"
 #include "our_pile_bench.h"
 
 #ifndef ARCHES_SOURCE_DIR
@@ -28,31 +29,6 @@ namespace {
 
 using namespace arches::bench;
 namespace fs = std::filesystem;
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const size_t m = v.size() / 2;
-    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
-std::string cpu_model() {
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0) {
-            const auto colon = line.find(':');
-            return colon == std::string::npos ? line : line.substr(colon + 2);
-        }
-    return "unknown";
-}
-
-std::string load_average() {
-    std::ifstream in("/proc/loadavg");
-    std::string a, b, c;
-    in >> a >> b >> c;
-    return a + " " + b + " " + c;
-}
 
 // Default work directory: <build dir>/bench-work (the executable lives in <build dir>/bin).
 std::string default_work_dir() {
