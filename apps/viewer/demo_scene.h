@@ -58,7 +58,7 @@ public:
 private:
     void build(const Configuration& start, const box2d::GranularDef& law);
     b2World world_{b2Vec2(0.0f, -1.0f)};
-    MouseDrag drag_{&world_};  // after world_, before pile_: destroyed after the pile's bodies
+    MouseDrag drag_{&world_};  // needs world_; its destructor leaves the joint (perhaps gone with a grain) to the world
     std::unique_ptr<box2d::GranularPile> pile_;
     ContactChronology chronology_{0, false};
     std::vector<b2Body*> boxes_;
