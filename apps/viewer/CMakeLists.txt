@@ -21,13 +21,16 @@ target_link_libraries(arches_viewer PRIVATE CLI11::CLI11 PkgConfig::IMGUI glfw O
 add_executable(arches_viewer_check check_screenshot.cpp)
 target_link_libraries(arches_viewer_check PRIVATE PkgConfig::IMGUI)  # imgui.pc brings stb (stb_image)
 
-# The world-to-screen transform (zoom about the cursor, pan, reset): no window needed.
+# The world-to-screen transform (zoom about the cursor, pan, reset) and the law
+# choices: no window needed.
 find_package(GTest QUIET)
 if(BUILD_TESTING AND GTest_FOUND)
-  add_executable(arches_viewer_transform_test view_transform_test.cpp view_transform.cpp)
-  target_link_libraries(arches_viewer_transform_test PRIVATE PkgConfig::IMGUI GTest::gtest GTest::gtest_main)
-  add_test(NAME viewer_transform COMMAND arches_viewer_transform_test)
-  set_tests_properties(viewer_transform PROPERTIES LABELS "unit")
+  add_executable(arches_viewer_unit_tests view_transform_test.cpp view_transform.cpp law_choice_test.cpp
+    law_controls.cpp)
+  arches_program(arches_viewer_unit_tests apps)
+  target_link_libraries(arches_viewer_unit_tests PRIVATE PkgConfig::IMGUI GTest::gtest GTest::gtest_main)
+  add_test(NAME viewer_unit_tests COMMAND arches_viewer_unit_tests)
+  set_tests_properties(viewer_unit_tests PROPERTIES LABELS "unit")
 endif()
 
 # Headless test: a real window under Xvfb, a scenario run for some frames (a box
