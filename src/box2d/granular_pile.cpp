@@ -360,7 +360,10 @@ void GranularPile::add_configuration(const Configuration& config) {
     }
     s.step = config.step;
     s.law_step = config.step;
-    s.law_time = static_cast<double>(config.step) * s.def.time_step;
+    // The configuration's own time: it may come from another dt (a paper-law run
+    // loaded into a soft pile). A dump carries none: then step x dt, as before.
+    const bool timed = config.time > 0.0 && std::isfinite(config.time);
+    s.law_time = timed ? config.time : static_cast<double>(config.step) * s.def.time_step;
     s.first_step_pending = true;
 }
 

@@ -10,6 +10,7 @@
 #include "arches/box2d/granular_pile.h"
 #include "arches/box2d/presets.h"
 #include "arches/box_motion.h"
+#include "arches/configuration.h"
 #include "arches/errors.h"
 
 namespace {
@@ -62,6 +63,20 @@ TEST(SetContactLaw, TapInProgressGoesOnSmoothly) {
     r.pile.step(1);  // t = 0.101: the box moves by v dt, it does not jump to z(1.001)
     EXPECT_NEAR(r.box->GetPosition().y, pulse.at(0.101).z, 1e-6);
     EXPECT_LT(std::fabs(r.box->GetPosition().y - before), 1e-2);
+}
+
+TEST(SetContactLaw, LoadedConfigurationKeepsItsTimeUnderAnotherDt) {
+    RestingGrain paper;
+    paper.pile.step(1000);  // t = 0.1 at dt = 1e-4
+    const arches::Configuration saved = paper.pile.configuration();
+    b2World world(b2Vec2(0.0f, -1.0f));
+    GranularPile soft(&world, arches::box2d::soft_preset());
+    soft.add_box({});
+    soft.add_configuration(saved);
+    EXPECT_EQ(soft.step_count(), 1000);
+    EXPECT_NEAR(soft.time(), 0.1, 1e-12);  // not 1000 soft steps of 1e-3
+    soft.step(10);
+    EXPECT_NEAR(soft.time(), 0.11, 1e-12);
 }
 
 void expect_refused(GranularPile& pile, const GranularDef& law, const std::string& parameter) {

@@ -85,6 +85,9 @@ public:
     /// double-precision engine) and keeps the histories of its contacts: a
     /// contact that Box2D reports as touching in the first step keeps its zeta
     /// and formation order. The pile must be empty. The box floor is expected at z = 0.
+    /// step_count() goes on from config.step and time() from config.time (if > 0;
+    /// else config.step times the pile's dt), so a configuration made at another dt
+    /// keeps its time.
     void add_configuration(const Configuration& config);
     /// Removes grain i (between steps): its contacts end (End events), and the
     /// last grain takes index i, its contacts reported as ended under the old
