@@ -97,8 +97,8 @@ void readouts(const Ui& ui, const DemoScene& scene) {
     ImGui::Text("%.1f fps  sim %.1f ms/frame  %.3f ms/step", fps, ui.ms_per_frame, ui.ms_per_step);
     // Real-time factor: simulated time per wall second at this frame rate [sqrt(d/g) / s].
     const double per_frame = ui.steps_per_frame * scene.law().time_step;
-    ImGui::Text("%.4g time units/frame: %.3g tau/s%s", per_frame, ui.paused ? 0.0 : per_frame * fps,
-                scene.dragging() ? "  (dragging)" : "");
+    ImGui::Text("%.3g tau/frame, %.3g tau/s%s", per_frame, ui.paused ? 0.0 : per_frame * fps,
+                scene.dragging() ? ", dragging" : "");
 }
 
 void run_controls(Ui& ui, DemoScene& scene) {
@@ -140,7 +140,8 @@ void view_controls(Ui& ui) {
     ImGui::Checkbox("fixed colour scale", &ui.scale.fixed);
     if (ImGui::Button("reset view")) ui.camera.reset();
     ImGui::SameLine();
-    ImGui::Text("zoom %.2f (wheel; pan: right drag)", ui.camera.zoom);
+    ImGui::Text("zoom %.2f", ui.camera.zoom);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("wheel: zoom about the cursor; right or middle drag: pan");
 }
 
 void file_controls(Ui& ui, std::unique_ptr<DemoScene>& scene) {
@@ -341,7 +342,13 @@ int main(int argc, char** argv) {
         glViewport(0, 0, w, h);
         glClearColor(0.12f, 0.13f, 0.16f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
-        batch.draw(w, h);  // the pile under the panels
+        // The pile under the panels, clipped to its rectangle when zoomed or panned
+        // (glScissor counts pixels from the bottom left).
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(static_cast<GLint>(lo.x), static_cast<GLint>(h - hi.y), static_cast<GLsizei>(hi.x - lo.x),
+                  static_cast<GLsizei>(hi.y - lo.y));
+        batch.draw(w, h);
+        glDisable(GL_SCISSOR_TEST);
         ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
         const bool last = opt.frames > 0 && frame + 1 >= opt.frames;
         if (last && !opt.screenshot.empty()) {
