@@ -85,6 +85,9 @@ public:
     /// double-precision engine) and keeps the histories of its contacts: a
     /// contact that Box2D reports as touching in the first step keeps its zeta
     /// and formation order. The pile must be empty. The box floor is expected at z = 0.
+    /// step_count() goes on from config.step and time() from config.time (if > 0;
+    /// else config.step times the pile's dt), so a configuration made at another dt
+    /// keeps its time.
     void add_configuration(const Configuration& config);
     /// Removes grain i (between steps): its contacts end (End events), and the
     /// last grain takes index i, its contacts reported as ended under the old
@@ -99,6 +102,17 @@ public:
     /// Box trajectory (absolute start time); the box body follows it exactly:
     /// its velocity is set before each step so that its position lands on z(t + dt).
     void set_box_pulse(const BoxPulse& pulse);
+
+    /// Switches the live pile to another contact law between steps (a preset
+    /// slider: paper_preset(), soft_preset(), granular_from_preset(...)): adopts
+    /// law.contact_law, law.time_step and law.max_overlap and keeps everything
+    /// else (bodies, contact histories and formation order, iterations, the
+    /// sub-step cap). time() goes on from its value: later steps add the new dt.
+    /// The accumulator's fraction of a sub-step (< one old dt) is dropped. Throws
+    /// InvalidParameter, changing nothing, if law's grain_diameter or grain_mass
+    /// differs from the pile's, if the pile's def with the new law fails
+    /// validate(GranularDef) (e.g. dt too large for the contact), or inside Step.
+    void set_contact_law(const GranularDef& law);
 
     /// One b2World::Step of def().time_step, with the checks listed above.
     void step(int64_t steps = 1);
