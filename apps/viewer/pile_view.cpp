@@ -47,9 +47,8 @@ void draw_pile(TriangleBatch& batch, const WorldToScreen& view, double top, cons
     const double scale = view.pixels_per_length();
     auto sx = [&](double x) { return view.to_screen(x, 0.0).x; };
     auto sy = [&](double z) { return view.to_screen(0.0, z).y; };
+    // R: the mean grain radius on screen [px], for line widths; each disk is drawn at its own.
     const float R = static_cast<float>(0.5 * c.grain_diameter * scale);
-    // Fewer segments for small disks: 8 below 3 px, up to 24 (the old look) above 12 px.
-    const int segments = std::clamp(static_cast<int>(2.0f * R), 8, 24);
 
     // Box: floor and side walls, moved with the box during a tap.
     const Rgba wall{220, 220, 220, 255};
@@ -77,11 +76,14 @@ void draw_pile(TriangleBatch& batch, const WorldToScreen& view, double top, cons
     } else {
         for (size_t i = 0; i < c.grains.size(); ++i) fill[i] = arch_colour(arches.arch_of_grain[i]);
     }
-    const bool outline = R >= 3.0f;  // a dark rim one pixel wide, as the old circles
     for (size_t i = 0; i < c.grains.size(); ++i) {
         const float px = sx(c.grains[i].x), py = sy(c.grains[i].z);
-        if (outline) batch.add_disk(px, py, R, {20, 20, 20, 255}, segments);
-        batch.add_disk(px, py, outline ? R - 1.0f : R, fill[i], segments);
+        const float r = static_cast<float>(radius_of(c, i) * scale);
+        // Fewer segments for small disks: 8 below 3 px, up to 24 above 12 px.
+        const int segments = std::clamp(static_cast<int>(2.0f * r), 8, 24);
+        const bool outline = r >= 3.0f;  // a dark rim one pixel wide
+        if (outline) batch.add_disk(px, py, r, {20, 20, 20, 255}, segments);
+        batch.add_disk(px, py, outline ? r - 1.0f : r, fill[i], segments);
     }
     if (o.show_forces) {
         double sum = 0.0;
