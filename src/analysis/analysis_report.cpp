@@ -295,6 +295,15 @@ std::map<std::string, std::string> figure_tables(const std::vector<PointResult>&
             for (const char* name : {"msc_fn", "non_msc_fn", "msc_ft", "non_msc_ft"})
                 pdf_rows(c, p, name, p.force_pdfs.at(name), true);
     }
+    // A polydisperse pile's F_n by contact species (no such rows, and no file, for a monodisperse one).
+    bool species = false;
+    for (const PointResult& p : points) species = species || p.force_pdfs.count("fn_small_large") > 0;
+    if (species) {
+        Csv c(files, "fn_pdfs_by_species.csv", "gamma,population,x,force,pdf_x,pdf_force,count");
+        for (const PointResult& p : points)
+            for (const char* name : {"fn_small_small", "fn_small_large", "fn_large_large"})
+                if (p.force_pdfs.count(name)) pdf_rows(c, p, name, p.force_pdfs.at(name), true);
+    }
     {
         Csv c(files, "fig6_stress_means.csv",
               "gamma,in_arch_trace,in_arch_trace_sem,out_arch_trace,out_arch_trace_sem,in_arch_dev,in_arch_dev_sem,"

@@ -267,11 +267,18 @@ TEST(PointAnalysis, APolydispersePileIsMeasuredPerSpecies) {
     EXPECT_TRUE(r.force_pdfs.count("fn_small_large"));
     EXPECT_FALSE(r.force_pdfs.count("fn_small_small"));
     EXPECT_FALSE(r.force_pdfs.count("fn_large_large"));
+    auto has_species_file = [](const PointResult& q) {
+        for (const auto& [name, bytes] : analysis_files({q}))
+            if (name == "fn_pdfs_by_species.csv") return bytes.find("fn_small_large") != std::string::npos;
+        return false;
+    };
+    EXPECT_TRUE(has_species_file(r));
     // A monodisperse pile has no species measures: its analysis.json keeps its keys.
     PointAnalysis mono(3.0, whole_pile_slab());
     mono.add(bridge(2.0, 1.0));
     EXPECT_FALSE(mono.summarize().measures.count("in_arch_fraction_large"));
     EXPECT_FALSE(mono.summarize().force_pdfs.count("fn_small_large"));
+    EXPECT_FALSE(has_species_file(mono.summarize()));
 }
 
 }  // namespace
