@@ -35,6 +35,9 @@ def captions(runs):
                              "x = %g; inset: F_n below the mean on linear axes." % (slab, tail),
         "fig4_msc_forces": "Fig. 4 — mean normal (a) and tangential (b) contact force of mutually stabilizing "
                            "contacts (MSC, blue) and the others (red), %s." % slab,
+        "fn_pdfs_by_species": "F_n PDFs of a polydisperse pile by the species of the two grains of each contact "
+                              "(small: below the mean diameter), at Γ_min, each in units of its own mean "
+                              "(fn_pdfs_by_species.csv).",
         "fig5_force_pdfs": "Fig. 5 — PDFs of F_n (a) and |F_t| (b), MSC (blue) and non-MSC (red) at Γ_min, each "
                            "normalised by its own mean; lines: fitted tails exp(−c x^α) above x = %g with the "
                            "bootstrap interval of α; %s." % (tail, slab),

@@ -20,6 +20,10 @@ FIGURES = [
     ("phi_psi6", tap_series_figures.draw_phi_psi6),
     ("wall_loads", tap_series_figures.draw_wall_loads),
 ]
+# Figures only some runs can draw (their draw returns None otherwise, and the report has no entry).
+OPTIONAL_FIGURES = [
+    ("fn_pdfs_by_species", population_figures.draw_species_pdfs),
+]
 FORMATS = ("png", "svg", "pdf")
 
 
@@ -56,6 +60,10 @@ def main(argv=None):
     figures = {}
     for name, draw in FIGURES:
         figures[name] = draw(runs, fig_dir, a.formats)
+    for name, draw in OPTIONAL_FIGURES:
+        files = draw(runs, fig_dir, a.formats)
+        if files:
+            figures[name] = files
     claim_sets = [evaluation.evaluate(r) for r in runs]
     bound_sets = [evaluation.evaluate_bounds(r) for r in runs]
     bl = document.blocks(runs, figures, claim_sets, bound_sets)

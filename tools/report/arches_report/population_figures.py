@@ -96,3 +96,40 @@ def draw_fig7(runs, out_dir, formats):
                          ("in_arch_dev", "out_arch_dev", "in-arch", "out-of-arch",
                           r"Dev$\sigma$ / $\langle$Tr$\sigma\rangle_{\rm slab}$")],
                      runs, out_dir, formats, log_y=False, fit_tails=False)
+
+
+SPECIES = (("fn_small_small", style.BLUE, "small-small"), ("fn_small_large", style.GREY, "small-large"),
+           ("fn_large_large", style.RED, "large-large"))
+
+
+def draw_species_pdfs(runs, out_dir, formats):
+    """F_n PDFs by contact species at Gamma_min, for the polydisperse runs; None
+    (no figure) if no run has fn_pdfs_by_species.csv."""
+    import os
+    from .run_data import read_table
+    tables = [(run, read_table(os.path.join(run.directory, "fn_pdfs_by_species.csv"))) for run in runs]
+    tables = [(run, t) for run, t in tables if t is not None]
+    if not tables:
+        return None
+    name = "fn_pdfs_by_species"
+    fig, ax = style.new_figure(name)
+    fig.subplots_adjust(left=0.12, right=0.97, bottom=0.13, top=0.88)
+    for rank, (run, table) in enumerate(tables):
+        point = run.point_at_gamma_min()
+        if point is None:
+            continue
+        for pop, colour, lab in SPECIES:
+            xy = plots.pdf_points(table, point["gamma"], pop, drop_zeros=True)
+            if xy is not None:
+                plots.plot_pdf(ax, xy, run, rank, colour, r"%s, %s, $\Gamma = %.2f$" % (lab, run.label, point["gamma"]),
+                               linestyle="none")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"$F_n / \langle F_n \rangle$")
+    ax.set_ylabel("PDF")
+    ax.grid(True, color="#dddddd", linewidth=0.6)
+    if ax.has_data():
+        ax.legend(loc="upper right", fontsize=8.5)
+    else:
+        style.no_data(ax)
+    fig.suptitle(r"Contact forces by species near $\Gamma_{\min}$, " + slab_text(runs), fontsize=12)
+    return style.save(fig, out_dir, name, formats)

@@ -23,6 +23,7 @@ FIGURE_SIZES = {
     "fig3_normal_force": (11.0, 4.5),
     "fig4_msc_forces": (11.0, 4.5),
     "fig5_force_pdfs": (11.0, 4.5),
+    "fn_pdfs_by_species": (6.5, 4.5),
     "fig6_stress_means": (11.0, 4.5),
     "fig7_stress_pdfs": (11.0, 4.5),
     "fig1_snapshots_psi6": (12.0, 7.5),

@@ -82,3 +82,17 @@ def test_the_report_states_the_reduced_grid_of_the_larger_system(tmp_path):
     text = grid_choice([large, small])
     assert "N = 2048 ran 3 of the 5 Γ points of N = 512 (Γ = 2.19, 6.59, 15.39)" in text
     assert grid_choice([small]) is None
+
+
+def test_species_pdf_figure_only_for_a_polydisperse_run(tmp_path):
+    from arches_report import population_figures, style
+    style.setup()
+    mono = _run(tmp_path, "m", [_point(4.93, 512, [0.6, 0.7, 0.8])])
+    assert population_figures.draw_species_pdfs([mono], str(tmp_path), ["png"]) is None
+    poly = _run(tmp_path, "p", [_point(4.93, 512, [0.6, 0.7, 0.8])])
+    rows = ["gamma,population,x,force,pdf_x,pdf_force,count"]
+    for pop in ("fn_small_small", "fn_small_large", "fn_large_large"):
+        rows += ["4.93,%s,%g,%g,%g,%g,10" % (pop, x, x, 1.0 / (1 + x), 1.0 / (1 + x)) for x in (0.5, 1.5, 2.5)]
+    (tmp_path / "p" / "fn_pdfs_by_species.csv").write_text("\n".join(rows) + "\n")
+    files = population_figures.draw_species_pdfs([RunData(str(tmp_path / "p"))], str(tmp_path), ["png"])
+    assert files == ["fn_pdfs_by_species.png"]
