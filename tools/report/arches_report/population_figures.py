@@ -25,6 +25,21 @@ def draw_means(name, title, panels, runs, out_dir, formats):
     return style.save(fig, out_dir, name, formats)
 
 
+def finish_pdf_axis(ax, x_label, log_y):
+    """Scale, labels, grid and legend of a PDF panel ("not available" if it is empty)."""
+    if log_y:
+        ax.set_yscale("log")
+    else:
+        ax.set_ylim(bottom=0)
+    ax.set_xlabel(x_label)
+    ax.set_ylabel("PDF")
+    ax.grid(True, color="#dddddd", linewidth=0.6)
+    if ax.has_data():
+        ax.legend(loc="upper right", fontsize=8.5)
+    else:
+        style.no_data(ax)
+
+
 def draw_pdfs(name, title, table_name, panels, runs, out_dir, formats, log_y, fit_tails):
     """panels: [(population_blue, population_red, label_blue, label_red, x_label)];
     PDFs at each run's point nearest Gamma_min."""
@@ -48,17 +63,7 @@ def draw_pdfs(name, title, table_name, panels, runs, out_dir, formats, log_y, fi
                 curve = tail_curves.tail_curve(fit, x_max=float(xy[0].max())) if fit_tails else None
                 if curve is not None:
                     ax.plot(*curve, color=colour, linewidth=1.4, linestyle="-" if rank == 0 else "--")
-        if log_y:
-            ax.set_yscale("log")
-        else:
-            ax.set_ylim(bottom=0)
-        ax.set_xlabel(x_label)
-        ax.set_ylabel("PDF")
-        ax.grid(True, color="#dddddd", linewidth=0.6)
-        if ax.has_data():
-            ax.legend(loc="upper right", fontsize=8.5)
-        else:
-            style.no_data(ax)
+        finish_pdf_axis(ax, x_label, log_y)
         if fit_tails and ax.has_data():
             ax.text(0.03, 0.03, r"lines: fitted tails $\propto e^{-c x^\alpha}$ ($x > 1$); "
                     r"$\alpha$: 95% interval", transform=ax.transAxes, fontsize=8.5, color=style.GREY)
@@ -123,13 +128,6 @@ def draw_species_pdfs(runs, out_dir, formats):
             if xy is not None:
                 plots.plot_pdf(ax, xy, run, rank, colour, r"%s, %s, $\Gamma = %.2f$" % (lab, run.label, point["gamma"]),
                                linestyle="none")
-    ax.set_yscale("log")
-    ax.set_xlabel(r"$F_n / \langle F_n \rangle$")
-    ax.set_ylabel("PDF")
-    ax.grid(True, color="#dddddd", linewidth=0.6)
-    if ax.has_data():
-        ax.legend(loc="upper right", fontsize=8.5)
-    else:
-        style.no_data(ax)
+    finish_pdf_axis(ax, r"$F_n / \langle F_n \rangle$", log_y=True)
     fig.suptitle(r"Contact forces by species near $\Gamma_{\min}$, " + slab_text(runs), fontsize=12)
     return style.save(fig, out_dir, name, formats)
