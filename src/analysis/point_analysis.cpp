@@ -158,7 +158,8 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     const BondOrderSummary psi6 = summarize_bond_order(order, in_phi_slab, def_.bond_order);
     measure("psi6", psi6.mean_modulus);
     measure("crystalline_fraction", psi6.crystalline_fraction);
-    if (!config.diameters.empty()) measure_species(config, order, in_phi_slab, arches);
+    const std::vector<uint8_t> large = large_species(config);  // empty if monodisperse
+    if (!large.empty()) measure_species(large, order, in_phi_slab, arches);
     const double surface = free_surface_height(config, def_.surface_column_width);
     column_height_.push(surface - config.box_z);
     auto in_slab = [&](double z) { return std::fabs((surface - z) - def_.slab_depth) <= 0.5 * def_.slab_width; };
@@ -185,7 +186,6 @@ void PointAnalysis::add(const Configuration& config, int64_t tap_index) {
     for (BoundedRatioSeries* r : {&all_fn_, &msc_fn_, &non_msc_fn_, &msc_ft_, &non_msc_ft_}) r->begin_tap();
     for (BinnedSamples* s : {&s_all_fn_, &s_msc_fn_, &s_non_msc_fn_, &s_msc_ft_, &s_non_msc_ft_}) s->begin_tap();
     fn_depth_.begin_tap();
-    const std::vector<uint8_t> large = large_species(config);  // empty if monodisperse
     if (!large.empty())
         for (BinnedSamples& s : s_fn_species_) s.begin_tap();
     for (size_t k = 0; k < config.contacts.size(); ++k) {
@@ -290,9 +290,8 @@ const std::vector<std::pair<const char*, SeriesSummary PointResult::*>>& point_s
 // A polydisperse pile's species (large: above the mean diameter), measured apart
 // where the paper's plots would distinguish them: psi6 in the phi slab, the
 // fraction of each species in arches, and how the species mix.
-void PointAnalysis::measure_species(const Configuration& config, const std::vector<GrainBondOrder>& order,
+void PointAnalysis::measure_species(const std::vector<uint8_t>& large, const std::vector<GrainBondOrder>& order,
                                     const std::vector<int32_t>& in_phi_slab, const ArchStructure& arches) {
-    const std::vector<uint8_t> large = large_species(config);
     std::vector<int32_t> slab[2];
     for (int32_t g : in_phi_slab) slab[large[static_cast<size_t>(g)]].push_back(g);
     int32_t count[2] = {0, 0}, in_arch[2] = {0, 0};
@@ -307,7 +306,7 @@ void PointAnalysis::measure_species(const Configuration& config, const std::vect
             measure(s ? "in_arch_fraction_large" : "in_arch_fraction_small",
                     static_cast<double>(in_arch[s]) / count[s]);
     }
-    const NeighbourMixing mixing = neighbour_mixing(config, def_.bond_order);
+    const NeighbourMixing mixing = neighbour_mixing(order, large);
     if (std::isfinite(mixing.mixing_index)) measure("mixing_index", mixing.mixing_index);
 }
 

@@ -117,6 +117,7 @@ void validate(const BondOrderDef& def) {
 std::vector<GrainBondOrder> grain_bond_order(const Configuration& config, const BondOrderDef& def) {
     const std::vector<GrainState>& grains = config.grains;
     std::vector<GrainBondOrder> out(grains.size());
+    const std::vector<uint8_t> large = large_species(config);  // empty if monodisperse
     for_each_neighbourhood(config, def, [&](size_t i, const std::vector<int32_t>& near) {
         const GrainState& a = grains[i];
         std::complex<double> sum(0.0, 0.0);
@@ -130,6 +131,8 @@ std::vector<GrainBondOrder> grain_bond_order(const Configuration& config, const 
         }
         GrainBondOrder& g = out[i];
         g.neighbours = static_cast<int32_t>(near.size());
+        if (!large.empty())
+            for (const int32_t j : near) g.unlike_neighbours += large[i] != large[static_cast<size_t>(j)];
         g.psi6 = sum / static_cast<double>(std::max<size_t>(near.size(), 6));
     });
     return out;
@@ -145,25 +148,31 @@ std::vector<uint8_t> large_species(const Configuration& config) {
     return large;
 }
 
-NeighbourMixing neighbour_mixing(const Configuration& config, const BondOrderDef& def) {
+NeighbourMixing neighbour_mixing(const std::vector<GrainBondOrder>& per_grain, const std::vector<uint8_t>& large) {
     NeighbourMixing m;
-    const std::vector<uint8_t> large = large_species(config);
     if (large.empty()) return m;
-    int64_t bonds = 0, unlike = 0, n_large = 0;
-    for (uint8_t l : large) n_large += l;
-    for_each_neighbourhood(config, def, [&](size_t i, const std::vector<int32_t>& near) {
-        for (const int32_t j : near)
-            if (static_cast<size_t>(j) > i) {  // each bond once
-                ++bonds;
-                unlike += large[i] != large[static_cast<size_t>(j)];
-            }
-    });
+    if (large.size() != per_grain.size())
+        throw InvalidParameter("species", std::to_string(large.size()) + " grains",
+                               "one per grain of the bond order (" + std::to_string(per_grain.size()) + ")");
+    // The neighbour relation is symmetric: each bond is counted from both ends.
+    int64_t ends = 0, unlike_ends = 0, n_large = 0;
+    for (size_t i = 0; i < large.size(); ++i) {
+        ends += per_grain[i].neighbours;
+        unlike_ends += per_grain[i].unlike_neighbours;
+        n_large += large[i];
+    }
     const double x = static_cast<double>(n_large) / static_cast<double>(large.size());
     m.large_fraction = x;
-    m.unlike_fraction = bonds > 0 ? static_cast<double>(unlike) / static_cast<double>(bonds) : m.unlike_fraction;
+    if (ends > 0) m.unlike_fraction = static_cast<double>(unlike_ends) / static_cast<double>(ends);
     m.random_unlike_fraction = 2.0 * x * (1.0 - x);
     if (m.random_unlike_fraction > 0.0) m.mixing_index = m.unlike_fraction / m.random_unlike_fraction;
     return m;
+}
+
+NeighbourMixing neighbour_mixing(const Configuration& config, const BondOrderDef& def) {
+    const std::vector<uint8_t> large = large_species(config);
+    if (large.empty()) return {};
+    return neighbour_mixing(grain_bond_order(config, def), large);
 }
 
 BondOrderSummary summarize_bond_order(const std::vector<GrainBondOrder>& per_grain,

@@ -92,16 +92,16 @@ json pooled_point_result(const Scenario& sc, size_t point, const std::vector<std
     j["capped_taps"] = capped;
     j["mean_settle_time_recorded"] = recorded_taps ? settle / static_cast<double>(recorded_taps) : 0.0;
     json rhat = json::object();
+    // The point's verdict reads phi alone (the analysis adds the in-arch fraction).
+    std::map<std::string, std::vector<std::vector<double>>> phi;
     for (const Quantity& q : kPooled) {
         std::vector<std::vector<double>> chains;
         for (const auto& chain : replicas) chains.push_back(recorded(chain, q.field));
         j[q.name] = to_json(summarize_replica_series(chains));
         rhat[q.name] = num(split_rhat_or_nan(chains));
+        if (q.field == &TapRecord::phi) phi["phi"] = std::move(chains);
     }
     j["rhat"] = rhat;
-    // The point's verdict on phi alone (the analysis adds the in-arch fraction).
-    std::map<std::string, std::vector<std::vector<double>>> phi;
-    for (const auto& chain : replicas) phi["phi"].push_back(recorded(chain, &TapRecord::phi));
     const ConvergenceReport c = assess_convergence(phi, sc.convergence);
     const SteadyStateReport& d = c.drift;
     j["steady_state"] = {{"rule", convergence_rule_name(sc.convergence.rule)},

@@ -42,14 +42,14 @@ double sem_of(const std::vector<double>& v) {
     return std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
 }
 
-ConvergenceReport::EnsembleDrift ensemble_drift(const std::vector<std::vector<double>>& chains,
-                                                const std::vector<SteadyStateReport>& own, double max_sigma) {
+// From each replica's own drift test (its slope and mean).
+ConvergenceReport::EnsembleDrift ensemble_drift(const std::vector<SteadyStateReport>& own, double max_sigma) {
     ConvergenceReport::EnsembleDrift e;
     std::vector<double> changes, means;
-    for (size_t k = 0; k < chains.size(); ++k) {
-        if (own[k].n < 3) continue;
-        changes.push_back(own[k].slope * (own[k].n - 1));
-        means.push_back(own[k].mean);
+    for (const SteadyStateReport& r : own) {
+        if (r.n < 3) continue;
+        changes.push_back(r.slope * (r.n - 1));
+        means.push_back(r.mean);
     }
     e.replicas = static_cast<int>(changes.size());
     if (e.replicas < 2) {
@@ -119,7 +119,7 @@ ConvergenceReport assess_convergence(const std::map<std::string, std::vector<std
                                          number(own.back().drift_sigma) + " sigma (slope " +
                                          number(own.back().slope_sigma) + " sigma)");
         }
-        const ConvergenceReport::EnsembleDrift e = ensemble_drift(chains, own, def.max_drift_sigma);
+        const ConvergenceReport::EnsembleDrift e = ensemble_drift(own, def.max_drift_sigma);
         c.ensemble_drift[name] = e;
         if (e.replicas < 2)
             append(ensemble_reason, name + ": " + std::to_string(e.replicas) +

@@ -161,7 +161,8 @@ def sizes(runs):
     """Table and text: the larger system minus the smaller at every Γ both ran, in sem of the difference."""
     if len(runs) < 2:
         return None, "Only one system size is in this report; N = 512 against N = 2048 needs both runs."
-    small, large = sorted(runs, key=lambda r: r.grains)[:1] + sorted(runs, key=lambda r: r.grains)[-1:]
+    ordered = sorted(runs, key=lambda r: r.grains)
+    small, large = ordered[0], ordered[-1]
     rows, zs = [], []
     for p in large.points:
         q = next((s for s in small.points if math.isclose(s["gamma"], p["gamma"], rel_tol=1e-9)), None)

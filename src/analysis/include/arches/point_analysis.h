@@ -190,7 +190,7 @@ private:
     /// The per-tap quantities without a member of their own (PointResult::measures).
     std::map<std::string, BoundedSeries> measures_;
     void measure(const char* name, double value);
-    void measure_species(const Configuration& config, const std::vector<GrainBondOrder>& order,
+    void measure_species(const std::vector<uint8_t>& large, const std::vector<GrainBondOrder>& order,
                          const std::vector<int32_t>& in_phi_slab, const ArchStructure& arches);
     int64_t first_tap_ = -1;
     int64_t skipped_ = 0;  // configurations dropped by def_.skip_taps

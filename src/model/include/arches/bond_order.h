@@ -59,6 +59,7 @@ void validate(const BondOrderDef& def);
 struct GrainBondOrder {
     std::complex<double> psi6{0.0, 0.0};  ///< psi6_i [-], |psi6_i| <= 1
     int32_t neighbours = 0;               ///< n_i [-]
+    int32_t unlike_neighbours = 0;        ///< of the other species (large_species); 0 if monodisperse [-]
     double modulus() const { return std::abs(psi6); }  ///< |psi6_i| [-]
     double phase() const { return std::arg(psi6); }    ///< arg psi6_i in (-pi, pi] [rad]
 };
@@ -97,6 +98,9 @@ struct NeighbourMixing {
     double mixing_index = std::numeric_limits<double>::quiet_NaN();
 };
 NeighbourMixing neighbour_mixing(const Configuration& config, const BondOrderDef& def = {});
+/// The same from grain_bond_order's result and large_species of that configuration
+/// (no second neighbour search).
+NeighbourMixing neighbour_mixing(const std::vector<GrainBondOrder>& per_grain, const std::vector<uint8_t>& large);
 
 /// Summary over the grains whose centres have z in [z_lo, z_hi] (absolute heights,
 /// edges included; default: every grain). Neighbours are searched in the whole
