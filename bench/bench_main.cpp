@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -70,6 +71,7 @@ struct Options {
     uint64_t seed = 1;
     int64_t reorder_interval = arches::PileDef{}.reorder_interval;
     bool unsorted = false;
+    bool bidisperse = false;  // also time a 50:50, 1.4 bidisperse pile of each N, interleaved (issue 18)
     std::string scaling;  // grain counts for the cost-versus-N table (run_scaling)
     std::string shape = "square";  // of its piles: "square" (k x k tiles) or "wide" (k x 1 tiles)
     std::string lammps_inputs = std::string(ARCHES_SOURCE_DIR) + "/bench/lammps";
@@ -241,6 +243,18 @@ int run(const Options& o, const std::string& command_line) {
         double ours, lmp, ratio, ratio_lo, ratio_hi, tap, tap_lmp, tap_ratio;
     };
     std::vector<Row> rows;
+    // --bidisperse: the same N as a 50:50 mix at diameter ratio 1.4 (mean diameter d), timed between
+    // our monodisperse pile and LAMMPS in every repeat; cost ratio = monodisperse rate / bidisperse rate.
+    struct MixRow {
+        int32_t n;
+        double ours, ratio, ratio_lo, ratio_hi, tap, tap_ratio, tap_ratio_lo, tap_ratio_hi;
+    };
+    std::vector<MixRow> mix_rows;
+    auto min_max = [](const std::vector<double>& v, double& lo, double& hi) {
+        if (v.empty()) return;
+        lo = *std::min_element(v.begin(), v.end());
+        hi = *std::max_element(v.begin(), v.end());
+    };
 
     for (const int32_t n : sizes) {
         const double L = paper_box_width(n);
@@ -258,18 +272,36 @@ int run(const Options& o, const std::string& command_line) {
                     pile.settle_time,
                     static_cast<long long>(pile.settle_steps), pile.settle_wall_seconds, pile.stats.contacts,
                     pile.stats.wall_contacts, pile.stats.rattlers);
+        std::optional<SettledPile> mix;
+        if (o.bidisperse) {
+            SystemDef mix_sys = sys;
+            mix_sys.sizes = bidisperse_mix();
+            bool mix_cached = false;
+            mix = settled_pile_cached(mix_sys, o.work_dir + "/ours", mix_cached);
+            std::printf("  ours, bidisperse 50:50 at ratio 1.4: %s%s after t = %.2f (%lld steps); contacts %d (walls %d)\n",
+                        mix_cached ? "cached pile, " : "", mix->at_rest ? "settled" : "NOT settled (max time hit)",
+                        mix->settle_time, static_cast<long long>(mix->settle_steps), mix->stats.contacts,
+                        mix->stats.wall_contacts);
+        }
         if (lammps) {
             std::printf("  LAMMPS: preparing settled pile (deposit.in; cached in the work dir)...\n");
             std::fflush(stdout);
             prepare_lammps_pile(*lammps, n, L);
         }
 
-        std::vector<double> ours, lmp, ratios;
+        std::vector<double> ours, lmp, ratios, mix_rates, mix_ratios;
         for (int r = 0; r < o.repeats; ++r) {
             const Timing t = time_static(pile, o.steps);
             ours.push_back(t.particle_steps_per_second);
             std::printf("  repeat %d: ours %.3e particle-steps/s (%.3f s)", r, t.particle_steps_per_second,
                         t.wall_seconds);
+            if (mix) {
+                const Timing m = time_static(*mix, o.steps);
+                mix_rates.push_back(m.particle_steps_per_second);
+                mix_ratios.push_back(t.particle_steps_per_second / m.particle_steps_per_second);
+                std::printf(", bidisperse %.3e (%.3f s), cost x%.3f", m.particle_steps_per_second, m.wall_seconds,
+                            mix_ratios.back());
+            }
             if (lammps) {
                 const LammpsLoop l = time_lammps_static(*lammps, n, L, o.steps, r);
                 lmp.push_back(l.particle_steps_per_second);
@@ -283,6 +315,7 @@ int run(const Options& o, const std::string& command_line) {
 
         double tap_rate = 0.0, tap_lmp = 0.0, tap_ratio = 0.0;
         nlohmann::json tap_json = nullptr;
+        std::vector<double> mix_taps, mix_tap_ratios;
         if (o.tap) {
             std::vector<double> taps, lmp_taps, tap_ratios;
             int64_t tap_steps = 0;
@@ -293,6 +326,13 @@ int run(const Options& o, const std::string& command_line) {
                 tap_steps = t.steps;
                 std::printf("  tap %d: ours %.3e particle-steps/s (%.3f s)", r, t.particle_steps_per_second,
                             t.wall_seconds);
+                if (mix) {
+                    const Timing m = time_tap(*mix, o.tap_gamma, o.tap_relax);
+                    mix_taps.push_back(m.particle_steps_per_second);
+                    mix_tap_ratios.push_back(t.particle_steps_per_second / m.particle_steps_per_second);
+                    std::printf(", bidisperse %.3e (%.3f s), cost x%.3f", m.particle_steps_per_second, m.wall_seconds,
+                                mix_tap_ratios.back());
+                }
                 if (lammps) {
                     const LammpsLoop l = time_lammps_tap(*lammps, n, L, o.tap_gamma, relax_steps, r);
                     lmp_taps.push_back(l.particle_steps_per_second);
@@ -320,6 +360,23 @@ int run(const Options& o, const std::string& command_line) {
             row.ratio_hi = *std::max_element(ratios.begin(), ratios.end());
         }
         rows.push_back(row);
+        nlohmann::json mix_json = nullptr;
+        if (mix) {
+            MixRow m{n, median(mix_rates), median(mix_ratios), 0.0, 0.0, mix_taps.empty() ? 0.0 : median(mix_taps),
+                     mix_tap_ratios.empty() ? 0.0 : median(mix_tap_ratios), 0.0, 0.0};
+            min_max(mix_ratios, m.ratio_lo, m.ratio_hi);
+            min_max(mix_tap_ratios, m.tap_ratio_lo, m.tap_ratio_hi);
+            mix_rows.push_back(m);
+            mix_json = {{"size_distribution", "bidisperse 50:50, ratio 1.4"},
+                        {"settled", mix->at_rest},
+                        {"contacts", mix->stats.contacts},
+                        {"particle_steps_per_second", mix_rates},
+                        {"cost_ratio_per_repeat", mix_ratios},
+                        {"cost_ratio_median", m.ratio},
+                        {"tap_particle_steps_per_second", mix_taps},
+                        {"tap_cost_ratio_per_repeat", mix_tap_ratios},
+                        {"tap_cost_ratio_median", o.tap ? nlohmann::json(m.tap_ratio) : nlohmann::json(nullptr)}};
+        }
         report["sizes"].push_back({{"grain_count", n},
                                    {"box_width", L},
                                    {"settled", pile.at_rest},
@@ -331,7 +388,8 @@ int run(const Options& o, const std::string& command_line) {
                                    {"lammps_median", lammps ? nlohmann::json(row.lmp) : nlohmann::json(nullptr)},
                                    {"ratio_per_repeat", ratios},
                                    {"ratio_median", lammps ? nlohmann::json(row.ratio) : nlohmann::json(nullptr)},
-                                   {"tap", tap_json}});
+                                   {"tap", tap_json},
+                                   {"bidisperse", mix_json}});
     }
 
     std::printf("\nSettled pile, %lld steps x %d repeats, particle-steps/s (median); ratio = median of the "
@@ -345,6 +403,19 @@ int run(const Options& o, const std::string& command_line) {
         if (r.tap_ratio > 0.0) std::snprintf(tap_ratio, sizeof tap_ratio, "%.2f", r.tap_ratio);
         std::printf("| %d | %s | %s | %s | %s | %s | %s |\n", r.n, rate_text(r.ours).c_str(), rate_text(r.lmp).c_str(),
                     ratio, rate_text(r.tap).c_str(), rate_text(r.tap_lmp).c_str(), tap_ratio);
+    }
+
+    if (!mix_rows.empty()) {
+        std::printf("\nBidisperse (50:50, ratio 1.4) against monodisperse, same N and L; cost = monodisperse rate / "
+                    "bidisperse rate, median of the per-repeat ratios (min-max)\n");
+        std::printf("| N | bidisperse, settled | cost, settled | bidisperse, tap | cost, tap |\n|---|---|---|---|---|\n");
+        for (const MixRow& m : mix_rows) {
+            char tap_cost[64] = "-";
+            if (m.tap_ratio > 0.0)
+                std::snprintf(tap_cost, sizeof tap_cost, "%.3f (%.3f-%.3f)", m.tap_ratio, m.tap_ratio_lo, m.tap_ratio_hi);
+            std::printf("| %d | %s | %.3f (%.3f-%.3f) | %s | %s |\n", m.n, rate_text(m.ours).c_str(), m.ratio,
+                        m.ratio_lo, m.ratio_hi, rate_text(m.tap).c_str(), tap_cost);
+        }
     }
 
     write_report(o.json_file, report);
@@ -378,6 +449,9 @@ int main(int argc, char** argv) {
     app.add_flag("--unsorted", o.unsorted,
                  "time our settled pile as the engine before the re-sort held it: grains in index (= deposition, "
                  "random in space) order, never re-sorted (A/B of PileDef::reorder_interval on the same pile)");
+    app.add_flag("--bidisperse", o.bidisperse,
+                 "also time a bidisperse pile (50:50 by number, diameter ratio 1.4, mean diameter d) of each N, "
+                 "interleaved with the monodisperse one, and report its cost relative to it");
     app.add_option("--scaling", o.scaling,
                    "cost-versus-N table instead: comma-separated grain counts 512 k^2 (e.g. 512,2048,8192,32768), "
                    "piles made of copies of the settled N = 512 pile (see --shape), our engine only");

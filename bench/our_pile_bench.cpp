@@ -26,6 +26,14 @@ namespace arches::bench {
 
 double paper_box_width(int32_t grain_count) { return 12.39 * std::sqrt(grain_count / 512.0); }
 
+SizeDistributionDef bidisperse_mix() {
+    SizeDistributionDef mix;
+    mix.kind = SizeDistributionKind::Bidisperse;
+    mix.ratio = 1.4;
+    mix.fraction = 0.5;
+    return mix;
+}
+
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -62,20 +70,30 @@ SettledPile settle(Pile& pile, const PileDef& def, const RestCriterion& criterio
     return out;
 }
 
+bool monodisperse(const SystemDef& s) { return s.sizes.kind == SizeDistributionKind::Monodisperse; }
+
 // What the cached pile must have been made with. A pile settled by an older engine is still a
-// settled pile of this system; only the file format and the inputs matter.
+// settled pile of this system; only the file format and the inputs matter. (A monodisperse
+// pile's stamp is the one it had before sizes existed, so old caches stay valid.)
 std::string cache_stamp(const SystemDef& s) {
-    char buf[256];
+    char buf[384];
     std::snprintf(buf, sizeof buf, "arches bench settled pile, format 1; N=%d L=%.17g seed=%llu reorder=%lld; "
                   "run_until_rest defaults; PileDef defaults", s.grain_count, s.box_width,
                   static_cast<unsigned long long>(s.seed), static_cast<long long>(s.reorder_interval));
-    return buf;
+    std::string stamp = buf;
+    if (!monodisperse(s)) {
+        std::snprintf(buf, sizeof buf, "; sizes %s ratio=%.17g fraction=%.17g min=%.17g max=%.17g sigma=%.17g cut=%.17g",
+                      size_distribution_name(s.sizes.kind), s.sizes.ratio, s.sizes.fraction, s.sizes.min, s.sizes.max,
+                      s.sizes.sigma, s.sizes.cut);
+        stamp += buf;
+    }
+    return stamp;
 }
 
 // The system part of a cache file's name.
 std::string cache_key(const SystemDef& s) {
     return "N" + std::to_string(s.grain_count) + "_seed" + std::to_string(s.seed) + "_reorder" +
-           std::to_string(s.reorder_interval);
+           std::to_string(s.reorder_interval) + (monodisperse(s) ? "" : std::string("_") + size_distribution_name(s.sizes.kind));
 }
 
 // Loads the pile cached in `file` if its stamp matches, else builds, writes and returns it.
@@ -130,6 +148,7 @@ SettledPile build_settled_pile(const SystemDef& system) {
     DepositionDef dep;
     dep.grain_count = system.grain_count;
     dep.seed = system.seed;
+    dep.sizes = system.sizes;
     deposit_dilute(pile, dep);
     return settle(pile, def);
 }

@@ -6,6 +6,7 @@
 
 #include "arches/pile.h"
 #include "arches/scene.h"
+#include "arches/size_distribution.h"
 
 namespace arches::bench {
 
@@ -15,7 +16,11 @@ struct SystemDef {
     double box_width = 12.39;    ///< L [d]
     uint64_t seed = 1;           ///< deposition seed
     int64_t reorder_interval = PileDef{}.reorder_interval;  ///< PileDef::reorder_interval [steps]; 0 for the A/B
+    SizeDistributionDef sizes;   ///< the grains' diameters (mean d); monodisperse unless --bidisperse
 };
+
+/// The standard 2D glass former of docs/model.md: 50:50 by number, large / small diameter 1.4.
+SizeDistributionDef bidisperse_mix();
 
 /// The paper's width for N: L = 12.39 d at N = 512, growing as sqrt(N) so the column height stays the same.
 double paper_box_width(int32_t grain_count);

@@ -106,6 +106,7 @@ void write_checkpoint(const std::string& path, const PointCheckpoint& ck) {
     w.put(ck.dump_bytes);
     w.put(ck.wall_seconds);
     w.put(ck.particle_steps);
+    w.put(ck.cpu_seconds);
     detail::put_pile_state(w, ck.pile);
     const std::string& payload = w.bytes();
     std::string file(kMagic, sizeof kMagic);
@@ -131,8 +132,9 @@ PointCheckpoint read_checkpoint(const std::string& path) {
     uint64_t size;
     std::memcpy(&version, file.data() + sizeof kMagic, sizeof version);
     std::memcpy(&size, file.data() + sizeof kMagic + sizeof version, sizeof size);
-    if (version != kCheckpointVersion)
+    if (version < kOldestReadableCheckpointVersion || version > kCheckpointVersion)
         throw std::runtime_error(path + ": checkpoint format version " + std::to_string(version) + ", expected " +
+                                 std::to_string(kOldestReadableCheckpointVersion) + " to " +
                                  std::to_string(kCheckpointVersion));
     if (file.size() != head + size + sizeof(uint64_t)) throw std::runtime_error(path + ": checkpoint truncated");
     const std::string payload = file.substr(head, size);
@@ -155,6 +157,7 @@ PointCheckpoint read_checkpoint(const std::string& path) {
     ck.dump_bytes = r.get<uint64_t>();
     ck.wall_seconds = r.get<double>();
     ck.particle_steps = r.get<int64_t>();
+    ck.cpu_seconds = version >= 4 ? r.get<double>() : -1.0;
     ck.pile = detail::get_pile_state(r);
     if (!r.at_end()) throw std::runtime_error(path + ": checkpoint has trailing bytes");
     return ck;

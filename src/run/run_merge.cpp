@@ -159,7 +159,8 @@ void merge_runs(const std::vector<std::string>& inputs, const std::string& out_n
         write_file_atomically((stage / kResolvedName).string(), first.resolved);
         const Scenario sc = parse_scenario(json::parse(first.resolved), (first.dir / kResolvedName).string());
         json points = json::array();
-        double wall = 0.0;
+        double wall = 0.0, cpu = 0.0;
+        bool cpu_known = true;
         json from = json::array();
         for (const ShardDir& s : shards) {
             from.push_back(s.dir.string());
@@ -177,6 +178,9 @@ void merge_runs(const std::vector<std::string>& inputs, const std::string& out_n
                 fs::copy(s.dir / name, stage / name, fs::copy_options::recursive);
                 fs::remove(stage / name / RunDirectoryLock::kFileName, ec);
                 records.push_back(read_checkpoint((stage / name / "checkpoint.bin").string()).records);
+                const json c = e.value("cpu_seconds", json(nullptr));
+                cpu_known = cpu_known && c.is_number();
+                if (c.is_number()) cpu += c.get<double>();
                 reps.push_back(e);
             }
             const json pooled = pooled_point_result(sc, k, records);
@@ -193,6 +197,7 @@ void merge_runs(const std::vector<std::string>& inputs, const std::string& out_n
         summary["points"] = points;
         summary["merged_from"] = from;
         summary["session_wall_seconds"] = wall;  // sum over the inputs' sessions [s]
+        summary["cpu_seconds"] = cpu_known ? json(cpu) : json(nullptr);  // sum over the chains [s]
         summary.erase("message");
         write_file_atomically((stage / "summary.json").string(), summary.dump(2) + "\n");
         if (finish) finish(stage.string());

@@ -13,6 +13,8 @@
 #include <thread>
 #include <vector>
 
+#include <time.h>
+
 #include "arches/checkpoint.h"
 #include "arches/errors.h"
 #include "arches/point_result.h"
@@ -29,6 +31,13 @@ namespace {
 constexpr const char* kResolvedName = "scenario.resolved.json";
 // summary.json shows the chains' progress (taps settled) at least this often while they run [s].
 constexpr double kSummaryInterval = 10.0;
+
+// CPU time of the calling thread [s].
+double thread_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 std::string format_duration(double s) {
     char buf[32];
@@ -60,6 +69,7 @@ struct ChainStatus {
     int32_t taps_done = 0;           // settled taps incl. the deposition
     int32_t capped = 0;
     double wall_seconds = 0.0;
+    double cpu_seconds = 0.0;        // negative: unknown (PointCheckpoint::cpu_seconds)
     json result;                     // chain.json when done
 };
 
@@ -285,6 +295,11 @@ private:
     }
 
     void run_chain(const ChainId& id) {
+        // A chain runs on this one thread from here to its last save, so the thread's
+        // CPU clock is the chain's cost, whatever else the machine runs (the deposition included).
+        // wall_seconds is counted from the same moment.
+        double last_cpu = thread_cpu_seconds();
+        auto last_t = Clock::now();
         const fs::path cdir = dir_ / chain_directory_name(id);
         const fs::path ck_path = cdir / "checkpoint.bin";
         fs::create_directories(cdir);
@@ -325,6 +340,7 @@ private:
             st.capped = 0;
             for (const TapRecord& r : ck.records) st.capped += r.capped ? 1 : 0;
             st.wall_seconds = ck.wall_seconds;
+            st.cpu_seconds = ck.cpu_seconds;
             if (!runner.done()) write_summary_locked("running");  // the chain is running now
         }
         if (runner.done()) {
@@ -342,7 +358,6 @@ private:
         const int64_t n = runner.pile().grain_count();
         const int64_t chunk = std::max<int64_t>(1, 1000000 / std::max<int64_t>(n, 1));  // ~0.04 s of work
         auto last_ck = Clock::now();
-        auto last_t = Clock::now();
         // The rate in the progress line is this session's: a resumed chain's
         // checkpoint already counts the steps of the sessions before.
         const int64_t steps_at_start = ck.particle_steps;
@@ -350,6 +365,9 @@ private:
             const auto now = Clock::now();
             ck.wall_seconds += std::chrono::duration<double>(now - last_t).count();
             last_t = now;
+            const double cpu = thread_cpu_seconds();
+            if (ck.cpu_seconds >= 0.0) ck.cpu_seconds += cpu - last_cpu;
+            last_cpu = cpu;
             ck.position = runner.position();
             ck.taps_csv_bytes = taps.size();
             ck.configurations_bytes = configs.size();
@@ -389,6 +407,7 @@ private:
                 st.taps_done = static_cast<int32_t>(ck.records.size());
                 st.capped += r.capped ? 1 : 0;
                 st.wall_seconds = ck.wall_seconds;
+                st.cpu_seconds = ck.cpu_seconds;
                 last_settle_ = r.settle_time;
                 // Progress in summary.json, at most every kSummaryInterval seconds.
                 if (std::chrono::duration<double>(Clock::now() - last_summary_).count() >= kSummaryInterval)
@@ -413,6 +432,7 @@ private:
             std::lock_guard<std::mutex> lock(mutex_);
             ChainStatus& st = status(id);
             st.wall_seconds = ck.wall_seconds;
+            st.cpu_seconds = ck.cpu_seconds;
             st.status = "failed";
             st.message = chain_label(id, gamma(id)) + ": " + capped;
             if (failure_.empty()) failure_ = st.message;
@@ -425,6 +445,7 @@ private:
         std::lock_guard<std::mutex> lock(mutex_);
         ChainStatus& st = status(id);
         st.wall_seconds = ck.wall_seconds;
+        st.cpu_seconds = ck.cpu_seconds;
         st.result = result;
         st.status = "done";
         // The point's pooled result, once all its replicas are here.
@@ -480,14 +501,21 @@ private:
     void write_summary_locked(const std::string& status) {
         last_summary_ = Clock::now();
         json pts = json::array();
+        double cpu_total = 0.0;
+        bool cpu_known = true;
         for (size_t k = 0; k < points_.size(); ++k) {
             json reps = json::array();
             for (size_t r = 0; r < points_[k].size(); ++r) {
                 const ChainStatus& c = points_[k][r];
+                if (c.status != "other shard") {
+                    cpu_known = cpu_known && c.cpu_seconds >= 0.0;
+                    cpu_total += c.cpu_seconds;
+                }
                 const ChainId id{k, static_cast<int32_t>(r)};
                 json j = {{"replica", r}, {"directory", chain_directory_name(id)},
                           {"seed", sc_.chain_def(id).deposition.seed}, {"status", c.status},
-                          {"taps_settled", c.taps_done}, {"capped_taps", c.capped}, {"wall_seconds", c.wall_seconds}};
+                          {"taps_settled", c.taps_done}, {"capped_taps", c.capped}, {"wall_seconds", c.wall_seconds},
+                          {"cpu_seconds", c.cpu_seconds >= 0.0 ? json(c.cpu_seconds) : json(nullptr)}};
                 if (!c.message.empty()) j["message"] = c.message;
                 if (!c.result.is_null()) j["result"] = c.result;
                 reps.push_back(j);
@@ -508,6 +536,7 @@ private:
                   {"jobs", opt_.jobs},
                   {"shard", shard_label()},
                   {"session_wall_seconds", std::chrono::duration<double>(Clock::now() - start_).count()},
+                  {"cpu_seconds", cpu_known ? json(cpu_total) : json(nullptr)},
                   {"points", pts}};
         if (!failure_.empty()) s["message"] = failure_;
         if (status == "interrupted") s["message"] = interruption_message();

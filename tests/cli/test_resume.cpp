@@ -75,6 +75,19 @@ TEST(Resume, KilledRunResumesToByteIdenticalOutputs) {
     const auto got = tree(out, {"summary.json", "checkpoint.bin"});
     EXPECT_EQ(ref.size(), got.size());
     for (const auto& [name, bytes] : ref) EXPECT_TRUE(got.count(name) && got.at(name) == bytes) << name << " differs";
-    EXPECT_EQ(nlohmann::json::parse(read_bytes(out / "summary.json"))["status"], "complete");
+    const nlohmann::json summary = nlohmann::json::parse(read_bytes(out / "summary.json"));
+    EXPECT_EQ(summary["status"], "complete");
+    // Each chain's cost: the CPU time of the thread that ran it, over both sessions
+    // (the killed one's up to its last checkpoint). A thread cannot use more CPU
+    // than the wall time it ran for, up to the clocks' resolution (1 ms here).
+    double cpu_total = 0.0;
+    for (const auto& replica : summary["points"][0]["replicas"]) {
+        ASSERT_TRUE(replica["cpu_seconds"].is_number()) << replica.dump();
+        const double cpu = replica["cpu_seconds"].get<double>(), wall = replica["wall_seconds"].get<double>();
+        EXPECT_GT(cpu, 0.0) << replica.dump();
+        EXPECT_LE(cpu, wall + 1e-3) << replica.dump();
+        cpu_total += cpu;
+    }
+    EXPECT_DOUBLE_EQ(summary["cpu_seconds"].get<double>(), cpu_total);
     fs::remove_all(dir);
 }

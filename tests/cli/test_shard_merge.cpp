@@ -77,6 +77,12 @@ TEST(ShardMerge, TwoShardsMergeToTheWholeRunByteForByte) {
         EXPECT_EQ(ms["points"][k]["status"], "done");
         EXPECT_EQ(ms["points"][k]["result"], ws["points"][k]["result"]) << k;
     }
+    // The study's cost: the merged summary adds up its chains' CPU seconds.
+    double cpu = 0.0;
+    for (const json& p : ms["points"])
+        for (const json& rep : p["replicas"]) cpu += rep["cpu_seconds"].get<double>();
+    EXPECT_GT(cpu, 0.0);
+    EXPECT_DOUBLE_EQ(ms["cpu_seconds"].get<double>(), cpu);
     // A merged directory is a whole run: resuming it changes nothing.
     const CliResult again = run_cli({"run", sc.string(), "--out", (dir / "merged").string(), "--resume", "--quiet"});
     EXPECT_EQ(again.exit_code, 0) << again.err;

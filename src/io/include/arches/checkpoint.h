@@ -23,7 +23,10 @@ namespace arches {
 // 2: PileState::storage_order appended (the engine re-sorts grains in memory).
 // 3: the replica index after the point index; TapRecord gained the bond order
 //    and the wall loads.
-constexpr uint32_t kCheckpointVersion = 3;
+// 4: cpu_seconds after particle_steps. Format 3 files are still read (their
+//    cpu_seconds is unknown, -1), so a study started before it can be merged.
+constexpr uint32_t kCheckpointVersion = 4;
+constexpr uint32_t kOldestReadableCheckpointVersion = 3;
 
 struct PointCheckpoint {
     std::string scenario_hash;
@@ -36,12 +39,16 @@ struct PointCheckpoint {
     uint64_t dump_bytes = 0;
     double wall_seconds = 0.0;            ///< compute time spent on this point so far [s]
     int64_t particle_steps = 0;           ///< N x steps simulated so far
+    /// CPU time of the threads that ran this chain so far, summed over sessions [s];
+    /// negative when unknown (a chain begun with a format 3 checkpoint).
+    double cpu_seconds = 0.0;
     PileState pile;
 };
 
 /// Atomic write (temporary file + fsync + rename). Throws std::runtime_error.
 void write_checkpoint(const std::string& path, const PointCheckpoint& ck);
 /// Throws std::runtime_error naming the file on a bad magic, version or checksum.
+/// Reads formats kOldestReadableCheckpointVersion to kCheckpointVersion.
 PointCheckpoint read_checkpoint(const std::string& path);
 
 /// Writes `text` to `path` atomically (temporary file + fsync + rename).
