@@ -45,6 +45,9 @@ def run_summary(run):
         if isinstance(v, (int, float)) and math.isfinite(v):
             parts.append("wall time %s" % _fmt_hours(v))
             break
+    cpu = meta.get("cpu_seconds")  # summary.json: the chains' CPU time, summed (absent or null: not counted)
+    if isinstance(cpu, (int, float)) and math.isfinite(cpu):
+        parts.append("CPU time %s" % _fmt_hours(cpu))
     if meta.get("scenario") and isinstance(meta.get("scenario"), str):
         parts.append("scenario %s" % meta["scenario"])
     if isinstance(meta.get("jobs"), int):

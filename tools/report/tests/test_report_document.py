@@ -37,3 +37,15 @@ def test_steady_report_header_and_manifest(tmp_path):
     assert abs(row["value"] - 0.505) < 1e-12
     assert row["dof"] == 3
     assert "What this run did not reproduce" in md
+
+
+def test_run_summary_quotes_the_chains_cpu_time(run_of):
+    """summary.json's cpu_seconds (the chains' CPU clocks, summed) is quoted in CPU-hours;
+    a run that did not count it (null) quotes its wall time only."""
+    from arches_report.document import run_summary
+    run = run_of("steady_in_range")
+    run.metadata = {"file": "summary.json", "session_wall_seconds": 7200.0, "cpu_seconds": 5400.0}
+    line = run_summary(run)
+    assert "wall time" in line and "CPU time 1.5" in line, line
+    run.metadata = {"file": "summary.json", "session_wall_seconds": 7200.0, "cpu_seconds": None}
+    assert "CPU time" not in run_summary(run)
