@@ -68,6 +68,18 @@ public:
             fail(last, "end of the file without an Atoms section: expected 'Atoms # sphere' and " +
                            (atoms_ ? std::to_string(*atoms_) : std::string("N")) + " atom lines after the header");
         end_section(last, "the end of the file");
+        // Monosized (every diameter the pile's): the pile's mass, whatever the density
+        // says (gen_data.py and other tools write their own). Otherwise every grain
+        // its own diameter and the mass read_data gives it, density 4/3 pi r^3.
+        const double d = pile_.grain_diameter;
+        const bool sized = std::any_of(diameter_.begin(), diameter_.end(),
+                                       [d](double v) { return !(std::fabs(v - d) <= kDiameterTolerance * d); });
+        if (sized) {
+            config_.diameters = diameter_;
+            config_.masses.resize(diameter_.size());
+            for (size_t i = 0; i < diameter_.size(); ++i)
+                config_.masses[i] = density_[i] * M_PI * diameter_[i] * diameter_[i] * diameter_[i] / 6.0;
+        }
         return std::move(config_);
     }
 
@@ -180,6 +192,8 @@ private:
                            "atom-ID atom-type diameter density x y z)");
             config_.grains.assign(static_cast<size_t>(*atoms_), GrainState{0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
             atom_line_.assign(static_cast<size_t>(*atoms_), 0);
+            diameter_.assign(static_cast<size_t>(*atoms_), 0.0);
+            density_.assign(static_cast<size_t>(*atoms_), 0.0);
             velocity_line_.assign(static_cast<size_t>(*atoms_), 0);
             atoms_seen_ = true;
             atoms_begin_ = line;
@@ -241,12 +255,12 @@ private:
         const int64_t type = integer(line, t[1], "atom type");
         if (type < 1 || type > *types_)
             fail(line, "atom type " + std::to_string(type) + ": expected 1.." + std::to_string(*types_));
-        const double diameter = number(line, t[2], "diameter");
-        const double d = pile_.grain_diameter;
-        if (!(std::fabs(diameter - d) <= kDiameterTolerance * d))
-            fail(line, "diameter " + std::string(t[2]) + " of atom " + std::string(t[0]) + ": expected the pile's grain diameter " +
-                           format_value(d) + " (the engine is monodisperse)");
-        if (!(number(line, t[3], "density") > 0.0)) fail(line, "density '" + std::string(t[3]) + "': expected > 0");
+        const double diameter = number(line, t[2], "diameter"), density = number(line, t[3], "density");
+        if (!(diameter > 0.0 && std::isfinite(diameter)))
+            fail(line, "diameter " + std::string(t[2]) + " of atom " + std::string(t[0]) + ": expected a finite number > 0");
+        if (!(density > 0.0 && std::isfinite(density))) fail(line, "density '" + std::string(t[3]) + "': expected > 0");
+        diameter_[k] = diameter;
+        density_[k] = density;
         const double x = number(line, t[4], "x"), y = number(line, t[5], "y"), z = number(line, t[6], "z");
         for (size_t c = 7; c < t.size(); ++c) integer(line, t[c], "image flag");
         if (z != 0.0) fail(line, "z = " + std::string(t[6]) + " of atom " + std::string(t[0]) + ": expected 0 (a 2D file, the disks in the x-y plane)");
@@ -290,18 +304,22 @@ private:
     bool atoms_seen_ = false, velocities_seen_ = false;
     double xbox_[2] = {-0.5, 0.5}, ybox_[2] = {-0.5, 0.5}, zbox_[2] = {-0.5, 0.5};  // read_data's defaults
     std::vector<int64_t> atom_line_, velocity_line_;  // line of each atom's entry, 0 = none yet
+    std::vector<double> diameter_, density_;          // each atom's, as read
 };
 
 }  // namespace
 
 std::string lammps_data_text(const Configuration& c, const std::string& origin) {
     if (c.grains.empty()) throw InvalidParameter("configuration grains", "0", "at least one grain to write");
-    const double d = c.grain_diameter, R = 0.5 * d, L = c.box_width;
+    validate_sizes(c);
+    const bool sized = !c.diameters.empty();
+    const double d = c.grain_diameter, L = c.box_width;
     double x_lo = 0.0, x_hi = L, y_lo = c.box_z, top = c.box_z;
     for (size_t i = 0; i < c.grains.size(); ++i) {
         const GrainState& g = c.grains[i];
         for (const auto& [v, name] : {std::pair{g.x, "x"}, {g.z, "z"}, {g.vx, "vx"}, {g.vz, "vz"}, {g.omega, "omega"}})
             require_finite("grain " + std::to_string(i) + "." + name, v);
+        const double R = radius_of(c, i);
         x_lo = std::min(x_lo, g.x - R);
         x_hi = std::max(x_hi, g.x + R);
         y_lo = std::min(y_lo, g.z - R);
@@ -315,16 +333,24 @@ std::string lammps_data_text(const Configuration& c, const std::string& origin) 
        << "# arches x = LAMMPS x, arches z (vertical) = LAMMPS y, LAMMPS z = 0 (dimension 2, atom_style sphere, units lj);\n"
        << "# side walls x = 0 and x = " << g17(L) << ", floor y = " << g17(c.box_z)
        << ", not in this file: fix wall/gran ... xplane 0.0 " << g17(L) << " / yplane " << g17(c.box_z) << " NULL;\n"
-       << "# mass: set type 1 mass " << g17(c.grain_mass)
-       << " (the density gives it with 4/3 pi r^3); not stored: orientation, contacts, tangential history\n\n"
+       << (sized ? "# sizes: every atom its own diameter and mass (the density gives it with 4/3 pi r^3); d and m "
+                   "above are the mean diameter's; not stored: orientation, contacts, tangential history\n\n"
+                 : "# mass: set type 1 mass " + g17(c.grain_mass) +
+                       " (the density gives it with 4/3 pi r^3); not stored: orientation, contacts, tangential history\n\n")
        << n << " atoms\n1 atom types\n\n"
        << g17(x_lo - d) << ' ' << g17(x_hi + d) << " xlo xhi\n"
        << g17(y_lo - d) << ' ' << g17(top + 10.0 * d) << " ylo yhi\n"
        << "-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
-    const std::string diameter = g17(d), density = g17(6.0 * c.grain_mass / (M_PI * d * d * d));
+    // The density read_data turns into the grain's mass: m = density 4/3 pi r^3.
+    auto density_of = [](double diameter, double mass) { return 6.0 * mass / (M_PI * diameter * diameter * diameter); };
+    const std::string diameter = g17(d), density = g17(density_of(d, c.grain_mass));
     for (size_t i = 0; i < n; ++i) {
         const GrainState& g = c.grains[i];
-        os << i + 1 << " 1 " << diameter << ' ' << density << ' ' << g17(g.x) << ' ' << g17(g.z) << " 0\n";
+        if (sized)
+            os << i + 1 << " 1 " << g17(c.diameters[i]) << ' ' << g17(density_of(c.diameters[i], c.masses[i])) << ' '
+               << g17(g.x) << ' ' << g17(g.z) << " 0\n";
+        else
+            os << i + 1 << " 1 " << diameter << ' ' << density << ' ' << g17(g.x) << ' ' << g17(g.z) << " 0\n";
     }
     os << "\nVelocities\n\n";
     for (size_t i = 0; i < n; ++i) {

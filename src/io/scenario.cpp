@@ -797,6 +797,13 @@ void load_external_start(Scenario& sc, const std::string& start, const std::stri
     if (sc.start == StartMode::Previous && sc.gammas.size() > 1)
         throw ScenarioError(src, "/protocol/start", "\"previous\" with an external start: expected \"fresh\" (every "
                             "point starts from the file)");
+    // The grains' sizes are the file's (a polydisperse configuration carries each
+    // grain's diameter and mass); a distribution to draw them from would be ignored.
+    if (sc.point.deposition.sizes.kind != SizeDistributionKind::Monodisperse)
+        throw ScenarioError(src, "/system/size_distribution",
+                            std::string("kind \"") + size_distribution_name(sc.point.deposition.sizes.kind) +
+                                "\" with /deposition/start = \"file\": the grains' sizes are the start file's; expected "
+                                "no /system/size_distribution (monodisperse)");
     std::shared_ptr<Configuration> c;
     try {
         c = std::make_shared<Configuration>(load_start_configuration(file, tap, sc.point.pile));

@@ -22,10 +22,12 @@ Configuration load_start_configuration(const std::string& path, int32_t tap, con
     }
     if (got == 0)
         throw std::runtime_error(path + ": empty file: expected a configurations.bin or a LAMMPS data file");
-    if (got >= 8 && std::memcmp(head, "ARCHCFG1", 8) == 0) return read_configuration_frame(path, tap).config;
+    // ARCHCFG1: monosized frames; ARCHCFG2: frames with every grain's diameter and mass.
+    if (got >= 8 && (std::memcmp(head, "ARCHCFG1", 8) == 0 || std::memcmp(head, "ARCHCFG2", 8) == 0))
+        return read_configuration_frame(path, tap).config;
     if (std::memchr(head, '\0', got) != nullptr)
-        throw std::runtime_error(path + ": neither a configurations.bin (it does not begin with \"ARCHCFG1\") nor a "
-                                        "LAMMPS data file (it is not text)");
+        throw std::runtime_error(path + ": neither a configurations.bin (it does not begin with \"ARCHCFG1\" or "
+                                        "\"ARCHCFG2\") nor a LAMMPS data file (it is not text)");
     if (tap != kLastTap)
         throw std::runtime_error(path + ": tap " + std::to_string(tap) +
                                  ": a LAMMPS data file holds one configuration; a tap picks a frame of a "

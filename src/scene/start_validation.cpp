@@ -25,12 +25,13 @@ void require_same(const std::string& source, const char* what, double found, dou
                                "the pile's " + format_value(expected) + " (within 1e-12 relative; " + why + ")");
 }
 
-// The pair of grains that overlap most beyond max_overlap, on a cell grid of one
-// diameter (a pair closer than d shares a cell or sits in neighbouring cells).
+// The pair of grains that overlap most beyond max_overlap, on a cell grid of the
+// largest diameter (a pair closer than R_i + R_j shares a cell or sits in
+// neighbouring cells).
 void check_overlaps(const Configuration& c, double max_overlap, const std::string& source) {
     const size_t n = c.grains.size();
     if (n < 2) return;
-    const double d = c.grain_diameter;
+    const double d = largest_diameter(c);
     double x0 = c.grains[0].x, z0 = c.grains[0].z;
     for (const GrainState& g : c.grains) x0 = std::min(x0, g.x), z0 = std::min(z0, g.z);
     // Cell coordinates as integers; heights beyond 2^40 cells share the top row
@@ -59,7 +60,7 @@ void check_overlaps(const Configuration& c, double max_overlap, const std::strin
                     if (it->i <= e.i) continue;  // each pair once, from its lower index
                     const GrainState& b = c.grains[static_cast<size_t>(it->i)];
                     const double distance = std::hypot(b.x - a.x, b.z - a.z);
-                    const double overlap = d - distance;
+                    const double overlap = radius_of(c, static_cast<size_t>(e.i)) + radius_of(c, static_cast<size_t>(it->i)) - distance;
                     if (!(overlap > max_overlap)) continue;
                     ++pairs;
                     const bool worse = overlap > worst || (overlap == worst && std::tie(e.i, it->i) < std::tie(wi, wj));
@@ -72,7 +73,8 @@ void check_overlaps(const Configuration& c, double max_overlap, const std::strin
                                std::to_string(wi + 1) + " and " + std::to_string(wj + 1) + ") overlap",
                            format_value(worst),
                            "at most max_overlap = " + format_value(max_overlap) + " d (their centres are " +
-                               format_value(worst_distance) + " d apart; " + std::to_string(pairs) +
+                               format_value(worst_distance) + " d apart, their radii " + format_value(radius_of(c, static_cast<size_t>(wi))) +
+                               " and " + format_value(radius_of(c, static_cast<size_t>(wj))) + " d; " + std::to_string(pairs) +
                                (pairs == 1 ? " pair overlaps" : " pairs overlap") + " more than max_overlap)");
 }
 
@@ -85,10 +87,23 @@ void validate_start_configuration(const Configuration& c, const PileDef& pile, i
         throw InvalidParameter(source + ": grain count", std::to_string(n),
                                std::to_string(grain_count) + " (the grains of the pile it starts)");
     require_same(source, "grain diameter", c.grain_diameter, pile.grain_diameter, "the pile's grain diameter");
-    // place_configuration() builds every grain at the pile's size.
-    if (!c.diameters.empty())
-        throw InvalidParameter(source + ": per-grain diameters", std::to_string(c.diameters.size()),
-                               "none: an external start places monosized grains only");
+    // Per-grain sizes (a polydisperse start): one diameter and one mass per grain,
+    // and the lightest grain's contact must be resolved by the pile's time step.
+    try {
+        validate_sizes(c);
+    } catch (const InvalidParameter& e) {
+        throw InvalidParameter(source + ": " + e.parameter(), e.value(), e.expected());
+    }
+    if (!c.masses.empty()) {
+        const size_t k = static_cast<size_t>(std::min_element(c.masses.begin(), c.masses.end()) - c.masses.begin());
+        try {
+            validate_time_step(pile, c.masses[k]);
+        } catch (const InvalidParameter& e) {
+            throw InvalidParameter(source + ": " + e.parameter(), e.value(),
+                                   e.expected() + ", for its lightest grain, " + grain_name(k) + " of mass " +
+                                       format_value(c.masses[k]) + " m");
+        }
+    }
     require_same(source, "box width", c.box_width, pile.box_width, "the pile's side walls");
     require_finite(source + ": floor height box_z", c.box_z);
     for (size_t i = 0; i < n; ++i) {
@@ -97,12 +112,13 @@ void validate_start_configuration(const Configuration& c, const PileDef& pile, i
                                       {g.omega, "omega"}})
             require_finite(source + ": " + grain_name(i) + " " + name, v);
     }
-    const double R = 0.5 * pile.grain_diameter, L = pile.box_width, reach = R - pile.max_overlap;
+    const double L = pile.box_width;
     int64_t outside = 0;
     size_t first = n;
     std::string bound;
     for (size_t i = 0; i < n; ++i) {
         const GrainState& g = c.grains[i];
+        const double reach = radius_of(c, i) - pile.max_overlap;
         const char* why = g.x < reach                ? "the left wall x = 0"
                           : g.x > L - reach          ? "the right wall x = L"
                           : g.z - c.box_z < reach    ? "the floor z = box_z"
@@ -112,9 +128,10 @@ void validate_start_configuration(const Configuration& c, const PileDef& pile, i
     }
     if (outside > 0) {
         const GrainState& g = c.grains[first];
+        const double reach = radius_of(c, first) - pile.max_overlap;
         throw InvalidParameter(
             source + ": " + grain_name(first) + " centre (x, z)", "(" + format_value(g.x) + ", " + format_value(g.z) + ")",
-            "at least d/2 - max_overlap = " + format_value(reach) + " d from " + bound + " (inside " +
+            "at least its radius - max_overlap = " + format_value(reach) + " d from " + bound + " (inside " +
                 format_value(reach) + " <= x <= " + format_value(L - reach) + ", z >= " + format_value(c.box_z + reach) +
                 "; " + std::to_string(outside) + (outside == 1 ? " grain is" : " grains are") + " outside)");
     }

@@ -117,6 +117,7 @@ TEST(ExternalStart, BadStartFilesAreOneLineErrorsAndWriteNothing) {
         {"overlap", overlapping, "overlap", {}},
         {"outside", outside, "from the left wall", {}},
         {"replicas", text, "/protocol/replicas", {"--set", "protocol.replicas=2"}},
+        {"sizes", text, "/system/size_distribution", {"--set", "system.size_distribution.kind=bidisperse"}},
     };
     for (const Case& c : cases) {
         const fs::path file = dir / (c.name + ".data");
@@ -128,11 +129,46 @@ TEST(ExternalStart, BadStartFilesAreOneLineErrorsAndWriteNothing) {
         EXPECT_EQ(r.exit_code, 1) << c.name << ": " << r.err;
         EXPECT_EQ(count_lines(r.err), 1) << c.name << ": " << r.err;
         EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.name << ": " << r.err;
-        if (c.name != "replicas") {
+        if (c.name != "replicas" && c.name != "sizes") {
             EXPECT_NE(r.err.find("/deposition/file"), std::string::npos) << c.name << ": " << r.err;
             EXPECT_NE(r.err.find(file.filename().string()), std::string::npos) << c.name << ": " << r.err;
         }
         EXPECT_FALSE(fs::exists(dir / ("o_" + c.name))) << c.name;
+    }
+    fs::remove_all(dir);
+}
+
+// A bidisperse run's frames (configurations.bin format 2) and their LAMMPS data
+// export start a run with every grain's own diameter and mass: its recorded
+// frames carry the same sizes, and tap 0 only re-forms the contacts of the
+// static start (phi within 1e-3, ten times the largest overlap).
+TEST(ExternalStart, ABidisperseRunStartsFromItsOwnFrames) {
+    const fs::path dir = fresh_dir("extstart_bidisperse");
+    const std::string mix = R"("size_distribution": {"kind": "bidisperse", "ratio": 1.4, "fraction": 0.5}, )";
+    const fs::path sc = write_file(dir / "mix.json", tiny_scenario("[3.0]", 0, 1).insert(std::string(R"({"name": "tiny", "system": {)").size(), mix));
+    const CliResult a = run_cli({"run", sc.string(), "--out", (dir / "a").string(), "--quiet"});
+    ASSERT_EQ(a.exit_code, 0) << a.err;
+    const fs::path bin = dir / "a" / "point_000" / "replica_000" / "configurations.bin";
+    const arches::Configuration source = arches::read_configuration_frame(bin.string(), -1).config;
+    ASSERT_EQ(source.diameters.size(), 40u);
+    const auto source_taps = rows(read_bytes(dir / "a" / "point_000" / "replica_000" / "taps.csv"));
+    ASSERT_EQ(run_cli({"export", bin.string(), "--lammps-data", (dir / "start.data").string(), "--quiet"}).exit_code, 0);
+    const fs::path plain = write_file(dir / "plain.json", tiny_scenario("[3.0]", 0, 1));
+    for (const fs::path& start : {bin, dir / "start.data"}) {
+        SCOPED_TRACE(start.filename().string());
+        const fs::path out = dir / ("from_" + start.extension().string().substr(1));
+        const CliResult r = run_cli({"run", plain.string(), "--out", out.string(), "--quiet", "--set",
+                                     "deposition.start=file", "--set", "deposition.file=" + start.string()});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const arches::Configuration c =
+            arches::read_configuration_frame((out / "point_000" / "replica_000" / "configurations.bin").string(), -1).config;
+        ASSERT_EQ(c.diameters.size(), source.diameters.size());
+        for (size_t i = 0; i < c.diameters.size(); ++i) {
+            EXPECT_EQ(c.diameters[i], source.diameters[i]) << i;
+            EXPECT_NEAR(c.masses[i], source.masses[i], 2e-15 * source.masses[i]) << i;  // the data file's density
+        }
+        const auto taps = rows(read_bytes(out / "point_000" / "replica_000" / "taps.csv"));
+        EXPECT_NEAR(std::stod(taps[0][6]), std::stod(source_taps.back()[6]), 1e-3);
     }
     fs::remove_all(dir);
 }

@@ -126,6 +126,34 @@ TEST(LammpsData, RoundTripOfAwkwardValuesIsExact) {
     fs::remove_all(dir);
 }
 
+// Unequal disks: each atom's own diameter (bit for bit) and the density of its own
+// mass. The mass comes back through density = 6 m / (pi d^3) and m = density pi d^3 / 6:
+// about ten correctly rounded operations, so within 2e-15 relative (10 x 2^-53 = 1.1e-15).
+TEST(LammpsData, RoundTripOfUnequalDisksKeepsEveryDiameterAndMass) {
+    Configuration c = awkward_configuration();
+    c.diameters = {0.8, 1.12, 1.0 / 3.0 + 0.9, 1.4};
+    c.masses = {0.64, 1.12 * 1.12, 1.0 / 3.0, 1.96};  // the last three by area or not: the file does not care
+    const fs::path dir = fresh_dir("lammps_data_unequal");
+    const std::string path = (dir / "unequal.data").string();
+    write_lammps_data(path, c, "unequal disks");
+    const Configuration r = read_lammps_data(path, pile_of(c));
+    expect_same_grains(r, c);
+    ASSERT_EQ(r.diameters.size(), 4u);
+    ASSERT_EQ(r.masses.size(), 4u);
+    for (size_t i = 0; i < 4; ++i) {
+        EXPECT_EQ(r.diameters[i], c.diameters[i]) << i;
+        EXPECT_NEAR(r.masses[i], c.masses[i], 2e-15 * c.masses[i]) << i;
+    }
+    const std::string text = read_bytes(path);
+    EXPECT_NE(text.find("\n1 1 0.80000000000000004 "), std::string::npos) << text;
+    EXPECT_NE(text.find("# sizes: every atom its own diameter and mass"), std::string::npos);
+    // Monosized atoms stay monosized with the pile's mass, whatever density a tool wrote.
+    const Configuration g = read_lammps_data(write_file(dir / "gen.data", gen_data_file(kAtoms, "")).string(), box5());
+    EXPECT_TRUE(g.diameters.empty());
+    EXPECT_TRUE(g.masses.empty());
+    fs::remove_all(dir);
+}
+
 TEST(LammpsData, RoundTripOfAPileInMotionIsExact) {
     // 40 grains of a dilute start after 2 time units: falling, colliding, spinning.
     PileDef def;
@@ -228,9 +256,10 @@ TEST(LammpsData, ReaderErrorsNameTheFileTheLineAndTheValue) {
                  {"line 10: 'Atoms # atomic': expected atom_style sphere"}, def);
     expect_error("bonds.data", gen_data_file(kAtoms, "", "3 atoms\n2 bonds\n"), {"line 4: '2 bonds': expected 0 bonds"}, def);
     expect_error("section.data", gen_data_file(kAtoms, "\nBonds\n\n1 1 1 2\n"), {"line 16: unknown section 'Bonds'"}, def);
-    // A diameter other than the pile's (the engine is monodisperse).
-    expect_error("diameter.data", gen_data_file("1 1 1.0 1.0 0.6 0.6 0.0\n2 1 1.2 1.0 2.5 0.6 0.0\n3 1 1 1 4 0.6 0\n", ""),
-                 {"line 13: diameter 1.2 of atom 2: expected the pile's grain diameter 1", "monodisperse"}, def);
+    // A diameter or a density that no disk has.
+    expect_error("diameter.data", gen_data_file("1 1 1.0 1.0 0.6 0.6 0.0\n2 1 -1.2 1.0 2.5 0.6 0.0\n3 1 1 1 4 0.6 0\n", ""),
+                 {"line 13: diameter -1.2 of atom 2: expected a finite number > 0"}, def);
+    expect_error("density.data", gen_data_file("1 1 1.0 0 0.6 0.6 0.0\n", ""), {"line 12: density '0': expected > 0"}, def);
     // Duplicate and out-of-range ids.
     expect_error("duplicate.data", gen_data_file("1 1 1 1 0.6 0.6 0\n2 1 1 1 2.5 0.6 0\n2 1 1 1 4 0.6 0\n", ""),
                  {"line 14: atom id 2 appears twice in the Atoms section (first on line 13)"}, def);

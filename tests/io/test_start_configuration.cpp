@@ -168,7 +168,7 @@ TEST(StartConfiguration, ValidationNamesTheGrainAndTheValue) {
     c = three_grains();
     c.grains[0].x = 0.35;
     expect_contains(validation_error(c, def, 3), {"grain 0 (atom id 1) centre (x, z) = (0.34999999999999998, 0.5)",
-                                                  "at least d/2 - max_overlap = 0.40000000000000002 d from the left wall",
+                                                  "at least its radius - max_overlap = 0.40000000000000002 d from the left wall",
                                                   "1 grain is outside"});
     c.grains[2].x = 4.7;
     expect_contains(validation_error(c, def, 3), {"grain 0 (atom id 1)", "2 grains are outside"});
@@ -287,6 +287,59 @@ TEST(StartConfiguration, PlacementIsAddGrainBitForBit) {
     place_configuration(b, start, "dilute start");
     EXPECT_EQ(b.state_hash(), a.pile().state_hash());
     // 2 time units: the grains fall onto each other and the floor.
+    a.pile().step(20000);
+    b.step(20000);
+    EXPECT_GT(b.configuration().contacts.size(), 0u);
+    EXPECT_EQ(b.state_hash(), a.pile().state_hash());
+}
+
+// Unequal disks: the walls keep each grain's own radius away, two grains overlap
+// by R_i + R_j - distance, sizes come one diameter and one mass per grain, and the
+// lightest grain must still be resolved by the time step.
+TEST(StartConfiguration, ValidationOfUnequalDisksUsesEachGrainsSize) {
+    const PileDef def = box(5.0);  // max_overlap 0.1
+    Configuration c = three_grains();
+    c.diameters = {1.4, 0.8, 1.0};
+    c.masses = {1.96, 0.64, 1.0};
+    c.grains[0] = {0.61, 0.61, 0.0, 0.0, 0.0, 0.0};  // radius 0.7: 0.09 into the wall and the floor
+    c.grains[1] = {1.65, 0.31, 0.0, 0.0, 0.0, 0.0};  // radius 0.4, 1.04 from grain 0: overlap 0.06
+    EXPECT_EQ(validation_error(c, def, 3), "");
+    Configuration wall = c;
+    wall.grains[0].x = 0.55;
+    expect_contains(validation_error(wall, def, 3), {"grain 0 (atom id 1) centre (x, z) = (0.55000000000000004, 0.60999999999999999)",
+                                                     "at least its radius - max_overlap = " + format_value(0.7 - 0.1) +
+                                                         " d from the left wall"});
+    Configuration pair = c;
+    pair.grains[1].x = 1.55;  // 0.99 apart: overlap 1.1 - 0.99 = 0.11
+    const double distance = std::hypot(1.55 - 0.61, 0.31 - 0.61);
+    expect_contains(validation_error(pair, def, 3), {"grains 0 and 1 (atom ids 1 and 2) overlap = " +
+                                                         format_value(0.7 + 0.4 - distance),
+                                                     "their radii 0.69999999999999996 and 0.40000000000000002 d"});
+    Configuration half = c;
+    half.masses.clear();
+    expect_contains(validation_error(half, def, 3), {"start.data: configuration sizes = 3 diameters and 0 masses"});
+    Configuration light = c;
+    light.masses[1] = 1e-4;  // its contacts would last a few steps of dt = 1e-4
+    expect_contains(validation_error(light, def, 3), {"start.data: normal_damping = 300", "m_eff/dt",
+                                                      "for its lightest grain, grain 1 (atom id 2) of mass 0.0001 m"});
+}
+
+// A polydisperse start is placed as add_grain would build it with each grain's
+// GrainInit::diameter and mass: the same hash and the same trajectory, bit for bit.
+TEST(StartConfiguration, PlacementOfUnequalDisksIsAddGrainBitForBit) {
+    PileContext a(box(5.0));
+    DepositionDef dep;
+    dep.grain_count = 40;
+    dep.seed = 9;
+    dep.sizes.kind = SizeDistributionKind::Bidisperse;
+    a.deposit(dep);
+    const Configuration start = a.pile().configuration();
+    ASSERT_EQ(start.diameters.size(), 40u);
+    Pile b(box(5.0));
+    place_configuration(b, start, "dilute bidisperse start");
+    EXPECT_EQ(b.state_hash(), a.pile().state_hash());
+    EXPECT_EQ(b.configuration().diameters, start.diameters);
+    EXPECT_EQ(b.configuration().masses, start.masses);
     a.pile().step(20000);
     b.step(20000);
     EXPECT_GT(b.configuration().contacts.size(), 0u);

@@ -13,11 +13,13 @@ class InvalidParameter : public std::invalid_argument {
 public:
     InvalidParameter(const std::string& parameter, const std::string& value, const std::string& expected)
         : std::invalid_argument("invalid " + parameter + " = " + value + ": expected " + expected),
-          parameter_(parameter) {}
+          parameter_(parameter), value_(value), expected_(expected) {}
     const std::string& parameter() const { return parameter_; }
+    const std::string& value() const { return value_; }
+    const std::string& expected() const { return expected_; }
 
 private:
-    std::string parameter_;
+    std::string parameter_, value_, expected_;
 };
 
 /// The simulation left the model's domain (NaN, runaway overlap). The message

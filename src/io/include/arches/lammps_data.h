@@ -24,7 +24,10 @@
 // rounded, so a round trip gives the same bits. The density is 6 m / (pi d^3):
 // LAMMPS 29 Sep 2021 gives a sphere-style atom the mass 4/3 pi r^3 density even
 // in 2D, so the file alone gives each disk the mass m; the model's inputs set it
-// anyway (`set type 1 mass 1.0`). The reader ignores the density.
+// anyway (`set type 1 mass 1.0`). A polydisperse configuration gets each atom's
+// own diameter and the density 6 m_i / (pi d_i^3) of its own mass. The reader
+// uses the density only when the diameters are not all the pile's: then every
+// grain has its diameter and the mass density pi d_i^3 / 6, as read_data would.
 //
 // What a data file does not hold: the orientation theta (atom_style sphere has
 // none; it is read as 0), the contacts and their history (tangential springs
@@ -65,10 +68,12 @@ void write_lammps_data(const std::string& path, const Configuration& c, const st
 /// LAMMPS' write_data for such a pile, as a Configuration of `pile`: box_width,
 /// grain_diameter and grain_mass are the pile's (the file has no walls and no
 /// mass), box_z = floor_y (the LAMMPS y of the floor: 0 in the model's inputs),
-/// step = 0, time = 0, theta = 0, no contacts. Every atom's diameter must be the
-/// pile's grain diameter (within 1e-12 relative: the engine is monodisperse).
+/// step = 0, time = 0, theta = 0, no contacts. If every atom's diameter is the
+/// pile's grain diameter (within 1e-12 relative) the grains are monosized, with
+/// the pile's mass; otherwise the configuration carries per-grain diameters and
+/// masses (from the densities, above).
 /// Throws std::runtime_error "PATH: line L: ..." on a missing or truncated file,
-/// a malformed line, a wrong diameter, a duplicate or out-of-range id, or an atom
+/// a malformed line, a diameter or density not > 0, a duplicate or out-of-range id, or an atom
 /// outside the file's own box (read_data would drop it). Does not check the
 /// configuration against the pile's box: validate_start_configuration() does.
 Configuration read_lammps_data(const std::string& path, const PileDef& pile, double floor_y = 0.0);
