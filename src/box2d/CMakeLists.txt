@@ -4,7 +4,10 @@ arches_module(box2d SOURCES
   contact_geometry.cpp
   contact_registry.cpp
   emitter.cpp
+  fixture_geometry.cpp
   game_loop.cpp
+  grain_field.cpp
+  grain_tree.cpp
   granular_pile.cpp
   presets.cpp)
 target_link_libraries(arches_box2d PUBLIC box2d::box2d)

@@ -1,0 +1,579 @@
+// The fast path: grains in double precision beside an application's b2World.
+#include "arches/box2d/grain_field.h"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+
+#include "arches/arch_finder.h"
+#include "arches/contact_kinematics.h"
+#include "arches/contact_law.h"
+#include "arches/errors.h"
+#include "arches/stress.h"
+#include "arches/supports.h"
+#include "fixture_geometry.h"
+#include "grain_tree.h"
+
+namespace arches::box2d {
+
+void validate(const GrainFieldDef& def) {
+    validate(def.granular);
+    if (def.substeps_per_body_step < 1)
+        throw InvalidParameter("grain_field.substeps_per_body_step", std::to_string(def.substeps_per_body_step),
+                               ">= 1");
+}
+
+namespace {
+
+// A fixture child as one coupling step sees it.
+struct Child {
+    const b2Fixture* fixture;
+    int32_t child;
+    int32_t id;    // ContactEvent::j
+    int32_t body;  // slot in Impl::bodies
+    detail::ShapeChild shape;
+};
+
+// A body in one coupling step: its pose at the start, the impulse of the grains.
+struct BodySlot {
+    b2Body* body;
+    detail::BodyPose start;
+    double jx, jz, l;  // linear [force time] and angular [force length time] impulse about the centre
+};
+
+// A touching grain-fixture contact and its history, keyed by (fixture id, grain).
+struct FixtureContact {
+    uint64_t key;
+    int32_t grain, id, slot;  // slot: Impl::children index, this step
+    double zeta, fn, ft;
+    int64_t formed_step;
+    uint64_t formed_order;
+    uint8_t sliding;
+    detail::FixtureTouch touch;
+};
+
+// The law on one contact record (a FieldPair or a FixtureContact): its history in and out.
+template <class Record>
+ContactForces apply_law(const ContactLawDef& law, const ContactKinematics& k, Record& r, double dt) {
+    const ContactForces f = evaluate_contact(law, k, r.zeta, dt);
+    r.zeta = f.zeta;
+    r.fn = f.normal;
+    r.ft = f.tangential;
+    r.sliding = f.sliding;
+    return f;
+}
+
+uint64_t fixture_key(int32_t id, int32_t grain) {
+    return (static_cast<uint64_t>(static_cast<uint32_t>(kFirstFixtureContact - id)) << 32) |
+           static_cast<uint32_t>(grain);
+}
+
+}  // namespace
+
+struct GrainField::Impl {
+    GrainFieldDef def;
+    b2World* world;
+    ContactLawDef law;
+    double dt;
+    // The grains, structure of arrays [length, velocity, 1/time, force, ...].
+    std::vector<double> x, z, theta, vx, vz, om, fx, fz, tq, radius, mass, inv_mass, inv_inertia;
+    detail::GrainTree tree;
+    std::vector<detail::FieldPair> pairs;
+    std::vector<FixtureContact> fixture_contacts, touching_now;
+    std::unordered_map<const b2Fixture*, int32_t> first_child_id;  // fixture -> its child 0's k
+    int32_t next_child_id = 0;
+    std::vector<Child> children;
+    std::vector<BodySlot> bodies;
+    std::vector<int32_t> near;
+    struct Reaction {
+        double fx, fz, tq;
+    };
+    std::unordered_map<const b2Body*, Reaction> reactions;
+    ContactObserver* observer = nullptr;
+    uint64_t next_order = 0;
+    int64_t births = 0, deaths = 0;
+    int64_t steps = 0;
+    FrameClock clock;
+    std::vector<float> prev_xz, prev_angle;
+
+    Impl(b2World* w, const GrainFieldDef& d)
+        : def(d), world(w), law(d.granular.contact_law), dt(d.granular.time_step), tree(d.granular.grain_diameter),
+          clock(d.granular.time_step * d.substeps_per_body_step, d.granular.max_substeps_per_frame) {
+        if (!world) throw InvalidParameter("world", "nullptr", "a b2World");
+        validate(def);
+    }
+
+    int32_t n() const { return static_cast<int32_t>(x.size()); }
+
+    void event(ContactEvent::Kind kind, uint64_t order, int32_t i, int32_t j) {
+        if (kind == ContactEvent::Kind::Begin)
+            ++births;
+        else
+            ++deaths;
+        if (observer) observer->on_contact_event({kind, steps, order, i, j});
+    }
+
+    [[noreturn]] void overlap_fault(const char* kind, double overlap, int32_t i) const {
+        std::ostringstream os;
+        os << "grain field blew up at step " << steps << ": " << kind << " overlap " << overlap << " at grain " << i
+           << " (max_overlap " << def.granular.max_overlap << ")";
+        throw SimulationFault(os.str());
+    }
+
+    // ---- the world's fixtures, once per coupling step ----
+
+    bool collides(const b2Fixture& f) const {
+        if (f.IsSensor()) return false;
+        const b2Filter& g = f.GetFilterData();
+        if (g.groupIndex == def.group_index && g.groupIndex != 0) return g.groupIndex > 0;
+        return (g.maskBits & def.category_bits) != 0 && (g.categoryBits & def.mask_bits) != 0;
+    }
+
+    void gather_fixtures() {
+        children.clear();
+        bodies.clear();
+        for (b2Body* b = world->GetBodyList(); b; b = b->GetNext()) {
+            const int32_t slot = static_cast<int32_t>(bodies.size());
+            bool any = false;
+            for (const b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext()) {
+                if (!collides(*f)) continue;
+                auto it = first_child_id.find(f);
+                if (it == first_child_id.end()) {
+                    it = first_child_id.emplace(f, next_child_id).first;
+                    next_child_id += f->GetShape()->GetChildCount();
+                }
+                for (int32_t c = 0; c < f->GetShape()->GetChildCount(); ++c)
+                    children.push_back(
+                        {f, c, kFirstFixtureContact - (it->second + c), slot, detail::shape_child(*f->GetShape(), c)});
+                any = true;
+            }
+            if (!any) continue;
+            BodySlot s{b, {}, 0.0, 0.0, 0.0};
+            const b2Vec2 c = b->GetWorldCenter(), lc = b->GetLocalCenter(), v = b->GetLinearVelocity();
+            const double a = b->GetAngle();
+            s.start = {c.x, c.y, std::cos(a), std::sin(a), lc.x, lc.y, v.x, v.y, b->GetAngularVelocity()};
+            bodies.push_back(s);
+        }
+    }
+
+    // A body's pose `tau` [time] after the coupling step's start: velocity held.
+    static detail::BodyPose pose_at(const BodySlot& b, double tau, double angle0) {
+        detail::BodyPose p = b.start;
+        p.cx += p.vx * tau;
+        p.cz += p.vz * tau;
+        const double a = angle0 + p.w * tau;
+        p.cos = std::cos(a);
+        p.sin = std::sin(a);
+        return p;
+    }
+
+    // ---- one grain step ----
+
+    void kick(double h) {
+        const int32_t N = n();
+        for (int32_t i = 0; i < N; ++i) {
+            vx[i] += fx[i] * inv_mass[i] * h;
+            vz[i] += fz[i] * inv_mass[i] * h;
+            om[i] += tq[i] * inv_inertia[i] * h;
+        }
+    }
+
+    void drift(double gx, double gz) {
+        const int32_t N = n();
+        for (int32_t i = 0; i < N; ++i) {
+            x[i] += vx[i] * dt;
+            z[i] += vz[i] * dt;
+            theta[i] += om[i] * dt;
+            fx[i] = mass[i] * gx;
+            fz[i] = mass[i] * gz;
+            tq[i] = 0.0;
+        }
+    }
+
+    // The force -F_n n + F_t t and the torque R F_t on grain i; (Fx, Fz) out.
+    void push(int32_t i, const ContactFrame& nf, const ContactForces& f, double& Fx, double& Fz) {
+        Fx = nf.force_x(f.normal, f.tangential);
+        Fz = nf.force_z(f.normal, f.tangential);
+        fx[i] += Fx;
+        fz[i] += Fz;
+        tq[i] += radius[i] * f.tangential;
+    }
+
+    template <NormalLaw kNormal, TangentialLaw kTangential>
+    void pair_forces() {
+        ContactLawDef l = law;
+        l.normal = kNormal;
+        l.tangential = kTangential;
+        const double max_ov = def.granular.max_overlap;
+        for (detail::FieldPair& p : pairs) {
+            const int32_t i = p.i, j = p.j;
+            const double dx = x[j] - x[i], dz = z[j] - z[i], r2 = dx * dx + dz * dz;
+            const double sum = radius[i] + radius[j];
+            if (!(r2 < sum * sum)) {
+                if (p.touching) {
+                    p.touching = 0;
+                    p.sliding = 0;
+                    p.zeta = p.fn = p.ft = 0.0;
+                    event(ContactEvent::Kind::End, p.formed_order, i, j);
+                }
+                continue;
+            }
+            if (!p.touching) {
+                p.touching = 1;
+                p.zeta = 0.0;
+                p.formed_step = steps;
+                p.formed_order = next_order++;
+                event(ContactEvent::Kind::Begin, p.formed_order, i, j);
+            }
+            const double r = std::sqrt(r2);
+            if (!(r > 0.0)) continue;  // coincident centres: no normal
+            const ContactFrame nf = frame_along<Normalise::ByReciprocal>(dx, dz, r);
+            const double overlap = pair_overlap(sum, r);
+            if (!(overlap <= max_ov)) overlap_fault("grain-grain", overlap, i);
+            const ContactKinematics k = contact_kinematics(nf, overlap, vx[i] - vx[j], vz[i] - vz[j],
+                                                           radius[i] * om[i] + radius[j] * om[j]);
+            const ContactForces f = apply_law(l, k, p, dt);
+            double Fx, Fz;
+            push(i, nf, f, Fx, Fz);
+            fx[j] -= Fx;
+            fz[j] -= Fz;
+            tq[j] += radius[j] * f.tangential;
+        }
+    }
+
+    template <NormalLaw kNormal>
+    void pair_forces_for() {
+        switch (law.tangential) {
+            case TangentialLaw::PaperLiteral:
+                return pair_forces<kNormal, TangentialLaw::PaperLiteral>();
+            case TangentialLaw::UntruncatedSignFs:
+                return pair_forces<kNormal, TangentialLaw::UntruncatedSignFs>();
+            case TangentialLaw::TruncatedSpring:
+                return pair_forces<kNormal, TangentialLaw::TruncatedSpring>();
+            case TangentialLaw::TruncatedSpringDashpot:
+                return pair_forces<kNormal, TangentialLaw::TruncatedSpringDashpot>();
+        }
+    }
+
+    // The grain-fixture contacts with the bodies at `tau` after the coupling step's start.
+    void fixture_forces(double tau) {
+        touching_now.clear();
+        std::vector<detail::BodyPose> poses(bodies.size());
+        for (size_t b = 0; b < bodies.size(); ++b) poses[b] = pose_at(bodies[b], tau, bodies[b].body->GetAngle());
+        for (size_t c = 0; c < children.size(); ++c) {
+            const Child& ch = children[c];
+            const detail::BodyPose& pose = poses[static_cast<size_t>(ch.body)];
+            double lo_x, lo_z, hi_x, hi_z;
+            detail::bounds(ch.shape, pose, lo_x, lo_z, hi_x, hi_z);
+            tree.query(lo_x, lo_z, hi_x, hi_z, near);
+            for (const int32_t g : near) {
+                detail::FixtureTouch t;
+                if (!detail::touch(ch.shape, pose, x[g], z[g], radius[g], t)) continue;
+                FixtureContact fc{};
+                fc.key = fixture_key(ch.id, g);
+                fc.grain = g;
+                fc.id = ch.id;
+                fc.slot = static_cast<int32_t>(c);
+                fc.touch = t;
+                touching_now.push_back(fc);
+            }
+        }
+        std::sort(touching_now.begin(), touching_now.end(),
+                  [](const FixtureContact& a, const FixtureContact& b) { return a.key < b.key; });
+        // Merge with the live contacts: continued ones keep their history, the others end or begin.
+        size_t k = 0;
+        for (FixtureContact& now : touching_now) {
+            for (; k < fixture_contacts.size() && fixture_contacts[k].key < now.key; ++k)
+                event(ContactEvent::Kind::End, fixture_contacts[k].formed_order, fixture_contacts[k].grain,
+                      fixture_contacts[k].id);
+            if (k < fixture_contacts.size() && fixture_contacts[k].key == now.key) {
+                now.zeta = fixture_contacts[k].zeta;
+                now.formed_step = fixture_contacts[k].formed_step;
+                now.formed_order = fixture_contacts[k].formed_order;
+                ++k;
+            } else {
+                now.formed_step = steps;
+                now.formed_order = next_order++;
+                event(ContactEvent::Kind::Begin, now.formed_order, now.grain, now.id);
+            }
+            apply_fixture_force(now, poses[static_cast<size_t>(children[static_cast<size_t>(now.slot)].body)]);
+        }
+        for (; k < fixture_contacts.size(); ++k)
+            event(ContactEvent::Kind::End, fixture_contacts[k].formed_order, fixture_contacts[k].grain,
+                  fixture_contacts[k].id);
+        fixture_contacts.swap(touching_now);
+    }
+
+    void apply_fixture_force(FixtureContact& c, const detail::BodyPose& pose) {
+        const int32_t g = c.grain;
+        const ContactFrame nf{c.touch.nx, c.touch.nz};
+        if (!(c.touch.overlap <= def.granular.max_overlap)) overlap_fault("grain-fixture", c.touch.overlap, g);
+        const ContactPoint p = contact_point(x[g], z[g], radius[g], c.touch.overlap, nf.nx, nf.nz);
+        // The body's material point at the contact: v + w x (p - c).
+        const double rx = p.x - pose.cx, rz = p.z - pose.cz;
+        const double bvx = pose.vx - pose.w * rz, bvz = pose.vz + pose.w * rx;
+        const ContactKinematics k =
+            contact_kinematics(nf, c.touch.overlap, vx[g] - bvx, vz[g] - bvz, radius[g] * om[g]);
+        const ContactForces f = apply_law(law, k, c, dt);
+        double Fx, Fz;
+        push(g, nf, f, Fx, Fz);
+        BodySlot& b = bodies[static_cast<size_t>(children[static_cast<size_t>(c.slot)].body)];
+        b.jx -= Fx * dt;
+        b.jz -= Fz * dt;
+        b.l -= (rx * Fz - rz * Fx) * dt;
+    }
+
+    void grain_step(double tau, double gx, double gz) {
+        const double h = 0.5 * dt;
+        kick(h);
+        drift(gx, gz);
+        tree.move(x.data(), z.data(), radius.data());
+        tree.update_pairs(pairs);
+        if (law.normal == NormalLaw::LinearDashpotNoTension)
+            pair_forces_for<NormalLaw::LinearDashpotNoTension>();
+        else
+            pair_forces_for<NormalLaw::LinearDashpot>();
+        fixture_forces(tau);
+        kick(h);
+        ++steps;
+    }
+
+    void couple() {
+        if (world->IsLocked()) throw InvalidParameter("GrainField::step", "inside b2World::Step", "a call between steps");
+        gather_fixtures();
+        const b2Vec2 g = world->GetGravity();
+        const int32_t K = def.substeps_per_body_step;
+        for (int32_t k = 1; k <= K; ++k) grain_step(k * dt, g.x, g.y);
+        const double T = K * dt;
+        reactions.clear();
+        for (const BodySlot& b : bodies) {
+            if (b.jx == 0.0 && b.jz == 0.0 && b.l == 0.0) continue;
+            reactions[b.body] = {b.jx / T, b.jz / T, b.l / T};
+            if (b.body->GetType() != b2_dynamicBody) continue;
+            b.body->ApplyForceToCenter(b2Vec2(static_cast<float>(b.jx / T), static_cast<float>(b.jz / T)), true);
+            b.body->ApplyTorque(static_cast<float>(b.l / T), true);
+        }
+        world->Step(static_cast<float>(T), def.granular.velocity_iterations, def.granular.position_iterations);
+    }
+};
+
+// ---------------------------------------------------------------------------
+
+GrainField::GrainField(b2World* world, const GrainFieldDef& def) : impl_(std::make_unique<Impl>(world, def)) {}
+GrainField::~GrainField() = default;
+
+const GrainFieldDef& GrainField::def() const { return impl_->def; }
+b2World* GrainField::world() const { return impl_->world; }
+
+int32_t GrainField::add_grain(const GrainDef& g) {
+    Impl& s = *impl_;
+    const std::string idx = "grain " + std::to_string(s.n());
+    const double d = g.diameter > 0.0 ? g.diameter : s.def.granular.grain_diameter;
+    const double m = g.mass > 0.0 ? g.mass : s.def.granular.grain_mass;
+    if (!(std::isfinite(g.x) && std::isfinite(g.z) && std::isfinite(g.vx) && std::isfinite(g.vz) &&
+          std::isfinite(g.omega) && std::isfinite(g.theta)))
+        throw InvalidParameter(idx + " state", "not finite", "finite position, velocity and angle");
+    if (!(d > 0.0 && std::isfinite(d))) throw InvalidParameter(idx + ".diameter", format_value(d), "> 0");
+    if (!(m > 0.0 && std::isfinite(m))) throw InvalidParameter(idx + ".mass", format_value(m), "> 0");
+    if (m < s.def.granular.grain_mass) {
+        // The time step was checked against GranularDef's mass: a lighter grain must pass too.
+        GranularDef check = s.def.granular;
+        check.grain_mass = m;
+        validate(check);
+    }
+    const int32_t i = s.n();
+    s.x.push_back(g.x);
+    s.z.push_back(g.z);
+    s.theta.push_back(g.theta);
+    s.vx.push_back(g.vx);
+    s.vz.push_back(g.vz);
+    s.om.push_back(g.omega);
+    const b2Vec2 grav = s.world->GetGravity();
+    // Its first half kick takes its weight only (its contacts are evaluated in its first step).
+    s.fx.push_back(m * grav.x);
+    s.fz.push_back(m * grav.y);
+    s.tq.push_back(0.0);
+    s.radius.push_back(0.5 * d);
+    s.mass.push_back(m);
+    s.inv_mass.push_back(1.0 / m);
+    s.inv_inertia.push_back(8.0 / (m * d * d));
+    s.tree.add(g.x, g.z, 0.5 * d);
+    return i;
+}
+
+int32_t GrainField::grain_count() const { return impl_->n(); }
+
+GrainState GrainField::grain(int32_t i) const {
+    const Impl& s = *impl_;
+    if (i < 0 || i >= s.n()) throw InvalidParameter("grain index", std::to_string(i), "a grain index");
+    return {s.x[i], s.z[i], s.theta[i], s.vx[i], s.vz[i], s.om[i]};
+}
+
+void GrainField::step(int64_t couplings) {
+    for (int64_t c = 0; c < couplings; ++c) impl_->couple();
+}
+
+int64_t GrainField::step_count() const { return impl_->steps; }
+double GrainField::time() const { return static_cast<double>(impl_->steps) * impl_->dt; }
+
+FrameReport GrainField::advance(double frame_dt) {
+    Impl& s = *impl_;
+    const FrameReport r = s.clock.advance(frame_dt);
+    if (r.substeps > 1) step(r.substeps - 1);
+    if (r.substeps >= 1) {
+        const size_t N = static_cast<size_t>(s.n());
+        s.prev_xz.resize(2 * N);
+        s.prev_angle.resize(N);
+        for (size_t i = 0; i < N; ++i) {
+            s.prev_xz[2 * i] = static_cast<float>(s.x[i]);
+            s.prev_xz[2 * i + 1] = static_cast<float>(s.z[i]);
+            s.prev_angle[i] = static_cast<float>(s.theta[i]);
+        }
+        step(1);
+    }
+    return r;
+}
+
+int64_t GrainField::dropped_steps_total() const { return impl_->clock.dropped_steps_total(); }
+
+void GrainField::fill_positions(float* xz, double alpha) const {
+    const Impl& s = *impl_;
+    const size_t N = static_cast<size_t>(s.n());
+    for (size_t i = 0; i < N; ++i) {
+        const bool old = 2 * i + 1 < s.prev_xz.size();
+        xz[2 * i] = old ? static_cast<float>(s.prev_xz[2 * i] + alpha * (s.x[i] - s.prev_xz[2 * i]))
+                        : static_cast<float>(s.x[i]);
+        xz[2 * i + 1] = old ? static_cast<float>(s.prev_xz[2 * i + 1] + alpha * (s.z[i] - s.prev_xz[2 * i + 1]))
+                            : static_cast<float>(s.z[i]);
+    }
+}
+
+void GrainField::fill_angles(float* angle, double alpha) const {
+    const Impl& s = *impl_;
+    const size_t N = static_cast<size_t>(s.n());
+    for (size_t i = 0; i < N; ++i)
+        angle[i] = i < s.prev_angle.size()
+                       ? static_cast<float>(s.prev_angle[i] + alpha * (s.theta[i] - s.prev_angle[i]))
+                       : static_cast<float>(s.theta[i]);
+}
+
+void GrainField::fill_scalars(GranularPile::GrainScalar scalar, float* out) const {
+    const Impl& s = *impl_;
+    const size_t N = static_cast<size_t>(s.n());
+    if (scalar == GranularPile::GrainScalar::Speed) {
+        for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(std::hypot(s.vx[i], s.vz[i]));
+        return;
+    }
+    const Configuration c = configuration();
+    if (scalar == GranularPile::GrainScalar::StressTrace) {
+        const std::vector<StressTensor> sigma = grain_stresses(c);
+        for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(sigma[i].trace());
+        return;
+    }
+    const ArchStructure arches = find_arches(c, find_supports(c));
+    for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(arches.arch_of_grain[i]);
+}
+
+void GrainField::set_contact_observer(ContactObserver* observer) { impl_->observer = observer; }
+
+Configuration GrainField::configuration() const {
+    const Impl& s = *impl_;
+    Configuration c;
+    c.step = s.steps;
+    c.time = time();
+    c.grain_diameter = s.def.granular.grain_diameter;
+    c.grain_mass = s.def.granular.grain_mass;
+    bool poly = false;
+    for (int32_t i = 0; i < s.n(); ++i) {
+        c.grains.push_back({s.x[i], s.z[i], s.theta[i], s.vx[i], s.vz[i], s.om[i]});
+        poly = poly || 2.0 * s.radius[i] != c.grain_diameter || s.mass[i] != c.grain_mass;
+    }
+    if (poly) {
+        for (int32_t i = 0; i < s.n(); ++i) {
+            c.diameters.push_back(2.0 * s.radius[i]);
+            c.masses.push_back(s.mass[i]);
+        }
+    }
+    for (const detail::FieldPair& p : s.pairs) {
+        if (!p.touching) continue;
+        const double dx = s.x[p.j] - s.x[p.i], dz = s.z[p.j] - s.z[p.i], r = std::sqrt(dx * dx + dz * dz);
+        if (!(r > 0.0)) continue;
+        const ContactFrame n = frame_along<Normalise::ByDivision>(dx, dz, r);
+        const double ov = pair_overlap(s.radius[p.i] + s.radius[p.j], r);
+        const ContactPoint cp = contact_point(s.x[p.i], s.z[p.i], s.radius[p.i], ov, n.nx, n.nz);
+        c.contacts.push_back({p.i, p.j, n.nx, n.nz, cp.x, cp.z, ov, p.zeta, p.fn, p.ft, p.sliding != 0,
+                              p.formed_step, p.formed_order});
+    }
+    return c;
+}
+
+std::vector<BodyContact> GrainField::body_contacts() const {
+    const Impl& s = *impl_;
+    std::vector<BodyContact> out;
+    out.reserve(s.fixture_contacts.size());
+    for (const FixtureContact& f : s.fixture_contacts) {
+        BodyContact b;
+        b.grain = f.grain;
+        const Child& ch = s.children[static_cast<size_t>(f.slot)];
+        b.fixture = ch.fixture;
+        b.child = ch.child;
+        b.id = f.id;
+        b.nx = f.touch.nx;
+        b.nz = f.touch.nz;
+        b.overlap = f.touch.overlap;
+        const ContactPoint cp = contact_point(s.x[f.grain], s.z[f.grain], s.radius[f.grain], b.overlap, b.nx, b.nz);
+        b.px = cp.x;
+        b.pz = cp.z;
+        b.zeta = f.zeta;
+        b.normal_force = f.fn;
+        b.tangential_force = f.ft;
+        b.sliding = f.sliding != 0;
+        b.formed_step = f.formed_step;
+        b.formed_order = f.formed_order;
+        out.push_back(b);
+    }
+    return out;
+}
+
+void GrainField::body_reaction(const b2Body* body, double& fx, double& fz, double& torque) const {
+    const auto it = impl_->reactions.find(body);
+    fx = fz = torque = 0.0;
+    if (it == impl_->reactions.end()) return;
+    fx = it->second.fx;
+    fz = it->second.fz;
+    torque = it->second.tq;
+}
+
+GranularStats GrainField::stats() const {
+    const Impl& s = *impl_;
+    GranularStats st;
+    st.grains = s.n();
+    for (int32_t i = 0; i < s.n(); ++i) {
+        const double m = s.mass[i], d = 2.0 * s.radius[i], I = m * d * d / 8.0;
+        const double v2 = s.vx[i] * s.vx[i] + s.vz[i] * s.vz[i];
+        st.kinetic_energy += 0.5 * m * v2 + 0.5 * I * s.om[i] * s.om[i];
+        st.max_speed = std::max(st.max_speed, std::sqrt(v2));
+    }
+    for (const detail::FieldPair& p : s.pairs) {
+        if (!p.touching) continue;
+        ++st.contacts;
+        if (p.sliding) ++st.sliding_contacts;
+        const double dx = s.x[p.j] - s.x[p.i], dz = s.z[p.j] - s.z[p.i];
+        st.max_overlap = std::max(st.max_overlap, s.radius[p.i] + s.radius[p.j] - std::sqrt(dx * dx + dz * dz));
+    }
+    for (const FixtureContact& f : s.fixture_contacts) {
+        ++st.contacts;
+        ++st.wall_contacts;
+        if (f.sliding) ++st.sliding_contacts;
+        st.max_overlap = std::max(st.max_overlap, f.touch.overlap);
+    }
+    st.births_total = s.births;
+    st.deaths_total = s.deaths;
+    return st;
+}
+
+}  // namespace arches::box2d

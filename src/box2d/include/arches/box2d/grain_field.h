@@ -1,0 +1,164 @@
+// The fast path of the b2World embedding (issue 17 part 2): grains stepped in
+// double precision by the field itself, the application's b2World kept as the
+// world of its rigid bodies.
+//
+// A GrainField is not a set of b2Bodies. Its grains live in structure-of-arrays
+// storage (double x, z, theta, v, omega, force, torque), are integrated by the
+// engine's scheme (velocity Verlet: half kick, drift, forces, half kick) and find
+// their neighbours in a b2BroadPhase of their own (fat AABBs, b2_aabbExtension =
+// 0.1 grain diameters: the tree works in coordinates divided by the grain
+// diameter, so the margin is 0.1 d in a world of metres too). Every contact,
+// grain-grain or grain-fixture, goes through arches::evaluate_contact (one law,
+// with tangential history) and the kinematics of arches/contact_kinematics.h.
+//
+// The application's bodies: every fixture of the world (circle, polygon, edge,
+// chain through its child edges; not sensors; filtered by GrainFieldDef's filter
+// against the fixture's b2Filter as Box2D filters its own pairs) touches grains
+// through the same law. A fixture's surface is Box2D's: its core shape grown by
+// b2Shape::m_radius (polygons carry b2_polygonRadius of skin). One-sided edges
+// (chains' children) act only on their right side and leave a shared vertex to
+// one edge, by Box2D's own rule in b2CollideEdgeAndCircle, so a grain at a chain
+// corner gets one contact, not two. The reaction acts on the b2Body at the
+// contact point (a force and its torque about the body's centre of mass).
+//
+// Coupling order, one coupling step of T = K dt (K = GrainFieldDef::
+// substeps_per_body_step, dt the grains' step):
+//   1. the bodies' poses and velocities are read from the world;
+//   2. K grain steps; in step k (1..K) a body is at its pose extrapolated to
+//      t0 + k dt with its velocity held (c = c0 + v k dt, angle = a0 + w k dt);
+//      each grain-fixture force F on a grain adds -F dt to the body's linear
+//      impulse and -(p - c) x F dt to its angular impulse;
+//   3. each dynamic body gets ApplyForceToCenter(J / T) and ApplyTorque(L / T);
+//   4. b2World::Step(T, velocity_iterations, position_iterations): the bodies
+//      move, collide with each other and with joints as usual, under Box2D.
+// The bodies are therefore integrated by Box2D's symplectic Euler at T, with the
+// grains' force of the interval: stable while a body's contact frequency
+// omega_b = sqrt(sum of k_n of its grain contacts / M) has omega_b T < 2
+// (docs/embedding.md, "The fast path"). K = 1, the default, couples every step.
+//
+// Usage (reduced units or metres, as GranularPile):
+//   b2World world(b2Vec2(0.0f, -9.81f));
+//   ... the application's bodies, a static ground with an edge chain ...
+//   arches::box2d::GrainField field(&world, {to_si(soft_preset(), units)});
+//   field.add_grain({x, z});
+//   while (running) {
+//       const FrameReport r = field.advance(frame_seconds);  // grains and world
+//       field.fill_positions(xz.data(), r.alpha);
+//   }
+// The application must not call world.Step itself while the field is live: the
+// field's advance() steps the world (a direct Step moves the bodies without the
+// grains' reaction, and leaves the grains behind).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "arches/box2d/game_loop.h"
+#include "arches/box2d/granular_def.h"
+#include "arches/box2d/granular_pile.h"
+#include "arches/chronology.h"
+#include "arches/configuration.h"
+
+class b2World;
+class b2Body;
+class b2Fixture;
+
+namespace arches::box2d {
+
+/// Ids of grain-fixture contacts in ContactEvent::j: kFirstFixtureContact - k for
+/// the field's k-th fixture child (numbered as the field first meets them).
+constexpr int32_t kFirstFixtureContact = -16;
+
+struct GrainFieldDef {
+    /// The law, the grains' d and m, dt, max_overlap, the world's solver iterations,
+    /// the sub-step cap of advance(); validated as for GranularPile.
+    GranularDef granular;
+    /// K: grain steps per b2World::Step [-]; the world steps at K dt.
+    int32_t substeps_per_body_step = 1;
+    /// The grains' collision filter, tested against each fixture's b2Filter with
+    /// Box2D's rule (group index, then category and mask bits).
+    uint16_t category_bits = 0x0001;
+    uint16_t mask_bits = 0xFFFF;
+    int16_t group_index = 0;
+};
+
+/// Throws InvalidParameter naming the first bad field.
+void validate(const GrainFieldDef& def);
+
+/// One grain-fixture contact, in the conventions of arches/configuration.h with
+/// the fixture in place of grain j.
+struct BodyContact {
+    int32_t grain = 0;
+    const b2Fixture* fixture = nullptr;
+    int32_t child = 0;          ///< child index of the fixture (a chain's edge) [-]
+    int32_t id = 0;             ///< its ContactEvent::j (kFirstFixtureContact - k)
+    double nx = 0.0, nz = 0.0;  ///< unit normal from the grain towards the fixture [-]
+    double px = 0.0, pz = 0.0;  ///< contact point [length]
+    double overlap = 0.0;       ///< [length]
+    double zeta = 0.0;          ///< tangential spring [length]
+    double normal_force = 0.0, tangential_force = 0.0;  ///< on the grain, as ContactState [force]
+    bool sliding = false;
+    int64_t formed_step = 0;
+    uint64_t formed_order = 0;
+};
+
+class GrainField {
+public:
+    /// `world` is not owned and must outlive the field; the field adds nothing to it.
+    GrainField(b2World* world, const GrainFieldDef& def);
+    ~GrainField();
+    GrainField(const GrainField&) = delete;
+    GrainField& operator=(const GrainField&) = delete;
+
+    const GrainFieldDef& def() const;
+    b2World* world() const;
+
+    /// Adds a grain (between steps); returns its index.
+    int32_t add_grain(const GrainDef& grain);
+    int32_t grain_count() const;
+    /// Grain i in the conventions of arches/configuration.h (SI in a world of metres).
+    GrainState grain(int32_t i) const;
+
+    /// `couplings` coupling steps: K grain steps and one b2World::Step each.
+    void step(int64_t couplings = 1);
+    /// Grain steps taken, and their time [time].
+    int64_t step_count() const;
+    double time() const;
+
+    /// Game loop: frame_dt [time] as whole coupling steps of K dt (FrameClock), at
+    /// most def().granular.max_substeps_per_frame of them; the positions before the
+    /// frame's last grain step are kept for fill_positions' alpha (alpha is the
+    /// fraction of a coupling step).
+    FrameReport advance(double frame_dt);
+    int64_t dropped_steps_total() const;
+
+    /// Bulk buffers, index i = grain i, as GranularPile's: 2N floats, N floats.
+    void fill_positions(float* xz, double alpha = 1.0) const;
+    void fill_angles(float* angle, double alpha = 1.0) const;
+    /// Speed, StressTrace (of configuration()) or ArchId (find_arches of configuration()).
+    void fill_scalars(GranularPile::GrainScalar scalar, float* out) const;
+
+    /// Receives every contact birth and death, grain-grain and grain-fixture, in
+    /// formation order within a step (pairs by (i, j), then fixture contacts by
+    /// (fixture id, grain)). Called from inside step(): it must not call back.
+    void set_contact_observer(ContactObserver* observer);
+
+    /// Grains and grain-grain contacts (ordered by (i, j)); grain-fixture contacts
+    /// are in body_contacts(). box_width and box_z are 0.
+    Configuration configuration() const;
+    /// The touching grain-fixture contacts, by (fixture id, grain).
+    std::vector<BodyContact> body_contacts() const;
+    /// The grains' force on `body` over the last coupling step, its mean [force],
+    /// and the torque about its centre of mass [force length]; zeros for a body
+    /// the grains did not touch.
+    void body_reaction(const b2Body* body, double& fx, double& fz, double& torque) const;
+    /// Contacts counts include grain-fixture contacts (wall_contacts).
+    GranularStats stats() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace arches::box2d

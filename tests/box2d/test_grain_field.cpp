@@ -1,0 +1,366 @@
+// The fast path (arches/box2d/grain_field.h): grains stepped in double beside the
+// application's b2World. Physics with tolerances derived from the scheme, no
+// timing: the head-on collision against the law's analytic values, a grain at
+// rest on a polygon, momentum exchanged with a free body, a pile on a plank,
+// chain and edge fixtures, the chronology, twin-run determinism.
+#include <box2d/box2d.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+
+#include "arches/box2d/grain_field.h"
+#include "arches/box2d/presets.h"
+#include "arches/errors.h"
+
+namespace {
+
+using arches::box2d::GrainField;
+using arches::box2d::GrainFieldDef;
+
+GrainFieldDef field_def(const arches::box2d::GranularDef& law) {
+    GrainFieldDef d;
+    d.granular = law;
+    return d;
+}
+
+b2Body* static_box(b2World& world, double cx, double cz, double hx, double hz, double angle = 0.0) {
+    b2BodyDef bd;
+    bd.position.Set(static_cast<float>(cx), static_cast<float>(cz));
+    bd.angle = static_cast<float>(angle);
+    b2Body* b = world.CreateBody(&bd);
+    b2PolygonShape box;
+    box.SetAsBox(static_cast<float>(hx), static_cast<float>(hz));
+    b->CreateFixture(&box, 0.0f);
+    return b;
+}
+
+// Steps (one coupling each) until the field has touched and every contact has ended again.
+void through_the_collision(GrainField& f) {
+    bool touched = false;
+    for (int k = 0; k < 200000; ++k) {
+        f.step();
+        const int32_t c = f.stats().contacts;
+        touched = touched || c > 0;
+        if (touched && c == 0) return;
+    }
+    FAIL() << "the collision did not end";
+}
+
+// Records the steps of births and deaths.
+struct Steps : arches::ContactObserver {
+    int64_t begin = -1, end = -1;
+    void on_contact_event(const arches::ContactEvent& e) override {
+        (e.kind == arches::ContactEvent::Kind::Begin ? begin : end) = e.step;
+    }
+};
+
+int32_t contacts_at(const GrainField& f, int32_t grain) {
+    int32_t n = 0;
+    for (const auto& c : f.body_contacts()) n += c.grain == grain ? 1 : 0;
+    return n;
+}
+
+// A static chain U of width w and height h from x = 0, z = 0 (its inside on the right of its edges).
+b2Body* chain_container(b2World& world, float w, float h) {
+    b2BodyDef bd;
+    b2Body* ground = world.CreateBody(&bd);
+    const b2Vec2 u[4] = {{w, h}, {w, 0.0f}, {0.0f, 0.0f}, {0.0f, h}};
+    b2ChainShape chain;
+    chain.CreateChain(u, 4, b2Vec2(w, h + 1.0f), b2Vec2(0.0f, h + 1.0f));
+    ground->CreateFixture(&chain, 0.0f);
+    return ground;
+}
+
+}  // namespace
+
+// Gravity off, two grains meet head-on at 1 sqrt(gd). Velocity Verlet with the
+// dashpot at the half-step velocity (the engine's scheme): the discrete flow's
+// damping differs from the continuum's by O(omega_0 dt), so ln e moves by a
+// relative O(omega_0 dt) and the duration by O((omega_0 dt)^2) plus the whole
+// step that quantises the end of the contact.
+TEST(GrainField, HeadOnRestitutionAndDurationMatchTheLaw) {
+    for (const bool soft : {false, true}) {
+        const arches::box2d::GranularDef law = soft ? arches::box2d::soft_preset() : arches::box2d::paper_preset();
+        b2World world(b2Vec2(0.0f, 0.0f));
+        GrainField f(&world, field_def(law));
+        Steps steps;
+        f.set_contact_observer(&steps);
+        const double gap = 1.37e-3;
+        f.add_grain({-0.5 - gap, 0.0, 0.5, 0.0});
+        f.add_grain({0.5 + gap, 0.0, -0.5, 0.0});
+        through_the_collision(f);
+        const double e = (f.grain(1).vx - f.grain(0).vx) / 1.0;
+        const double duration = static_cast<double>(steps.end - steps.begin) * law.time_step;
+        const arches::HeadOnCollision a = arches::analytic_head_on(law.contact_law, 0.5);
+        const double w0dt = std::sqrt(law.contact_law.normal_stiffness / 0.5) * law.time_step;
+        std::printf("head-on %s: e = %.5f (analytic %.5f), t_c = %.5f (analytic %.5f), omega_0 dt = %.4f\n",
+                    soft ? "soft" : "paper", e, a.restitution, duration, a.duration, w0dt);
+        EXPECT_NEAR(std::log(e), std::log(a.restitution), w0dt * std::fabs(std::log(a.restitution)));
+        EXPECT_NEAR(duration, a.duration, 2.0 * law.time_step + w0dt * w0dt * a.duration);
+        // Momentum of the pair: exactly opposite forces.
+        EXPECT_NEAR(f.grain(0).vx + f.grain(1).vx, 0.0, 1e-15);
+    }
+}
+
+// A grain at rest on a static polygon (its skin b2_polygonRadius included): the
+// contact carries the weight, and the overlap is m g / k_n.
+TEST(GrainField, GrainRestsOnAStaticPolygonWithItsWeight) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    const arches::box2d::GranularDef law = arches::box2d::soft_preset();
+    b2Body* ground = static_box(world, 0.0, -1.0, 5.0, 1.0);
+    GrainField f(&world, field_def(law));
+    const double skin = b2_polygonRadius;
+    f.add_grain({0.3, 0.5 + skin + 0.01, 0.0, 0.0});
+    f.step(20000);  // 20 time units: the contact's decay time is ~1/(zeta omega_0) = 0.03
+    const std::vector<arches::box2d::BodyContact> c = f.body_contacts();
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_EQ(c[0].fixture, ground->GetFixtureList());
+    EXPECT_NEAR(c[0].normal_force, 1.0, 1e-9);
+    EXPECT_NEAR(c[0].overlap, 1.0 / law.contact_law.normal_stiffness, 1e-12);
+    EXPECT_NEAR(c[0].nx, 0.0, 1e-12);
+    EXPECT_NEAR(c[0].nz, -1.0, 1e-12);
+    EXPECT_NEAR(f.grain(0).z, 0.5 + skin - 1.0 / law.contact_law.normal_stiffness, 1e-9);
+    // The static body's reaction is recorded (and not applied: it is static).
+    double fx, fz, tq;
+    f.body_reaction(ground, fx, fz, tq);
+    EXPECT_NEAR(fz, -1.0, 1e-9);
+    EXPECT_NEAR(fx, 0.0, 1e-9);
+}
+
+// A grain hits a free dynamic disk off-centre, gravity off. The grain's impulse
+// and the body's are the same F dt per evaluation (opposite), so the total
+// momentum is conserved but for Box2D's float32 body state: each of the n_c
+// coupling steps of the contact stores the body's velocity and the applied force
+// in float (relative rounding 2^-24 each), so |dP| <= ~2 n_c 2^-24 |p|.
+TEST(GrainField, MomentumIsConservedWithAFreeBody) {
+    b2World world(b2Vec2(0.0f, 0.0f));
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position.Set(2.0f, 0.3f);
+    b2Body* disk = world.CreateBody(&bd);
+    b2CircleShape circle;
+    circle.m_radius = 1.0f;
+    disk->CreateFixture(&circle, 1.0f);
+    const double M = disk->GetMass();
+    const arches::box2d::GranularDef law = arches::box2d::paper_preset();
+    GrainField f(&world, field_def(law));
+    Steps steps;
+    f.set_contact_observer(&steps);
+    f.add_grain({0.0, 0.0, 1.0, 0.0});
+    through_the_collision(f);
+    const double px = f.grain(0).vx + M * disk->GetLinearVelocity().x;
+    const double pz = f.grain(0).vz + M * disk->GetLinearVelocity().y;
+    const double n_c = static_cast<double>(steps.end - steps.begin + 1);
+    const double tol = 2.0 * n_c * std::ldexp(1.0, -24) * 1.0;
+    std::printf("momentum after the hit: (%.3e, %.3e) against (1, 0); tolerance %.1e over %g steps; body v = (%g, %g), w = %g\n",
+                px - 1.0, pz, tol, n_c, disk->GetLinearVelocity().x, disk->GetLinearVelocity().y,
+                disk->GetAngularVelocity());
+    EXPECT_NEAR(px, 1.0, tol);
+    EXPECT_NEAR(pz, 0.0, tol);
+    EXPECT_GT(disk->GetLinearVelocity().x, 0.05);  // it was pushed
+    EXPECT_GT(disk->GetLinearVelocity().y, 0.0);   // hit below its centre: pushed up too
+    EXPECT_NE(disk->GetAngularVelocity(), 0.0f);   // and spun by the friction at the contact point
+}
+
+// A pile of grains on a dynamic plank lying on a static ground (Box2D's own
+// contact between plank and ground). At rest, the grains' reaction on the plank
+// is their weight, and the plank neither sinks nor tilts.
+TEST(GrainField, PlankCarriesThePilesWeight) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    static_box(world, 0.0, -1.0, 20.0, 1.0);
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position.Set(0.0f, 0.25f);
+    b2Body* plank = world.CreateBody(&bd);
+    b2PolygonShape box;
+    box.SetAsBox(6.0f, 0.25f);
+    plank->CreateFixture(&box, 2.0f);  // 12 x 0.5 x 2 = 12 m
+    // Side walls on the plank (the same body), so that the pile stays on it.
+    b2PolygonShape wall;
+    wall.SetAsBox(0.25f, 2.0f, b2Vec2(-6.25f, 1.75f), 0.0f);
+    plank->CreateFixture(&wall, 2.0f);
+    wall.SetAsBox(0.25f, 2.0f, b2Vec2(6.25f, 1.75f), 0.0f);
+    plank->CreateFixture(&wall, 2.0f);
+    GrainField f(&world, field_def(arches::box2d::soft_preset()));
+    int32_t n = 0;
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 11; ++col, ++n)
+            f.add_grain({-5.3 + col * 1.05 + (row % 2) * 0.5, 1.1 + row * 1.0, 0.0, 0.0});
+    f.step(30000);  // 30 time units
+    double fx, fz, tq;
+    f.body_reaction(plank, fx, fz, tq);
+    std::printf("plank: reaction (%.6f, %.6f) against the weight of %d grains; KE %.2e; plank at z = %.5f, angle %.2e\n",
+                fx, fz, n, f.stats().kinetic_energy, plank->GetPosition().y, plank->GetAngle());
+    // At rest the grains' momentum no longer changes: their reaction on the plank
+    // is their weight, up to the residual kinetic energy's forces.
+    EXPECT_LT(f.stats().kinetic_energy, 1e-6 * n);
+    EXPECT_NEAR(fz, -n, 1e-3 * n);
+    EXPECT_NEAR(fx, 0.0, 1e-3 * n);
+    EXPECT_NEAR(plank->GetPosition().y, 0.25, 0.02);  // Box2D's slop: 0.005 + skins 0.02
+    EXPECT_NEAR(plank->GetAngle(), 0.0, 1e-3);
+    // Every grain is on the plank's fixtures or on a grain: the contact forces on
+    // the plank add up to the reaction.
+    double sum = 0.0;
+    for (const auto& c : f.body_contacts()) sum += -(c.normal_force * -c.nz + c.tangential_force * c.nx);
+    EXPECT_NEAR(sum, fz, 1e-3 * n);
+}
+
+// A chain container (one-sided children, the inside on their right), a roof
+// chain whose vertex a grain rests on, and a two-sided edge touched from below.
+TEST(GrainField, ChainAndEdgeFixtures) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    // U from the top right, down, along the floor to the left, up: the right of each edge is inside.
+    b2Body* ground = chain_container(world, 6.0f, 6.0f);
+    // A roof "^" at x = 20: the grain sits on its vertex (two child edges meet there).
+    const b2Vec2 roof[3] = {{22.0f, 0.0f}, {20.0f, 1.0f}, {18.0f, 0.0f}};
+    b2ChainShape roof_chain;
+    roof_chain.CreateChain(roof, 3, b2Vec2(23.0f, -0.5f), b2Vec2(17.0f, -0.5f));
+    ground->CreateFixture(&roof_chain, 0.0f);
+    // A two-sided edge at z = 10 over x in [30, 34], and a one-sided one at x in [40, 44]
+    // whose solid side is up (a -> b to the left): a grain thrown up into the first
+    // bounces back; a grain overlapping the second from behind feels nothing. (A grain
+    // that crosses a one-sided edge from behind would meet it at an overlap of R when
+    // its centre crosses the line, as in Box2D: one-sided edges are for surfaces whose
+    // back grains do not reach.)
+    b2EdgeShape two_sided;
+    two_sided.SetTwoSided(b2Vec2(30.0f, 10.0f), b2Vec2(34.0f, 10.0f));
+    ground->CreateFixture(&two_sided, 0.0f);
+    b2EdgeShape one_sided;
+    one_sided.SetOneSided(b2Vec2(45.0f, 10.0f), b2Vec2(44.0f, 10.0f), b2Vec2(40.0f, 10.0f), b2Vec2(39.0f, 10.0f));
+    ground->CreateFixture(&one_sided, 0.0f);
+
+    const arches::box2d::GranularDef law = arches::box2d::soft_preset();
+    GrainField f(&world, field_def(law));
+    int32_t n = 0;
+    for (int k = 0; k < 10; ++k, ++n) f.add_grain({0.6 + 0.5 * k, 1.0 + 1.2 * k, 0.0, 0.0});
+    f.add_grain({5.5, 0.5, 0.0, 0.0});  // in the container's corner: one floor and one wall contact
+    ++n;
+    const int32_t on_vertex = f.add_grain({20.0, 1.5 + 1e-3, 0.0, 0.0});
+    const int32_t below_two = f.add_grain({32.0, 9.0, 0.0, 2.0});  // rises into the two-sided edge
+    const int32_t below_one = f.add_grain({42.0, 9.7, 0.0, 0.0});  // 0.2 into the one-sided edge, from behind
+    f.step(1);
+    EXPECT_EQ(contacts_at(f, below_one), 0);
+    f.step(19999);
+    int32_t in_container = 0;
+    for (int32_t i = 0; i < n; ++i) {
+        const arches::GrainState g = f.grain(i);
+        in_container += (g.x > 0.49 && g.x < 5.51 && g.z > 0.49 && g.z < 6.0) ? 1 : 0;
+    }
+    EXPECT_EQ(in_container, n);
+    // The container's contact forces carry the weight of its grains (at rest).
+    std::map<int32_t, int32_t> contacts_of;
+    double container_load = 0.0;
+    for (const auto& c : f.body_contacts()) {
+        ++contacts_of[c.grain];
+        if (c.fixture == ground->GetFixtureList()->GetNext()->GetNext()->GetNext())  // the container (created first)
+            container_load += c.normal_force * -c.nz + c.tangential_force * c.nx;
+    }
+    EXPECT_NEAR(container_load, n, 1e-3 * n);
+    // The grain on the roof's vertex: one contact (the vertex is one edge's), with its weight.
+    EXPECT_EQ(contacts_of[on_vertex], 1);
+    for (const auto& c : f.body_contacts())
+        if (c.grain == on_vertex) EXPECT_NEAR(c.normal_force, 1.0, 1e-6);
+    EXPECT_NEAR(f.grain(on_vertex).x, 20.0, 1e-9);
+    // The two-sided edge stopped its grain (it fell back below); the one-sided one let its grain through.
+    EXPECT_LT(f.grain(below_two).z, 10.0);
+    EXPECT_NEAR(f.grain(below_one).vz, -20.0, 1e-9);  // in free fall from the start: 20 time units
+    EXPECT_EQ(contacts_of[below_one], 0);
+}
+
+// The chronology observer sees every birth and death; its live lists equal the
+// snapshot's grain-grain contacts and body_contacts() by formation order.
+TEST(GrainField, ChronologyMatchesTheContacts) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    chain_container(world, 6.0f, 12.0f);
+    GrainField f(&world, field_def(arches::box2d::soft_preset()));
+    arches::ContactChronology chronology(40);
+    f.set_contact_observer(&chronology);
+    for (int k = 0; k < 40; ++k) f.add_grain({0.6 + (k % 5) * 1.1, 1.0 + (k / 5) * 1.1, 0.01 * (k % 3), 0.0});
+    f.step(10000);
+    const arches::Configuration c = f.configuration();
+    const std::vector<arches::box2d::BodyContact> b = f.body_contacts();
+    EXPECT_GT(c.contacts.size(), 30u);
+    EXPECT_GT(b.size(), 3u);
+    for (int32_t i = 0; i < 40; ++i) {
+        std::vector<std::pair<uint64_t, int32_t>> mine;
+        for (const auto& k : c.contacts)
+            if (k.i == i || k.j == i) mine.push_back({k.formed_order, k.i == i ? k.j : k.i});
+        for (const auto& k : b)
+            if (k.grain == i) mine.push_back({k.formed_order, k.id});
+        std::sort(mine.begin(), mine.end());
+        const std::vector<int32_t> logged = chronology.contacts_in_formation_order(i);
+        ASSERT_EQ(logged.size(), mine.size()) << "grain " << i;
+        for (size_t k = 0; k < mine.size(); ++k) EXPECT_EQ(logged[k], mine[k].second) << "grain " << i;
+    }
+    EXPECT_EQ(f.stats().births_total - f.stats().deaths_total, static_cast<int64_t>(c.contacts.size() + b.size()));
+}
+
+namespace {
+// A run with a dynamic box dropped on grains, a kinematic rotating paddle and a
+// chain floor: the hash of the grains' and bodies' state after it.
+uint64_t twin_run() {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    chain_container(world, 12.0f, 12.0f);
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position.Set(4.0f, 9.0f);
+    b2Body* box = world.CreateBody(&bd);
+    b2PolygonShape shape;
+    shape.SetAsBox(1.0f, 0.5f);
+    box->CreateFixture(&shape, 1.0f);
+    bd.type = b2_kinematicBody;
+    bd.position.Set(9.0f, 8.0f);
+    bd.angularVelocity = 1.0f;
+    b2Body* paddle = world.CreateBody(&bd);
+    shape.SetAsBox(1.5f, 0.2f);
+    paddle->CreateFixture(&shape, 0.0f);
+    GrainField f(&world, field_def(arches::box2d::soft_preset()));
+    for (int k = 0; k < 60; ++k) f.add_grain({0.6 + (k % 10) * 1.05, 0.6 + (k / 10) * 1.05, 0.0, 0.0});
+    for (int frame = 0; frame < 120; ++frame) f.advance(1.0 / 60.0);
+    uint64_t h = 1469598103934665603ull;
+    auto mix = [&](double v) {
+        uint64_t bits;
+        std::memcpy(&bits, &v, sizeof bits);
+        h = (h ^ bits) * 1099511628211ull;
+    };
+    for (int32_t i = 0; i < f.grain_count(); ++i) {
+        const arches::GrainState g = f.grain(i);
+        for (const double v : {g.x, g.z, g.theta, g.vx, g.vz, g.omega}) mix(v);
+    }
+    mix(box->GetPosition().x);
+    mix(box->GetPosition().y);
+    mix(box->GetAngle());
+    mix(static_cast<double>(f.stats().births_total));
+    return h;
+}
+}  // namespace
+
+TEST(GrainField, TwinRunsAreBitIdentical) { EXPECT_EQ(twin_run(), twin_run()); }
+
+// The game loop: whole coupling steps of K dt per frame, the world stepped with
+// them, and a refused definition.
+TEST(GrainField, AdvanceTakesWholeCouplingSteps) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position.Set(50.0f, 50.0f);
+    b2Body* falling = world.CreateBody(&bd);
+    b2CircleShape c;
+    c.m_radius = 0.5f;
+    falling->CreateFixture(&c, 1.0f);
+    GrainFieldDef def = field_def(arches::box2d::soft_preset());  // dt = 1e-3
+    def.substeps_per_body_step = 4;
+    GrainField f(&world, def);
+    f.add_grain({0.0, 0.0, 0.0, 0.0});
+    for (int k = 0; k < 60; ++k) f.advance(1.0 / 60.0);
+    EXPECT_EQ(f.step_count(), 1000);  // 250 couplings of 4 steps
+    EXPECT_NEAR(f.time(), 1.0, 1e-12);
+    EXPECT_NEAR(f.grain(0).vz, -1.0, 1e-12);  // free fall for 1 time unit
+    EXPECT_NEAR(falling->GetLinearVelocity().y, -1.0, 1e-5);  // the world stepped 1 time unit too
+    def.substeps_per_body_step = 0;
+    EXPECT_THROW(GrainField(&world, def), arches::InvalidParameter);
+}
