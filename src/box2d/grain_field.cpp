@@ -56,17 +56,6 @@ struct FixtureContact {
     detail::FixtureTouch touch;
 };
 
-// The law on one contact record (a FieldPair or a FixtureContact): its history in and out.
-template <class Record>
-ContactForces apply_law(const ContactLawDef& law, const ContactKinematics& k, Record& r, double dt) {
-    const ContactForces f = evaluate_contact(law, k, r.zeta, dt);
-    r.zeta = f.zeta;
-    r.fn = f.normal;
-    r.ft = f.tangential;
-    r.sliding = f.sliding;
-    return f;
-}
-
 uint64_t fixture_key(int32_t id, int32_t grain) {
     return (static_cast<uint64_t>(static_cast<uint32_t>(kFirstFixtureContact - id)) << 32) |
            static_cast<uint32_t>(grain);
@@ -80,9 +69,11 @@ struct GrainField::Impl {
     ContactLawDef law;
     double dt;
     // The grains, structure of arrays [length, velocity, 1/time, force, ...].
-    std::vector<double> x, z, theta, vx, vz, om, fx, fz, tq, radius, mass, inv_mass, inv_inertia;
+    std::vector<detail::FieldGrain> grains;
+    std::vector<double> theta, radius, mass, inv_mass, inv_inertia;
     detail::GrainTree tree;
     std::vector<detail::FieldPair> pairs;
+    std::vector<detail::PairRecord> pair_records;  // parallel to pairs
     std::vector<FixtureContact> fixture_contacts, touching_now;
     std::unordered_map<const b2Fixture*, int32_t> first_child_id;  // fixture -> its child 0's k
     int32_t next_child_id = 0;
@@ -107,7 +98,7 @@ struct GrainField::Impl {
         validate(def);
     }
 
-    int32_t n() const { return static_cast<int32_t>(x.size()); }
+    int32_t n() const { return static_cast<int32_t>(grains.size()); }
 
     void event(ContactEvent::Kind kind, uint64_t order, int32_t i, int32_t j) {
         if (kind == ContactEvent::Kind::Begin)
@@ -176,72 +167,81 @@ struct GrainField::Impl {
     void kick(double h) {
         const int32_t N = n();
         for (int32_t i = 0; i < N; ++i) {
-            vx[i] += fx[i] * inv_mass[i] * h;
-            vz[i] += fz[i] * inv_mass[i] * h;
-            om[i] += tq[i] * inv_inertia[i] * h;
+            detail::FieldGrain& a = grains[i];
+            a.vx += a.fx * inv_mass[i] * h;
+            a.vz += a.fz * inv_mass[i] * h;
+            a.om += a.tq * inv_inertia[i] * h;
         }
     }
 
     void drift(double gx, double gz) {
         const int32_t N = n();
         for (int32_t i = 0; i < N; ++i) {
-            x[i] += vx[i] * dt;
-            z[i] += vz[i] * dt;
-            theta[i] += om[i] * dt;
-            fx[i] = mass[i] * gx;
-            fz[i] = mass[i] * gz;
-            tq[i] = 0.0;
+            detail::FieldGrain& a = grains[i];
+            a.x += a.vx * dt;
+            a.z += a.vz * dt;
+            theta[i] += a.om * dt;
+            a.fx = mass[i] * gx;
+            a.fz = mass[i] * gz;
+            a.tq = 0.0;
         }
-    }
-
-    // The force -F_n n + F_t t and the torque R F_t on grain i; (Fx, Fz) out.
-    void push(int32_t i, const ContactFrame& nf, const ContactForces& f, double& Fx, double& Fz) {
-        Fx = nf.force_x(f.normal, f.tangential);
-        Fz = nf.force_z(f.normal, f.tangential);
-        fx[i] += Fx;
-        fz[i] += Fz;
-        tq[i] += radius[i] * f.tangential;
     }
 
     template <NormalLaw kNormal, TangentialLaw kTangential>
     void pair_forces() {
+        // A local copy with compile-time families (the switches fold away), raw
+        // pointers (the flag stores may alias anything).
         ContactLawDef l = law;
         l.normal = kNormal;
         l.tangential = kTangential;
-        const double max_ov = def.granular.max_overlap;
-        for (detail::FieldPair& p : pairs) {
+        const double max_ov = def.granular.max_overlap, h = dt;
+        detail::FieldGrain* const G = grains.data();
+        const double* const R = radius.data();
+        detail::FieldPair* const P = pairs.data();
+        detail::PairRecord* const PR = pair_records.data();
+        const size_t count = pairs.size();
+        for (size_t k = 0; k < count; ++k) {
+            detail::FieldPair& p = P[k];
             const int32_t i = p.i, j = p.j;
-            const double dx = x[j] - x[i], dz = z[j] - z[i], r2 = dx * dx + dz * dz;
-            const double sum = radius[i] + radius[j];
+            detail::FieldGrain &a = G[i], &b = G[j];
+            const double dx = b.x - a.x, dz = b.z - a.z, r2 = dx * dx + dz * dz;
+            const double sum = R[i] + R[j];
             if (!(r2 < sum * sum)) {
-                if (p.touching) {
+                if (__builtin_expect(p.touching, 0)) {
                     p.touching = 0;
                     p.sliding = 0;
-                    p.zeta = p.fn = p.ft = 0.0;
-                    event(ContactEvent::Kind::End, p.formed_order, i, j);
+                    p.zeta = 0.0;
+                    PR[k].fn = PR[k].ft = 0.0;
+                    event(ContactEvent::Kind::End, PR[k].formed_order, i, j);
                 }
                 continue;
             }
-            if (!p.touching) {
+            if (__builtin_expect(!p.touching, 0)) {
                 p.touching = 1;
                 p.zeta = 0.0;
-                p.formed_step = steps;
-                p.formed_order = next_order++;
-                event(ContactEvent::Kind::Begin, p.formed_order, i, j);
+                PR[k].formed_step = steps;
+                PR[k].formed_order = next_order++;
+                event(ContactEvent::Kind::Begin, PR[k].formed_order, i, j);
             }
             const double r = std::sqrt(r2);
-            if (!(r > 0.0)) continue;  // coincident centres: no normal
+            if (__builtin_expect(!(r > 0.0), 0)) continue;  // coincident centres: no normal
             const ContactFrame nf = frame_along<Normalise::ByReciprocal>(dx, dz, r);
             const double overlap = pair_overlap(sum, r);
-            if (!(overlap <= max_ov)) overlap_fault("grain-grain", overlap, i);
-            const ContactKinematics k = contact_kinematics(nf, overlap, vx[i] - vx[j], vz[i] - vz[j],
-                                                           radius[i] * om[i] + radius[j] * om[j]);
-            const ContactForces f = apply_law(l, k, p, dt);
-            double Fx, Fz;
-            push(i, nf, f, Fx, Fz);
-            fx[j] -= Fx;
-            fz[j] -= Fz;
-            tq[j] += radius[j] * f.tangential;
+            if (__builtin_expect(!(overlap <= max_ov), 0)) overlap_fault("grain-grain", overlap, i);
+            const ContactKinematics kin =
+                contact_kinematics(nf, overlap, a.vx - b.vx, a.vz - b.vz, R[i] * a.om + R[j] * b.om);
+            const ContactForces f = evaluate_contact(l, kin, p.zeta, h);
+            p.zeta = f.zeta;
+            p.sliding = f.sliding;
+            PR[k].fn = f.normal;
+            PR[k].ft = f.tangential;
+            const double Fx = nf.force_x(f.normal, f.tangential), Fz = nf.force_z(f.normal, f.tangential);
+            a.fx += Fx;
+            a.fz += Fz;
+            a.tq += R[i] * f.tangential;
+            b.fx -= Fx;
+            b.fz -= Fz;
+            b.tq += R[j] * f.tangential;
         }
     }
 
@@ -272,7 +272,7 @@ struct GrainField::Impl {
             tree.query(lo_x, lo_z, hi_x, hi_z, near);
             for (const int32_t g : near) {
                 detail::FixtureTouch t;
-                if (!detail::touch(ch.shape, pose, x[g], z[g], radius[g], t)) continue;
+                if (!detail::touch(ch.shape, pose, grains[g].x, grains[g].z, radius[g], t)) continue;
                 FixtureContact fc{};
                 fc.key = fixture_key(ch.id, g);
                 fc.grain = g;
@@ -312,15 +312,21 @@ struct GrainField::Impl {
         const int32_t g = c.grain;
         const ContactFrame nf{c.touch.nx, c.touch.nz};
         if (!(c.touch.overlap <= def.granular.max_overlap)) overlap_fault("grain-fixture", c.touch.overlap, g);
-        const ContactPoint p = contact_point(x[g], z[g], radius[g], c.touch.overlap, nf.nx, nf.nz);
+        const ContactPoint p = contact_point(grains[g].x, grains[g].z, radius[g], c.touch.overlap, nf.nx, nf.nz);
         // The body's material point at the contact: v + w x (p - c).
         const double rx = p.x - pose.cx, rz = p.z - pose.cz;
         const double bvx = pose.vx - pose.w * rz, bvz = pose.vz + pose.w * rx;
         const ContactKinematics k =
-            contact_kinematics(nf, c.touch.overlap, vx[g] - bvx, vz[g] - bvz, radius[g] * om[g]);
-        const ContactForces f = apply_law(law, k, c, dt);
-        double Fx, Fz;
-        push(g, nf, f, Fx, Fz);
+            contact_kinematics(nf, c.touch.overlap, grains[g].vx - bvx, grains[g].vz - bvz, radius[g] * grains[g].om);
+        const ContactForces f = evaluate_contact(law, k, c.zeta, dt);
+        c.zeta = f.zeta;
+        c.fn = f.normal;
+        c.ft = f.tangential;
+        c.sliding = f.sliding;
+        const double Fx = nf.force_x(f.normal, f.tangential), Fz = nf.force_z(f.normal, f.tangential);
+        grains[g].fx += Fx;
+        grains[g].fz += Fz;
+        grains[g].tq += radius[g] * f.tangential;
         BodySlot& b = bodies[static_cast<size_t>(children[static_cast<size_t>(c.slot)].body)];
         b.jx -= Fx * dt;
         b.jz -= Fz * dt;
@@ -331,8 +337,8 @@ struct GrainField::Impl {
         const double h = 0.5 * dt;
         kick(h);
         drift(gx, gz);
-        tree.move(x.data(), z.data(), radius.data());
-        tree.update_pairs(pairs);
+        tree.move(grains.data(), radius.data());
+        tree.update_pairs(pairs, pair_records);
         if (law.normal == NormalLaw::LinearDashpotNoTension)
             pair_forces_for<NormalLaw::LinearDashpotNoTension>();
         else
@@ -386,17 +392,10 @@ int32_t GrainField::add_grain(const GrainDef& g) {
         validate(check);
     }
     const int32_t i = s.n();
-    s.x.push_back(g.x);
-    s.z.push_back(g.z);
-    s.theta.push_back(g.theta);
-    s.vx.push_back(g.vx);
-    s.vz.push_back(g.vz);
-    s.om.push_back(g.omega);
     const b2Vec2 grav = s.world->GetGravity();
     // Its first half kick takes its weight only (its contacts are evaluated in its first step).
-    s.fx.push_back(m * grav.x);
-    s.fz.push_back(m * grav.y);
-    s.tq.push_back(0.0);
+    s.grains.push_back({g.x, g.z, g.vx, g.vz, m * grav.x, m * grav.y, g.omega, 0.0});
+    s.theta.push_back(g.theta);
     s.radius.push_back(0.5 * d);
     s.mass.push_back(m);
     s.inv_mass.push_back(1.0 / m);
@@ -410,7 +409,7 @@ int32_t GrainField::grain_count() const { return impl_->n(); }
 GrainState GrainField::grain(int32_t i) const {
     const Impl& s = *impl_;
     if (i < 0 || i >= s.n()) throw InvalidParameter("grain index", std::to_string(i), "a grain index");
-    return {s.x[i], s.z[i], s.theta[i], s.vx[i], s.vz[i], s.om[i]};
+    return {s.grains[i].x, s.grains[i].z, s.theta[i], s.grains[i].vx, s.grains[i].vz, s.grains[i].om};
 }
 
 void GrainField::step(int64_t couplings) {
@@ -429,8 +428,8 @@ FrameReport GrainField::advance(double frame_dt) {
         s.prev_xz.resize(2 * N);
         s.prev_angle.resize(N);
         for (size_t i = 0; i < N; ++i) {
-            s.prev_xz[2 * i] = static_cast<float>(s.x[i]);
-            s.prev_xz[2 * i + 1] = static_cast<float>(s.z[i]);
+            s.prev_xz[2 * i] = static_cast<float>(s.grains[i].x);
+            s.prev_xz[2 * i + 1] = static_cast<float>(s.grains[i].z);
             s.prev_angle[i] = static_cast<float>(s.theta[i]);
         }
         step(1);
@@ -445,10 +444,10 @@ void GrainField::fill_positions(float* xz, double alpha) const {
     const size_t N = static_cast<size_t>(s.n());
     for (size_t i = 0; i < N; ++i) {
         const bool old = 2 * i + 1 < s.prev_xz.size();
-        xz[2 * i] = old ? static_cast<float>(s.prev_xz[2 * i] + alpha * (s.x[i] - s.prev_xz[2 * i]))
-                        : static_cast<float>(s.x[i]);
-        xz[2 * i + 1] = old ? static_cast<float>(s.prev_xz[2 * i + 1] + alpha * (s.z[i] - s.prev_xz[2 * i + 1]))
-                            : static_cast<float>(s.z[i]);
+        xz[2 * i] = old ? static_cast<float>(s.prev_xz[2 * i] + alpha * (s.grains[i].x - s.prev_xz[2 * i]))
+                        : static_cast<float>(s.grains[i].x);
+        xz[2 * i + 1] = old ? static_cast<float>(s.prev_xz[2 * i + 1] + alpha * (s.grains[i].z - s.prev_xz[2 * i + 1]))
+                            : static_cast<float>(s.grains[i].z);
     }
 }
 
@@ -465,7 +464,7 @@ void GrainField::fill_scalars(GranularPile::GrainScalar scalar, float* out) cons
     const Impl& s = *impl_;
     const size_t N = static_cast<size_t>(s.n());
     if (scalar == GranularPile::GrainScalar::Speed) {
-        for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(std::hypot(s.vx[i], s.vz[i]));
+        for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(std::hypot(s.grains[i].vx, s.grains[i].vz));
         return;
     }
     const Configuration c = configuration();
@@ -489,7 +488,7 @@ Configuration GrainField::configuration() const {
     c.grain_mass = s.def.granular.grain_mass;
     bool poly = false;
     for (int32_t i = 0; i < s.n(); ++i) {
-        c.grains.push_back({s.x[i], s.z[i], s.theta[i], s.vx[i], s.vz[i], s.om[i]});
+        c.grains.push_back({s.grains[i].x, s.grains[i].z, s.theta[i], s.grains[i].vx, s.grains[i].vz, s.grains[i].om});
         poly = poly || 2.0 * s.radius[i] != c.grain_diameter || s.mass[i] != c.grain_mass;
     }
     if (poly) {
@@ -498,15 +497,17 @@ Configuration GrainField::configuration() const {
             c.masses.push_back(s.mass[i]);
         }
     }
-    for (const detail::FieldPair& p : s.pairs) {
+    for (size_t k = 0; k < s.pairs.size(); ++k) {
+        const detail::FieldPair& p = s.pairs[k];
+        const detail::PairRecord& q = s.pair_records[k];
         if (!p.touching) continue;
-        const double dx = s.x[p.j] - s.x[p.i], dz = s.z[p.j] - s.z[p.i], r = std::sqrt(dx * dx + dz * dz);
+        const double dx = s.grains[p.j].x - s.grains[p.i].x, dz = s.grains[p.j].z - s.grains[p.i].z, r = std::sqrt(dx * dx + dz * dz);
         if (!(r > 0.0)) continue;
         const ContactFrame n = frame_along<Normalise::ByDivision>(dx, dz, r);
         const double ov = pair_overlap(s.radius[p.i] + s.radius[p.j], r);
-        const ContactPoint cp = contact_point(s.x[p.i], s.z[p.i], s.radius[p.i], ov, n.nx, n.nz);
-        c.contacts.push_back({p.i, p.j, n.nx, n.nz, cp.x, cp.z, ov, p.zeta, p.fn, p.ft, p.sliding != 0,
-                              p.formed_step, p.formed_order});
+        const ContactPoint cp = contact_point(s.grains[p.i].x, s.grains[p.i].z, s.radius[p.i], ov, n.nx, n.nz);
+        c.contacts.push_back({p.i, p.j, n.nx, n.nz, cp.x, cp.z, ov, p.zeta, q.fn, q.ft, p.sliding != 0,
+                              q.formed_step, q.formed_order});
     }
     return c;
 }
@@ -525,7 +526,7 @@ std::vector<BodyContact> GrainField::body_contacts() const {
         b.nx = f.touch.nx;
         b.nz = f.touch.nz;
         b.overlap = f.touch.overlap;
-        const ContactPoint cp = contact_point(s.x[f.grain], s.z[f.grain], s.radius[f.grain], b.overlap, b.nx, b.nz);
+        const ContactPoint cp = contact_point(s.grains[f.grain].x, s.grains[f.grain].z, s.radius[f.grain], b.overlap, b.nx, b.nz);
         b.px = cp.x;
         b.pz = cp.z;
         b.zeta = f.zeta;
@@ -554,15 +555,15 @@ GranularStats GrainField::stats() const {
     st.grains = s.n();
     for (int32_t i = 0; i < s.n(); ++i) {
         const double m = s.mass[i], d = 2.0 * s.radius[i], I = m * d * d / 8.0;
-        const double v2 = s.vx[i] * s.vx[i] + s.vz[i] * s.vz[i];
-        st.kinetic_energy += 0.5 * m * v2 + 0.5 * I * s.om[i] * s.om[i];
+        const double v2 = s.grains[i].vx * s.grains[i].vx + s.grains[i].vz * s.grains[i].vz;
+        st.kinetic_energy += 0.5 * m * v2 + 0.5 * I * s.grains[i].om * s.grains[i].om;
         st.max_speed = std::max(st.max_speed, std::sqrt(v2));
     }
     for (const detail::FieldPair& p : s.pairs) {
         if (!p.touching) continue;
         ++st.contacts;
         if (p.sliding) ++st.sliding_contacts;
-        const double dx = s.x[p.j] - s.x[p.i], dz = s.z[p.j] - s.z[p.i];
+        const double dx = s.grains[p.j].x - s.grains[p.i].x, dz = s.grains[p.j].z - s.grains[p.i].z;
         st.max_overlap = std::max(st.max_overlap, s.radius[p.i] + s.radius[p.j] - std::sqrt(dx * dx + dz * dz));
     }
     for (const FixtureContact& f : s.fixture_contacts) {

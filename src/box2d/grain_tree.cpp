@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace arches::box2d::detail {
 
@@ -53,12 +54,13 @@ void GrainTree::add(double x, double z, double radius) {
     set_stay(i, radius);
 }
 
-void GrainTree::move(const double* x, const double* z, const double* radius) {
+void GrainTree::move(const FieldGrain* g, const double* radius) {
     const int32_t n = size();
     for (int32_t i = 0; i < n; ++i) {
         const Stay& s = stay_[static_cast<size_t>(i)];
-        if (x[i] >= s.lo_x && x[i] <= s.hi_x && z[i] >= s.lo_z && z[i] <= s.hi_z) continue;
-        const Box b = tight(x[i], z[i], radius[i]);
+        const double x = g[i].x, z = g[i].z;
+        if (x >= s.lo_x && x <= s.hi_x && z >= s.lo_z && z <= s.hi_z) continue;
+        const Box b = tight(x, z, radius[i]);
         b2AABB a;
         a.lowerBound.Set(b.lo_x, b.lo_z);
         a.upperBound.Set(b.hi_x, b.hi_z);
@@ -84,7 +86,7 @@ bool GrainTree::QueryCallback(int32_t proxy) {
     return true;
 }
 
-void GrainTree::update_pairs(std::vector<FieldPair>& pairs) {
+void GrainTree::update_pairs(std::vector<FieldPair>& pairs, std::vector<PairRecord>& records) {
     if (!any_moved_) return;
     new_pairs_.clear();
     tree_.UpdatePairs(this);
@@ -96,26 +98,31 @@ void GrainTree::update_pairs(std::vector<FieldPair>& pairs) {
         return (b.lo_x > a.hi_x) | (b.lo_z > a.hi_z) | (a.lo_x > b.hi_x) | (a.lo_z > b.hi_z);
     };
     merged_.clear();
+    merged_records_.clear();
     merged_.reserve(pairs.size() + new_pairs_.size());
+    merged_records_.reserve(pairs.size() + new_pairs_.size());
     size_t k = 0;
-    for (const FieldPair& p : pairs) {
-        const uint64_t pk = key(p.i, p.j);
-        for (; k < new_pairs_.size() && new_pairs_[k] < pk; ++k) {
+    auto add_new_below = [&](uint64_t limit) {
+        for (; k < new_pairs_.size() && new_pairs_[k] < limit; ++k) {
             FieldPair q;
             q.i = static_cast<int32_t>(new_pairs_[k] >> 32);
             q.j = static_cast<int32_t>(new_pairs_[k] & 0xffffffffu);
             merged_.push_back(q);
+            merged_records_.push_back({});
         }
+    };
+    for (size_t m = 0; m < pairs.size(); ++m) {
+        const FieldPair& p = pairs[m];
+        const uint64_t pk = key(p.i, p.j);
+        add_new_below(pk);
         if (k < new_pairs_.size() && new_pairs_[k] == pk) ++k;
-        if (!stale(p)) merged_.push_back(p);
+        if (stale(p)) continue;
+        merged_.push_back(p);
+        merged_records_.push_back(records[m]);
     }
-    for (; k < new_pairs_.size(); ++k) {
-        FieldPair q;
-        q.i = static_cast<int32_t>(new_pairs_[k] >> 32);
-        q.j = static_cast<int32_t>(new_pairs_[k] & 0xffffffffu);
-        merged_.push_back(q);
-    }
+    add_new_below(UINT64_MAX);  // no pair has that key (i < j)
     pairs.swap(merged_);
+    records.swap(merged_records_);
     std::fill(moved_.begin(), moved_.end(), 0);
     any_moved_ = false;
 }

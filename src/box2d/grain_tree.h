@@ -17,14 +17,26 @@
 
 namespace arches::box2d::detail {
 
-/// A candidate pair and its contact history.
+/// A grain's dynamic state, one 64-byte line: the pair loop reads and writes
+/// both grains of a pair, so what it touches sits together (as the engine's GrainDyn).
+struct alignas(64) FieldGrain {
+    double x, z;    // centre [length]
+    double vx, vz;  // [velocity]
+    double fx, fz;  // force of the current evaluation [force]
+    double om, tq;  // angular velocity [1/time], torque [force length]
+};
+
+/// A candidate pair as the pair loop streams it (24 bytes): the spring and the flags.
 struct FieldPair {
-    int32_t i = 0, j = 0;       // i < j
-    double zeta = 0.0;          // tangential spring [length]
+    int32_t i = 0, j = 0;  // i < j
+    double zeta = 0.0;     // tangential spring [length]
+    uint8_t touching = 0, sliding = 0;
+};
+/// What nothing in the step reads back, parallel to the pairs.
+struct PairRecord {
     double fn = 0.0, ft = 0.0;  // forces of the last evaluation [force]
     int64_t formed_step = 0;
     uint64_t formed_order = 0;
-    uint8_t touching = 0, sliding = 0;
 };
 
 class GrainTree {
@@ -40,12 +52,12 @@ public:
 
     /// Re-inserts every grain whose centre left its stay box (or is NaN: it is
     /// re-inserted, and the caller's overlap checks catch it).
-    void move(const double* x, const double* z, const double* radius);
+    void move(const FieldGrain* grains, const double* radius);
 
     /// The pairs after the moves: new fat-box overlaps merged in (zeta = 0, not
     /// touching), pairs of moved grains whose fat boxes no longer overlap and that
     /// do not touch dropped.
-    void update_pairs(std::vector<FieldPair>& pairs);
+    void update_pairs(std::vector<FieldPair>& pairs, std::vector<PairRecord>& records);
 
     /// The grains whose fat boxes overlap the box [length], ascending.
     void query(double lo_x, double lo_z, double hi_x, double hi_z, std::vector<int32_t>& out);
@@ -73,6 +85,7 @@ private:
     bool any_moved_ = false;
     std::vector<uint64_t> new_pairs_;
     std::vector<FieldPair> merged_;
+    std::vector<PairRecord> merged_records_;
     std::vector<int32_t>* query_out_ = nullptr;
 };
 
