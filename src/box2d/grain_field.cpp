@@ -88,6 +88,10 @@ struct GrainField::Impl {
     uint64_t next_order = 0;
     int64_t births = 0, deaths = 0;
     int64_t steps = 0;
+    // Velocities are half a kick short between the grain steps of one step() or
+    // advance() call (the second half kick of a step and the first of the next run
+    // in one pass, as in the engine); finish_kick() ends every call.
+    bool kick_pending = false;
     FrameClock clock;
     std::vector<float> prev_xz, prev_angle;
 
@@ -164,7 +168,11 @@ struct GrainField::Impl {
 
     // ---- one grain step ----
 
-    void kick(double h) {
+    // The second half kick of the last step, with the forces of its evaluation.
+    void finish_kick() {
+        if (!kick_pending) return;
+        kick_pending = false;
+        const double h = 0.5 * dt;
         const int32_t N = n();
         for (int32_t i = 0; i < N; ++i) {
             detail::FieldGrain& a = grains[i];
@@ -174,10 +182,24 @@ struct GrainField::Impl {
         }
     }
 
-    void drift(double gx, double gz) {
+    // The pending second half kick of the last step (if any) and the first half
+    // kick of this one, in one pass (the same two additions, in the same order, as
+    // two passes), then the drift and the force reset to the weight.
+    template <bool kPending>
+    void kick_and_drift(double gx, double gz) {
+        const double h = 0.5 * dt;
         const int32_t N = n();
         for (int32_t i = 0; i < N; ++i) {
             detail::FieldGrain& a = grains[i];
+            const double kx = a.fx * inv_mass[i] * h, kz = a.fz * inv_mass[i] * h, kw = a.tq * inv_inertia[i] * h;
+            if (kPending) {
+                a.vx += kx;
+                a.vz += kz;
+                a.om += kw;
+            }
+            a.vx += kx;
+            a.vz += kz;
+            a.om += kw;
             a.x += a.vx * dt;
             a.z += a.vz * dt;
             theta[i] += a.om * dt;
@@ -334,9 +356,11 @@ struct GrainField::Impl {
     }
 
     void grain_step(double tau, double gx, double gz) {
-        const double h = 0.5 * dt;
-        kick(h);
-        drift(gx, gz);
+        if (kick_pending)
+            kick_and_drift<true>(gx, gz);
+        else
+            kick_and_drift<false>(gx, gz);
+        kick_pending = true;
         tree.move(grains.data(), radius.data());
         tree.update_pairs(pairs, pair_records);
         if (law.normal == NormalLaw::LinearDashpotNoTension)
@@ -344,7 +368,6 @@ struct GrainField::Impl {
         else
             pair_forces_for<NormalLaw::LinearDashpot>();
         fixture_forces(tau);
-        kick(h);
         ++steps;
     }
 
@@ -414,6 +437,7 @@ GrainState GrainField::grain(int32_t i) const {
 
 void GrainField::step(int64_t couplings) {
     for (int64_t c = 0; c < couplings; ++c) impl_->couple();
+    impl_->finish_kick();
 }
 
 int64_t GrainField::step_count() const { return impl_->steps; }

@@ -50,7 +50,7 @@ void GrainTree::add(double x, double z, double radius) {
     fat_.push_back({fat.lowerBound.x, fat.lowerBound.y, fat.upperBound.x, fat.upperBound.y});
     stay_.push_back({});
     moved_.push_back(1);
-    any_moved_ = true;
+    reported_ = true;
     set_stay(i, radius);
 }
 
@@ -70,7 +70,7 @@ void GrainTree::move(const FieldGrain* g, const double* radius) {
         fat_[static_cast<size_t>(i)] = {fat.lowerBound.x, fat.lowerBound.y, fat.upperBound.x, fat.upperBound.y};
         set_stay(i, radius[i]);
         moved_[static_cast<size_t>(i)] = 1;
-        any_moved_ = true;
+        reported_ = true;
     }
 }
 
@@ -87,9 +87,21 @@ bool GrainTree::QueryCallback(int32_t proxy) {
 }
 
 void GrainTree::update_pairs(std::vector<FieldPair>& pairs, std::vector<PairRecord>& records) {
-    if (!any_moved_) return;
+    if (!reported_) return;
+    reported_ = false;
     new_pairs_.clear();
     tree_.UpdatePairs(this);
+    // Only the pairs not listed yet: a moved grain reports its old partners too. With
+    // none, the list stays as it is (stale pairs, which only cost a distance test,
+    // wait for the next merge: the moved flags are kept until then).
+    auto listed = [&](uint64_t k) {
+        const auto it = std::lower_bound(pairs.begin(), pairs.end(), k, [](const FieldPair& p, uint64_t x) {
+            return key(p.i, p.j) < x;
+        });
+        return it != pairs.end() && key(it->i, it->j) == k;
+    };
+    new_pairs_.erase(std::remove_if(new_pairs_.begin(), new_pairs_.end(), listed), new_pairs_.end());
+    if (new_pairs_.empty()) return;
     std::sort(new_pairs_.begin(), new_pairs_.end());
     new_pairs_.erase(std::unique(new_pairs_.begin(), new_pairs_.end()), new_pairs_.end());
     auto stale = [&](const FieldPair& p) -> bool {
@@ -124,7 +136,6 @@ void GrainTree::update_pairs(std::vector<FieldPair>& pairs, std::vector<PairReco
     pairs.swap(merged_);
     records.swap(merged_records_);
     std::fill(moved_.begin(), moved_.end(), 0);
-    any_moved_ = false;
 }
 
 void GrainTree::query(double lo_x, double lo_z, double hi_x, double hi_z, std::vector<int32_t>& out) {

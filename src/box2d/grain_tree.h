@@ -55,8 +55,9 @@ public:
     void move(const FieldGrain* grains, const double* radius);
 
     /// The pairs after the moves: new fat-box overlaps merged in (zeta = 0, not
-    /// touching), pairs of moved grains whose fat boxes no longer overlap and that
-    /// do not touch dropped.
+    /// touching) and, when there are new ones, the pairs of grains moved since the
+    /// last merge whose fat boxes no longer overlap and that do not touch dropped
+    /// (until then they stay: a stale pair costs the pair loop one distance test).
     void update_pairs(std::vector<FieldPair>& pairs, std::vector<PairRecord>& records);
 
     /// The grains whose fat boxes overlap the box [length], ascending.
@@ -81,8 +82,8 @@ private:
     std::vector<int32_t> proxy_;
     std::vector<Box> fat_;
     std::vector<Stay> stay_;
-    std::vector<uint8_t> moved_;
-    bool any_moved_ = false;
+    std::vector<uint8_t> moved_;  // re-inserted since the last merge
+    bool reported_ = false;       // proxies moved since the last UpdatePairs
     std::vector<uint64_t> new_pairs_;
     std::vector<FieldPair> merged_;
     std::vector<PairRecord> merged_records_;
