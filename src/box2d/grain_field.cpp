@@ -22,6 +22,8 @@ namespace arches::box2d {
 
 void validate(const GrainFieldDef& def) {
     validate(def.granular);
+    if (!(def.fat_margin > 0.0 && def.fat_margin <= 10.0))
+        throw InvalidParameter("grain_field.fat_margin", format_value(def.fat_margin), "in (0, 10] grain diameters");
     if (def.substeps_per_body_step < 1)
         throw InvalidParameter("grain_field.substeps_per_body_step", std::to_string(def.substeps_per_body_step),
                                ">= 1");
@@ -79,6 +81,7 @@ struct GrainField::Impl {
     int32_t next_child_id = 0;
     std::vector<Child> children;
     std::vector<BodySlot> bodies;
+    std::vector<detail::BodyPose> poses;  // of the bodies, this grain step
     std::vector<int32_t> near;
     struct Reaction {
         double fx, fz, tq;
@@ -96,7 +99,7 @@ struct GrainField::Impl {
     std::vector<float> prev_xz, prev_angle;
 
     Impl(b2World* w, const GrainFieldDef& d)
-        : def(d), world(w), law(d.granular.contact_law), dt(d.granular.time_step), tree(d.granular.grain_diameter),
+        : def(d), world(w), law(d.granular.contact_law), dt(d.granular.time_step), tree(d.fat_margin * d.granular.grain_diameter / b2_aabbExtension),
           clock(d.granular.time_step * d.substeps_per_body_step, d.granular.max_substeps_per_frame) {
         if (!world) throw InvalidParameter("world", "nullptr", "a b2World");
         validate(def);
@@ -284,7 +287,7 @@ struct GrainField::Impl {
     // The grain-fixture contacts with the bodies at `tau` after the coupling step's start.
     void fixture_forces(double tau) {
         touching_now.clear();
-        std::vector<detail::BodyPose> poses(bodies.size());
+        poses.resize(bodies.size());
         for (size_t b = 0; b < bodies.size(); ++b) poses[b] = pose_at(bodies[b], tau, bodies[b].body->GetAngle());
         for (size_t c = 0; c < children.size(); ++c) {
             const Child& ch = children[c];

@@ -1,9 +1,9 @@
 // The fast path's neighbour search: a b2BroadPhase of the field's grains and the
 // sorted list of candidate grain pairs with their contact histories.
 //
-// The tree works in coordinates divided by the grain diameter d, so Box2D's fixed
-// fat-AABB margin b2_aabbExtension (0.1 of the tree's length unit) is 0.1 d
-// whether the world is in grain diameters or in metres. A grain is re-inserted
+// The tree works in its own length unit, so Box2D's fixed fat-AABB margin
+// b2_aabbExtension (0.1 of the tree's unit) is the field's fat margin (0.1 d by
+// default) whether the world is in grain diameters or in metres. A grain is re-inserted
 // only when its centre leaves its stay box (its fat box shrunk by its radius),
 // so a resting grain costs the tree nothing. The candidate list is canonical:
 // every pair whose fat boxes overlap, or that touches, sorted by (i, j), so it
@@ -41,8 +41,8 @@ struct PairRecord {
 
 class GrainTree {
 public:
-    /// diameter: the tree's length unit [length].
-    explicit GrainTree(double diameter) : scale_(1.0 / diameter) {}
+    /// unit: the tree's length unit [length]; b2_aabbExtension of it is the fat margin.
+    explicit GrainTree(double unit) : scale_(1.0 / unit) {}
     GrainTree(const GrainTree&) = delete;
     GrainTree& operator=(const GrainTree&) = delete;
 

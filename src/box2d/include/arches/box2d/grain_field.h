@@ -5,9 +5,9 @@
 // A GrainField is not a set of b2Bodies. Its grains live in structure-of-arrays
 // storage (double x, z, theta, v, omega, force, torque), are integrated by the
 // engine's scheme (velocity Verlet: half kick, drift, forces, half kick) and find
-// their neighbours in a b2BroadPhase of their own (fat AABBs, b2_aabbExtension =
-// 0.1 grain diameters: the tree works in coordinates divided by the grain
-// diameter, so the margin is 0.1 d in a world of metres too). Every contact,
+// their neighbours in a b2BroadPhase of their own (fat AABBs whose margin is
+// GrainFieldDef::fat_margin grain diameters: the tree works in its own length unit,
+// so Box2D's fixed b2_aabbExtension is that margin in a world of metres too). Every contact,
 // grain-grain or grain-fixture, goes through arches::evaluate_contact (one law,
 // with tangential history) and the kinematics of arches/contact_kinematics.h.
 //
@@ -76,6 +76,11 @@ struct GrainFieldDef {
     GranularDef granular;
     /// K: grain steps per b2World::Step [-]; the world steps at K dt.
     int32_t substeps_per_body_step = 1;
+    /// Margin of the grains' fat AABBs, in grain diameters [d]: a grain is re-inserted
+    /// in the broadphase when it has moved this far; pairs closer than twice this
+    /// are candidates. (The tree's length unit is set so that Box2D's fixed
+    /// b2_aabbExtension is this margin.)
+    double fat_margin = 0.1;
     /// The grains' collision filter, tested against each fixture's b2Filter with
     /// Box2D's rule (group index, then category and mask bits).
     uint16_t category_bits = 0x0001;
