@@ -11,7 +11,9 @@
 // needs 1 in reduced units; in metres a frame of 1/60 s is 0.233 tau, so 60 fps
 // needs 14 tau/s). Median, min and max over repeats; each repeat runs whole frames
 // until it has taken --repeat-seconds of wall time (at least one frame), after a
-// warm-up. Timings only: no test runs it.
+// warm-up. Beside the wall time, the process's CPU time per frame (std::clock): on
+// a shared machine it is what one core would give the frame. Timings only: no
+// test runs it.
 //
 //   arches_realtime_bench --paths presolve,field --sizes 512,2000,20000 --presets paper,soft
 //   arches_realtime_bench --paths field --units metres --sizes 20000 --presets soft
@@ -61,6 +63,7 @@ struct Row {
     double dt = 0.0;                   // the grains' step [world time]
     double time_unit = 1.0;            // sqrt(d/g) [world time]
     std::vector<double> ms_per_frame;  // one per repeat
+    std::vector<double> cpu_ms_per_frame;  // the process's CPU time, one per repeat
     std::vector<int32_t> frames;       // frames of each repeat
 };
 
@@ -72,10 +75,12 @@ void time_frames(System& system, Time&& time, const Options& opt, Row& row) {
     for (int r = 0; r < opt.repeats; ++r) {
         double wall = 0.0;
         int32_t frames = 0;
+        const std::clock_t cpu0 = std::clock();
         while (frames < std::max(1, opt.max_frames) && (frames == 0 || wall < opt.repeat_seconds)) {
             wall += system.run_frames(1, kFrame);
             ++frames;
         }
+        row.cpu_ms_per_frame.push_back(1e3 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / frames);
         row.ms_per_frame.push_back(1e3 * wall / frames);
         row.frames.push_back(frames);
         std::fprintf(stderr, "  %s %s N = %d %s repeat %d: %d frames, %.2f ms/frame, t = %.4g\n", row.path.c_str(),
@@ -87,7 +92,7 @@ void time_frames(System& system, Time&& time, const Options& opt, Row& row) {
 Row measure(const std::string& path, const std::string& units, int32_t n, const std::string& preset,
             const Options& opt) {
     const arches::box2d::GranularDef law = law_named(preset);
-    Row row{path, units, n, 0, preset, law.time_step, 1.0, {}, {}};
+    Row row{path, units, n, 0, preset, law.time_step, 1.0, {}, {}, {}};
     if (path == "presolve") {
         RealtimePile pile(n, law);
         time_frames(pile, [&] { return pile.pile().time(); }, opt, row);
@@ -113,9 +118,10 @@ void print_row(const Row& row) {
     // tau/s = (frame in tau) / (wall seconds per frame): the fastest repeat gives the highest.
     const double frame_tau = kFrame / row.time_unit;
     auto tau = [&](double ms) { return frame_tau / (1e-3 * ms); };
-    std::printf("| %s | %s | %d | %d | %s | %.3g | %.1f | %.3g (%.3g-%.3g) | %.3g (%.3g-%.3g) | %.3g | %d-%d |\n",
+    const double cpu = median(row.cpu_ms_per_frame);
+    std::printf("| %s | %s | %d | %d | %s | %.3g | %.1f | %.3g (%.3g-%.3g) | %.3g (%.3g-%.3g) | %.3g | %.3g | %.3g | %d-%d |\n",
                 row.path.c_str(), row.units.c_str(), row.grains, row.bodies, row.preset.c_str(), row.dt, substeps, med,
-                *lo, *hi, tau(med), tau(*hi), tau(*lo), row.grains * substeps / (1e-3 * med),
+                *lo, *hi, tau(med), tau(*hi), tau(*lo), row.grains * substeps / (1e-3 * med), cpu, tau(cpu),
                 *std::min_element(row.frames.begin(), row.frames.end()),
                 *std::max_element(row.frames.begin(), row.frames.end()));
     std::fflush(stdout);
@@ -154,8 +160,8 @@ int main(int argc, char** argv) {
     std::printf("frame = 1/60 of the world's time unit (reduced: sqrt(d/g); metres: s); %d repeats, median (min-max)\n\n",
                 opt.repeats);
     std::printf("| path | units | N | bodies | preset | dt | steps/frame | ms per frame | tau/s | grain-steps/s | "
-                "frames per repeat |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+                "CPU ms per frame | tau per CPU s | frames per repeat |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     try {
         for (const std::string& path : opt.paths)
             for (const std::string& units : opt.units)
