@@ -48,6 +48,7 @@ struct Options {
     double repeat_seconds = 3.0;   // wall time of one repeat [s]
     int max_frames = 120;          // per repeat (2 time units)
     double fat_margin = arches::box2d::GrainFieldDef{}.fat_margin;  // the field's [d]
+    int32_t body_substeps = 1;  // the field's K
 };
 
 arches::box2d::GranularDef law_named(const std::string& name) {
@@ -99,7 +100,7 @@ Row measure(const std::string& path, const std::string& units, int32_t n, const 
         return row;
     }
     const arches::box2d::WorldUnits si;  // 5 cm, 10 g, 9.81 m/s^2
-    RealtimeField field(n, law, units == "metres", si, opt.fat_margin);
+    RealtimeField field(n, law, units == "metres", si, opt.fat_margin, opt.body_substeps);
     row.bodies = field.body_count();
     row.time_unit = field.time_unit();
     row.dt = field.field().def().granular.time_step;
@@ -150,6 +151,8 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--fat-margin", opt.fat_margin, "the field's fat AABB margin [d]")->check(CLI::Range(1e-3, 10.0))
         ->capture_default_str();
+    app.add_option("--substeps-per-body-step", opt.body_substeps, "the field's K: grain steps per b2World::Step")
+        ->check(CLI::Range(1, 1000))->capture_default_str();
     CLI11_PARSE(app, argc, argv);
 
     char date[64];
