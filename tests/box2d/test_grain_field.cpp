@@ -169,7 +169,12 @@ TEST(GrainField, MomentumIsConservedWithAFreeBody) {
 // A pile of grains on a dynamic plank lying on a static ground (Box2D's own
 // contact between plank and ground). At rest, the grains' reaction on the plank
 // is their weight, and the plank neither sinks nor tilts.
-TEST(GrainField, PlankCarriesThePilesWeight) {
+// K = 1 couples every step; K = 8 steps the world at 8 dt (omega_b T ~ 0.2 for this
+// plank: sqrt(11 k_n / 20 m) 8 dt), and the reaction at rest is the same weight.
+class PlankCoupling : public ::testing::TestWithParam<int32_t> {};
+INSTANTIATE_TEST_SUITE_P(GrainField, PlankCoupling, ::testing::Values(1, 8));
+
+TEST_P(PlankCoupling, PlankCarriesThePilesWeight) {
     b2World world(b2Vec2(0.0f, -1.0f));
     static_box(world, 0.0, -1.0, 20.0, 1.0);
     b2BodyDef bd;
@@ -185,12 +190,14 @@ TEST(GrainField, PlankCarriesThePilesWeight) {
     plank->CreateFixture(&wall, 2.0f);
     wall.SetAsBox(0.25f, 2.0f, b2Vec2(6.25f, 1.75f), 0.0f);
     plank->CreateFixture(&wall, 2.0f);
-    GrainField f(&world, field_def(arches::box2d::soft_preset()));
+    GrainFieldDef def = field_def(arches::box2d::soft_preset());
+    def.substeps_per_body_step = GetParam();
+    GrainField f(&world, def);
     int32_t n = 0;
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 11; ++col, ++n)
             f.add_grain({-5.3 + col * 1.05 + (row % 2) * 0.5, 1.1 + row * 1.0, 0.0, 0.0});
-    f.step(30000);  // 30 time units
+    f.step(30000 / GetParam());  // 30 time units
     double fx, fz, tq;
     f.body_reaction(plank, fx, fz, tq);
     std::printf("plank: reaction (%.6f, %.6f) against the weight of %d grains; KE %.2e; plank at z = %.5f, angle %.2e\n",
@@ -207,6 +214,31 @@ TEST(GrainField, PlankCarriesThePilesWeight) {
     double sum = 0.0;
     for (const auto& c : f.body_contacts()) sum += -(c.normal_force * -c.nz + c.tangential_force * c.nx);
     EXPECT_NEAR(sum, fz, 1e-3 * n);
+}
+
+// The body's angular velocity enters the contact's relative velocity: a grain
+// resting on top of a kinematic disk spinning counter-clockwise is dragged by the
+// surface, which moves at -w R along x there, and spun clockwise by the friction.
+TEST(GrainField, SpinningBodyDragsAGrainByItsSurfaceVelocity) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    b2BodyDef bd;
+    bd.type = b2_kinematicBody;
+    bd.position.Set(0.0f, 0.0f);
+    bd.angularVelocity = 0.5f;
+    b2Body* disk = world.CreateBody(&bd);
+    b2CircleShape circle;
+    circle.m_radius = 2.0f;
+    disk->CreateFixture(&circle, 0.0f);
+    const arches::box2d::GranularDef law = arches::box2d::soft_preset();
+    GrainField f(&world, field_def(law));
+    f.add_grain({0.0, 2.5 - 1.0 / law.contact_law.normal_stiffness, 0.0, 0.0});
+    f.step(50);  // 0.05 time units: the grain is still near the top
+    const std::vector<arches::box2d::BodyContact> c = f.body_contacts();
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_LT(f.grain(0).vx, 0.0);
+    EXPECT_LT(c[0].tangential_force, 0.0);  // along t = (-n_z, n_x) = (1, 0) at the top: pushed to -x
+    EXPECT_LT(f.grain(0).omega, 0.0);
+    EXPECT_NEAR(c[0].nz, -1.0, 1e-3);
 }
 
 // A chain container (one-sided children, the inside on their right), a roof
@@ -262,10 +294,13 @@ TEST(GrainField, ChainAndEdgeFixtures) {
     EXPECT_NEAR(container_load, n, 1e-3 * n);
     // The grain on the roof's vertex: one contact (the vertex is one edge's), with its weight.
     EXPECT_EQ(contacts_of[on_vertex], 1);
-    for (const auto& c : f.body_contacts())
-        if (c.grain == on_vertex) EXPECT_NEAR(c.normal_force, 1.0, 1e-6);
+    for (const auto& c : f.body_contacts()) {
+        if (c.grain == on_vertex) {
+            EXPECT_NEAR(c.normal_force, 1.0, 1e-6);
+        }
+    }
     EXPECT_NEAR(f.grain(on_vertex).x, 20.0, 1e-9);
-    // The two-sided edge stopped its grain (it fell back below); the one-sided one let its grain through.
+    // The two-sided edge stopped its grain (it fell back below); the one-sided one ignored its grain.
     EXPECT_LT(f.grain(below_two).z, 10.0);
     EXPECT_NEAR(f.grain(below_one).vz, -20.0, 1e-9);  // in free fall from the start: 20 time units
     EXPECT_EQ(contacts_of[below_one], 0);
