@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "arches/box2d/grain_field.h"
 #include "arches/box2d/granular_pile.h"
 #include "arches/errors.h"
 
@@ -14,14 +15,15 @@ namespace arches::box2d {
 namespace {
 
 // Is a disk of diameter d at (x, z) free of grains and of other fixtures' boxes?
+// The grains of a GranularPile are bodies of the world; those of a GrainField are
+// not (the field answers for them, and the world's fixtures are all obstacles).
 class FreePlace : public b2QueryCallback {
 public:
-    FreePlace(const GranularPile& pile, double x, double z, const b2AABB& box)
-        : pile_(pile), x_(x), z_(z), box_(box) {}
+    FreePlace(const GranularPile* pile, double x, double z, const b2AABB& box) : pile_(pile), x_(x), z_(z), box_(box) {}
     bool ReportFixture(b2Fixture* f) override {
-        if (pile_.grain_index(f->GetBody()) >= 0) {
+        if (pile_ && pile_->grain_index(f->GetBody()) >= 0) {
             const b2Vec2 c = f->GetBody()->GetPosition();
-            const double dx = c.x - x_, dz = c.y - z_, d = pile_.def().grain_diameter;
+            const double dx = c.x - x_, dz = c.y - z_, d = pile_->def().grain_diameter;
             if (dx * dx + dz * dz < d * d) free_ = false;
         } else {
             for (int32 k = 0; k < f->GetShape()->GetChildCount(); ++k)
@@ -32,11 +34,31 @@ public:
     bool free() const { return free_; }
 
 private:
-    const GranularPile& pile_;
+    const GranularPile* pile_;
     double x_, z_;
     b2AABB box_;
     bool free_ = true;
 };
+
+bool free_place(const GranularPile& pile, double x, double z, const b2AABB& box) {
+    FreePlace query(&pile, x, z, box);
+    pile.world()->QueryAABB(&query, box);
+    return query.free();
+}
+bool free_place(const GrainField& field, double x, double z, const b2AABB& box) {
+    // Grains of the field's diameter: centres at least d apart, as for the pile.
+    if (field.overlaps_grain(x, z, 0.5 * field.def().granular.grain_diameter)) return false;
+    FreePlace query(nullptr, x, z, box);
+    field.world()->QueryAABB(&query, box);
+    return query.free();
+}
+double grain_diameter(const GranularPile& pile) { return pile.def().grain_diameter; }
+double grain_diameter(const GrainField& field) { return field.def().granular.grain_diameter; }
+b2Vec2 grain_position(const GranularPile& pile, int32_t i) { return pile.grain_body(i)->GetPosition(); }
+b2Vec2 grain_position(const GrainField& field, int32_t i) {
+    const GrainState g = field.grain(i);
+    return b2Vec2(static_cast<float>(g.x), static_cast<float>(g.z));
+}
 
 }  // namespace
 
@@ -69,14 +91,15 @@ double Emitter::uniform() {
     return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 
-int32_t Emitter::update(GranularPile& pile, double elapsed) {
+template <class Grains>
+int32_t Emitter::emit(Grains& pile, double elapsed) {
     require_non_negative("emitter elapsed time", elapsed);
     due_ += def_.rate * elapsed;
     const double whole = std::floor(due_ + 1e-9);  // rounding slack, as FrameClock's
     due_ = std::max(0.0, due_ - whole);
     int64_t n = static_cast<int64_t>(whole);
     if (def_.max_grains >= 0) n = std::min<int64_t>(n, def_.max_grains - emitted_ - skipped_);
-    const double r = 0.5 * pile.def().grain_diameter;
+    const double r = 0.5 * grain_diameter(pile);
     const Region& g = def_.region;
     int32_t added = 0;
     for (int64_t k = 0; k < n; ++k) {
@@ -90,9 +113,7 @@ int32_t Emitter::update(GranularPile& pile, double elapsed) {
             b2AABB box;
             box.lowerBound.Set(static_cast<float>(x - r), static_cast<float>(z - r));
             box.upperBound.Set(static_cast<float>(x + r), static_cast<float>(z + r));
-            FreePlace query(pile, x, z, box);
-            pile.world()->QueryAABB(&query, box);
-            if (!query.free()) continue;
+            if (!free_place(pile, x, z, box)) continue;
             pile.add_grain({x, z, def_.vx, def_.vz});
             placed = true;
         }
@@ -106,12 +127,17 @@ int32_t Emitter::update(GranularPile& pile, double elapsed) {
     return added;
 }
 
-int32_t remove_grains_in(GranularPile& pile, const Region& region) {
+int32_t Emitter::update(GranularPile& pile, double elapsed) { return emit(pile, elapsed); }
+int32_t Emitter::update(GrainField& field, double elapsed) { return emit(field, elapsed); }
+
+namespace {
+template <class Grains>
+int32_t remove_in(Grains& pile, const Region& region) {
     // From the last grain down: remove_grain moves the last grain (already looked
     // at) into the hole.
     int32_t removed = 0;
     for (int32_t i = pile.grain_count() - 1; i >= 0; --i) {
-        const b2Vec2 p = pile.grain_body(i)->GetPosition();
+        const b2Vec2 p = grain_position(pile, i);
         if (p.x >= region.x_min && p.x <= region.x_max && p.y >= region.z_min && p.y <= region.z_max) {
             pile.remove_grain(i);
             ++removed;
@@ -119,5 +145,9 @@ int32_t remove_grains_in(GranularPile& pile, const Region& region) {
     }
     return removed;
 }
+}  // namespace
+
+int32_t remove_grains_in(GranularPile& pile, const Region& region) { return remove_in(pile, region); }
+int32_t remove_grains_in(GrainField& field, const Region& region) { return remove_in(field, region); }
 
 }  // namespace arches::box2d

@@ -374,6 +374,125 @@ struct GrainField::Impl {
         ++steps;
     }
 
+    // ---- removal ----
+
+    struct Moved {
+        uint64_t order;
+        bool pair;
+        size_t at;  // index in moved_pairs or moved_fixtures
+    };
+
+    void remove(int32_t i) {
+        const int32_t last = n() - 1;
+        std::vector<std::pair<uint64_t, std::pair<int32_t, int32_t>>> ended;  // (order, (i, j))
+        std::vector<detail::FieldPair> kept, moved_pairs;
+        std::vector<detail::PairRecord> kept_records, moved_records;
+        for (size_t k = 0; k < pairs.size(); ++k) {
+            const detail::FieldPair& p = pairs[k];
+            if (p.i == i || p.j == i) {
+                if (p.touching) ended.push_back({pair_records[k].formed_order, {p.i, p.j}});
+            } else if (p.i == last || p.j == last) {
+                moved_pairs.push_back(p);
+                moved_records.push_back(pair_records[k]);
+            } else {
+                kept.push_back(p);
+                kept_records.push_back(pair_records[k]);
+            }
+        }
+        std::vector<FixtureContact> kept_fixtures, moved_fixtures;
+        for (const FixtureContact& f : fixture_contacts) {
+            if (f.grain == i)
+                ended.push_back({f.formed_order, {i, f.id}});
+            else if (f.grain == last)
+                moved_fixtures.push_back(f);
+            else
+                kept_fixtures.push_back(f);
+        }
+        std::sort(ended.begin(), ended.end());
+        for (const auto& e : ended) event(ContactEvent::Kind::End, e.first, e.second.first, e.second.second);
+        // The moved grain's contacts, in formation order: End under the old index...
+        std::vector<Moved> moved;
+        for (size_t k = 0; k < moved_pairs.size(); ++k)
+            if (moved_pairs[k].touching) moved.push_back({moved_records[k].formed_order, true, k});
+        for (size_t k = 0; k < moved_fixtures.size(); ++k) moved.push_back({moved_fixtures[k].formed_order, false, k});
+        std::sort(moved.begin(), moved.end(), [](const Moved& a, const Moved& b) { return a.order < b.order; });
+        for (const Moved& m : moved) {
+            if (m.pair)
+                event(ContactEvent::Kind::End, m.order, moved_pairs[m.at].i, moved_pairs[m.at].j);
+            else
+                event(ContactEvent::Kind::End, m.order, last, moved_fixtures[m.at].id);
+        }
+        // ... renamed, then Begin under the new one with new numbers, springs kept.
+        for (detail::FieldPair& p : moved_pairs) {
+            const int32_t other = p.i == last ? p.j : p.i;
+            p.i = std::min(other, i);
+            p.j = std::max(other, i);
+        }
+        for (FixtureContact& f : moved_fixtures) {
+            f.grain = i;
+            f.key = fixture_key(f.id, i);
+        }
+        for (const Moved& m : moved) {
+            const uint64_t order = next_order++;
+            if (m.pair) {
+                moved_records[m.at].formed_step = steps;
+                moved_records[m.at].formed_order = order;
+                event(ContactEvent::Kind::Begin, order, moved_pairs[m.at].i, moved_pairs[m.at].j);
+            } else {
+                moved_fixtures[m.at].formed_step = steps;
+                moved_fixtures[m.at].formed_order = order;
+                event(ContactEvent::Kind::Begin, order, i, moved_fixtures[m.at].id);
+            }
+        }
+        // The pairs sorted by (i, j) again: the renamed ones merged into the kept ones.
+        std::vector<size_t> by_key(moved_pairs.size());
+        for (size_t k = 0; k < by_key.size(); ++k) by_key[k] = k;
+        auto pkey = [](const detail::FieldPair& p) {
+            return (static_cast<uint64_t>(static_cast<uint32_t>(p.i)) << 32) | static_cast<uint32_t>(p.j);
+        };
+        std::sort(by_key.begin(), by_key.end(),
+                  [&](size_t a, size_t b) { return pkey(moved_pairs[a]) < pkey(moved_pairs[b]); });
+        pairs.clear();
+        pair_records.clear();
+        size_t m = 0;
+        for (size_t k = 0; k <= kept.size(); ++k) {
+            for (; m < by_key.size() && (k == kept.size() || pkey(moved_pairs[by_key[m]]) < pkey(kept[k])); ++m) {
+                pairs.push_back(moved_pairs[by_key[m]]);
+                pair_records.push_back(moved_records[by_key[m]]);
+            }
+            if (k < kept.size()) {
+                pairs.push_back(kept[k]);
+                pair_records.push_back(kept_records[k]);
+            }
+        }
+        kept_fixtures.insert(kept_fixtures.end(), moved_fixtures.begin(), moved_fixtures.end());
+        std::sort(kept_fixtures.begin(), kept_fixtures.end(),
+                  [](const FixtureContact& a, const FixtureContact& b) { return a.key < b.key; });
+        fixture_contacts.swap(kept_fixtures);
+        // The grain arrays: the last grain into slot i.
+        auto swap_pop = [&](auto& v) {
+            v[static_cast<size_t>(i)] = v.back();
+            v.pop_back();
+        };
+        swap_pop(grains);
+        swap_pop(theta);
+        swap_pop(radius);
+        swap_pop(mass);
+        swap_pop(inv_mass);
+        swap_pop(inv_inertia);
+        tree.remove_swap(i);
+        if (prev_angle.size() == grains.size() + 1) {
+            prev_xz[2 * static_cast<size_t>(i)] = prev_xz[2 * static_cast<size_t>(last)];
+            prev_xz[2 * static_cast<size_t>(i) + 1] = prev_xz[2 * static_cast<size_t>(last) + 1];
+            swap_pop(prev_angle);
+            prev_xz.resize(2 * grains.size());
+        } else {
+            // A grain added since the last frame has no previous state: drop the buffers from i on.
+            prev_angle.resize(std::min(prev_angle.size(), static_cast<size_t>(i)));
+            prev_xz.resize(2 * prev_angle.size());
+        }
+    }
+
     void couple() {
         if (world->IsLocked()) throw InvalidParameter("GrainField::step", "inside b2World::Step", "a call between steps");
         gather_fixtures();
@@ -431,6 +550,24 @@ int32_t GrainField::add_grain(const GrainDef& g) {
 }
 
 int32_t GrainField::grain_count() const { return impl_->n(); }
+
+void GrainField::remove_grain(int32_t i) {
+    Impl& s = *impl_;
+    if (i < 0 || i >= s.n())
+        throw InvalidParameter("remove_grain index", std::to_string(i),
+                               "a grain index in [0, " + std::to_string(s.n()) + ")");
+    s.remove(i);
+}
+
+bool GrainField::overlaps_grain(double x, double z, double r) const {
+    Impl& s = *impl_;
+    s.tree.query(x - r, z - r, x + r, z + r, s.near);
+    for (const int32_t g : s.near) {
+        const double dx = s.grains[g].x - x, dz = s.grains[g].z - z, reach = r + s.radius[g];
+        if (dx * dx + dz * dz < reach * reach) return true;
+    }
+    return false;
+}
 
 GrainState GrainField::grain(int32_t i) const {
     const Impl& s = *impl_;

@@ -16,8 +16,9 @@ float above(double v) {
     const float f = static_cast<float>(v);
     return static_cast<double>(f) < v ? std::nextafter(f, INFINITY) : f;
 }
-void* tag(int32_t i) { return reinterpret_cast<void*>(static_cast<intptr_t>(i) + 1); }
-int32_t untag(void* p) { return static_cast<int32_t>(reinterpret_cast<intptr_t>(p) - 1); }
+// A proxy's user data points at its grain index, in a deque (stable addresses), so
+// that a removal can renumber the moved grain's proxy (Box2D 2.4.1 has no SetUserData).
+int32_t untag(void* p) { return *static_cast<const int32_t*>(p); }
 uint64_t key(int32_t i, int32_t j) {
     return (static_cast<uint64_t>(static_cast<uint32_t>(i)) << 32) | static_cast<uint32_t>(j);
 }
@@ -44,9 +45,11 @@ void GrainTree::add(double x, double z, double radius) {
     b2AABB a;
     a.lowerBound.Set(b.lo_x, b.lo_z);
     a.upperBound.Set(b.hi_x, b.hi_z);
-    const int32_t id = tree_.CreateProxy(a, tag(i));
+    index_of_.push_back(i);
+    const int32_t id = tree_.CreateProxy(a, &index_of_.back());
     const b2AABB& fat = tree_.GetFatAABB(id);
     proxy_.push_back(id);
+    slot_.push_back(&index_of_.back());
     fat_.push_back({fat.lowerBound.x, fat.lowerBound.y, fat.upperBound.x, fat.upperBound.y});
     stay_.push_back({});
     moved_.push_back(1);
@@ -136,6 +139,24 @@ void GrainTree::update_pairs(std::vector<FieldPair>& pairs, std::vector<PairReco
     pairs.swap(merged_);
     records.swap(merged_records_);
     std::fill(moved_.begin(), moved_.end(), 0);
+}
+
+void GrainTree::remove_swap(int32_t i) {
+    const size_t k = static_cast<size_t>(i), last = proxy_.size() - 1;
+    tree_.DestroyProxy(proxy_[k]);
+    if (k != last) {
+        proxy_[k] = proxy_[last];
+        slot_[k] = slot_[last];
+        *slot_[k] = i;
+        fat_[k] = fat_[last];
+        stay_[k] = stay_[last];
+        moved_[k] = moved_[last];
+    }
+    proxy_.pop_back();
+    slot_.pop_back();
+    fat_.pop_back();
+    stay_.pop_back();
+    moved_.pop_back();
 }
 
 void GrainTree::query(double lo_x, double lo_z, double hi_x, double hi_z, std::vector<int32_t>& out) {

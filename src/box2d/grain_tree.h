@@ -13,6 +13,7 @@
 #include <box2d/b2_broad_phase.h>
 
 #include <cstdint>
+#include <deque>
 #include <vector>
 
 namespace arches::box2d::detail {
@@ -49,6 +50,8 @@ public:
     /// Adds the next grain (index size()).
     void add(double x, double z, double radius);
     int32_t size() const { return static_cast<int32_t>(proxy_.size()); }
+    /// Removes grain i; the last grain takes index i (the caller renames its pairs).
+    void remove_swap(int32_t i);
 
     /// Re-inserts every grain whose centre left its stay box (or is NaN: it is
     /// re-inserted, and the caller's overlap checks catch it).
@@ -80,6 +83,8 @@ private:
     double scale_;  // 1/d [1/length]
     b2BroadPhase tree_;
     std::vector<int32_t> proxy_;
+    std::deque<int32_t> index_of_;  // what each proxy's user data points at: its grain
+    std::vector<int32_t*> slot_;    // grain -> its entry of index_of_
     std::vector<Box> fat_;
     std::vector<Stay> stay_;
     std::vector<uint8_t> moved_;  // re-inserted since the last merge

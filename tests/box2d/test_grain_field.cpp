@@ -12,6 +12,7 @@
 #include <cstring>
 #include <map>
 
+#include "arches/box2d/emitter.h"
 #include "arches/box2d/grain_field.h"
 #include "arches/box2d/presets.h"
 #include "arches/errors.h"
@@ -308,19 +309,13 @@ TEST(GrainField, ChainAndEdgeFixtures) {
 
 // The chronology observer sees every birth and death; its live lists equal the
 // snapshot's grain-grain contacts and body_contacts() by formation order.
-TEST(GrainField, ChronologyMatchesTheContacts) {
-    b2World world(b2Vec2(0.0f, -1.0f));
-    chain_container(world, 6.0f, 12.0f);
-    GrainField f(&world, field_def(arches::box2d::soft_preset()));
-    arches::ContactChronology chronology(40);
-    f.set_contact_observer(&chronology);
-    for (int k = 0; k < 40; ++k) f.add_grain({0.6 + (k % 5) * 1.1, 1.0 + (k / 5) * 1.1, 0.01 * (k % 3), 0.0});
-    f.step(10000);
+namespace {
+// The chronology's per-grain lists equal the snapshot's grain-grain contacts and
+// body_contacts() sorted by formation, and births - deaths the live contacts.
+void expect_chronology_matches(const GrainField& f, const arches::ContactChronology& chronology) {
     const arches::Configuration c = f.configuration();
     const std::vector<arches::box2d::BodyContact> b = f.body_contacts();
-    EXPECT_GT(c.contacts.size(), 30u);
-    EXPECT_GT(b.size(), 3u);
-    for (int32_t i = 0; i < 40; ++i) {
+    for (int32_t i = 0; i < f.grain_count(); ++i) {
         std::vector<std::pair<uint64_t, int32_t>> mine;
         for (const auto& k : c.contacts)
             if (k.i == i || k.j == i) mine.push_back({k.formed_order, k.i == i ? k.j : k.i});
@@ -331,7 +326,65 @@ TEST(GrainField, ChronologyMatchesTheContacts) {
         ASSERT_EQ(logged.size(), mine.size()) << "grain " << i;
         for (size_t k = 0; k < mine.size(); ++k) EXPECT_EQ(logged[k], mine[k].second) << "grain " << i;
     }
-    EXPECT_EQ(f.stats().births_total - f.stats().deaths_total, static_cast<int64_t>(c.contacts.size() + b.size()));
+    EXPECT_EQ(chronology.births() - chronology.deaths(), static_cast<int64_t>(c.contacts.size() + b.size()));
+}
+}  // namespace
+
+TEST(GrainField, ChronologyMatchesTheContacts) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    chain_container(world, 6.0f, 12.0f);
+    GrainField f(&world, field_def(arches::box2d::soft_preset()));
+    arches::ContactChronology chronology(40);
+    f.set_contact_observer(&chronology);
+    for (int k = 0; k < 40; ++k) f.add_grain({0.6 + (k % 5) * 1.1, 1.0 + (k / 5) * 1.1, 0.01 * (k % 3), 0.0});
+    f.step(10000);
+    EXPECT_GT(f.configuration().contacts.size(), 30u);
+    EXPECT_GT(f.body_contacts().size(), 3u);
+    expect_chronology_matches(f, chronology);
+}
+
+// The emitter and the sink work on a field as on a pile: grains poured into a chain
+// U, a part of them removed, the chronology still equal to the contacts; twin runs
+// give the same grains.
+TEST(GrainField, EmitterAndRemovalKeepTheChronology) {
+    auto run = [](arches::ContactChronology* chronology, int32_t& emitted, int32_t& removed) {
+        b2World world(b2Vec2(0.0f, -1.0f));
+        chain_container(world, 8.0f, 30.0f);
+        GrainField f(&world, field_def(arches::box2d::soft_preset()));
+        if (chronology) f.set_contact_observer(chronology);
+        arches::box2d::EmitterDef e;
+        e.region = {1.5, 6.5, 10.0, 20.0};  // clear of the walls' bounding boxes
+        e.rate = 20.0;
+        e.vz = -3.0;  // out of the region quickly
+        e.max_grains = 80;
+        arches::box2d::Emitter pour(e);
+        emitted = removed = 0;
+        for (int frame = 0; frame < 600; ++frame) {
+            f.advance(1.0 / 60.0);
+            emitted += pour.update(f, 1.0 / 60.0);
+            if (frame == 400) removed += arches::box2d::remove_grains_in(f, {0.0, 4.0, 0.0, 30.0});
+        }
+        EXPECT_EQ(pour.emitted() + pour.skipped(), 80);
+        if (chronology) expect_chronology_matches(f, *chronology);
+        uint64_t h = 1469598103934665603ull;
+        for (int32_t i = 0; i < f.grain_count(); ++i) {
+            for (const double v : {f.grain(i).x, f.grain(i).z}) {
+                uint64_t bits;
+                std::memcpy(&bits, &v, sizeof bits);
+                h = (h ^ bits) * 1099511628211ull;
+            }
+        }
+        EXPECT_EQ(f.grain_count(), emitted - removed);
+        return h;
+    };
+    arches::ContactChronology chronology(200);
+    int32_t emitted, removed, emitted2, removed2;
+    const uint64_t h = run(&chronology, emitted, removed);
+    EXPECT_GE(emitted, 40);  // the others skipped: the region is crowded at this rate
+    EXPECT_GT(removed, 10);
+    EXPECT_LT(removed, 70);
+    EXPECT_EQ(run(nullptr, emitted2, removed2), h);
+    EXPECT_EQ(removed2, removed);
 }
 
 namespace {

@@ -12,6 +12,7 @@
 namespace arches::box2d {
 
 class GranularPile;
+class GrainField;
 
 /// An axis-aligned rectangle [length].
 struct Region {
@@ -43,11 +44,16 @@ public:
     /// Emits the grains due after `elapsed` [time] more; returns how many were added.
     /// Call between steps (e.g. after advance).
     int32_t update(GranularPile& pile, double elapsed);
+    /// The same for the fast path's grains (placements away from the field's grains
+    /// and from every fixture's bounding box).
+    int32_t update(GrainField& field, double elapsed);
     int64_t emitted() const { return emitted_; }
     int64_t skipped() const { return skipped_; }
     const EmitterDef& def() const { return def_; }
 
 private:
+    template <class Grains>
+    int32_t emit(Grains& grains, double elapsed);
     double uniform();  // [0, 1)
     EmitterDef def_;
     uint64_t state_;
@@ -58,5 +64,6 @@ private:
 /// Removes every grain whose centre lies in `region` (indices change as for
 /// GranularPile::remove_grain); returns how many. Call between steps.
 int32_t remove_grains_in(GranularPile& pile, const Region& region);
+int32_t remove_grains_in(GrainField& field, const Region& region);
 
 }  // namespace arches::box2d

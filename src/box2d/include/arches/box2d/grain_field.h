@@ -121,7 +121,14 @@ public:
 
     /// Adds a grain (between steps); returns its index.
     int32_t add_grain(const GrainDef& grain);
+    /// Removes grain i (between steps; not from an observer): its contacts end (End
+    /// events, in formation order), and the last grain takes index i, its contacts
+    /// reported as ended under the old index and begun under the new one (new
+    /// formation numbers, tangential springs kept), as GranularPile::remove_grain.
+    void remove_grain(int32_t i);
     int32_t grain_count() const;
+    /// Whether a disk centred at (x, z) of the radius [length] overlaps a grain.
+    bool overlaps_grain(double x, double z, double radius) const;
     /// Grain i in the conventions of arches/configuration.h (SI in a world of metres).
     GrainState grain(int32_t i) const;
 
