@@ -91,6 +91,9 @@ struct GrainField::Impl {
     uint64_t next_order = 0;
     int64_t births = 0, deaths = 0;
     int64_t steps = 0;
+    // time() is law_time + (steps - law_step) dt: set_contact_law may change dt.
+    int64_t law_step = 0;
+    double law_time = 0.0;  // [time] at law_step
     // Velocities are half a kick short between the grain steps of one step() or
     // advance() call (the second half kick of a step and the first of the next run
     // in one pass, as in the engine); finish_kick() ends every call.
@@ -581,7 +584,21 @@ void GrainField::step(int64_t couplings) {
 }
 
 int64_t GrainField::step_count() const { return impl_->steps; }
-double GrainField::time() const { return static_cast<double>(impl_->steps) * impl_->dt; }
+double GrainField::time() const {
+    const Impl& s = *impl_;
+    return s.law_time + static_cast<double>(s.steps - s.law_step) * s.dt;
+}
+
+void GrainField::set_contact_law(const GranularDef& law) {
+    Impl& s = *impl_;
+    const GranularDef next = adopt_law(s.def.granular, law);  // before any change
+    s.law_time = time();
+    s.law_step = s.steps;
+    s.def.granular = next;
+    s.law = next.contact_law;
+    s.dt = next.time_step;
+    s.clock = FrameClock(next.time_step * s.def.substeps_per_body_step, next.max_substeps_per_frame);
+}
 
 FrameReport GrainField::advance(double frame_dt) {
     Impl& s = *impl_;

@@ -397,21 +397,26 @@ void GranularPile::add_configuration(const Configuration& config) {
     s.first_step_pending = true;
 }
 
-void GranularPile::set_contact_law(const GranularDef& law) {
-    Impl& s = *impl_;
-    if (s.world->IsLocked()) throw InvalidParameter("set_contact_law", "inside b2World::Step", "a call between steps");
-    // Grain bodies carry their mass and size: a law for other grains would be a different pile.
-    if (law.grain_diameter != s.def.grain_diameter)
+GranularDef adopt_law(const GranularDef& current, const GranularDef& law) {
+    // Grains carry their mass and size: a law for other grains would be a different pile.
+    if (law.grain_diameter != current.grain_diameter)
         throw InvalidParameter("set_contact_law grain_diameter", format_value(law.grain_diameter),
-                               format_value(s.def.grain_diameter) + " (the pile's)");
-    if (law.grain_mass != s.def.grain_mass)
+                               format_value(current.grain_diameter) + " (the pile's)");
+    if (law.grain_mass != current.grain_mass)
         throw InvalidParameter("set_contact_law grain_mass", format_value(law.grain_mass),
-                               format_value(s.def.grain_mass) + " (the pile's)");
-    GranularDef next = s.def;
+                               format_value(current.grain_mass) + " (the pile's)");
+    GranularDef next = current;
     next.contact_law = law.contact_law;
     next.time_step = law.time_step;
     next.max_overlap = law.max_overlap;
-    validate(next);  // before any change: a refused law leaves the pile as it was
+    validate(next);
+    return next;
+}
+
+void GranularPile::set_contact_law(const GranularDef& law) {
+    Impl& s = *impl_;
+    if (s.world->IsLocked()) throw InvalidParameter("set_contact_law", "inside b2World::Step", "a call between steps");
+    const GranularDef next = adopt_law(s.def, law);  // before any change: a refused law leaves the pile as it was
     s.law_time = s.time_at(s.step);
     s.law_step = s.step;
     s.def = next;

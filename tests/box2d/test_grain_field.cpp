@@ -452,3 +452,29 @@ TEST(GrainField, AdvanceTakesWholeCouplingSteps) {
     def.substeps_per_body_step = 0;
     EXPECT_THROW(GrainField(&world, def), arches::InvalidParameter);
 }
+
+// A live switch of law: the time goes on, the contact lives through it, the grain
+// settles to the new law's overlap; a law for other grains is refused.
+TEST(GrainField, SetContactLawKeepsTimeAndContact) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    static_box(world, 0.0, -1.0, 5.0, 1.0);
+    const arches::box2d::GranularDef paper = arches::box2d::paper_preset();
+    GrainField f(&world, field_def(paper));
+    f.add_grain({0.0, 0.5 + b2_polygonRadius - 1.0 / paper.contact_law.normal_stiffness, 0.0, 0.0});
+    f.step(1000);  // 0.1 time units
+    const arches::box2d::GranularDef soft = arches::box2d::soft_preset();
+    f.set_contact_law(soft);
+    EXPECT_EQ(f.def().granular.time_step, soft.time_step);
+    EXPECT_NEAR(f.time(), 0.1, 1e-12);
+    f.step(5000);
+    EXPECT_NEAR(f.time(), 5.1, 1e-12);
+    EXPECT_EQ(f.step_count(), 6000);
+    EXPECT_EQ(f.stats().births_total, 1);
+    ASSERT_EQ(f.body_contacts().size(), 1u);
+    EXPECT_NEAR(f.body_contacts()[0].overlap, 1.0 / soft.contact_law.normal_stiffness, 1e-9);
+    arches::box2d::GranularDef other = soft;
+    other.grain_diameter = 2.0;
+    EXPECT_THROW(f.set_contact_law(other), arches::InvalidParameter);
+    EXPECT_EQ(f.def().granular.time_step, soft.time_step);
+    EXPECT_NEAR(f.time(), 5.1, 1e-12);
+}

@@ -132,6 +132,12 @@ public:
     /// Grain i in the conventions of arches/configuration.h (SI in a world of metres).
     GrainState grain(int32_t i) const;
 
+    /// Switches the live field to another law between steps (as GranularPile's:
+    /// adopt_law of granular_def.h): contacts, histories, formation order and time
+    /// kept; the accumulator's fraction of a coupling step dropped. Throws
+    /// InvalidParameter, changing nothing, on a refused law.
+    void set_contact_law(const GranularDef& law);
+
     /// `couplings` coupling steps: K grain steps and one b2World::Step each.
     void step(int64_t couplings = 1);
     /// Grain steps taken, and their time [time].

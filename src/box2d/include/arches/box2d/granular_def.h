@@ -37,6 +37,12 @@ struct GranularDef {
 /// min_steps_per_contact steps, or more than 1e4.
 void validate(const GranularDef& def);
 
+/// `current` with `law`'s contact_law, time_step and max_overlap (a live switch of
+/// law, GranularPile::set_contact_law and GrainField::set_contact_law); throws
+/// InvalidParameter if law's grain_diameter or grain_mass differs from current's,
+/// or if the result fails validate(GranularDef).
+GranularDef adopt_law(const GranularDef& current, const GranularDef& law);
+
 /// The classic box of the paper as three two-sided edges of zero skin radius on
 /// one kinematic body (kinematic so that it can be tapped). The floor is the
 /// segment z = 0, 0 <= x <= width; the side walls are x = 0 and x = width up to
