@@ -1,0 +1,761 @@
+// The fast path: grains in double precision beside an application's b2World.
+#include "arches/box2d/grain_field.h"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+
+#include "arches/arch_finder.h"
+#include "arches/contact_kinematics.h"
+#include "arches/contact_law.h"
+#include "arches/errors.h"
+#include "arches/stress.h"
+#include "arches/supports.h"
+#include "fixture_geometry.h"
+#include "grain_tree.h"
+
+namespace arches::box2d {
+
+void validate(const GrainFieldDef& def) {
+    validate(def.granular);
+    if (!(def.fat_margin > 0.0 && def.fat_margin <= 10.0))
+        throw InvalidParameter("grain_field.fat_margin", format_value(def.fat_margin), "in (0, 10] grain diameters");
+    if (def.substeps_per_body_step < 1)
+        throw InvalidParameter("grain_field.substeps_per_body_step", std::to_string(def.substeps_per_body_step),
+                               ">= 1");
+}
+
+namespace {
+
+// A fixture child as one coupling step sees it.
+struct Child {
+    const b2Fixture* fixture;
+    int32_t child;
+    int32_t id;    // ContactEvent::j
+    int32_t body;  // slot in Impl::bodies
+    detail::ShapeChild shape;
+};
+
+// A body in one coupling step: its pose at the start, the impulse of the grains.
+struct BodySlot {
+    b2Body* body;
+    detail::BodyPose start;
+    double jx, jz, l;  // linear [force time] and angular [force length time] impulse about the centre
+};
+
+// A touching grain-fixture contact and its history, keyed by (fixture id, grain).
+struct FixtureContact {
+    uint64_t key;
+    int32_t grain, id, slot;  // slot: Impl::children index, this step
+    double zeta, fn, ft;
+    int64_t formed_step;
+    uint64_t formed_order;
+    uint8_t sliding;
+    detail::FixtureTouch touch;
+};
+
+uint64_t fixture_key(int32_t id, int32_t grain) {
+    return (static_cast<uint64_t>(static_cast<uint32_t>(kFirstFixtureContact - id)) << 32) |
+           static_cast<uint32_t>(grain);
+}
+
+}  // namespace
+
+struct GrainField::Impl {
+    GrainFieldDef def;
+    b2World* world;
+    ContactLawDef law;
+    double dt;
+    // The grains, structure of arrays [length, velocity, 1/time, force, ...].
+    std::vector<detail::FieldGrain> grains;
+    std::vector<double> theta, radius, mass, inv_mass, inv_inertia;
+    detail::GrainTree tree;
+    std::vector<detail::FieldPair> pairs;
+    std::vector<detail::PairRecord> pair_records;  // parallel to pairs
+    std::vector<FixtureContact> fixture_contacts, touching_now;
+    std::unordered_map<const b2Fixture*, int32_t> first_child_id;  // fixture -> its child 0's k
+    int32_t next_child_id = 0;
+    std::vector<Child> children;
+    std::vector<BodySlot> bodies;
+    std::vector<detail::BodyPose> poses;  // of the bodies, this grain step
+    std::vector<int32_t> near;
+    struct Reaction {
+        double fx, fz, tq;
+    };
+    std::unordered_map<const b2Body*, Reaction> reactions;
+    ContactObserver* observer = nullptr;
+    uint64_t next_order = 0;
+    int64_t births = 0, deaths = 0;
+    int64_t steps = 0;
+    // time() is law_time + (steps - law_step) dt: set_contact_law may change dt.
+    int64_t law_step = 0;
+    double law_time = 0.0;  // [time] at law_step
+    // Velocities are half a kick short between the grain steps of one step() or
+    // advance() call (the second half kick of a step and the first of the next run
+    // in one pass, as in the engine); finish_kick() ends every call.
+    bool kick_pending = false;
+    FrameClock clock;
+    std::vector<float> prev_xz, prev_angle;
+
+    Impl(b2World* w, const GrainFieldDef& d)
+        : def(d), world(w), law(d.granular.contact_law), dt(d.granular.time_step), tree(d.fat_margin * d.granular.grain_diameter / b2_aabbExtension),
+          clock(d.granular.time_step * d.substeps_per_body_step, d.granular.max_substeps_per_frame) {
+        if (!world) throw InvalidParameter("world", "nullptr", "a b2World");
+        validate(def);
+    }
+
+    int32_t n() const { return static_cast<int32_t>(grains.size()); }
+
+    void event(ContactEvent::Kind kind, uint64_t order, int32_t i, int32_t j) {
+        if (kind == ContactEvent::Kind::Begin)
+            ++births;
+        else
+            ++deaths;
+        if (observer) observer->on_contact_event({kind, steps, order, i, j});
+    }
+
+    [[noreturn]] void overlap_fault(const char* kind, double overlap, int32_t i) const {
+        std::ostringstream os;
+        os << "grain field blew up at step " << steps << ": " << kind << " overlap " << overlap << " at grain " << i
+           << " (max_overlap " << def.granular.max_overlap << ")";
+        throw SimulationFault(os.str());
+    }
+
+    // ---- the world's fixtures, once per coupling step ----
+
+    bool collides(const b2Fixture& f) const {
+        if (f.IsSensor()) return false;
+        const b2Filter& g = f.GetFilterData();
+        if (g.groupIndex == def.group_index && g.groupIndex != 0) return g.groupIndex > 0;
+        return (g.maskBits & def.category_bits) != 0 && (g.categoryBits & def.mask_bits) != 0;
+    }
+
+    void gather_fixtures() {
+        children.clear();
+        bodies.clear();
+        for (b2Body* b = world->GetBodyList(); b; b = b->GetNext()) {
+            const int32_t slot = static_cast<int32_t>(bodies.size());
+            bool any = false;
+            for (const b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext()) {
+                if (!collides(*f)) continue;
+                auto it = first_child_id.find(f);
+                if (it == first_child_id.end()) {
+                    it = first_child_id.emplace(f, next_child_id).first;
+                    next_child_id += f->GetShape()->GetChildCount();
+                }
+                for (int32_t c = 0; c < f->GetShape()->GetChildCount(); ++c)
+                    children.push_back(
+                        {f, c, kFirstFixtureContact - (it->second + c), slot, detail::shape_child(*f->GetShape(), c)});
+                any = true;
+            }
+            if (!any) continue;
+            BodySlot s{b, {}, 0.0, 0.0, 0.0};
+            const b2Vec2 c = b->GetWorldCenter(), lc = b->GetLocalCenter(), v = b->GetLinearVelocity();
+            const double a = b->GetAngle();
+            s.start = {c.x, c.y, std::cos(a), std::sin(a), lc.x, lc.y, v.x, v.y, b->GetAngularVelocity()};
+            bodies.push_back(s);
+        }
+    }
+
+    // A body's pose `tau` [time] after the coupling step's start: velocity held.
+    static detail::BodyPose pose_at(const BodySlot& b, double tau, double angle0) {
+        detail::BodyPose p = b.start;
+        p.cx += p.vx * tau;
+        p.cz += p.vz * tau;
+        const double a = angle0 + p.w * tau;
+        p.cos = std::cos(a);
+        p.sin = std::sin(a);
+        return p;
+    }
+
+    // ---- one grain step ----
+
+    // The second half kick of the last step, with the forces of its evaluation.
+    void finish_kick() {
+        if (!kick_pending) return;
+        kick_pending = false;
+        const double h = 0.5 * dt;
+        const int32_t N = n();
+        for (int32_t i = 0; i < N; ++i) {
+            detail::FieldGrain& a = grains[i];
+            a.vx += a.fx * inv_mass[i] * h;
+            a.vz += a.fz * inv_mass[i] * h;
+            a.om += a.tq * inv_inertia[i] * h;
+        }
+    }
+
+    // The pending second half kick of the last step (if any) and the first half
+    // kick of this one, in one pass (the same two additions, in the same order, as
+    // two passes), then the drift and the force reset to the weight.
+    template <bool kPending>
+    void kick_and_drift(double gx, double gz) {
+        const double h = 0.5 * dt;
+        const int32_t N = n();
+        for (int32_t i = 0; i < N; ++i) {
+            detail::FieldGrain& a = grains[i];
+            const double kx = a.fx * inv_mass[i] * h, kz = a.fz * inv_mass[i] * h, kw = a.tq * inv_inertia[i] * h;
+            if (kPending) {
+                a.vx += kx;
+                a.vz += kz;
+                a.om += kw;
+            }
+            a.vx += kx;
+            a.vz += kz;
+            a.om += kw;
+            a.x += a.vx * dt;
+            a.z += a.vz * dt;
+            theta[i] += a.om * dt;
+            a.fx = mass[i] * gx;
+            a.fz = mass[i] * gz;
+            a.tq = 0.0;
+        }
+    }
+
+    template <NormalLaw kNormal, TangentialLaw kTangential>
+    void pair_forces() {
+        // A local copy with compile-time families (the switches fold away), raw
+        // pointers (the flag stores may alias anything).
+        ContactLawDef l = law;
+        l.normal = kNormal;
+        l.tangential = kTangential;
+        const double max_ov = def.granular.max_overlap, h = dt;
+        detail::FieldGrain* const G = grains.data();
+        const double* const R = radius.data();
+        detail::FieldPair* const P = pairs.data();
+        detail::PairRecord* const PR = pair_records.data();
+        const size_t count = pairs.size();
+        for (size_t k = 0; k < count; ++k) {
+            detail::FieldPair& p = P[k];
+            const int32_t i = p.i, j = p.j;
+            detail::FieldGrain &a = G[i], &b = G[j];
+            const double dx = b.x - a.x, dz = b.z - a.z, r2 = dx * dx + dz * dz;
+            const double sum = R[i] + R[j];
+            if (!(r2 < sum * sum)) {
+                if (__builtin_expect(p.touching, 0)) {
+                    p.touching = 0;
+                    p.sliding = 0;
+                    p.zeta = 0.0;
+                    PR[k].fn = PR[k].ft = 0.0;
+                    event(ContactEvent::Kind::End, PR[k].formed_order, i, j);
+                }
+                continue;
+            }
+            if (__builtin_expect(!p.touching, 0)) {
+                p.touching = 1;
+                p.zeta = 0.0;
+                PR[k].formed_step = steps;
+                PR[k].formed_order = next_order++;
+                event(ContactEvent::Kind::Begin, PR[k].formed_order, i, j);
+            }
+            const double r = std::sqrt(r2);
+            if (__builtin_expect(!(r > 0.0), 0)) continue;  // coincident centres: no normal
+            const ContactFrame nf = frame_along<Normalise::ByReciprocal>(dx, dz, r);
+            const double overlap = pair_overlap(sum, r);
+            if (__builtin_expect(!(overlap <= max_ov), 0)) overlap_fault("grain-grain", overlap, i);
+            const ContactKinematics kin =
+                contact_kinematics(nf, overlap, a.vx - b.vx, a.vz - b.vz, R[i] * a.om + R[j] * b.om);
+            const ContactForces f = evaluate_contact(l, kin, p.zeta, h);
+            p.zeta = f.zeta;
+            p.sliding = f.sliding;
+            PR[k].fn = f.normal;
+            PR[k].ft = f.tangential;
+            const double Fx = nf.force_x(f.normal, f.tangential), Fz = nf.force_z(f.normal, f.tangential);
+            a.fx += Fx;
+            a.fz += Fz;
+            a.tq += R[i] * f.tangential;
+            b.fx -= Fx;
+            b.fz -= Fz;
+            b.tq += R[j] * f.tangential;
+        }
+    }
+
+    template <NormalLaw kNormal>
+    void pair_forces_for() {
+        switch (law.tangential) {
+            case TangentialLaw::PaperLiteral:
+                return pair_forces<kNormal, TangentialLaw::PaperLiteral>();
+            case TangentialLaw::UntruncatedSignFs:
+                return pair_forces<kNormal, TangentialLaw::UntruncatedSignFs>();
+            case TangentialLaw::TruncatedSpring:
+                return pair_forces<kNormal, TangentialLaw::TruncatedSpring>();
+            case TangentialLaw::TruncatedSpringDashpot:
+                return pair_forces<kNormal, TangentialLaw::TruncatedSpringDashpot>();
+        }
+    }
+
+    // The grain-fixture contacts with the bodies at `tau` after the coupling step's start.
+    void fixture_forces(double tau) {
+        touching_now.clear();
+        poses.resize(bodies.size());
+        for (size_t b = 0; b < bodies.size(); ++b) poses[b] = pose_at(bodies[b], tau, bodies[b].body->GetAngle());
+        for (size_t c = 0; c < children.size(); ++c) {
+            const Child& ch = children[c];
+            const detail::BodyPose& pose = poses[static_cast<size_t>(ch.body)];
+            double lo_x, lo_z, hi_x, hi_z;
+            detail::bounds(ch.shape, pose, lo_x, lo_z, hi_x, hi_z);
+            tree.query(lo_x, lo_z, hi_x, hi_z, near);
+            for (const int32_t g : near) {
+                detail::FixtureTouch t;
+                if (!detail::touch(ch.shape, pose, grains[g].x, grains[g].z, radius[g], t)) continue;
+                FixtureContact fc{};
+                fc.key = fixture_key(ch.id, g);
+                fc.grain = g;
+                fc.id = ch.id;
+                fc.slot = static_cast<int32_t>(c);
+                fc.touch = t;
+                touching_now.push_back(fc);
+            }
+        }
+        std::sort(touching_now.begin(), touching_now.end(),
+                  [](const FixtureContact& a, const FixtureContact& b) { return a.key < b.key; });
+        // Merge with the live contacts: continued ones keep their history, the others end or begin.
+        size_t k = 0;
+        for (FixtureContact& now : touching_now) {
+            for (; k < fixture_contacts.size() && fixture_contacts[k].key < now.key; ++k)
+                event(ContactEvent::Kind::End, fixture_contacts[k].formed_order, fixture_contacts[k].grain,
+                      fixture_contacts[k].id);
+            if (k < fixture_contacts.size() && fixture_contacts[k].key == now.key) {
+                now.zeta = fixture_contacts[k].zeta;
+                now.formed_step = fixture_contacts[k].formed_step;
+                now.formed_order = fixture_contacts[k].formed_order;
+                ++k;
+            } else {
+                now.formed_step = steps;
+                now.formed_order = next_order++;
+                event(ContactEvent::Kind::Begin, now.formed_order, now.grain, now.id);
+            }
+            apply_fixture_force(now, poses[static_cast<size_t>(children[static_cast<size_t>(now.slot)].body)]);
+        }
+        for (; k < fixture_contacts.size(); ++k)
+            event(ContactEvent::Kind::End, fixture_contacts[k].formed_order, fixture_contacts[k].grain,
+                  fixture_contacts[k].id);
+        fixture_contacts.swap(touching_now);
+    }
+
+    void apply_fixture_force(FixtureContact& c, const detail::BodyPose& pose) {
+        const int32_t g = c.grain;
+        const ContactFrame nf{c.touch.nx, c.touch.nz};
+        if (!(c.touch.overlap <= def.granular.max_overlap)) overlap_fault("grain-fixture", c.touch.overlap, g);
+        const ContactPoint p = contact_point(grains[g].x, grains[g].z, radius[g], c.touch.overlap, nf.nx, nf.nz);
+        // The body's material point at the contact: v + w x (p - c).
+        const double rx = p.x - pose.cx, rz = p.z - pose.cz;
+        const double bvx = pose.vx - pose.w * rz, bvz = pose.vz + pose.w * rx;
+        const ContactKinematics k =
+            contact_kinematics(nf, c.touch.overlap, grains[g].vx - bvx, grains[g].vz - bvz, radius[g] * grains[g].om);
+        const ContactForces f = evaluate_contact(law, k, c.zeta, dt);
+        c.zeta = f.zeta;
+        c.fn = f.normal;
+        c.ft = f.tangential;
+        c.sliding = f.sliding;
+        const double Fx = nf.force_x(f.normal, f.tangential), Fz = nf.force_z(f.normal, f.tangential);
+        grains[g].fx += Fx;
+        grains[g].fz += Fz;
+        grains[g].tq += radius[g] * f.tangential;
+        BodySlot& b = bodies[static_cast<size_t>(children[static_cast<size_t>(c.slot)].body)];
+        b.jx -= Fx * dt;
+        b.jz -= Fz * dt;
+        b.l -= (rx * Fz - rz * Fx) * dt;
+    }
+
+    void grain_step(double tau, double gx, double gz) {
+        if (kick_pending)
+            kick_and_drift<true>(gx, gz);
+        else
+            kick_and_drift<false>(gx, gz);
+        kick_pending = true;
+        tree.move(grains.data(), radius.data());
+        tree.update_pairs(pairs, pair_records);
+        if (law.normal == NormalLaw::LinearDashpotNoTension)
+            pair_forces_for<NormalLaw::LinearDashpotNoTension>();
+        else
+            pair_forces_for<NormalLaw::LinearDashpot>();
+        fixture_forces(tau);
+        ++steps;
+    }
+
+    // ---- removal ----
+
+    struct Moved {
+        uint64_t order;
+        bool pair;
+        size_t at;  // index in moved_pairs or moved_fixtures
+    };
+
+    void remove(int32_t i) {
+        const int32_t last = n() - 1;
+        std::vector<std::pair<uint64_t, std::pair<int32_t, int32_t>>> ended;  // (order, (i, j))
+        std::vector<detail::FieldPair> kept, moved_pairs;
+        std::vector<detail::PairRecord> kept_records, moved_records;
+        for (size_t k = 0; k < pairs.size(); ++k) {
+            const detail::FieldPair& p = pairs[k];
+            if (p.i == i || p.j == i) {
+                if (p.touching) ended.push_back({pair_records[k].formed_order, {p.i, p.j}});
+            } else if (p.i == last || p.j == last) {
+                moved_pairs.push_back(p);
+                moved_records.push_back(pair_records[k]);
+            } else {
+                kept.push_back(p);
+                kept_records.push_back(pair_records[k]);
+            }
+        }
+        std::vector<FixtureContact> kept_fixtures, moved_fixtures;
+        for (const FixtureContact& f : fixture_contacts) {
+            if (f.grain == i)
+                ended.push_back({f.formed_order, {i, f.id}});
+            else if (f.grain == last)
+                moved_fixtures.push_back(f);
+            else
+                kept_fixtures.push_back(f);
+        }
+        std::sort(ended.begin(), ended.end());
+        for (const auto& e : ended) event(ContactEvent::Kind::End, e.first, e.second.first, e.second.second);
+        // The moved grain's contacts, in formation order: End under the old index...
+        std::vector<Moved> moved;
+        for (size_t k = 0; k < moved_pairs.size(); ++k)
+            if (moved_pairs[k].touching) moved.push_back({moved_records[k].formed_order, true, k});
+        for (size_t k = 0; k < moved_fixtures.size(); ++k) moved.push_back({moved_fixtures[k].formed_order, false, k});
+        std::sort(moved.begin(), moved.end(), [](const Moved& a, const Moved& b) { return a.order < b.order; });
+        for (const Moved& m : moved) {
+            if (m.pair)
+                event(ContactEvent::Kind::End, m.order, moved_pairs[m.at].i, moved_pairs[m.at].j);
+            else
+                event(ContactEvent::Kind::End, m.order, last, moved_fixtures[m.at].id);
+        }
+        // ... renamed, then Begin under the new one with new numbers, springs kept.
+        for (detail::FieldPair& p : moved_pairs) {
+            const int32_t other = p.i == last ? p.j : p.i;
+            p.i = std::min(other, i);
+            p.j = std::max(other, i);
+        }
+        for (FixtureContact& f : moved_fixtures) {
+            f.grain = i;
+            f.key = fixture_key(f.id, i);
+        }
+        for (const Moved& m : moved) {
+            const uint64_t order = next_order++;
+            if (m.pair) {
+                moved_records[m.at].formed_step = steps;
+                moved_records[m.at].formed_order = order;
+                event(ContactEvent::Kind::Begin, order, moved_pairs[m.at].i, moved_pairs[m.at].j);
+            } else {
+                moved_fixtures[m.at].formed_step = steps;
+                moved_fixtures[m.at].formed_order = order;
+                event(ContactEvent::Kind::Begin, order, i, moved_fixtures[m.at].id);
+            }
+        }
+        // The pairs sorted by (i, j) again: the renamed ones merged into the kept ones.
+        std::vector<size_t> by_key(moved_pairs.size());
+        for (size_t k = 0; k < by_key.size(); ++k) by_key[k] = k;
+        auto pkey = [](const detail::FieldPair& p) {
+            return (static_cast<uint64_t>(static_cast<uint32_t>(p.i)) << 32) | static_cast<uint32_t>(p.j);
+        };
+        std::sort(by_key.begin(), by_key.end(),
+                  [&](size_t a, size_t b) { return pkey(moved_pairs[a]) < pkey(moved_pairs[b]); });
+        pairs.clear();
+        pair_records.clear();
+        size_t m = 0;
+        for (size_t k = 0; k <= kept.size(); ++k) {
+            for (; m < by_key.size() && (k == kept.size() || pkey(moved_pairs[by_key[m]]) < pkey(kept[k])); ++m) {
+                pairs.push_back(moved_pairs[by_key[m]]);
+                pair_records.push_back(moved_records[by_key[m]]);
+            }
+            if (k < kept.size()) {
+                pairs.push_back(kept[k]);
+                pair_records.push_back(kept_records[k]);
+            }
+        }
+        kept_fixtures.insert(kept_fixtures.end(), moved_fixtures.begin(), moved_fixtures.end());
+        std::sort(kept_fixtures.begin(), kept_fixtures.end(),
+                  [](const FixtureContact& a, const FixtureContact& b) { return a.key < b.key; });
+        fixture_contacts.swap(kept_fixtures);
+        // The grain arrays: the last grain into slot i.
+        auto swap_pop = [&](auto& v) {
+            v[static_cast<size_t>(i)] = v.back();
+            v.pop_back();
+        };
+        swap_pop(grains);
+        swap_pop(theta);
+        swap_pop(radius);
+        swap_pop(mass);
+        swap_pop(inv_mass);
+        swap_pop(inv_inertia);
+        tree.remove_swap(i);
+        if (prev_angle.size() == grains.size() + 1) {
+            prev_xz[2 * static_cast<size_t>(i)] = prev_xz[2 * static_cast<size_t>(last)];
+            prev_xz[2 * static_cast<size_t>(i) + 1] = prev_xz[2 * static_cast<size_t>(last) + 1];
+            swap_pop(prev_angle);
+            prev_xz.resize(2 * grains.size());
+        } else {
+            // A grain added since the last frame has no previous state: drop the buffers from i on.
+            prev_angle.resize(std::min(prev_angle.size(), static_cast<size_t>(i)));
+            prev_xz.resize(2 * prev_angle.size());
+        }
+    }
+
+    void couple() {
+        if (world->IsLocked()) throw InvalidParameter("GrainField::step", "inside b2World::Step", "a call between steps");
+        gather_fixtures();
+        const b2Vec2 g = world->GetGravity();
+        const int32_t K = def.substeps_per_body_step;
+        for (int32_t k = 1; k <= K; ++k) grain_step(k * dt, g.x, g.y);
+        const double T = K * dt;
+        reactions.clear();
+        for (const BodySlot& b : bodies) {
+            if (b.jx == 0.0 && b.jz == 0.0 && b.l == 0.0) continue;
+            reactions[b.body] = {b.jx / T, b.jz / T, b.l / T};
+            if (b.body->GetType() != b2_dynamicBody) continue;
+            b.body->ApplyForceToCenter(b2Vec2(static_cast<float>(b.jx / T), static_cast<float>(b.jz / T)), true);
+            b.body->ApplyTorque(static_cast<float>(b.l / T), true);
+        }
+        world->Step(static_cast<float>(T), def.granular.velocity_iterations, def.granular.position_iterations);
+    }
+};
+
+// ---------------------------------------------------------------------------
+
+GrainField::GrainField(b2World* world, const GrainFieldDef& def) : impl_(std::make_unique<Impl>(world, def)) {}
+GrainField::~GrainField() = default;
+
+const GrainFieldDef& GrainField::def() const { return impl_->def; }
+b2World* GrainField::world() const { return impl_->world; }
+
+int32_t GrainField::add_grain(const GrainDef& g) {
+    Impl& s = *impl_;
+    const std::string idx = "grain " + std::to_string(s.n());
+    const double d = g.diameter > 0.0 ? g.diameter : s.def.granular.grain_diameter;
+    const double m = g.mass > 0.0 ? g.mass : s.def.granular.grain_mass;
+    if (!(std::isfinite(g.x) && std::isfinite(g.z) && std::isfinite(g.vx) && std::isfinite(g.vz) &&
+          std::isfinite(g.omega) && std::isfinite(g.theta)))
+        throw InvalidParameter(idx + " state", "not finite", "finite position, velocity and angle");
+    if (!(d > 0.0 && std::isfinite(d))) throw InvalidParameter(idx + ".diameter", format_value(d), "> 0");
+    if (!(m > 0.0 && std::isfinite(m))) throw InvalidParameter(idx + ".mass", format_value(m), "> 0");
+    if (m < s.def.granular.grain_mass) {
+        // The time step was checked against GranularDef's mass: a lighter grain must pass too.
+        GranularDef check = s.def.granular;
+        check.grain_mass = m;
+        validate(check);
+    }
+    const int32_t i = s.n();
+    const b2Vec2 grav = s.world->GetGravity();
+    // Its first half kick takes its weight only (its contacts are evaluated in its first step).
+    s.grains.push_back({g.x, g.z, g.vx, g.vz, m * grav.x, m * grav.y, g.omega, 0.0});
+    s.theta.push_back(g.theta);
+    s.radius.push_back(0.5 * d);
+    s.mass.push_back(m);
+    s.inv_mass.push_back(1.0 / m);
+    s.inv_inertia.push_back(8.0 / (m * d * d));
+    s.tree.add(g.x, g.z, 0.5 * d);
+    return i;
+}
+
+int32_t GrainField::grain_count() const { return impl_->n(); }
+
+void GrainField::remove_grain(int32_t i) {
+    Impl& s = *impl_;
+    if (i < 0 || i >= s.n())
+        throw InvalidParameter("remove_grain index", std::to_string(i),
+                               "a grain index in [0, " + std::to_string(s.n()) + ")");
+    s.remove(i);
+}
+
+bool GrainField::overlaps_grain(double x, double z, double r) const {
+    Impl& s = *impl_;
+    s.tree.query(x - r, z - r, x + r, z + r, s.near);
+    for (const int32_t g : s.near) {
+        const double dx = s.grains[g].x - x, dz = s.grains[g].z - z, reach = r + s.radius[g];
+        if (dx * dx + dz * dz < reach * reach) return true;
+    }
+    return false;
+}
+
+GrainState GrainField::grain(int32_t i) const {
+    const Impl& s = *impl_;
+    if (i < 0 || i >= s.n()) throw InvalidParameter("grain index", std::to_string(i), "a grain index");
+    return {s.grains[i].x, s.grains[i].z, s.theta[i], s.grains[i].vx, s.grains[i].vz, s.grains[i].om};
+}
+
+void GrainField::step(int64_t couplings) {
+    for (int64_t c = 0; c < couplings; ++c) impl_->couple();
+    impl_->finish_kick();
+}
+
+int64_t GrainField::step_count() const { return impl_->steps; }
+double GrainField::time() const {
+    const Impl& s = *impl_;
+    return s.law_time + static_cast<double>(s.steps - s.law_step) * s.dt;
+}
+
+void GrainField::set_contact_law(const GranularDef& law) {
+    Impl& s = *impl_;
+    const GranularDef next = adopt_law(s.def.granular, law);  // before any change
+    s.law_time = time();
+    s.law_step = s.steps;
+    s.def.granular = next;
+    s.law = next.contact_law;
+    s.dt = next.time_step;
+    s.clock = FrameClock(next.time_step * s.def.substeps_per_body_step, next.max_substeps_per_frame);
+}
+
+FrameReport GrainField::advance(double frame_dt) {
+    Impl& s = *impl_;
+    const FrameReport r = s.clock.advance(frame_dt);
+    if (r.substeps > 1) step(r.substeps - 1);
+    if (r.substeps >= 1) {
+        const size_t N = static_cast<size_t>(s.n());
+        s.prev_xz.resize(2 * N);
+        s.prev_angle.resize(N);
+        for (size_t i = 0; i < N; ++i) {
+            s.prev_xz[2 * i] = static_cast<float>(s.grains[i].x);
+            s.prev_xz[2 * i + 1] = static_cast<float>(s.grains[i].z);
+            s.prev_angle[i] = static_cast<float>(s.theta[i]);
+        }
+        step(1);
+    }
+    return r;
+}
+
+int64_t GrainField::dropped_steps_total() const { return impl_->clock.dropped_steps_total(); }
+
+void GrainField::fill_positions(float* xz, double alpha) const {
+    const Impl& s = *impl_;
+    const size_t N = static_cast<size_t>(s.n());
+    for (size_t i = 0; i < N; ++i) {
+        const bool old = 2 * i + 1 < s.prev_xz.size();
+        xz[2 * i] = old ? static_cast<float>(s.prev_xz[2 * i] + alpha * (s.grains[i].x - s.prev_xz[2 * i]))
+                        : static_cast<float>(s.grains[i].x);
+        xz[2 * i + 1] = old ? static_cast<float>(s.prev_xz[2 * i + 1] + alpha * (s.grains[i].z - s.prev_xz[2 * i + 1]))
+                            : static_cast<float>(s.grains[i].z);
+    }
+}
+
+void GrainField::fill_angles(float* angle, double alpha) const {
+    const Impl& s = *impl_;
+    const size_t N = static_cast<size_t>(s.n());
+    for (size_t i = 0; i < N; ++i)
+        angle[i] = i < s.prev_angle.size()
+                       ? static_cast<float>(s.prev_angle[i] + alpha * (s.theta[i] - s.prev_angle[i]))
+                       : static_cast<float>(s.theta[i]);
+}
+
+void GrainField::fill_scalars(GranularPile::GrainScalar scalar, float* out) const {
+    const Impl& s = *impl_;
+    const size_t N = static_cast<size_t>(s.n());
+    if (scalar == GranularPile::GrainScalar::Speed) {
+        for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(std::hypot(s.grains[i].vx, s.grains[i].vz));
+        return;
+    }
+    const Configuration c = configuration();
+    if (scalar == GranularPile::GrainScalar::StressTrace) {
+        const std::vector<StressTensor> sigma = grain_stresses(c);
+        for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(sigma[i].trace());
+        return;
+    }
+    const ArchStructure arches = find_arches(c, find_supports(c));
+    for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(arches.arch_of_grain[i]);
+}
+
+void GrainField::set_contact_observer(ContactObserver* observer) { impl_->observer = observer; }
+
+Configuration GrainField::configuration() const {
+    const Impl& s = *impl_;
+    Configuration c;
+    c.step = s.steps;
+    c.time = time();
+    c.grain_diameter = s.def.granular.grain_diameter;
+    c.grain_mass = s.def.granular.grain_mass;
+    bool poly = false;
+    for (int32_t i = 0; i < s.n(); ++i) {
+        c.grains.push_back({s.grains[i].x, s.grains[i].z, s.theta[i], s.grains[i].vx, s.grains[i].vz, s.grains[i].om});
+        poly = poly || 2.0 * s.radius[i] != c.grain_diameter || s.mass[i] != c.grain_mass;
+    }
+    if (poly) {
+        for (int32_t i = 0; i < s.n(); ++i) {
+            c.diameters.push_back(2.0 * s.radius[i]);
+            c.masses.push_back(s.mass[i]);
+        }
+    }
+    for (size_t k = 0; k < s.pairs.size(); ++k) {
+        const detail::FieldPair& p = s.pairs[k];
+        const detail::PairRecord& q = s.pair_records[k];
+        if (!p.touching) continue;
+        const double dx = s.grains[p.j].x - s.grains[p.i].x, dz = s.grains[p.j].z - s.grains[p.i].z, r = std::sqrt(dx * dx + dz * dz);
+        if (!(r > 0.0)) continue;
+        const ContactFrame n = frame_along<Normalise::ByDivision>(dx, dz, r);
+        const double ov = pair_overlap(s.radius[p.i] + s.radius[p.j], r);
+        const ContactPoint cp = contact_point(s.grains[p.i].x, s.grains[p.i].z, s.radius[p.i], ov, n.nx, n.nz);
+        c.contacts.push_back({p.i, p.j, n.nx, n.nz, cp.x, cp.z, ov, p.zeta, q.fn, q.ft, p.sliding != 0,
+                              q.formed_step, q.formed_order});
+    }
+    return c;
+}
+
+std::vector<BodyContact> GrainField::body_contacts() const {
+    const Impl& s = *impl_;
+    std::vector<BodyContact> out;
+    out.reserve(s.fixture_contacts.size());
+    for (const FixtureContact& f : s.fixture_contacts) {
+        BodyContact b;
+        b.grain = f.grain;
+        const Child& ch = s.children[static_cast<size_t>(f.slot)];
+        b.fixture = ch.fixture;
+        b.child = ch.child;
+        b.id = f.id;
+        b.nx = f.touch.nx;
+        b.nz = f.touch.nz;
+        b.overlap = f.touch.overlap;
+        const ContactPoint cp = contact_point(s.grains[f.grain].x, s.grains[f.grain].z, s.radius[f.grain], b.overlap, b.nx, b.nz);
+        b.px = cp.x;
+        b.pz = cp.z;
+        b.zeta = f.zeta;
+        b.normal_force = f.fn;
+        b.tangential_force = f.ft;
+        b.sliding = f.sliding != 0;
+        b.formed_step = f.formed_step;
+        b.formed_order = f.formed_order;
+        out.push_back(b);
+    }
+    return out;
+}
+
+void GrainField::body_reaction(const b2Body* body, double& fx, double& fz, double& torque) const {
+    const auto it = impl_->reactions.find(body);
+    fx = fz = torque = 0.0;
+    if (it == impl_->reactions.end()) return;
+    fx = it->second.fx;
+    fz = it->second.fz;
+    torque = it->second.tq;
+}
+
+GranularStats GrainField::stats() const {
+    const Impl& s = *impl_;
+    GranularStats st;
+    st.grains = s.n();
+    for (int32_t i = 0; i < s.n(); ++i) {
+        const double m = s.mass[i], d = 2.0 * s.radius[i], I = m * d * d / 8.0;
+        const double v2 = s.grains[i].vx * s.grains[i].vx + s.grains[i].vz * s.grains[i].vz;
+        st.kinetic_energy += 0.5 * m * v2 + 0.5 * I * s.grains[i].om * s.grains[i].om;
+        st.max_speed = std::max(st.max_speed, std::sqrt(v2));
+    }
+    for (const detail::FieldPair& p : s.pairs) {
+        if (!p.touching) continue;
+        ++st.contacts;
+        if (p.sliding) ++st.sliding_contacts;
+        const double dx = s.grains[p.j].x - s.grains[p.i].x, dz = s.grains[p.j].z - s.grains[p.i].z;
+        st.max_overlap = std::max(st.max_overlap, s.radius[p.i] + s.radius[p.j] - std::sqrt(dx * dx + dz * dz));
+    }
+    for (const FixtureContact& f : s.fixture_contacts) {
+        ++st.contacts;
+        ++st.wall_contacts;
+        if (f.sliding) ++st.sliding_contacts;
+        st.max_overlap = std::max(st.max_overlap, f.touch.overlap);
+    }
+    st.births_total = s.births;
+    st.deaths_total = s.deaths;
+    return st;
+}
+
+}  // namespace arches::box2d
