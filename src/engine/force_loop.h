@@ -20,6 +20,7 @@
 // i, j are slots (j may be a wall id).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -29,6 +30,7 @@
 #include "arches/pile.h"
 #include "candidate_list.h"
 #include "grain_store.h"
+#include "pair_lanes.h"
 
 namespace arches::detail {
 
@@ -78,6 +80,7 @@ public:
     void for_each_container(F&& f) const {
         f("born", PileMemoryGroup::Scratch, born_);
         f("died", PileMemoryGroup::Scratch, died_);
+        f("walk", PileMemoryGroup::Scratch, walk_);
     }
 
 private:
@@ -200,20 +203,25 @@ private:
         // contact dies is rare too. (One code path for both, so the force is
         // inlined once and the law's families fold away.)
         const uint32_t* const CI = t.candidates.contacts();
-        const uint32_t* const B = born_.data();
         const size_t born_count = born_.size();
         died_.clear();
-        for (size_t u = 0, b = 0;;) {
-            uint32_t k;
-            if (__builtin_expect(b < born_count, 0) && (u == contacts || B[b] < CI[u])) {
-                k = B[b++];
+        // The walk: the contacts, or on a step with births the contacts and the
+        // newborn merged in ascending k (disjoint lists), the newborn's history
+        // reset first (each pair's reset is read only by its own force).
+        const uint32_t* W = CI;
+        size_t walk = contacts;
+        if (__builtin_expect(born_count > 0, 0)) {
+            walk_.resize(contacts + born_count);
+            std::merge(CI, CI + contacts, born_.begin(), born_.end(), walk_.begin());
+            for (const uint32_t k : born_) {
                 P[k].touching = 1;
                 P[k].zeta = 0.0;
-            } else if (u < contacts) {
-                k = CI[u++];
-            } else {
-                break;
             }
+            W = walk_.data();
+            walk = walk_.size();
+        }
+        // One pair by the scalar code: its force, or its death.
+        auto one_pair = [&](uint32_t k) {
             const Pair& p = P[k];
             const int32_t i = p.i, j = p.j;
             const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
@@ -222,7 +230,59 @@ private:
                 touching_pair(k, i, j, dx, dz, r2);
             else
                 died_.push_back(k);
+        };
+        size_t u = 0;
+#if ARCHES_PAIR_LANES
+        if (!kPoly) {
+            // Two consecutive pairs of the walk at a time, one per SSE2 lane
+            // (pair_lanes.h: each lane is the scalar arithmetic), then their
+            // stores in the scalar order: pair a's fault test, history and forces,
+            // then pair b's. Pair b's inputs are positions, velocities and its own
+            // spring, which pair a's stores do not touch, so this is the scalar
+            // loop's arithmetic and order.
+            const PairLaneConstants c(law, h, R, d, max_ov);
+            // The stores of lane `lane` (0 or 1), pair k of grains i and j.
+            auto store = [&](const PairLaneResult& res, int lane, uint32_t k, GrainDyn& gi, GrainDyn& gj) {
+                const int bit = 1 << lane;
+                if (__builtin_expect(res.bad_overlap & bit, 0))
+                    t.events.overlap_fault("grain-grain", lane_value(res.overlap, lane), P[k].i);
+                P[k].zeta = lane_value(res.zeta, lane);
+                P[k].sliding = (res.sliding & bit) ? 1 : 0;
+                if (kStore) {
+                    PF[k].fn = lane_value(res.fn, lane);
+                    PF[k].ft = lane_value(res.ft, lane);
+                }
+                const __m128d F = lane == 0 ? res.force_a : res.force_b;
+                _mm_storeu_pd(&gi.fx, _mm_add_pd(_mm_loadu_pd(&gi.fx), F));
+                _mm_storeu_pd(&gj.fx, _mm_sub_pd(_mm_loadu_pd(&gj.fx), F));
+                const double torque = lane_value(res.torque, lane);
+                gi.tq += torque;
+                gj.tq += torque;
+            };
+            for (; u + 1 < walk; u += 2) {
+                const uint32_t ka = W[u], kb = W[u + 1];
+                const Pair &pa = P[ka], &pb = P[kb];
+                GrainDyn &ia = G[pa.i], &ja = G[pa.j], &ib = G[pb.i], &jb = G[pb.j];
+                const PairLaneResult res = pair_lanes<kNormal, kTangential>(c, ia, ja, ib, jb, pa.zeta, pb.zeta);
+                if (__builtin_expect(res.touching == 3, 1)) {
+                    store(res, 0, ka, ia, ja);
+                    store(res, 1, kb, ib, jb);
+                } else {
+                    // A death (never a newborn): the touching lane's stores, the
+                    // other's death, in ascending k.
+                    if (res.touching & 1)
+                        store(res, 0, ka, ia, ja);
+                    else
+                        died_.push_back(ka);
+                    if (res.touching & 2)
+                        store(res, 1, kb, ib, jb);
+                    else
+                        died_.push_back(kb);
+                }
+            }
         }
+#endif
+        for (; u < walk; ++u) one_pair(W[u]);
         if (__builtin_expect(born_count + died_.size() > 0, 0)) emit_pair_events(t);
 
         const double L = s.box_width, zb = s.box_z, vb = s.box_vz;
@@ -300,6 +360,7 @@ private:
     }
 
     std::vector<uint32_t> born_, died_;  // scratch of one pair loop, ascending k
+    std::vector<uint32_t> walk_;         // contacts and newborn merged, on a step with births
 };
 
 }  // namespace arches::detail
