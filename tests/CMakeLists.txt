@@ -80,6 +80,7 @@ arches_test_binary(engine LABEL unit SOURCES
   engine/test_determinism.cpp
   engine/test_friction.cpp
   engine/test_integrator.cpp
+  engine/test_pair_lanes.cpp
   engine/test_pile_memory.cpp
   engine/test_reorder.cpp
   engine/test_polydisperse.cpp
