@@ -187,13 +187,29 @@ private:
         // each list the branch that is left, birth or death, is rarely taken.
         //
         // The gaps: is one born? Rarely, so the branch is predicted. A birth's
-        // history is reset here; its order number and its event wait for
-        // emit_pair_events(), which numbers births in ascending k.
+        // history is reset before the contact walk; its order number and its
+        // event wait for emit_pair_events(), which numbers births in ascending k.
         const uint32_t* const GI = t.candidates.gaps();
         const size_t gaps = t.candidates.gap_count(), contacts = t.candidates.contact_count();
         born_.clear();
-        for (size_t u = 0; u < gaps; ++u) {
-            const uint32_t k = GI[u];
+        size_t g = 0;
+#if ARCHES_PAIR_LANES
+        // Two gaps at a time (pair_lanes.h's pair_offsets: the scalar test per lane).
+        const PairLaneConstants c(law, h, R, d, max_ov);
+        if (!kPoly) {
+            for (; g + 1 < gaps; g += 2) {
+                const uint32_t ka = GI[g], kb = GI[g + 1];
+                const Pair &pa = P[ka], &pb = P[kb];
+                const int born = pair_offsets(c, G[pa.i], G[pa.j], G[pb.i], G[pb.j]).touching;
+                if (__builtin_expect(born != 0, 0)) {
+                    if (born & 1) born_.push_back(ka);
+                    if (born & 2) born_.push_back(kb);
+                }
+            }
+        }
+#endif
+        for (; g < gaps; ++g) {
+            const uint32_t k = GI[g];
             const Pair& p = P[k];
             const double dx = G[p.j].x - G[p.i].x, dz = G[p.j].z - G[p.i].z;
             if (__builtin_expect(dx * dx + dz * dz < touch2(p.i, p.j), 0)) born_.push_back(k);
@@ -240,7 +256,6 @@ private:
             // then pair b's. Pair b's inputs are positions, velocities and its own
             // spring, which pair a's stores do not touch, so this is the scalar
             // loop's arithmetic and order.
-            const PairLaneConstants c(law, h, R, d, max_ov);
             // The stores of lane `lane` (0 or 1), pair k of grains i and j.
             auto store = [&](const PairLaneResult& res, int lane, uint32_t k, GrainDyn& gi, GrainDyn& gj) {
                 const int bit = 1 << lane;

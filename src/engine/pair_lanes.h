@@ -1,5 +1,6 @@
 // The contact of two monodisperse grain pairs at once, one pair per SSE2 lane:
-// the force loop's touching-pair arithmetic (force_loop.h) for pairs a and b.
+// the force loop's touching-pair arithmetic (force_loop.h) for pairs a and b,
+// and its "touches?" test of the gap walk.
 //
 // Invariant: each lane performs exactly the IEEE operations of the scalar code,
 // in its order: the pair's kinematics (contact_kinematics.h, ByReciprocal
@@ -85,18 +86,35 @@ inline double lane_value(__m128d v, int lane) {
     return _mm_cvtsd_f64(lane == 0 ? v : _mm_unpackhi_pd(v, v));
 }
 
+// The centre offsets of pairs a = (ia, ja) and b = (ib, jb), dx = x_j - x_i and
+// dz = z_j - z_i [d], their squares r^2 = dx^2 + dz^2 [d^2], and which touch
+// (r^2 < d^2): the scalar test of the gap walk and of the contact walk.
+struct PairLaneOffsets {
+    __m128d dx, dz, r2;
+    int touching;  // bit 0 pair a, bit 1 pair b
+};
+inline PairLaneOffsets pair_offsets(const PairLaneConstants& c, const GrainDyn& ia, const GrainDyn& ja,
+                                    const GrainDyn& ib, const GrainDyn& jb) {
+    // (x, z) is 16-byte aligned in the 64-byte line.
+    const __m128d da = _mm_sub_pd(_mm_load_pd(&ja.x), _mm_load_pd(&ia.x));
+    const __m128d db = _mm_sub_pd(_mm_load_pd(&jb.x), _mm_load_pd(&ib.x));
+    PairLaneOffsets o;
+    o.dx = lanes::lows(da, db);
+    o.dz = lanes::highs(da, db);
+    o.r2 = _mm_add_pd(_mm_mul_pd(o.dx, o.dx), _mm_mul_pd(o.dz, o.dz));
+    o.touching = _mm_movemask_pd(_mm_cmplt_pd(o.r2, c.diameter2));
+    return o;
+}
+
 // Pair a = (ia, ja), pair b = (ib, jb), springs before this step zeta_a, zeta_b [d].
 template <NormalLaw kNormal, TangentialLaw kTangential>
 inline PairLaneResult pair_lanes(const PairLaneConstants& c, const GrainDyn& ia, const GrainDyn& ja,
                                  const GrainDyn& ib, const GrainDyn& jb, double zeta_a, double zeta_b) {
     using namespace lanes;
     PairLaneResult out;
-    // dx = x_j - x_i, dz = z_j - z_i: (x, z) is 16-byte aligned in the 64-byte line.
-    const __m128d da = _mm_sub_pd(_mm_load_pd(&ja.x), _mm_load_pd(&ia.x));
-    const __m128d db = _mm_sub_pd(_mm_load_pd(&jb.x), _mm_load_pd(&ib.x));
-    const __m128d dx = lows(da, db), dz = highs(da, db);
-    const __m128d r2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dz, dz));
-    out.touching = _mm_movemask_pd(_mm_cmplt_pd(r2, c.diameter2));
+    const PairLaneOffsets o = pair_offsets(c, ia, ja, ib, jb);
+    const __m128d dx = o.dx, dz = o.dz, r2 = o.r2;
+    out.touching = o.touching;
 
     // frame_along<ByReciprocal>: n = (dx, dz) * (1 / r).
     const __m128d r = _mm_sqrt_pd(r2);
