@@ -195,12 +195,14 @@ private:
         size_t g = 0;
 #if ARCHES_PAIR_LANES
         // Two gaps at a time (pair_lanes.h's pair_offsets: the scalar test per lane).
-        const PairLaneConstants c(law, h, R, d, max_ov);
+        const PairLaneConstants<Sse2Lanes> c(law, h, R, d, max_ov);
         if (!kPoly) {
             for (; g + 1 < gaps; g += 2) {
                 const uint32_t ka = GI[g], kb = GI[g + 1];
                 const Pair &pa = P[ka], &pb = P[kb];
-                const int born = pair_offsets(c, G[pa.i], G[pa.j], G[pb.i], G[pb.j]).touching;
+                const GrainDyn* const gi[2] = {&G[pa.i], &G[pb.i]};
+                const GrainDyn* const gj[2] = {&G[pa.j], &G[pb.j]};
+                const int born = pair_offsets(c, gi, gj).touching;
                 if (__builtin_expect(born != 0, 0)) {
                     if (born & 1) born_.push_back(ka);
                     if (born & 2) born_.push_back(kb);
@@ -250,51 +252,52 @@ private:
         size_t u = 0;
 #if ARCHES_PAIR_LANES
         if (!kPoly) {
-            // Two consecutive pairs of the walk at a time, one per SSE2 lane
-            // (pair_lanes.h: each lane is the scalar arithmetic), then their
-            // stores in the scalar order: pair a's fault test, history and forces,
-            // then pair b's. Pair b's inputs are positions, velocities and its own
-            // spring, which pair a's stores do not touch, so this is the scalar
-            // loop's arithmetic and order.
-            // The stores of lane `lane` (0 or 1), pair k of grains i and j.
-            auto store = [&](const PairLaneResult& res, int lane, uint32_t k, GrainDyn& gi, GrainDyn& gj) {
-                const int bit = 1 << lane;
-                if (__builtin_expect(res.bad_overlap & bit, 0))
-                    t.events.overlap_fault("grain-grain", lane_value(res.overlap, lane), P[k].i);
-                P[k].zeta = lane_value(res.zeta, lane);
-                P[k].sliding = (res.sliding & bit) ? 1 : 0;
-                if (kStore) {
-                    PF[k].fn = lane_value(res.fn, lane);
-                    PF[k].ft = lane_value(res.ft, lane);
+            // Consecutive pairs of the walk in SIMD lanes (pair_lanes.h: each lane
+            // is the scalar arithmetic), then their stores in the scalar order:
+            // pair a's fault test, history and forces, then pair b's, and so on.
+            // A pair's inputs are positions, velocities and its own spring, which
+            // the other pairs' stores do not touch, so this is the scalar loop's
+            // arithmetic and order.
+            //
+            // Two pairs in SSE2 lanes, at walk positions u and u + 1, deaths and
+            // faults included.
+            auto two_pairs = [&](size_t u2) {
+                const uint32_t ka = W[u2], kb = W[u2 + 1];
+                Pair &pa = P[ka], &pb = P[kb];
+                GrainDyn* const gi[2] = {&G[pa.i], &G[pb.i]};
+                GrainDyn* const gj[2] = {&G[pa.j], &G[pb.j]};
+                const double zeta[2] = {pa.zeta, pb.zeta};
+                const PairLaneResult<Sse2Lanes> res = pair_lanes<Sse2Lanes, kNormal, kTangential>(c, gi, gj, zeta);
+                if (__builtin_expect(res.touching == 3 && res.bad_overlap == 0, 1)) {
+                    store_lane<Sse2Lanes, kStore>(res, 0, pa, PF[ka], *gi[0], *gj[0]);
+                    store_lane<Sse2Lanes, kStore>(res, 1, pb, PF[kb], *gi[1], *gj[1]);
+                    return;
                 }
-                const __m128d F = lane == 0 ? res.force_a : res.force_b;
-                _mm_storeu_pd(&gi.fx, _mm_add_pd(_mm_loadu_pd(&gi.fx), F));
-                _mm_storeu_pd(&gj.fx, _mm_sub_pd(_mm_loadu_pd(&gj.fx), F));
-                const double torque = lane_value(res.torque, lane);
-                gi.tq += torque;
-                gj.tq += torque;
+                // A death (never a newborn) or a fault: lane by lane in ascending k,
+                // the touching lane's fault test and stores, the other's death.
+                for (int lane = 0; lane < 2; ++lane) {
+                    const uint32_t k = lane == 0 ? ka : kb;
+                    if (!(res.touching & (1 << lane))) {
+                        died_.push_back(k);
+                        continue;
+                    }
+                    if (res.bad_overlap & (1 << lane))
+                        t.events.overlap_fault("grain-grain", Sse2Lanes::lane(res.overlap, lane), P[k].i);
+                    store_lane<Sse2Lanes, kStore>(res, lane, P[k], PF[k], *gi[lane], *gj[lane]);
+                }
             };
-            for (; u + 1 < walk; u += 2) {
-                const uint32_t ka = W[u], kb = W[u + 1];
-                const Pair &pa = P[ka], &pb = P[kb];
-                GrainDyn &ia = G[pa.i], &ja = G[pa.j], &ib = G[pb.i], &jb = G[pb.j];
-                const PairLaneResult res = pair_lanes<kNormal, kTangential>(c, ia, ja, ib, jb, pa.zeta, pb.zeta);
-                if (__builtin_expect(res.touching == 3, 1)) {
-                    store(res, 0, ka, ia, ja);
-                    store(res, 1, kb, ib, jb);
-                } else {
-                    // A death (never a newborn): the touching lane's stores, the
-                    // other's death, in ascending k.
-                    if (res.touching & 1)
-                        store(res, 0, ka, ia, ja);
-                    else
-                        died_.push_back(ka);
-                    if (res.touching & 2)
-                        store(res, 1, kb, ib, jb);
-                    else
-                        died_.push_back(kb);
+            // Four pairs in AVX lanes where the CPU has AVX, up to a group of four
+            // with a death or a fault, which the two-pair walk does.
+            if (avx_lanes_enabled()) {
+                for (;;) {
+                    u = avx_walk<kNormal, kTangential, kStore>(law, h, R, d, max_ov, W, walk, u, P, PF, G);
+                    if (u + 4 > walk) break;
+                    two_pairs(u);
+                    two_pairs(u + 2);
+                    u += 4;
                 }
             }
+            for (; u + 1 < walk; u += 2) two_pairs(u);
         }
 #endif
         for (; u < walk; ++u) one_pair(W[u]);
@@ -332,6 +335,54 @@ private:
             wall(RightWallFrame{}, 2, kRightWall, i, ov_right, w[2]);
         }
     }
+
+#if ARCHES_PAIR_LANES
+    // The stores of lane `lane` of a walk's result, pair p (formation pf) of grains
+    // gi and gj: its spring and sliding flag, its forces (kStore), and its force and
+    // torque added to its grains, in the scalar touching_pair's order.
+    template <class L, bool kStore>
+    static void store_lane(const PairLaneResult<L>& res, int lane, Pair& p, PairFormation& pf, GrainDyn& gi,
+                           GrainDyn& gj) {
+        p.zeta = L::lane(res.zeta, lane);
+        p.sliding = static_cast<uint8_t>((res.sliding >> lane) & 1);
+        if (kStore) {
+            pf.fn = L::lane(res.fn, lane);
+            pf.ft = L::lane(res.ft, lane);
+        }
+        const __m128d F = L::force(res.fx, res.fz, lane);  // (F_x, F_z)
+        _mm_storeu_pd(&gi.fx, _mm_add_pd(_mm_loadu_pd(&gi.fx), F));
+        _mm_storeu_pd(&gj.fx, _mm_sub_pd(_mm_loadu_pd(&gj.fx), F));
+        const double torque = L::lane(res.torque, lane);
+        gi.tq += torque;
+        gj.tq += torque;
+    }
+
+    // The contact walk from position u, four pairs at a time in AVX lanes, while
+    // all four of a group touch and none faults; returns where it stopped: at a
+    // group the caller's two-pair walk does (a death or a fault), or with fewer
+    // than four pairs left. Only where avx_lanes_enabled(). [[gnu::flatten]]
+    // inlines the lane-generic code into this AVX function.
+    template <NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
+    [[gnu::target("avx"), gnu::flatten, gnu::noinline]] static size_t avx_walk(
+        const ContactLawDef& law, double h, double R, double d, double max_ov, const uint32_t* W, size_t walk,
+        size_t u, Pair* P, PairFormation* PF, GrainDyn* G) {
+        const PairLaneConstants<AvxLanes> c(law, h, R, d, max_ov);
+        for (; u + 4 <= walk; u += 4) {
+            const uint32_t k0 = W[u], k1 = W[u + 1], k2 = W[u + 2], k3 = W[u + 3];
+            Pair &p0 = P[k0], &p1 = P[k1], &p2 = P[k2], &p3 = P[k3];
+            GrainDyn* const gi[4] = {&G[p0.i], &G[p1.i], &G[p2.i], &G[p3.i]};
+            GrainDyn* const gj[4] = {&G[p0.j], &G[p1.j], &G[p2.j], &G[p3.j]};
+            const double zeta[4] = {p0.zeta, p1.zeta, p2.zeta, p3.zeta};
+            const PairLaneResult<AvxLanes> res = pair_lanes<AvxLanes, kNormal, kTangential>(c, gi, gj, zeta);
+            if (__builtin_expect(res.touching != 15 || res.bad_overlap != 0, 0)) break;
+            store_lane<AvxLanes, kStore>(res, 0, p0, PF[k0], *gi[0], *gj[0]);
+            store_lane<AvxLanes, kStore>(res, 1, p1, PF[k1], *gi[1], *gj[1]);
+            store_lane<AvxLanes, kStore>(res, 2, p2, PF[k2], *gi[2], *gj[2]);
+            store_lane<AvxLanes, kStore>(res, 3, p3, PF[k3], *gi[3], *gj[3]);
+        }
+        return u;
+    }
+#endif
 
     // After a pair loop with births or deaths: their bookkeeping and events in
     // ascending k, interleaved, births numbered in that order. Then the newborn

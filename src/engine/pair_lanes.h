@@ -1,169 +1,264 @@
-// The contact of two monodisperse grain pairs at once, one pair per SSE2 lane:
-// the force loop's touching-pair arithmetic (force_loop.h) for pairs a and b,
-// and its "touches?" test of the gap walk.
+// The contact of several monodisperse grain pairs at once, one pair per SIMD
+// lane: the force loop's touching-pair arithmetic (force_loop.h), and its
+// "touches?" test of the gap walk. Two lane sets: SSE2 (two pairs, baseline
+// x86-64, always available) and AVX (four pairs, used only where the CPU has it,
+// chosen at run time: see avx_lanes_enabled()).
 //
 // Invariant: each lane performs exactly the IEEE operations of the scalar code,
 // in its order: the pair's kinematics (contact_kinematics.h, ByReciprocal
 // normal, overlap d - r, rolling R (w_i + w_j)) and evaluate_contact
-// (contact_law.h) for the same law families. addpd, subpd, mulpd, divpd and
-// sqrtpd round each lane as addsd, subsd, mulsd, divsd and sqrtsd do, a negation
-// is a sign-bit flip in both, and -ffp-contract=off keeps the compiler from
-// fusing any of them; so each lane gives the scalar code's bits. The scalar
-// code's branches on per-pair data become selects between the same two values:
-//   - the tension clamp `fn < 0 ? 0 : fn` is maxpd(0, fn) (maxpd(a, b) = a > b ? a : b,
+// (contact_law.h) for the same law families. The packed add, sub, mul, div and
+// sqrt of SSE2 and AVX round each lane as the scalar addsd, subsd, mulsd, divsd
+// and sqrtsd do, a negation is a sign-bit flip in all of them, no FMA is used
+// anywhere (the AVX target does not include FMA, and -ffp-contract=off keeps the
+// compiler from fusing); so each lane gives the scalar code's bits, whatever the
+// lane set. The scalar code's branches on per-pair data become selects between
+// the same two values:
+//   - the tension clamp `fn < 0 ? 0 : fn` is max(0, fn) (maxpd(a, b) = a > b ? a : b,
 //     so NaN and -0 pass through as in the scalar code);
-//   - the Coulomb minimum `cap < afs ? cap : afs` is minpd(cap, afs);
+//   - the Coulomb minimum `cap < afs ? cap : afs` is min(cap, afs) (minpd likewise);
 //   - sign(F_s) is detail::with_sign_of's mask in each lane;
-//   - the sliding cut is computed for both lanes when either slides, and kept
-//     only in the sliding lane(s).
-// The caller adds the forces to the grains afterwards, pair a then pair b, in
-// the scalar loop's order; nothing here writes memory.
+//   - the sliding cut is computed for all lanes when any slides, and kept only in
+//     the sliding lane(s).
+// The caller adds the forces to the grains afterwards, pair by pair in the scalar
+// loop's order; nothing here writes memory.
 //
-// SSE2 is baseline x86-64, so every x86-64 host runs these lanes; other targets
-// take the scalar loop (ARCHES_PAIR_LANES is 0 there).
+// Other targets take the scalar loop (ARCHES_PAIR_LANES is 0 there).
 #pragma once
 
 #if defined(__SSE2__)
 #define ARCHES_PAIR_LANES 1
-#include <emmintrin.h>
+#include <immintrin.h>
 
 #include "arches/contact_law.h"
 #include "grain_store.h"
 
+// The lane-generic templates below take and return __m256d by value when
+// instantiated for AVX; they are only ever inlined into AVX functions
+// ([[gnu::flatten]] walks), so the ABI note GCC gives for their out-of-line form
+// does not apply (the engine and its tests build with -Wno-psabi).
+
 namespace arches::detail {
 
-// The law's coefficients and the pile's constants, in both lanes, made once per
-// force evaluation.
+// The SSE2 lanes: two pairs.
+struct Sse2Lanes {
+    static constexpr int width = 2;
+    using V = __m128d;
+    static V set1(double x) { return _mm_set1_pd(x); }
+    static V zero() { return _mm_setzero_pd(); }
+    static V add(V a, V b) { return _mm_add_pd(a, b); }
+    static V sub(V a, V b) { return _mm_sub_pd(a, b); }
+    static V mul(V a, V b) { return _mm_mul_pd(a, b); }
+    static V div(V a, V b) { return _mm_div_pd(a, b); }
+    static V sqrt(V a) { return _mm_sqrt_pd(a); }
+    static V min(V a, V b) { return _mm_min_pd(a, b); }
+    static V max(V a, V b) { return _mm_max_pd(a, b); }
+    static V bit_and(V a, V b) { return _mm_and_pd(a, b); }
+    static V bit_or(V a, V b) { return _mm_or_pd(a, b); }
+    static V and_not(V a, V b) { return _mm_andnot_pd(a, b); }  // ~a & b
+    static V bit_xor(V a, V b) { return _mm_xor_pd(a, b); }
+    static V lt(V a, V b) { return _mm_cmplt_pd(a, b); }
+    static V le(V a, V b) { return _mm_cmple_pd(a, b); }
+    static V gt(V a, V b) { return _mm_cmpgt_pd(a, b); }
+    static int mask(V a) { return _mm_movemask_pd(a); }
+    // j's (x, z) minus i's, lane by lane: (x, z) is 16-byte aligned in the 64-byte line.
+    static void offsets(const GrainDyn* const* i, const GrainDyn* const* j, V& dx, V& dz) {
+        const __m128d a = _mm_sub_pd(_mm_load_pd(&j[0]->x), _mm_load_pd(&i[0]->x));
+        const __m128d b = _mm_sub_pd(_mm_load_pd(&j[1]->x), _mm_load_pd(&i[1]->x));
+        dx = _mm_unpacklo_pd(a, b);
+        dz = _mm_unpackhi_pd(a, b);
+    }
+    // i's (vx, vz) minus j's.
+    static void velocity_differences(const GrainDyn* const* i, const GrainDyn* const* j, V& dvx, V& dvz) {
+        const __m128d a = _mm_sub_pd(_mm_load_pd(&i[0]->vx), _mm_load_pd(&j[0]->vx));
+        const __m128d b = _mm_sub_pd(_mm_load_pd(&i[1]->vx), _mm_load_pd(&j[1]->vx));
+        dvx = _mm_unpacklo_pd(a, b);
+        dvz = _mm_unpackhi_pd(a, b);
+    }
+    static V spins(const GrainDyn* const* g) { return _mm_loadh_pd(_mm_load_sd(&g[0]->om), &g[1]->om); }
+    static V values(const double* x) { return _mm_set_pd(x[1], x[0]); }
+    // (F_x, F_z) of lane `lane`.
+    static __m128d force(V fx, V fz, int lane) {
+        return lane == 0 ? _mm_unpacklo_pd(fx, fz) : _mm_unpackhi_pd(fx, fz);
+    }
+    static double lane(V v, int lane) { return _mm_cvtsd_f64(lane == 0 ? v : _mm_unpackhi_pd(v, v)); }
+};
+
+// The AVX lanes: four pairs. Lanes 0 and 1 are the low 128 bits, 2 and 3 the high.
+// Every function has the AVX target, so the walk that uses them must have it too
+// (and runs only where avx_lanes_enabled()).
+#define ARCHES_AVX [[gnu::target("avx")]]
+struct AvxLanes {
+    static constexpr int width = 4;
+    using V = __m256d;
+    ARCHES_AVX static V set1(double x) { return _mm256_set1_pd(x); }
+    ARCHES_AVX static V zero() { return _mm256_setzero_pd(); }
+    ARCHES_AVX static V add(V a, V b) { return _mm256_add_pd(a, b); }
+    ARCHES_AVX static V sub(V a, V b) { return _mm256_sub_pd(a, b); }
+    ARCHES_AVX static V mul(V a, V b) { return _mm256_mul_pd(a, b); }
+    ARCHES_AVX static V div(V a, V b) { return _mm256_div_pd(a, b); }
+    ARCHES_AVX static V sqrt(V a) { return _mm256_sqrt_pd(a); }
+    ARCHES_AVX static V min(V a, V b) { return _mm256_min_pd(a, b); }
+    ARCHES_AVX static V max(V a, V b) { return _mm256_max_pd(a, b); }
+    ARCHES_AVX static V bit_and(V a, V b) { return _mm256_and_pd(a, b); }
+    ARCHES_AVX static V bit_or(V a, V b) { return _mm256_or_pd(a, b); }
+    ARCHES_AVX static V and_not(V a, V b) { return _mm256_andnot_pd(a, b); }
+    ARCHES_AVX static V bit_xor(V a, V b) { return _mm256_xor_pd(a, b); }
+    // The ordered predicates: false for NaN, as SSE2's cmplt/cmple/cmpgt.
+    ARCHES_AVX static V lt(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+    ARCHES_AVX static V le(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_LE_OQ); }
+    ARCHES_AVX static V gt(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+    ARCHES_AVX static int mask(V a) { return _mm256_movemask_pd(a); }
+    // Four (x, z) differences in 128 bits each, then (a | c) and (b | d) unpacked.
+    ARCHES_AVX static void transpose(__m128d a, __m128d b, __m128d c, __m128d d, V& lo, V& hi) {
+        const V ac = _mm256_insertf128_pd(_mm256_castpd128_pd256(a), c, 1);
+        const V bd = _mm256_insertf128_pd(_mm256_castpd128_pd256(b), d, 1);
+        lo = _mm256_unpacklo_pd(ac, bd);
+        hi = _mm256_unpackhi_pd(ac, bd);
+    }
+    ARCHES_AVX static void offsets(const GrainDyn* const* i, const GrainDyn* const* j, V& dx, V& dz) {
+        transpose(_mm_sub_pd(_mm_load_pd(&j[0]->x), _mm_load_pd(&i[0]->x)),
+                  _mm_sub_pd(_mm_load_pd(&j[1]->x), _mm_load_pd(&i[1]->x)),
+                  _mm_sub_pd(_mm_load_pd(&j[2]->x), _mm_load_pd(&i[2]->x)),
+                  _mm_sub_pd(_mm_load_pd(&j[3]->x), _mm_load_pd(&i[3]->x)), dx, dz);
+    }
+    ARCHES_AVX static void velocity_differences(const GrainDyn* const* i, const GrainDyn* const* j, V& dvx, V& dvz) {
+        transpose(_mm_sub_pd(_mm_load_pd(&i[0]->vx), _mm_load_pd(&j[0]->vx)),
+                  _mm_sub_pd(_mm_load_pd(&i[1]->vx), _mm_load_pd(&j[1]->vx)),
+                  _mm_sub_pd(_mm_load_pd(&i[2]->vx), _mm_load_pd(&j[2]->vx)),
+                  _mm_sub_pd(_mm_load_pd(&i[3]->vx), _mm_load_pd(&j[3]->vx)), dvx, dvz);
+    }
+    ARCHES_AVX static V spins(const GrainDyn* const* g) { return _mm256_set_pd(g[3]->om, g[2]->om, g[1]->om, g[0]->om); }
+    ARCHES_AVX static V values(const double* x) { return _mm256_set_pd(x[3], x[2], x[1], x[0]); }
+    ARCHES_AVX static __m128d force(V fx, V fz, int lane) {
+        const V v = (lane & 1) == 0 ? _mm256_unpacklo_pd(fx, fz) : _mm256_unpackhi_pd(fx, fz);
+        return lane < 2 ? _mm256_castpd256_pd128(v) : _mm256_extractf128_pd(v, 1);
+    }
+    ARCHES_AVX static double lane(V v, int lane) {
+        const __m128d h = lane < 2 ? _mm256_castpd256_pd128(v) : _mm256_extractf128_pd(v, 1);
+        return _mm_cvtsd_f64((lane & 1) == 0 ? h : _mm_unpackhi_pd(h, h));
+    }
+};
+
+// Whether this CPU (and its OS) runs AVX: the four-pair walk is used only then.
+// Tests switch it off to run the two-pair walk on the same host
+// (set_avx_lanes_enabled); both give the same bits.
+bool avx_lanes_enabled();
+void set_avx_lanes_enabled(bool on);  // on only where the CPU has AVX
+
+// The law's coefficients and the pile's constants in every lane, made once per walk.
+template <class L>
 struct PairLaneConstants {
-    __m128d kn, gn, neg_ks, gs, mu, dt, ks;  // k_n, gamma_n, -k_s, gamma_s, mu, dt, k_s
-    __m128d radius, diameter, diameter2;     // R, d [d], d^2 [d^2]
-    __m128d max_overlap;                     // [d]
+    using V = typename L::V;
+    V kn, gn, neg_ks, gs, mu, dt, ks;  // k_n, gamma_n, -k_s, gamma_s, mu, dt, k_s
+    V radius, diameter, diameter2;     // R, d [d], d^2 [d^2]
+    V max_overlap;                     // [d]
 
     PairLaneConstants(const ContactLawDef& law, double dt_, double R, double d, double max_ov)
-        : kn(_mm_set1_pd(law.normal_stiffness)),
-          gn(_mm_set1_pd(law.normal_damping)),
+        : kn(L::set1(law.normal_stiffness)),
+          gn(L::set1(law.normal_damping)),
           // evaluate_contact's -law.tangential_stiffness, negated the same way.
-          neg_ks(_mm_set1_pd(-law.tangential_stiffness)),
-          gs(_mm_set1_pd(law.tangential_damping)),
-          mu(_mm_set1_pd(law.friction)),
-          dt(_mm_set1_pd(dt_)),
-          ks(_mm_set1_pd(law.tangential_stiffness)),
-          radius(_mm_set1_pd(R)),
-          diameter(_mm_set1_pd(d)),
-          diameter2(_mm_set1_pd(d * d)),
-          max_overlap(_mm_set1_pd(max_ov)) {}
+          neg_ks(L::set1(-law.tangential_stiffness)),
+          gs(L::set1(law.tangential_damping)),
+          mu(L::set1(law.friction)),
+          dt(L::set1(dt_)),
+          ks(L::set1(law.tangential_stiffness)),
+          radius(L::set1(R)),
+          diameter(L::set1(d)),
+          diameter2(L::set1(d * d)),
+          max_overlap(L::set1(max_ov)) {}
 };
 
-// Two pairs' results, lane 0 pair a, lane 1 pair b. Lane masks are movemask bits
-// (bit 0 pair a, bit 1 pair b).
+// The pairs' results, lane k pair k. Lane masks are movemask bits (bit k pair k).
+template <class L>
 struct PairLaneResult {
-    int touching;       // r^2 < d^2: the others' values are meaningless
-    int bad_overlap;    // touching and not overlap <= max_overlap (the scalar fault test)
-    int sliding;        // ContactForces::sliding
-    __m128d overlap;    // [d], for the fault message
-    __m128d fn, ft;     // F_n, F_t [mg]
-    __m128d zeta;       // the spring after this step [d]
-    __m128d force_a;    // (F_x, F_z) on pair a's grain i [mg] (on j the opposite)
-    __m128d force_b;    // the same for pair b
-    __m128d torque;     // R F_t [mgd], on both grains of each pair
+    using V = typename L::V;
+    int touching;     // r^2 < d^2: the others' values are meaningless
+    int bad_overlap;  // touching and not overlap <= max_overlap (the scalar fault test)
+    int sliding;      // ContactForces::sliding
+    V overlap;        // [d], for the fault message
+    V fn, ft;         // F_n, F_t [mg]
+    V zeta;           // the spring after this step [d]
+    V fx, fz;         // the force on each pair's grain i [mg] (on j the opposite)
+    V torque;         // R F_t [mgd], on both grains of each pair
 };
 
-namespace lanes {
-inline __m128d sign_bit() { return _mm_set1_pd(-0.0); }
-inline __m128d neg(__m128d x) { return _mm_xor_pd(x, sign_bit()); }
-inline __m128d abs(__m128d x) { return _mm_andnot_pd(sign_bit(), x); }
-// mask ? a : b, lane by lane (mask all ones or all zeros).
-inline __m128d select(__m128d mask, __m128d a, __m128d b) {
-    return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
-}
-// (lo of a, lo of b) and (hi of a, hi of b): two (x, z) pairs into an x and a z vector.
-inline __m128d lows(__m128d a, __m128d b) { return _mm_unpacklo_pd(a, b); }
-inline __m128d highs(__m128d a, __m128d b) { return _mm_unpackhi_pd(a, b); }
-}  // namespace lanes
-
-// Lane 0 or 1 of v.
-inline double lane_value(__m128d v, int lane) {
-    return _mm_cvtsd_f64(lane == 0 ? v : _mm_unpackhi_pd(v, v));
-}
-
-// The centre offsets of pairs a = (ia, ja) and b = (ib, jb), dx = x_j - x_i and
-// dz = z_j - z_i [d], their squares r^2 = dx^2 + dz^2 [d^2], and which touch
-// (r^2 < d^2): the scalar test of the gap walk and of the contact walk.
+// The centre offsets of the pairs (i[k], j[k]), dx = x_j - x_i and dz = z_j - z_i
+// [d], their squares r^2 = dx^2 + dz^2 [d^2], and which touch (r^2 < d^2): the
+// scalar test of the gap walk and of the contact walk.
+template <class L>
 struct PairLaneOffsets {
-    __m128d dx, dz, r2;
-    int touching;  // bit 0 pair a, bit 1 pair b
+    typename L::V dx, dz, r2;
+    int touching;  // bit k pair k
 };
-inline PairLaneOffsets pair_offsets(const PairLaneConstants& c, const GrainDyn& ia, const GrainDyn& ja,
-                                    const GrainDyn& ib, const GrainDyn& jb) {
-    // (x, z) is 16-byte aligned in the 64-byte line.
-    const __m128d da = _mm_sub_pd(_mm_load_pd(&ja.x), _mm_load_pd(&ia.x));
-    const __m128d db = _mm_sub_pd(_mm_load_pd(&jb.x), _mm_load_pd(&ib.x));
-    PairLaneOffsets o;
-    o.dx = lanes::lows(da, db);
-    o.dz = lanes::highs(da, db);
-    o.r2 = _mm_add_pd(_mm_mul_pd(o.dx, o.dx), _mm_mul_pd(o.dz, o.dz));
-    o.touching = _mm_movemask_pd(_mm_cmplt_pd(o.r2, c.diameter2));
+template <class L>
+inline PairLaneOffsets<L> pair_offsets(const PairLaneConstants<L>& c, const GrainDyn* const* i,
+                                       const GrainDyn* const* j) {
+    PairLaneOffsets<L> o;
+    L::offsets(i, j, o.dx, o.dz);
+    o.r2 = L::add(L::mul(o.dx, o.dx), L::mul(o.dz, o.dz));
+    o.touching = L::mask(L::lt(o.r2, c.diameter2));
     return o;
 }
 
-// Pair a = (ia, ja), pair b = (ib, jb), springs before this step zeta_a, zeta_b [d].
-template <NormalLaw kNormal, TangentialLaw kTangential>
-inline PairLaneResult pair_lanes(const PairLaneConstants& c, const GrainDyn& ia, const GrainDyn& ja,
-                                 const GrainDyn& ib, const GrainDyn& jb, double zeta_a, double zeta_b) {
-    using namespace lanes;
-    PairLaneResult out;
-    const PairLaneOffsets o = pair_offsets(c, ia, ja, ib, jb);
-    const __m128d dx = o.dx, dz = o.dz, r2 = o.r2;
-    out.touching = o.touching;
+// Pairs (i[k], j[k]), springs before this step zeta[k] [d], k < L::width.
+template <class L, NormalLaw kNormal, TangentialLaw kTangential>
+inline PairLaneResult<L> pair_lanes(const PairLaneConstants<L>& c, const GrainDyn* const* i, const GrainDyn* const* j,
+                                    const double* zeta_before) {
+    using V = typename L::V;
+    const V sign_bit = L::set1(-0.0);
+    auto neg = [&](V x) { return L::bit_xor(x, sign_bit); };
+    auto abs = [&](V x) { return L::and_not(sign_bit, x); };
+    // mask ? a : b, lane by lane (mask all ones or all zeros).
+    auto select = [](V mask, V a, V b) { return L::bit_or(L::bit_and(mask, a), L::and_not(mask, b)); };
 
+    PairLaneResult<L> out;
+    const PairLaneOffsets<L> o = pair_offsets(c, i, j);
+    out.touching = o.touching;
     // frame_along<ByReciprocal>: n = (dx, dz) * (1 / r).
-    const __m128d r = _mm_sqrt_pd(r2);
-    const __m128d inv = _mm_div_pd(_mm_set1_pd(1.0), r);
-    const __m128d nx = _mm_mul_pd(dx, inv), nz = _mm_mul_pd(dz, inv);
-    const __m128d overlap = _mm_sub_pd(c.diameter, r);
+    const V r = L::sqrt(o.r2);
+    const V inv = L::div(L::set1(1.0), r);
+    const V nx = L::mul(o.dx, inv), nz = L::mul(o.dz, inv);
+    const V overlap = L::sub(c.diameter, r);
     out.overlap = overlap;
-    out.bad_overlap = out.touching & ~_mm_movemask_pd(_mm_cmple_pd(overlap, c.max_overlap));
+    out.bad_overlap = out.touching & ~L::mask(L::le(overlap, c.max_overlap));
 
     // R (w_i + w_j); dv = v_i - v_j.
-    const __m128d om_i = _mm_loadh_pd(_mm_load_sd(&ia.om), &ib.om);
-    const __m128d om_j = _mm_loadh_pd(_mm_load_sd(&ja.om), &jb.om);
-    const __m128d rolling = _mm_mul_pd(c.radius, _mm_add_pd(om_i, om_j));
-    const __m128d dva = _mm_sub_pd(_mm_load_pd(&ia.vx), _mm_load_pd(&ja.vx));
-    const __m128d dvb = _mm_sub_pd(_mm_load_pd(&ib.vx), _mm_load_pd(&jb.vx));
-    const __m128d dvx = lows(dva, dvb), dvz = highs(dva, dvb);
+    const V rolling = L::mul(c.radius, L::add(L::spins(i), L::spins(j)));
+    V dvx, dvz;
+    L::velocity_differences(i, j, dvx, dvz);
     // v_n = -(dvx nx + dvz nz); v_t = (-dvx) nz + dvz nx + rolling.
-    const __m128d vn = neg(_mm_add_pd(_mm_mul_pd(dvx, nx), _mm_mul_pd(dvz, nz)));
-    const __m128d vt = _mm_add_pd(_mm_add_pd(_mm_mul_pd(neg(dvx), nz), _mm_mul_pd(dvz, nx)), rolling);
+    const V vn = neg(L::add(L::mul(dvx, nx), L::mul(dvz, nz)));
+    const V vt = L::add(L::add(L::mul(neg(dvx), nz), L::mul(dvz, nx)), rolling);
 
     // evaluate_contact, lane by lane.
-    __m128d fn = _mm_sub_pd(_mm_mul_pd(c.kn, overlap), _mm_mul_pd(c.gn, vn));
-    if (kNormal == NormalLaw::LinearDashpotNoTension) fn = _mm_max_pd(_mm_setzero_pd(), fn);
-    __m128d zeta = _mm_add_pd(_mm_set_pd(zeta_b, zeta_a), _mm_mul_pd(vt, c.dt));
-    const __m128d fs = _mm_sub_pd(_mm_mul_pd(c.neg_ks, zeta), _mm_mul_pd(c.gs, vt));
-    const __m128d cap = _mm_mul_pd(c.mu, abs(fn));
-    const __m128d afs = abs(fs);
-    const __m128d sliding = _mm_cmpgt_pd(afs, cap);
-    out.sliding = _mm_movemask_pd(sliding);
-    const __m128d mag = _mm_min_pd(cap, afs);
-    __m128d ft;
+    V fn = L::sub(L::mul(c.kn, overlap), L::mul(c.gn, vn));
+    if (kNormal == NormalLaw::LinearDashpotNoTension) fn = L::max(L::zero(), fn);
+    V zeta = L::add(L::values(zeta_before), L::mul(vt, c.dt));
+    const V fs = L::sub(L::mul(c.neg_ks, zeta), L::mul(c.gs, vt));
+    const V cap = L::mul(c.mu, abs(fn));
+    const V afs = abs(fs);
+    const V sliding = L::gt(afs, cap);
+    out.sliding = L::mask(sliding);
+    const V mag = L::min(cap, afs);
+    V ft;
     if (kTangential == TangentialLaw::PaperLiteral) {
         // zeta > 0 ? -mag : (zeta < 0 ? mag : 0)
-        const __m128d zero = _mm_setzero_pd();
-        ft = _mm_or_pd(_mm_and_pd(_mm_cmpgt_pd(zeta, zero), neg(mag)), _mm_and_pd(_mm_cmplt_pd(zeta, zero), mag));
+        const V zero = L::zero();
+        ft = L::bit_or(L::bit_and(L::gt(zeta, zero), neg(mag)), L::bit_and(L::lt(zeta, zero), mag));
     } else {
         // with_sign_of(mag, fs): flip mag's sign bit unless 0 <= fs.
-        ft = _mm_xor_pd(mag, _mm_andnot_pd(_mm_cmple_pd(_mm_setzero_pd(), fs), sign_bit()));
+        ft = L::bit_xor(mag, L::and_not(L::le(L::zero(), fs), sign_bit));
     }
     if (__builtin_expect(out.sliding != 0, 0)) {
         if (kTangential == TangentialLaw::TruncatedSpring) {
             // zcap = cap / k_s; zeta = zeta > zcap ? zcap : (zeta < -zcap ? -zcap : zeta)
-            const __m128d zcap = _mm_div_pd(cap, c.ks), neg_zcap = neg(zcap);
-            const __m128d cut =
-                select(_mm_cmpgt_pd(zeta, zcap), zcap, select(_mm_cmplt_pd(zeta, neg_zcap), neg_zcap, zeta));
+            const V zcap = L::div(cap, c.ks), neg_zcap = neg(zcap);
+            const V cut = select(L::gt(zeta, zcap), zcap, select(L::lt(zeta, neg_zcap), neg_zcap, zeta));
             zeta = select(sliding, cut, zeta);
         } else if (kTangential == TangentialLaw::TruncatedSpringDashpot) {
             // zeta = -(F_t + gamma_s v_t) / k_s
-            const __m128d cut = _mm_div_pd(neg(_mm_add_pd(ft, _mm_mul_pd(c.gs, vt))), c.ks);
+            const V cut = L::div(neg(L::add(ft, L::mul(c.gs, vt))), c.ks);
             zeta = select(sliding, cut, zeta);
         }
     }
@@ -171,12 +266,10 @@ inline PairLaneResult pair_lanes(const PairLaneConstants& c, const GrainDyn& ia,
     out.ft = ft;
     out.zeta = zeta;
     // ContactFrame::force_x/z: -F_n n_x - F_t n_z, -F_n n_z + F_t n_x.
-    const __m128d neg_fn = neg(fn);
-    const __m128d fx = _mm_sub_pd(_mm_mul_pd(neg_fn, nx), _mm_mul_pd(ft, nz));
-    const __m128d fz = _mm_add_pd(_mm_mul_pd(neg_fn, nz), _mm_mul_pd(ft, nx));
-    out.force_a = lows(fx, fz);
-    out.force_b = highs(fx, fz);
-    out.torque = _mm_mul_pd(c.radius, ft);
+    const V neg_fn = neg(fn);
+    out.fx = L::sub(L::mul(neg_fn, nx), L::mul(ft, nz));
+    out.fz = L::add(L::mul(neg_fn, nz), L::mul(ft, nx));
+    out.torque = L::mul(c.radius, ft);
     return out;
 }
 

@@ -12,6 +12,7 @@
 #include "arches/errors.h"
 #include "arches/chronology.h"
 #include "arches/state_hash.h"
+#include "pair_lanes.h"
 #include "pile_diff.h"
 #include "pile_fixture.h"
 
@@ -135,12 +136,29 @@ TEST(Determinism, SignByMaskIsTheSameTrajectory) {
     EXPECT_EQ(pinned_hash(0, 0), 0xb0a6255e1682f704ULL);
 }
 
+#if ARCHES_PAIR_LANES
+// The force loop's lanes (pair_lanes.h): four pairs in AVX where the CPU has it, two in
+// SSE2 otherwise. This host runs the AVX walk by default; forced to the SSE2 walk it must
+// give the same pinned bits (each lane is the scalar arithmetic, whatever the lane set).
+struct Sse2LanesOnly {
+    const bool was = detail::avx_lanes_enabled();
+    Sse2LanesOnly() { detail::set_avx_lanes_enabled(false); }
+    ~Sse2LanesOnly() { detail::set_avx_lanes_enabled(was); }
+};
+TEST(Determinism, Sse2LanesAreTheSameTrajectory) {
+    const Sse2LanesOnly sse2;
+    EXPECT_EQ(pinned_hash(PileDef{}.reorder_interval), 0x324b6feb3d7c0ff3ULL);
+    EXPECT_EQ(pinned_hash(0), 0xb0a6255e1682f704ULL);
+}
+#endif
+
 // The chronology (every birth and death, its step, order number and pair) and the state
 // of a 512-grain deposit falling and landing, 30000 steps, ~700 births, pinned from an
 // engine that walked all candidates in ascending (i, j) in one loop: these constants
 // hold the invariant that splitting the walk into gap and contact lists gives the same
 // events in the same order and the same bits.
-// With the sign of F_s by branch and by mask.
+// With the sign of F_s by branch and by mask, and on the SSE2 lanes as well as the
+// default (AVX where the CPU has it).
 TEST(Determinism, PinnedChronologyOfALargerDeposit) {
     struct EventHash : ContactObserver {
         detail::StateHasher h;
@@ -155,7 +173,14 @@ TEST(Determinism, PinnedChronologyOfALargerDeposit) {
             ++count;
         }
     };
+    for (const int lanes : {0, 1})
     for (const int64_t sign_mask_min_pairs : {int64_t{0}, int64_t{1} << 40}) {
+#if ARCHES_PAIR_LANES
+        const bool avx_before = detail::avx_lanes_enabled();
+        if (lanes == 1) detail::set_avx_lanes_enabled(false);
+#else
+        if (lanes == 1) continue;
+#endif
         PileDef def;
         def.sign_mask_min_pairs = sign_mask_min_pairs;
         PileContext ctx(def);
@@ -170,6 +195,9 @@ TEST(Determinism, PinnedChronologyOfALargerDeposit) {
         EXPECT_EQ(events.h.value(), 0xa282a80d9bc15672ULL) << "sign_mask_min_pairs " << sign_mask_min_pairs;
         EXPECT_EQ(ctx.pile().state_hash(), 0x019a3718f0ff4528ULL) << "sign_mask_min_pairs " << sign_mask_min_pairs;
         ctx.pile().set_contact_observer(nullptr);
+#if ARCHES_PAIR_LANES
+        detail::set_avx_lanes_enabled(avx_before);
+#endif
     }
 }
 

@@ -1,5 +1,5 @@
-// The two-lane contact (src/engine/pair_lanes.h) against the force loop's scalar
-// arithmetic for one pair (force_loop.h's touching_pair: contact_kinematics.h's
+// The lane contacts (src/engine/pair_lanes.h: two pairs in SSE2, four in AVX where
+// the CPU has it) against the force loop's scalar arithmetic for one pair (force_loop.h's touching_pair: contact_kinematics.h's
 // ByReciprocal frame, overlap d - r, rolling R (w_i + w_j), evaluate_contact),
 // bit for bit, for every family of the law and for inputs that take each branch
 // of the scalar law: sliding or not, tension, zeta = 0, F_s of either sign.
@@ -81,39 +81,77 @@ PairCase random_case(std::mt19937_64& rng, int kind) {
     return c;
 }
 
+// One lane's results, out of the vector registers.
+struct Lane {
+    bool touching, bad_overlap, sliding;
+    double fn, ft, zeta, fx, fz, torque;
+};
+
+template <class L, NormalLaw kNormal, TangentialLaw kTangential>
+void lanes_of(const ContactLawDef& law, double dt, double R, double d, double max_ov, const PairCase* cases,
+              Lane* out) {
+    const PairLaneConstants<L> c(law, dt, R, d, max_ov);
+    const GrainDyn* gi[L::width];
+    const GrainDyn* gj[L::width];
+    double zeta[L::width];
+    for (int k = 0; k < L::width; ++k) {
+        gi[k] = &cases[k].i;
+        gj[k] = &cases[k].j;
+        zeta[k] = cases[k].zeta;
+    }
+    const PairLaneResult<L> r = pair_lanes<L, kNormal, kTangential>(c, gi, gj, zeta);
+    for (int k = 0; k < L::width; ++k) {
+        const __m128d F = L::force(r.fx, r.fz, k);
+        out[k] = {(r.touching >> k & 1) != 0, (r.bad_overlap >> k & 1) != 0, (r.sliding >> k & 1) != 0,
+                  L::lane(r.fn, k), L::lane(r.ft, k), L::lane(r.zeta, k), Sse2Lanes::lane(F, 0),
+                  Sse2Lanes::lane(F, 1), L::lane(r.torque, k)};
+    }
+}
+// The AVX lanes run only inside an AVX function.
 template <NormalLaw kNormal, TangentialLaw kTangential>
-void expect_lanes_equal_scalar() {
+[[gnu::target("avx"), gnu::flatten, gnu::noinline]] void avx_lanes_of(const ContactLawDef& law, double dt, double R,
+                                                                      double d, double max_ov, const PairCase* cases,
+                                                                      Lane* out) {
+    lanes_of<AvxLanes, kNormal, kTangential>(law, dt, R, d, max_ov, cases, out);
+}
+
+template <NormalLaw kNormal, TangentialLaw kTangential>
+void expect_lanes_equal_scalar(bool avx) {
     ContactLawDef law;
     law.normal = kNormal;
     law.tangential = kTangential;
     const double dt = 1e-4, R = 0.5, d = 1.0, max_ov = 0.015;
-    const PairLaneConstants c(law, dt, R, d, max_ov);
+    const int width = avx ? 4 : 2;
     std::mt19937_64 rng(12345);
     int touching = 0, sliding = 0, tension = 0, bad = 0;
-    for (int n = 0; n < 6000; ++n) {
-        const PairCase a = random_case(rng, n % 3), b = random_case(rng, (n / 3) % 3);
-        const PairLaneResult lanes = pair_lanes<kNormal, kTangential>(c, a.i, a.j, b.i, b.j, a.zeta, b.zeta);
-        for (int lane = 0; lane < 2; ++lane) {
-            const PairCase& p = lane == 0 ? a : b;
+    for (int n = 0; n < 12000; n += width) {
+        PairCase cases[4];
+        for (int k = 0; k < width; ++k) cases[k] = random_case(rng, (n + k) % 3);
+        Lane lanes[4];
+        if (avx)
+            avx_lanes_of<kNormal, kTangential>(law, dt, R, d, max_ov, cases, lanes);
+        else
+            lanes_of<Sse2Lanes, kNormal, kTangential>(law, dt, R, d, max_ov, cases, lanes);
+        for (int lane = 0; lane < width; ++lane) {
+            const PairCase& p = cases[lane];
+            const Lane& v = lanes[lane];
             const Scalar m = scalar_pair<SignSelect::Mask>(law, dt, R, d, max_ov, p.i, p.j, p.zeta);
             const Scalar br = scalar_pair<SignSelect::Branch>(law, dt, R, d, max_ov, p.i, p.j, p.zeta);
-            const int bit = 1 << lane;
-            ASSERT_EQ(m.touching, (lanes.touching & bit) != 0) << n << " lane " << lane;
+            ASSERT_EQ(m.touching, v.touching) << n << " lane " << lane;
             if (!m.touching) continue;
             ++touching;
             sliding += m.sliding;
             tension += m.fn < 0.0;
             bad += m.bad_overlap;
-            ASSERT_EQ(m.bad_overlap, (lanes.bad_overlap & bit) != 0) << n << " lane " << lane;
-            ASSERT_EQ(m.sliding, (lanes.sliding & bit) != 0) << n << " lane " << lane;
-            const __m128d F = lane == 0 ? lanes.force_a : lanes.force_b;
+            ASSERT_EQ(m.bad_overlap, v.bad_overlap) << n << " lane " << lane;
+            ASSERT_EQ(m.sliding, v.sliding) << n << " lane " << lane;
             for (const Scalar& s : {m, br}) {
-                ASSERT_EQ(bits(s.fn), bits(lane_value(lanes.fn, lane))) << n << " lane " << lane;
-                ASSERT_EQ(bits(s.ft), bits(lane_value(lanes.ft, lane))) << n << " lane " << lane;
-                ASSERT_EQ(bits(s.zeta), bits(lane_value(lanes.zeta, lane))) << n << " lane " << lane;
-                ASSERT_EQ(bits(s.fx), bits(lane_value(F, 0))) << n << " lane " << lane;
-                ASSERT_EQ(bits(s.fz), bits(lane_value(F, 1))) << n << " lane " << lane;
-                ASSERT_EQ(bits(s.torque), bits(lane_value(lanes.torque, lane))) << n << " lane " << lane;
+                ASSERT_EQ(bits(s.fn), bits(v.fn)) << n << " lane " << lane;
+                ASSERT_EQ(bits(s.ft), bits(v.ft)) << n << " lane " << lane;
+                ASSERT_EQ(bits(s.zeta), bits(v.zeta)) << n << " lane " << lane;
+                ASSERT_EQ(bits(s.fx), bits(v.fx)) << n << " lane " << lane;
+                ASSERT_EQ(bits(s.fz), bits(v.fz)) << n << " lane " << lane;
+                ASSERT_EQ(bits(s.torque), bits(v.torque)) << n << " lane " << lane;
             }
         }
     }
@@ -127,16 +165,23 @@ void expect_lanes_equal_scalar() {
     }
 }
 
+void expect_all_families(bool avx) {
+    expect_lanes_equal_scalar<NormalLaw::LinearDashpot, TangentialLaw::PaperLiteral>(avx);
+    expect_lanes_equal_scalar<NormalLaw::LinearDashpot, TangentialLaw::UntruncatedSignFs>(avx);
+    expect_lanes_equal_scalar<NormalLaw::LinearDashpot, TangentialLaw::TruncatedSpring>(avx);
+    expect_lanes_equal_scalar<NormalLaw::LinearDashpot, TangentialLaw::TruncatedSpringDashpot>(avx);
+    expect_lanes_equal_scalar<NormalLaw::LinearDashpotNoTension, TangentialLaw::PaperLiteral>(avx);
+    expect_lanes_equal_scalar<NormalLaw::LinearDashpotNoTension, TangentialLaw::UntruncatedSignFs>(avx);
+    expect_lanes_equal_scalar<NormalLaw::LinearDashpotNoTension, TangentialLaw::TruncatedSpring>(avx);
+    expect_lanes_equal_scalar<NormalLaw::LinearDashpotNoTension, TangentialLaw::TruncatedSpringDashpot>(avx);
+}
+
 }  // namespace
 
-TEST(PairLanes, EqualTheScalarPairBitForBitInEveryFamily) {
-    expect_lanes_equal_scalar<NormalLaw::LinearDashpot, TangentialLaw::PaperLiteral>();
-    expect_lanes_equal_scalar<NormalLaw::LinearDashpot, TangentialLaw::UntruncatedSignFs>();
-    expect_lanes_equal_scalar<NormalLaw::LinearDashpot, TangentialLaw::TruncatedSpring>();
-    expect_lanes_equal_scalar<NormalLaw::LinearDashpot, TangentialLaw::TruncatedSpringDashpot>();
-    expect_lanes_equal_scalar<NormalLaw::LinearDashpotNoTension, TangentialLaw::PaperLiteral>();
-    expect_lanes_equal_scalar<NormalLaw::LinearDashpotNoTension, TangentialLaw::UntruncatedSignFs>();
-    expect_lanes_equal_scalar<NormalLaw::LinearDashpotNoTension, TangentialLaw::TruncatedSpring>();
-    expect_lanes_equal_scalar<NormalLaw::LinearDashpotNoTension, TangentialLaw::TruncatedSpringDashpot>();
+TEST(PairLanes, Sse2LanesEqualTheScalarPairBitForBitInEveryFamily) { expect_all_families(false); }
+
+TEST(PairLanes, AvxLanesEqualTheScalarPairBitForBitInEveryFamily) {
+    if (!avx_lanes_enabled()) GTEST_SKIP() << "this CPU has no AVX";
+    expect_all_families(true);
 }
 #endif
