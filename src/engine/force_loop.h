@@ -9,6 +9,9 @@
 // order numbers are those of a single walk over all candidates in ascending k,
 // whatever the split into gap and contact lists, then the walls in the same order
 // (the pinned chronology of tests/engine/test_determinism.cpp holds this).
+// Monodisperse pairs are computed two (SSE2) or four (AVX, where the CPU has it)
+// at a time in SIMD lanes (pair_lanes.h), each lane the scalar arithmetic, and
+// stored in that order; so the invariant holds whichever walk runs.
 //
 // The events are the caller's: `Events` has
 //   begin_contact(int64_t& formed_step, uint64_t& formed_order, int32_t i, int32_t j)
@@ -288,6 +291,7 @@ private:
             };
             // Four pairs in AVX lanes where the CPU has AVX, up to a group of four
             // with a death or a fault, which the two-pair walk does.
+#if ARCHES_AVX_LANES
             if (avx_lanes_enabled()) {
                 for (;;) {
                     u = avx_walk<kNormal, kTangential, kStore>(law, h, R, d, max_ov, W, walk, u, P, PF, G);
@@ -297,6 +301,7 @@ private:
                     u += 4;
                 }
             }
+#endif
             for (; u + 1 < walk; u += 2) two_pairs(u);
         }
 #endif
@@ -357,6 +362,7 @@ private:
         gj.tq += torque;
     }
 
+#if ARCHES_AVX_LANES
     // The contact walk from position u, four pairs at a time in AVX lanes, while
     // all four of a group touch and none faults; returns where it stopped: at a
     // group the caller's two-pair walk does (a death or a fault), or with fewer
@@ -382,7 +388,8 @@ private:
         }
         return u;
     }
-#endif
+#endif  // ARCHES_AVX_LANES
+#endif  // ARCHES_PAIR_LANES
 
     // After a pair loop with births or deaths: their bookkeeping and events in
     // ascending k, interleaved, births numbered in that order. Then the newborn

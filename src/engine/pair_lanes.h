@@ -84,6 +84,17 @@ struct Sse2Lanes {
     static double lane(V v, int lane) { return _mm_cvtsd_f64(lane == 0 ? v : _mm_unpackhi_pd(v, v)); }
 };
 
+// The AVX lane set needs GCC: clang refuses to pass __m256d between the
+// lane-generic templates below (not AVX functions themselves) and AvxLanes' AVX
+// functions, even where everything is inlined. A clang build runs the SSE2 walk,
+// which gives the same bits.
+#if defined(__GNUC__) && !defined(__clang__)
+#define ARCHES_AVX_LANES 1
+#else
+#define ARCHES_AVX_LANES 0
+#endif
+
+#if ARCHES_AVX_LANES
 // The AVX lanes: four pairs. Lanes 0 and 1 are the low 128 bits, 2 and 3 the high.
 // Every function has the AVX target, so the walk that uses them must have it too
 // (and runs only where avx_lanes_enabled()).
@@ -139,8 +150,10 @@ struct AvxLanes {
         return _mm_cvtsd_f64((lane & 1) == 0 ? h : _mm_unpackhi_pd(h, h));
     }
 };
+#endif  // ARCHES_AVX_LANES
 
-// Whether this CPU (and its OS) runs AVX: the four-pair walk is used only then.
+// Whether this CPU (and its OS) runs AVX, and the build has the AVX lanes: the
+// four-pair walk is used only then.
 // Tests switch it off to run the two-pair walk on the same host
 // (set_avx_lanes_enabled); both give the same bits.
 bool avx_lanes_enabled();

@@ -107,6 +107,7 @@ void lanes_of(const ContactLawDef& law, double dt, double R, double d, double ma
                   Sse2Lanes::lane(F, 1), L::lane(r.torque, k)};
     }
 }
+#if ARCHES_AVX_LANES
 // The AVX lanes run only inside an AVX function.
 template <NormalLaw kNormal, TangentialLaw kTangential>
 [[gnu::target("avx"), gnu::flatten, gnu::noinline]] void avx_lanes_of(const ContactLawDef& law, double dt, double R,
@@ -114,6 +115,7 @@ template <NormalLaw kNormal, TangentialLaw kTangential>
                                                                       Lane* out) {
     lanes_of<AvxLanes, kNormal, kTangential>(law, dt, R, d, max_ov, cases, out);
 }
+#endif
 
 template <NormalLaw kNormal, TangentialLaw kTangential>
 void expect_lanes_equal_scalar(bool avx) {
@@ -128,9 +130,11 @@ void expect_lanes_equal_scalar(bool avx) {
         PairCase cases[4];
         for (int k = 0; k < width; ++k) cases[k] = random_case(rng, (n + k) % 3);
         Lane lanes[4];
+#if ARCHES_AVX_LANES
         if (avx)
             avx_lanes_of<kNormal, kTangential>(law, dt, R, d, max_ov, cases, lanes);
         else
+#endif
             lanes_of<Sse2Lanes, kNormal, kTangential>(law, dt, R, d, max_ov, cases, lanes);
         for (int lane = 0; lane < width; ++lane) {
             const PairCase& p = cases[lane];
@@ -181,7 +185,7 @@ void expect_all_families(bool avx) {
 TEST(PairLanes, Sse2LanesEqualTheScalarPairBitForBitInEveryFamily) { expect_all_families(false); }
 
 TEST(PairLanes, AvxLanesEqualTheScalarPairBitForBitInEveryFamily) {
-    if (!avx_lanes_enabled()) GTEST_SKIP() << "this CPU has no AVX";
+    if (!avx_lanes_enabled()) GTEST_SKIP() << "this CPU, or this build (pair_lanes.h), has no AVX lanes";
     expect_all_families(true);
 }
 #endif
