@@ -9,6 +9,9 @@
 // order numbers are those of a single walk over all candidates in ascending k,
 // whatever the split into gap and contact lists, then the walls in the same order
 // (the pinned chronology of tests/engine/test_determinism.cpp holds this).
+// Monodisperse pairs are computed two (SSE2) or four (AVX, where the CPU has it)
+// at a time in SIMD lanes (pair_lanes.h), each lane the scalar arithmetic, and
+// stored in that order; so the invariant holds whichever walk runs.
 //
 // The events are the caller's: `Events` has
 //   begin_contact(int64_t& formed_step, uint64_t& formed_order, int32_t i, int32_t j)
@@ -20,6 +23,7 @@
 // i, j are slots (j may be a wall id).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -29,6 +33,7 @@
 #include "arches/pile.h"
 #include "candidate_list.h"
 #include "grain_store.h"
+#include "pair_lanes.h"
 
 namespace arches::detail {
 
@@ -78,6 +83,7 @@ public:
     void for_each_container(F&& f) const {
         f("born", PileMemoryGroup::Scratch, born_);
         f("died", PileMemoryGroup::Scratch, died_);
+        f("walk", PileMemoryGroup::Scratch, walk_);
     }
 
 private:
@@ -184,13 +190,31 @@ private:
         // each list the branch that is left, birth or death, is rarely taken.
         //
         // The gaps: is one born? Rarely, so the branch is predicted. A birth's
-        // history is reset here; its order number and its event wait for
-        // emit_pair_events(), which numbers births in ascending k.
+        // history is reset before the contact walk; its order number and its
+        // event wait for emit_pair_events(), which numbers births in ascending k.
         const uint32_t* const GI = t.candidates.gaps();
         const size_t gaps = t.candidates.gap_count(), contacts = t.candidates.contact_count();
         born_.clear();
-        for (size_t u = 0; u < gaps; ++u) {
-            const uint32_t k = GI[u];
+        size_t g = 0;
+#if ARCHES_PAIR_LANES
+        // Two gaps at a time (pair_lanes.h's pair_offsets: the scalar test per lane).
+        const PairLaneConstants<Sse2Lanes> c(law, h, R, d, max_ov);
+        if (!kPoly) {
+            for (; g + 1 < gaps; g += 2) {
+                const uint32_t ka = GI[g], kb = GI[g + 1];
+                const Pair &pa = P[ka], &pb = P[kb];
+                const GrainDyn* const gi[2] = {&G[pa.i], &G[pb.i]};
+                const GrainDyn* const gj[2] = {&G[pa.j], &G[pb.j]};
+                const int born = pair_offsets(c, gi, gj).touching;
+                if (__builtin_expect(born != 0, 0)) {
+                    if (born & 1) born_.push_back(ka);
+                    if (born & 2) born_.push_back(kb);
+                }
+            }
+        }
+#endif
+        for (; g < gaps; ++g) {
+            const uint32_t k = GI[g];
             const Pair& p = P[k];
             const double dx = G[p.j].x - G[p.i].x, dz = G[p.j].z - G[p.i].z;
             if (__builtin_expect(dx * dx + dz * dz < touch2(p.i, p.j), 0)) born_.push_back(k);
@@ -200,20 +224,25 @@ private:
         // contact dies is rare too. (One code path for both, so the force is
         // inlined once and the law's families fold away.)
         const uint32_t* const CI = t.candidates.contacts();
-        const uint32_t* const B = born_.data();
         const size_t born_count = born_.size();
         died_.clear();
-        for (size_t u = 0, b = 0;;) {
-            uint32_t k;
-            if (__builtin_expect(b < born_count, 0) && (u == contacts || B[b] < CI[u])) {
-                k = B[b++];
+        // The walk: the contacts, or on a step with births the contacts and the
+        // newborn merged in ascending k (disjoint lists), the newborn's history
+        // reset first (each pair's reset is read only by its own force).
+        const uint32_t* W = CI;
+        size_t walk = contacts;
+        if (__builtin_expect(born_count > 0, 0)) {
+            walk_.resize(contacts + born_count);
+            std::merge(CI, CI + contacts, born_.begin(), born_.end(), walk_.begin());
+            for (const uint32_t k : born_) {
                 P[k].touching = 1;
                 P[k].zeta = 0.0;
-            } else if (u < contacts) {
-                k = CI[u++];
-            } else {
-                break;
             }
+            W = walk_.data();
+            walk = walk_.size();
+        }
+        // One pair by the scalar code: its force, or its death.
+        auto one_pair = [&](uint32_t k) {
             const Pair& p = P[k];
             const int32_t i = p.i, j = p.j;
             const double dx = G[j].x - G[i].x, dz = G[j].z - G[i].z;
@@ -222,7 +251,61 @@ private:
                 touching_pair(k, i, j, dx, dz, r2);
             else
                 died_.push_back(k);
+        };
+        size_t u = 0;
+#if ARCHES_PAIR_LANES
+        if (!kPoly) {
+            // Consecutive pairs of the walk in SIMD lanes (pair_lanes.h: each lane
+            // is the scalar arithmetic), then their stores in the scalar order:
+            // pair a's fault test, history and forces, then pair b's, and so on.
+            // A pair's inputs are positions, velocities and its own spring, which
+            // the other pairs' stores do not touch, so this is the scalar loop's
+            // arithmetic and order.
+            //
+            // Two pairs in SSE2 lanes, at walk positions u and u + 1, deaths and
+            // faults included.
+            auto two_pairs = [&](size_t u2) {
+                const uint32_t ka = W[u2], kb = W[u2 + 1];
+                Pair &pa = P[ka], &pb = P[kb];
+                GrainDyn* const gi[2] = {&G[pa.i], &G[pb.i]};
+                GrainDyn* const gj[2] = {&G[pa.j], &G[pb.j]};
+                const double zeta[2] = {pa.zeta, pb.zeta};
+                const PairLaneResult<Sse2Lanes> res = pair_lanes<Sse2Lanes, kNormal, kTangential>(c, gi, gj, zeta);
+                if (__builtin_expect(res.touching == 3 && res.bad_overlap == 0, 1)) {
+                    store_lane<Sse2Lanes, kStore>(res, 0, pa, PF[ka], *gi[0], *gj[0]);
+                    store_lane<Sse2Lanes, kStore>(res, 1, pb, PF[kb], *gi[1], *gj[1]);
+                    return;
+                }
+                // A death (never a newborn) or a fault: lane by lane in ascending k,
+                // the touching lane's fault test and stores, the other's death.
+                for (int lane = 0; lane < 2; ++lane) {
+                    const uint32_t k = lane == 0 ? ka : kb;
+                    if (!(res.touching & (1 << lane))) {
+                        died_.push_back(k);
+                        continue;
+                    }
+                    if (res.bad_overlap & (1 << lane))
+                        t.events.overlap_fault("grain-grain", Sse2Lanes::lane(res.overlap, lane), P[k].i);
+                    store_lane<Sse2Lanes, kStore>(res, lane, P[k], PF[k], *gi[lane], *gj[lane]);
+                }
+            };
+            // Four pairs in AVX lanes where the CPU has AVX, up to a group of four
+            // with a death or a fault, which the two-pair walk does.
+#if ARCHES_AVX_LANES
+            if (avx_lanes_enabled()) {
+                for (;;) {
+                    u = avx_walk<kNormal, kTangential, kStore>(law, h, R, d, max_ov, W, walk, u, P, PF, G);
+                    if (u + 4 > walk) break;
+                    two_pairs(u);
+                    two_pairs(u + 2);
+                    u += 4;
+                }
+            }
+#endif
+            for (; u + 1 < walk; u += 2) two_pairs(u);
         }
+#endif
+        for (; u < walk; ++u) one_pair(W[u]);
         if (__builtin_expect(born_count + died_.size() > 0, 0)) emit_pair_events(t);
 
         const double L = s.box_width, zb = s.box_z, vb = s.box_vz;
@@ -257,6 +340,56 @@ private:
             wall(RightWallFrame{}, 2, kRightWall, i, ov_right, w[2]);
         }
     }
+
+#if ARCHES_PAIR_LANES
+    // The stores of lane `lane` of a walk's result, pair p (formation pf) of grains
+    // gi and gj: its spring and sliding flag, its forces (kStore), and its force and
+    // torque added to its grains, in the scalar touching_pair's order.
+    template <class L, bool kStore>
+    static void store_lane(const PairLaneResult<L>& res, int lane, Pair& p, PairFormation& pf, GrainDyn& gi,
+                           GrainDyn& gj) {
+        p.zeta = L::lane(res.zeta, lane);
+        p.sliding = static_cast<uint8_t>((res.sliding >> lane) & 1);
+        if (kStore) {
+            pf.fn = L::lane(res.fn, lane);
+            pf.ft = L::lane(res.ft, lane);
+        }
+        const __m128d F = L::force(res.fx, res.fz, lane);  // (F_x, F_z)
+        _mm_storeu_pd(&gi.fx, _mm_add_pd(_mm_loadu_pd(&gi.fx), F));
+        _mm_storeu_pd(&gj.fx, _mm_sub_pd(_mm_loadu_pd(&gj.fx), F));
+        const double torque = L::lane(res.torque, lane);
+        gi.tq += torque;
+        gj.tq += torque;
+    }
+
+#if ARCHES_AVX_LANES
+    // The contact walk from position u, four pairs at a time in AVX lanes, while
+    // all four of a group touch and none faults; returns where it stopped: at a
+    // group the caller's two-pair walk does (a death or a fault), or with fewer
+    // than four pairs left. Only where avx_lanes_enabled(). [[gnu::flatten]]
+    // inlines the lane-generic code into this AVX function.
+    template <NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
+    [[gnu::target("avx"), gnu::flatten, gnu::noinline]] static size_t avx_walk(
+        const ContactLawDef& law, double h, double R, double d, double max_ov, const uint32_t* W, size_t walk,
+        size_t u, Pair* P, PairFormation* PF, GrainDyn* G) {
+        const PairLaneConstants<AvxLanes> c(law, h, R, d, max_ov);
+        for (; u + 4 <= walk; u += 4) {
+            const uint32_t k0 = W[u], k1 = W[u + 1], k2 = W[u + 2], k3 = W[u + 3];
+            Pair &p0 = P[k0], &p1 = P[k1], &p2 = P[k2], &p3 = P[k3];
+            GrainDyn* const gi[4] = {&G[p0.i], &G[p1.i], &G[p2.i], &G[p3.i]};
+            GrainDyn* const gj[4] = {&G[p0.j], &G[p1.j], &G[p2.j], &G[p3.j]};
+            const double zeta[4] = {p0.zeta, p1.zeta, p2.zeta, p3.zeta};
+            const PairLaneResult<AvxLanes> res = pair_lanes<AvxLanes, kNormal, kTangential>(c, gi, gj, zeta);
+            if (__builtin_expect(res.touching != 15 || res.bad_overlap != 0, 0)) break;
+            store_lane<AvxLanes, kStore>(res, 0, p0, PF[k0], *gi[0], *gj[0]);
+            store_lane<AvxLanes, kStore>(res, 1, p1, PF[k1], *gi[1], *gj[1]);
+            store_lane<AvxLanes, kStore>(res, 2, p2, PF[k2], *gi[2], *gj[2]);
+            store_lane<AvxLanes, kStore>(res, 3, p3, PF[k3], *gi[3], *gj[3]);
+        }
+        return u;
+    }
+#endif  // ARCHES_AVX_LANES
+#endif  // ARCHES_PAIR_LANES
 
     // After a pair loop with births or deaths: their bookkeeping and events in
     // ascending k, interleaved, births numbered in that order. Then the newborn
@@ -300,6 +433,7 @@ private:
     }
 
     std::vector<uint32_t> born_, died_;  // scratch of one pair loop, ascending k
+    std::vector<uint32_t> walk_;         // contacts and newborn merged, on a step with births
 };
 
 }  // namespace arches::detail
