@@ -9,5 +9,6 @@ arches_module(box2d SOURCES
   grain_field.cpp
   grain_tree.cpp
   granular_pile.cpp
+  world_sentinel.cpp
   presets.cpp)
 target_link_libraries(arches_box2d PUBLIC box2d::box2d)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -17,6 +18,7 @@
 #include "arches/supports.h"
 #include "fixture_geometry.h"
 #include "grain_tree.h"
+#include "world_sentinel.h"
 
 namespace arches::box2d {
 
@@ -100,12 +102,16 @@ struct GrainField::Impl {
     bool kick_pending = false;
     FrameClock clock;
     std::vector<float> prev_xz, prev_angle;
+    // Catches a b2World::Step that is not the field's (docs/embedding.md, "Misuse"):
+    // it would move the bodies without the grains' reactions and leave the grains behind.
+    std::optional<detail::WorldStepSentinel> sentinel;
 
     Impl(b2World* w, const GrainFieldDef& d)
         : def(d), world(w), law(d.granular.contact_law), dt(d.granular.time_step), tree(d.fat_margin * d.granular.grain_diameter / b2_aabbExtension),
           clock(d.granular.time_step * d.substeps_per_body_step, d.granular.max_substeps_per_frame) {
         if (!world) throw InvalidParameter("world", "nullptr", "a b2World");
         validate(def);
+        sentinel.emplace(world);
     }
 
     int32_t n() const { return static_cast<int32_t>(grains.size()); }
@@ -498,6 +504,14 @@ struct GrainField::Impl {
 
     void couple() {
         if (world->IsLocked()) throw InvalidParameter("GrainField::step", "inside b2World::Step", "a call between steps");
+        if (sentinel->moved()) {
+            sentinel->acknowledge();  // reported once: an application that catches this may go on
+            throw InvalidParameter("b2World::Step",
+                                   "called by the application (the field's sentinel body moved since the field's "
+                                   "last world step)",
+                                   "GrainField::step() or advance() only: a direct Step moves the bodies without the "
+                                   "grains' reactions and leaves the grains where they were");
+        }
         gather_fixtures();
         const b2Vec2 g = world->GetGravity();
         const int32_t K = def.substeps_per_body_step;
@@ -511,7 +525,9 @@ struct GrainField::Impl {
             b.body->ApplyForceToCenter(b2Vec2(static_cast<float>(b.jx / T), static_cast<float>(b.jz / T)), true);
             b.body->ApplyTorque(static_cast<float>(b.l / T), true);
         }
+        sentinel->before_step();
         world->Step(static_cast<float>(T), def.granular.velocity_iterations, def.granular.position_iterations);
+        sentinel->after_step();
     }
 };
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -18,6 +19,7 @@
 #include "arches/supports.h"
 #include "contact_geometry.h"
 #include "contact_registry.h"
+#include "world_sentinel.h"
 
 namespace arches::box2d {
 
@@ -84,8 +86,7 @@ struct GranularPile::Impl : public b2ContactListener {
     bool in_step = false;
     int64_t foreign_callbacks = 0;
     bool foreign_reported = false;
-    b2Body* sentinel = nullptr;
-    float sentinel_x = 0.0f;          // where our last step left it
+    std::optional<detail::WorldStepSentinel> sentinel;  // created at the end of the constructor (world_sentinel.h)
     FrameClock clock;
     std::vector<float> prev_xz, prev_angle;  // before the last sub-step of the last advance
 
@@ -96,10 +97,7 @@ struct GranularPile::Impl : public b2ContactListener {
         validate(def);
         world->SetContinuousPhysics(false);
         world->SetContactListener(this);
-        b2BodyDef bd;
-        bd.type = b2_kinematicBody;
-        bd.allowSleep = false;
-        sentinel = world->CreateBody(&bd);
+        sentinel.emplace(world);
     }
     ~Impl() override {
         // The pile takes its bodies with it; the application's listener gets the
@@ -109,7 +107,7 @@ struct GranularPile::Impl : public b2ContactListener {
         if (world->IsLocked()) return;  // destroyed from inside a callback: leave the bodies
         for (b2Body* b : grains) world->DestroyBody(b);
         if (box) world->DestroyBody(box);
-        world->DestroyBody(sentinel);
+        // the sentinel's body goes last, with the member
     }
 
     // A law-driven contact updated by a b2World::Step that is not ours: the contact
@@ -210,12 +208,12 @@ struct GranularPile::Impl : public b2ContactListener {
     }
 
     void check_world() {
-        if (foreign_callbacks > 0 || sentinel->GetPosition().x != sentinel_x) {
+        if (foreign_callbacks > 0 || sentinel->moved()) {
             const std::string seen = foreign_callbacks > 0
                                          ? std::to_string(foreign_callbacks) + " grain contact updates outside the pile's steps"
                                          : "the pile's sentinel body moved since the pile's last step";
             foreign_callbacks = 0;  // reported once: an application that catches this may go on
-            sentinel_x = sentinel->GetPosition().x;
+            sentinel->acknowledge();
             throw InvalidParameter("b2World::Step", "called by the application (" + seen + ")",
                                    "GranularPile::step() or advance() only: a direct Step skips the contact law");
         }
@@ -449,12 +447,12 @@ void GranularPile::step(int64_t steps) {
             s.box->SetLinearVelocity(b2Vec2(0.0f, static_cast<float>(vz)));
         }
         ++s.step;
-        s.sentinel->SetLinearVelocity(b2Vec2(s.sentinel_x > 0.0f ? -1.0f : 1.0f, 0.0f));  // x: 0 <-> float(dt)
+        s.sentinel->before_step();  // x: 0 <-> float(dt)
         s.registry.set_deferring(true);
         s.in_step = true;
         s.world->Step(static_cast<float>(dt), s.def.velocity_iterations, s.def.position_iterations);
         s.in_step = false;
-        s.sentinel_x = s.sentinel->GetPosition().x;
+        s.sentinel->after_step();
         s.registry.set_deferring(false);
         s.registry.flush();
         if (s.first_step_pending) {

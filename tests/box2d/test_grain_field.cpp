@@ -478,3 +478,26 @@ TEST(GrainField, SetContactLawKeepsTimeAndContact) {
     EXPECT_EQ(f.def().granular.time_step, soft.time_step);
     EXPECT_NEAR(f.time(), 5.1, 1e-12);
 }
+
+// A b2World::Step made by the application, not the field, moves the bodies without
+// the grains' reactions: the field's next step says so, once (an application that
+// catches it may go on), even with no grain touching anything; the field's own
+// steps never trip it.
+TEST(GrainField, AWorldSteppedByTheApplicationIsReportedOnce) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    const arches::box2d::GranularDef law = arches::box2d::soft_preset();
+    GrainField f(&world, field_def(law));
+    f.add_grain({0.0, 5.0, 0.0, 0.0});  // in flight: no contact would notice
+    f.step(100);
+    f.advance(1.0 / 60.0);
+    world.Step(1.0f / 60.0f, 8, 3);
+    try {
+        f.step(1);
+        FAIL() << "a direct b2World::Step went unreported";
+    } catch (const arches::InvalidParameter& e) {
+        EXPECT_EQ(e.parameter(), "b2World::Step");
+        EXPECT_NE(std::string(e.what()).find("GrainField::step() or advance() only"), std::string::npos) << e.what();
+    }
+    EXPECT_NO_THROW(f.step(10));
+    EXPECT_NO_THROW(f.advance(1.0 / 60.0));
+}

@@ -47,7 +47,8 @@
 //   }
 // The application must not call world.Step itself while the field is live: the
 // field's advance() steps the world (a direct Step moves the bodies without the
-// grains' reaction, and leaves the grains behind).
+// grains' reaction, and leaves the grains behind). The field's next step() or
+// advance() after such a Step throws InvalidParameter("b2World::Step", ...), once.
 #pragma once
 
 #include <cstdint>
@@ -110,7 +111,8 @@ struct BodyContact {
 
 class GrainField {
 public:
-    /// `world` is not owned and must outlive the field; the field adds nothing to it.
+    /// `world` is not owned and must outlive the field; the field adds one body to it, a
+    /// kinematic sentinel without fixtures that reports a b2World::Step not made by the field.
     GrainField(b2World* world, const GrainFieldDef& def);
     ~GrainField();
     GrainField(const GrainField&) = delete;
