@@ -103,6 +103,7 @@ arches_test_binary(analysis LABEL unit SOURCES
   analysis/test_tail_fit.cpp)
 arches_test_binary(io LABEL unit SOURCES
   io/test_analysis_files.cpp
+  io/test_checkpoint_versions.cpp
   io/test_lammps_data.cpp
   io/test_pile_state_codec.cpp
   io/test_scenario.cpp
