@@ -8,6 +8,7 @@ arches_module(box2d SOURCES
   game_loop.cpp
   grain_field.cpp
   grain_tree.cpp
+  grain_scalars.cpp
   granular_pile.cpp
   world_sentinel.cpp
   presets.cpp)

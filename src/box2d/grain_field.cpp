@@ -10,13 +10,12 @@
 #include <string>
 #include <unordered_map>
 
-#include "arches/arch_finder.h"
 #include "arches/contact_kinematics.h"
 #include "arches/contact_law.h"
 #include "arches/errors.h"
-#include "arches/stress.h"
-#include "arches/supports.h"
 #include "fixture_geometry.h"
+#include "frame_history.h"
+#include "grain_scalars.h"
 #include "grain_tree.h"
 #include "world_sentinel.h"
 
@@ -101,7 +100,7 @@ struct GrainField::Impl {
     // in one pass, as in the engine); finish_kick() ends every call.
     bool kick_pending = false;
     FrameClock clock;
-    std::vector<float> prev_xz, prev_angle;
+    detail::FrameHistory history;  // before the last grain step of the last advance
     // Catches a b2World::Step that is not the field's (docs/embedding.md, "Misuse"):
     // it would move the bodies without the grains' reactions and leave the grains behind.
     std::optional<detail::WorldStepSentinel> sentinel;
@@ -490,16 +489,7 @@ struct GrainField::Impl {
         swap_pop(inv_mass);
         swap_pop(inv_inertia);
         tree.remove_swap(i);
-        if (prev_angle.size() == grains.size() + 1) {
-            prev_xz[2 * static_cast<size_t>(i)] = prev_xz[2 * static_cast<size_t>(last)];
-            prev_xz[2 * static_cast<size_t>(i) + 1] = prev_xz[2 * static_cast<size_t>(last) + 1];
-            swap_pop(prev_angle);
-            prev_xz.resize(2 * grains.size());
-        } else {
-            // A grain added since the last frame has no previous state: drop the buffers from i on.
-            prev_angle.resize(std::min(prev_angle.size(), static_cast<size_t>(i)));
-            prev_xz.resize(2 * prev_angle.size());
-        }
+        history.remove_swap(static_cast<size_t>(i), grains.size() + 1);
     }
 
     void couple() {
@@ -621,14 +611,9 @@ FrameReport GrainField::advance(double frame_dt) {
     const FrameReport r = s.clock.advance(frame_dt);
     if (r.substeps > 1) step(r.substeps - 1);
     if (r.substeps >= 1) {
-        const size_t N = static_cast<size_t>(s.n());
-        s.prev_xz.resize(2 * N);
-        s.prev_angle.resize(N);
-        for (size_t i = 0; i < N; ++i) {
-            s.prev_xz[2 * i] = static_cast<float>(s.grains[i].x);
-            s.prev_xz[2 * i + 1] = static_cast<float>(s.grains[i].z);
-            s.prev_angle[i] = static_cast<float>(s.theta[i]);
-        }
+        s.history.record(static_cast<size_t>(s.n()), [&](size_t i) {
+            return detail::FramePose{s.grains[i].x, s.grains[i].z, s.theta[i]};
+        });
         step(1);
     }
     return r;
@@ -638,23 +623,13 @@ int64_t GrainField::dropped_steps_total() const { return impl_->clock.dropped_st
 
 void GrainField::fill_positions(float* xz, double alpha) const {
     const Impl& s = *impl_;
-    const size_t N = static_cast<size_t>(s.n());
-    for (size_t i = 0; i < N; ++i) {
-        const bool old = 2 * i + 1 < s.prev_xz.size();
-        xz[2 * i] = old ? static_cast<float>(s.prev_xz[2 * i] + alpha * (s.grains[i].x - s.prev_xz[2 * i]))
-                        : static_cast<float>(s.grains[i].x);
-        xz[2 * i + 1] = old ? static_cast<float>(s.prev_xz[2 * i + 1] + alpha * (s.grains[i].z - s.prev_xz[2 * i + 1]))
-                            : static_cast<float>(s.grains[i].z);
-    }
+    s.history.fill_positions(xz, static_cast<size_t>(s.n()), alpha,
+                             [&](size_t i) { return detail::FramePosition{s.grains[i].x, s.grains[i].z}; });
 }
 
 void GrainField::fill_angles(float* angle, double alpha) const {
     const Impl& s = *impl_;
-    const size_t N = static_cast<size_t>(s.n());
-    for (size_t i = 0; i < N; ++i)
-        angle[i] = i < s.prev_angle.size()
-                       ? static_cast<float>(s.prev_angle[i] + alpha * (s.theta[i] - s.prev_angle[i]))
-                       : static_cast<float>(s.theta[i]);
+    s.history.fill_angles(angle, static_cast<size_t>(s.n()), alpha, [&](size_t i) { return s.theta[i]; });
 }
 
 void GrainField::fill_scalars(GranularPile::GrainScalar scalar, float* out) const {
@@ -664,14 +639,7 @@ void GrainField::fill_scalars(GranularPile::GrainScalar scalar, float* out) cons
         for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(std::hypot(s.grains[i].vx, s.grains[i].vz));
         return;
     }
-    const Configuration c = configuration();
-    if (scalar == GranularPile::GrainScalar::StressTrace) {
-        const std::vector<StressTensor> sigma = grain_stresses(c);
-        for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(sigma[i].trace());
-        return;
-    }
-    const ArchStructure arches = find_arches(c, find_supports(c));
-    for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(arches.arch_of_grain[i]);
+    detail::fill_configuration_scalars(scalar, configuration(), out);
 }
 
 void GrainField::set_contact_observer(ContactObserver* observer) { impl_->observer = observer; }

@@ -12,13 +12,12 @@
 #include <string>
 #include <unordered_map>
 
-#include "arches/arch_finder.h"
 #include "arches/errors.h"
 #include "arches/pile.h"
-#include "arches/stress.h"
-#include "arches/supports.h"
 #include "contact_geometry.h"
 #include "contact_registry.h"
+#include "frame_history.h"
+#include "grain_scalars.h"
 #include "world_sentinel.h"
 
 namespace arches::box2d {
@@ -88,7 +87,7 @@ struct GranularPile::Impl : public b2ContactListener {
     bool foreign_reported = false;
     std::optional<detail::WorldStepSentinel> sentinel;  // created at the end of the constructor (world_sentinel.h)
     FrameClock clock;
-    std::vector<float> prev_xz, prev_angle;  // before the last sub-step of the last advance
+    detail::FrameHistory history;  // before the last sub-step of the last advance
 
     Impl(b2World* w, const GranularDef& d)
         : def(d), world(w), radius(0.5 * d.grain_diameter), smallest_mass(d.grain_mass),
@@ -470,13 +469,10 @@ FrameReport GranularPile::advance(double frame_dt) {
     if (r.substeps > 1) step(r.substeps - 1);
     if (r.substeps >= 1) {
         // The state one sub-step before the frame's end, for prev + alpha (curr - prev).
-        s.prev_xz.resize(2 * s.grains.size());
-        s.prev_angle.resize(s.grains.size());
-        for (size_t i = 0; i < s.grains.size(); ++i) {
-            s.prev_xz[2 * i] = s.grains[i]->GetPosition().x;
-            s.prev_xz[2 * i + 1] = s.grains[i]->GetPosition().y;
-            s.prev_angle[i] = s.grains[i]->GetAngle();
-        }
+        s.history.record(s.grains.size(), [&](size_t i) {
+            const b2Vec2 p = s.grains[i]->GetPosition();
+            return detail::FramePose{p.x, p.y, s.grains[i]->GetAngle()};
+        });
         step(1);
     }
     return r;
@@ -484,28 +480,17 @@ FrameReport GranularPile::advance(double frame_dt) {
 
 int64_t GranularPile::dropped_steps_total() const { return impl_->clock.dropped_steps_total(); }
 
-namespace {
-float lerp(float prev, float curr, double alpha) {
-    return static_cast<float>(prev + alpha * (static_cast<double>(curr) - prev));
-}
-}  // namespace
-
 void GranularPile::fill_positions(float* xz, double alpha) const {
     const Impl& s = *impl_;
-    for (size_t i = 0; i < s.grains.size(); ++i) {
+    s.history.fill_positions(xz, s.grains.size(), alpha, [&](size_t i) {
         const b2Vec2 p = s.grains[i]->GetPosition();
-        const bool old = 2 * i + 1 < s.prev_xz.size();
-        xz[2 * i] = old ? lerp(s.prev_xz[2 * i], p.x, alpha) : p.x;
-        xz[2 * i + 1] = old ? lerp(s.prev_xz[2 * i + 1], p.y, alpha) : p.y;
-    }
+        return detail::FramePosition{p.x, p.y};
+    });
 }
 
 void GranularPile::fill_angles(float* angle, double alpha) const {
     const Impl& s = *impl_;
-    for (size_t i = 0; i < s.grains.size(); ++i) {
-        const float a = s.grains[i]->GetAngle();
-        angle[i] = i < s.prev_angle.size() ? lerp(s.prev_angle[i], a, alpha) : a;
-    }
+    s.history.fill_angles(angle, s.grains.size(), alpha, [&](size_t i) { return s.grains[i]->GetAngle(); });
 }
 
 void GranularPile::fill_scalars(GrainScalar scalar, float* out) const {
@@ -515,14 +500,7 @@ void GranularPile::fill_scalars(GrainScalar scalar, float* out) const {
         for (size_t i = 0; i < n; ++i) out[i] = s.grains[i]->GetLinearVelocity().Length();
         return;
     }
-    const Configuration c = configuration();
-    if (scalar == GrainScalar::StressTrace) {
-        const std::vector<StressTensor> sigma = grain_stresses(c);
-        for (size_t i = 0; i < n; ++i) out[i] = static_cast<float>(sigma[i].trace());
-        return;
-    }
-    const ArchStructure arches = find_arches(c, find_supports(c));
-    for (size_t i = 0; i < n; ++i) out[i] = static_cast<float>(arches.arch_of_grain[i]);
+    detail::fill_configuration_scalars(scalar, configuration(), out);
 }
 
 void GranularPile::remove_grain(int32_t i) {
@@ -545,22 +523,11 @@ void GranularPile::remove_grain(int32_t i) {
         s.grain_of_body[moved] = i;
         s.id_of_fixture[moved->GetFixtureList()] = i;
         s.registry.rename_grain(last, i, s.step);
-        if (static_cast<size_t>(2 * last + 1) < s.prev_xz.size()) {
-            s.prev_xz[2 * i] = s.prev_xz[2 * last];
-            s.prev_xz[2 * i + 1] = s.prev_xz[2 * last + 1];
-            s.prev_angle[i] = s.prev_angle[last];
-        } else if (static_cast<size_t>(2 * i + 1) < s.prev_xz.size()) {
-            s.prev_xz.resize(2 * static_cast<size_t>(i));  // the moved grain has no previous state
-            s.prev_angle.resize(static_cast<size_t>(i));
-        }
     }
+    s.history.remove_swap(static_cast<size_t>(i), static_cast<size_t>(n));
     s.grains.pop_back();
     s.radii.pop_back();
     s.masses.pop_back();
-    if (s.prev_xz.size() > 2 * s.grains.size()) {
-        s.prev_xz.resize(2 * s.grains.size());
-        s.prev_angle.resize(s.grains.size());
-    }
 }
 
 int64_t GranularPile::step_count() const { return impl_->step; }

@@ -71,6 +71,12 @@ struct ChainStatus {
     double wall_seconds = 0.0;
     double cpu_seconds = 0.0;        // negative: unknown (PointCheckpoint::cpu_seconds)
     json result;                     // chain.json when done
+
+    // The chain's wall and CPU time so far, as its checkpoint counts them.
+    void take_costs(const PointCheckpoint& ck) {
+        wall_seconds = ck.wall_seconds;
+        cpu_seconds = ck.cpu_seconds;
+    }
 };
 
 // The status of a point from its replicas' (docs/outputs.md, summary.json).
@@ -339,8 +345,7 @@ private:
             st.taps_done = static_cast<int32_t>(ck.records.size());
             st.capped = 0;
             for (const TapRecord& r : ck.records) st.capped += r.capped ? 1 : 0;
-            st.wall_seconds = ck.wall_seconds;
-            st.cpu_seconds = ck.cpu_seconds;
+            st.take_costs(ck);
             if (!runner.done()) write_summary_locked("running");  // the chain is running now
         }
         if (runner.done()) {
@@ -406,8 +411,7 @@ private:
                 ChainStatus& st = status(id);
                 st.taps_done = static_cast<int32_t>(ck.records.size());
                 st.capped += r.capped ? 1 : 0;
-                st.wall_seconds = ck.wall_seconds;
-                st.cpu_seconds = ck.cpu_seconds;
+                st.take_costs(ck);
                 last_settle_ = r.settle_time;
                 // Progress in summary.json, at most every kSummaryInterval seconds.
                 if (std::chrono::duration<double>(Clock::now() - last_summary_).count() >= kSummaryInterval)
@@ -431,8 +435,7 @@ private:
         if (!capped.empty()) {
             std::lock_guard<std::mutex> lock(mutex_);
             ChainStatus& st = status(id);
-            st.wall_seconds = ck.wall_seconds;
-            st.cpu_seconds = ck.cpu_seconds;
+            st.take_costs(ck);
             st.status = "failed";
             st.message = chain_label(id, gamma(id)) + ": " + capped;
             if (failure_.empty()) failure_ = st.message;
@@ -444,8 +447,7 @@ private:
         write_file_atomically((cdir / "chain.json").string(), result.dump(2) + "\n");
         std::lock_guard<std::mutex> lock(mutex_);
         ChainStatus& st = status(id);
-        st.wall_seconds = ck.wall_seconds;
-        st.cpu_seconds = ck.cpu_seconds;
+        st.take_costs(ck);
         st.result = result;
         st.status = "done";
         // The point's pooled result, once all its replicas are here.
