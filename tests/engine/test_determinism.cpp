@@ -106,17 +106,39 @@ TEST(Determinism, DifferentSeedsDiffer) {
 // an unintentional one is a determinism or physics regression. To regenerate: run
 //   build/bin/arches_tests --gtest_filter='Determinism.Pinned*'
 // and copy the hash it prints.
-uint64_t pinned_hash(int64_t reorder_interval, int64_t sign_mask_min_pairs = PileDef{}.sign_mask_min_pairs) {
+uint64_t pinned_hash_of(const DepositionDef& dep, const char* what, int64_t reorder_interval,
+                        int64_t sign_mask_min_pairs) {
     PileDef def;
     def.reorder_interval = reorder_interval;
     def.sign_mask_min_pairs = sign_mask_min_pairs;
     PileContext ctx(def);
-    ctx.deposit(small_deposit(1));
+    ctx.deposit(dep);
     ctx.pile().step(20000);
     const uint64_t h = ctx.pile().state_hash();
-    std::printf("pinned small deposit, reorder_interval %lld: state hash 0x%016llxULL\n",
-                static_cast<long long>(reorder_interval), static_cast<unsigned long long>(h));
+    std::printf("pinned small %s deposit, reorder_interval %lld, sign_mask_min_pairs %lld: state hash 0x%016llxULL\n",
+                what, static_cast<long long>(reorder_interval), static_cast<long long>(sign_mask_min_pairs),
+                static_cast<unsigned long long>(h));
     return h;
+}
+uint64_t pinned_hash(int64_t reorder_interval, int64_t sign_mask_min_pairs = PileDef{}.sign_mask_min_pairs) {
+    return pinned_hash_of(small_deposit(1), "monodisperse", reorder_interval, sign_mask_min_pairs);
+}
+
+// The same deposit with the grains of the 50:50 mix at diameter ratio 1.4 (docs/model.md
+// section 1a): the polydisperse force loop (per-grain radii R_i + R_j, R_i w_i + R_j w_j,
+// R_i F_t and R_j F_t) and integrator (per-grain 1/m_i, 1/I_i). Pinned from the scalar
+// polydisperse pair loop (main at 2043cd3), before that path had SIMD lanes: the
+// lanes must give its bits.
+DepositionDef small_bidisperse_deposit(uint64_t seed) {
+    DepositionDef dep = small_deposit(seed);
+    dep.sizes.kind = SizeDistributionKind::Bidisperse;
+    dep.sizes.ratio = 1.4;
+    dep.sizes.fraction = 0.5;
+    return dep;
+}
+uint64_t pinned_bidisperse_hash(int64_t reorder_interval,
+                                int64_t sign_mask_min_pairs = PileDef{}.sign_mask_min_pairs) {
+    return pinned_hash_of(small_bidisperse_deposit(1), "bidisperse", reorder_interval, sign_mask_min_pairs);
 }
 
 // Default engine: the grains are re-sorted in memory at steps 0 and 10000
@@ -136,6 +158,17 @@ TEST(Determinism, SignByMaskIsTheSameTrajectory) {
     EXPECT_EQ(pinned_hash(0, 0), 0xb0a6255e1682f704ULL);
 }
 
+// The bidisperse deposit, the sign of F_s by branch (the default at ~100 candidates)
+// and by mask. With the re-sort off it has the same hash (so measured at 2043cd3,
+// unlike the monodisperse deposit's): both are pinned, so either changing fails.
+constexpr uint64_t kPinnedBidisperse = 0xbabf0f0da7b5c3e2ULL;
+TEST(Determinism, PinnedSmallBidisperseDeposit) {
+    EXPECT_EQ(pinned_bidisperse_hash(PileDef{}.reorder_interval), kPinnedBidisperse);
+    EXPECT_EQ(pinned_bidisperse_hash(0), kPinnedBidisperse);
+    EXPECT_EQ(pinned_bidisperse_hash(PileDef{}.reorder_interval, 0), kPinnedBidisperse);
+    EXPECT_EQ(pinned_bidisperse_hash(0, 0), kPinnedBidisperse);
+}
+
 #if ARCHES_PAIR_LANES
 // The force loop's lanes (pair_lanes.h): four pairs in AVX where the CPU has it, two in
 // SSE2 otherwise. This host runs the AVX walk by default; forced to the SSE2 walk it must
@@ -150,16 +183,22 @@ TEST(Determinism, Sse2LanesAreTheSameTrajectory) {
     EXPECT_EQ(pinned_hash(PileDef{}.reorder_interval), 0x324b6feb3d7c0ff3ULL);
     EXPECT_EQ(pinned_hash(0), 0xb0a6255e1682f704ULL);
 }
+TEST(Determinism, Sse2LanesAreTheSameBidisperseTrajectory) {
+    const Sse2LanesOnly sse2;
+    EXPECT_EQ(pinned_bidisperse_hash(PileDef{}.reorder_interval), kPinnedBidisperse);
+    EXPECT_EQ(pinned_bidisperse_hash(0), kPinnedBidisperse);
+}
 #endif
 
-// The chronology (every birth and death, its step, order number and pair) and the state
-// of a 512-grain deposit falling and landing, 30000 steps, ~700 births, pinned from an
-// engine that walked all candidates in ascending (i, j) in one loop: these constants
-// hold the invariant that splitting the walk into gap and contact lists gives the same
-// events in the same order and the same bits.
-// With the sign of F_s by branch and by mask, and on the SSE2 lanes as well as the
-// default (AVX where the CPU has it).
-TEST(Determinism, PinnedChronologyOfALargerDeposit) {
+namespace {
+// A deposit's chronology (every birth and death: its kind, step, order number and
+// pair, hashed) and its state after `steps`, with the sign of F_s by branch or by
+// mask and on the default lanes (AVX where the CPU has it) or the SSE2 ones.
+struct Chronology {
+    int64_t events = 0;
+    uint64_t event_hash = 0, state_hash = 0;
+};
+Chronology chronology_of(const DepositionDef& dep, int64_t steps, bool sse2_only, int64_t sign_mask_min_pairs) {
     struct EventHash : ContactObserver {
         detail::StateHasher h;
         int64_t count = 0;
@@ -173,32 +212,66 @@ TEST(Determinism, PinnedChronologyOfALargerDeposit) {
             ++count;
         }
     };
-    for (const int lanes : {0, 1})
-    for (const int64_t sign_mask_min_pairs : {int64_t{0}, int64_t{1} << 40}) {
 #if ARCHES_PAIR_LANES
-        const bool avx_before = detail::avx_lanes_enabled();
-        if (lanes == 1) detail::set_avx_lanes_enabled(false);
+    const bool avx_before = detail::avx_lanes_enabled();
+    if (sse2_only) detail::set_avx_lanes_enabled(false);
 #else
-        if (lanes == 1) continue;
+    (void)sse2_only;  // the scalar loop only: one walk
 #endif
-        PileDef def;
-        def.sign_mask_min_pairs = sign_mask_min_pairs;
-        PileContext ctx(def);
-        EventHash events;
-        ctx.pile().set_contact_observer(&events);
-        DepositionDef dep;
-        dep.grain_count = 512;
-        dep.seed = 5;
-        ctx.deposit(dep);
-        ctx.pile().step(30000);
-        EXPECT_EQ(events.count, 1339) << "sign_mask_min_pairs " << sign_mask_min_pairs;
-        EXPECT_EQ(events.h.value(), 0xa282a80d9bc15672ULL) << "sign_mask_min_pairs " << sign_mask_min_pairs;
-        EXPECT_EQ(ctx.pile().state_hash(), 0x019a3718f0ff4528ULL) << "sign_mask_min_pairs " << sign_mask_min_pairs;
-        ctx.pile().set_contact_observer(nullptr);
+    PileDef def;
+    def.sign_mask_min_pairs = sign_mask_min_pairs;
+    PileContext ctx(def);
+    EventHash events;
+    ctx.pile().set_contact_observer(&events);
+    ctx.deposit(dep);
+    ctx.pile().step(steps);
+    Chronology c{events.count, events.h.value(), ctx.pile().state_hash()};
+    ctx.pile().set_contact_observer(nullptr);
 #if ARCHES_PAIR_LANES
-        detail::set_avx_lanes_enabled(avx_before);
+    detail::set_avx_lanes_enabled(avx_before);
 #endif
-    }
+    std::printf("chronology: %lld events, event hash 0x%016llxULL, state hash 0x%016llxULL\n",
+                static_cast<long long>(c.events), static_cast<unsigned long long>(c.event_hash),
+                static_cast<unsigned long long>(c.state_hash));
+    return c;
+}
+void expect_chronology(const DepositionDef& dep, int64_t steps, const Chronology& pinned) {
+    for (const bool sse2_only : {false, true})
+        for (const int64_t sign_mask_min_pairs : {int64_t{0}, int64_t{1} << 40}) {
+            const Chronology c = chronology_of(dep, steps, sse2_only, sign_mask_min_pairs);
+            const std::string where = std::string(sse2_only ? "SSE2 lanes" : "default lanes") +
+                                      ", sign_mask_min_pairs " + std::to_string(sign_mask_min_pairs);
+            EXPECT_EQ(c.events, pinned.events) << where;
+            EXPECT_EQ(c.event_hash, pinned.event_hash) << where;
+            EXPECT_EQ(c.state_hash, pinned.state_hash) << where;
+        }
+}
+}  // namespace
+
+// The chronology and the state of a 512-grain deposit falling and landing, 30000
+// steps, ~700 births, pinned from an engine that walked all candidates in ascending
+// (i, j) in one loop: these constants hold the invariant that splitting the walk into
+// gap and contact lists gives the same events in the same order and the same bits.
+// With the sign of F_s by branch and by mask, and on the SSE2 lanes as well as the
+// default (AVX where the CPU has it).
+TEST(Determinism, PinnedChronologyOfALargerDeposit) {
+    DepositionDef dep;
+    dep.grain_count = 512;
+    dep.seed = 5;
+    expect_chronology(dep, 30000, {1339, 0xa282a80d9bc15672ULL, 0x019a3718f0ff4528ULL});
+}
+
+// The same for the 50:50 mix at ratio 1.4: births and deaths in the polydisperse gap
+// and contact walks (touching at R_i + R_j). Pinned from the scalar polydisperse pair
+// loop (main at 2043cd3), before that path had SIMD lanes.
+TEST(Determinism, PinnedChronologyOfALargerBidisperseDeposit) {
+    DepositionDef dep;
+    dep.grain_count = 512;
+    dep.seed = 5;
+    dep.sizes.kind = SizeDistributionKind::Bidisperse;
+    dep.sizes.ratio = 1.4;
+    dep.sizes.fraction = 0.5;
+    expect_chronology(dep, 30000, {1098, 0xce9c1896140c47d4ULL, 0x66824c19ad9c6408ULL});
 }
 
 TEST(Determinism, NegativeSignThresholdIsRefused) {
