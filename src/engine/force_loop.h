@@ -9,9 +9,10 @@
 // order numbers are those of a single walk over all candidates in ascending k,
 // whatever the split into gap and contact lists, then the walls in the same order
 // (the pinned chronology of tests/engine/test_determinism.cpp holds this).
-// Monodisperse pairs are computed two (SSE2) or four (AVX, where the CPU has it)
-// at a time in SIMD lanes (pair_lanes.h), each lane the scalar arithmetic, and
-// stored in that order; so the invariant holds whichever walk runs.
+// Pairs are computed two (SSE2) or four (AVX, where the CPU has it) at a time in
+// SIMD lanes (pair_lanes.h), monodisperse or polydisperse, each lane the scalar
+// arithmetic of its kind, and stored in that order; so the invariant holds
+// whichever walk runs.
 //
 // The events are the caller's: `Events` has
 //   begin_contact(int64_t& formed_step, uint64_t& formed_order, int32_t i, int32_t j)
@@ -198,18 +199,17 @@ private:
         size_t g = 0;
 #if ARCHES_PAIR_LANES
         // Two gaps at a time (pair_lanes.h's pair_offsets: the scalar test per lane).
-        const PairLaneConstants<Sse2Lanes> c(law, h, R, d, max_ov);
-        if (!kPoly) {
-            for (; g + 1 < gaps; g += 2) {
-                const uint32_t ka = GI[g], kb = GI[g + 1];
-                const Pair &pa = P[ka], &pb = P[kb];
-                const GrainDyn* const gi[2] = {&G[pa.i], &G[pb.i]};
-                const GrainDyn* const gj[2] = {&G[pa.j], &G[pb.j]};
-                const int born = pair_offsets(c, gi, gj).touching;
-                if (__builtin_expect(born != 0, 0)) {
-                    if (born & 1) born_.push_back(ka);
-                    if (born & 2) born_.push_back(kb);
-                }
+        const PairLaneConstants<Sse2Lanes> c(law, h, max_ov);
+        const EqualRadii<Sse2Lanes> equal(R, d);
+        for (; g + 1 < gaps; g += 2) {
+            const uint32_t ka = GI[g], kb = GI[g + 1];
+            const Pair* const p[2] = {&P[ka], &P[kb]};
+            const GrainDyn* const gi[2] = {&G[p[0]->i], &G[p[1]->i]};
+            const GrainDyn* const gj[2] = {&G[p[0]->j], &G[p[1]->j]};
+            const int born = pair_offsets<Sse2Lanes>(lane_radii<Sse2Lanes, kPoly>(equal, S, p), gi, gj).touching;
+            if (__builtin_expect(born != 0, 0)) {
+                if (born & 1) born_.push_back(ka);
+                if (born & 2) born_.push_back(kb);
             }
         }
 #endif
@@ -254,7 +254,7 @@ private:
         };
         size_t u = 0;
 #if ARCHES_PAIR_LANES
-        if (!kPoly) {
+        {
             // Consecutive pairs of the walk in SIMD lanes (pair_lanes.h: each lane
             // is the scalar arithmetic), then their stores in the scalar order:
             // pair a's fault test, history and forces, then pair b's, and so on.
@@ -267,10 +267,12 @@ private:
             auto two_pairs = [&](size_t u2) {
                 const uint32_t ka = W[u2], kb = W[u2 + 1];
                 Pair &pa = P[ka], &pb = P[kb];
+                const Pair* const p[2] = {&pa, &pb};
                 GrainDyn* const gi[2] = {&G[pa.i], &G[pb.i]};
                 GrainDyn* const gj[2] = {&G[pa.j], &G[pb.j]};
                 const double zeta[2] = {pa.zeta, pb.zeta};
-                const PairLaneResult<Sse2Lanes> res = pair_lanes<Sse2Lanes, kNormal, kTangential>(c, gi, gj, zeta);
+                const PairLaneResult<Sse2Lanes> res = pair_lanes<Sse2Lanes, kNormal, kTangential>(
+                    c, lane_radii<Sse2Lanes, kPoly>(equal, S, p), gi, gj, zeta);
                 if (__builtin_expect(res.touching == 3 && res.bad_overlap == 0, 1)) {
                     store_lane<Sse2Lanes, kStore>(res, 0, pa, PF[ka], *gi[0], *gj[0]);
                     store_lane<Sse2Lanes, kStore>(res, 1, pb, PF[kb], *gi[1], *gj[1]);
@@ -294,7 +296,7 @@ private:
 #if ARCHES_AVX_LANES
             if (avx_lanes_enabled()) {
                 for (;;) {
-                    u = avx_walk<kNormal, kTangential, kStore>(law, h, R, d, max_ov, W, walk, u, P, PF, G);
+                    u = avx_walk<kPoly, kNormal, kTangential, kStore>(law, h, R, d, max_ov, W, walk, u, P, PF, G, S);
                     if (u + 4 > walk) break;
                     two_pairs(u);
                     two_pairs(u + 2);
@@ -342,9 +344,28 @@ private:
     }
 
 #if ARCHES_PAIR_LANES
+    // The sizes of a group of L::width pairs p[k] for pair_lanes: the pile's
+    // (`equal`), or with kPoly each pair's own radii from the shapes S.
+    template <class L, bool kPoly>
+    static auto lane_radii(const EqualRadii<L>& equal, const GrainShape* S, const Pair* const* p) {
+        if constexpr (kPoly) {
+            const GrainShape* si[L::width];
+            const GrainShape* sj[L::width];
+            for (int k = 0; k < L::width; ++k) {
+                si[k] = &S[p[k]->i];
+                sj[k] = &S[p[k]->j];
+            }
+            return PairRadii<L>(si, sj);
+        } else {
+            (void)S;
+            (void)p;
+            return equal;
+        }
+    }
+
     // The stores of lane `lane` of a walk's result, pair p (formation pf) of grains
     // gi and gj: its spring and sliding flag, its forces (kStore), and its force and
-    // torque added to its grains, in the scalar touching_pair's order.
+    // torques added to its grains, in the scalar touching_pair's order.
     template <class L, bool kStore>
     static void store_lane(const PairLaneResult<L>& res, int lane, Pair& p, PairFormation& pf, GrainDyn& gi,
                            GrainDyn& gj) {
@@ -357,9 +378,8 @@ private:
         const __m128d F = L::force(res.fx, res.fz, lane);  // (F_x, F_z)
         _mm_storeu_pd(&gi.fx, _mm_add_pd(_mm_loadu_pd(&gi.fx), F));
         _mm_storeu_pd(&gj.fx, _mm_sub_pd(_mm_loadu_pd(&gj.fx), F));
-        const double torque = L::lane(res.torque, lane);
-        gi.tq += torque;
-        gj.tq += torque;
+        gi.tq += L::lane(res.torque_i, lane);
+        gj.tq += L::lane(res.torque_j, lane);
     }
 
 #if ARCHES_AVX_LANES
@@ -368,18 +388,22 @@ private:
     // group the caller's two-pair walk does (a death or a fault), or with fewer
     // than four pairs left. Only where avx_lanes_enabled(). [[gnu::flatten]]
     // inlines the lane-generic code into this AVX function.
-    template <NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
+    // kPoly: each pair's radii from the shapes S (else unread).
+    template <bool kPoly, NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
     [[gnu::target("avx"), gnu::flatten, gnu::noinline]] static size_t avx_walk(
         const ContactLawDef& law, double h, double R, double d, double max_ov, const uint32_t* W, size_t walk,
-        size_t u, Pair* P, PairFormation* PF, GrainDyn* G) {
-        const PairLaneConstants<AvxLanes> c(law, h, R, d, max_ov);
+        size_t u, Pair* P, PairFormation* PF, GrainDyn* G, const GrainShape* S) {
+        const PairLaneConstants<AvxLanes> c(law, h, max_ov);
+        const EqualRadii<AvxLanes> equal(R, d);
         for (; u + 4 <= walk; u += 4) {
             const uint32_t k0 = W[u], k1 = W[u + 1], k2 = W[u + 2], k3 = W[u + 3];
             Pair &p0 = P[k0], &p1 = P[k1], &p2 = P[k2], &p3 = P[k3];
+            const Pair* const p[4] = {&p0, &p1, &p2, &p3};
             GrainDyn* const gi[4] = {&G[p0.i], &G[p1.i], &G[p2.i], &G[p3.i]};
             GrainDyn* const gj[4] = {&G[p0.j], &G[p1.j], &G[p2.j], &G[p3.j]};
             const double zeta[4] = {p0.zeta, p1.zeta, p2.zeta, p3.zeta};
-            const PairLaneResult<AvxLanes> res = pair_lanes<AvxLanes, kNormal, kTangential>(c, gi, gj, zeta);
+            const PairLaneResult<AvxLanes> res = pair_lanes<AvxLanes, kNormal, kTangential>(
+                c, lane_radii<AvxLanes, kPoly>(equal, S, p), gi, gj, zeta);
             if (__builtin_expect(res.touching != 15 || res.bad_overlap != 0, 0)) break;
             store_lane<AvxLanes, kStore>(res, 0, p0, PF[k0], *gi[0], *gj[0]);
             store_lane<AvxLanes, kStore>(res, 1, p1, PF[k1], *gi[1], *gj[1]);

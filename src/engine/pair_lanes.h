@@ -1,12 +1,16 @@
-// The contact of several monodisperse grain pairs at once, one pair per SIMD
-// lane: the force loop's touching-pair arithmetic (force_loop.h), and its
-// "touches?" test of the gap walk. Two lane sets: SSE2 (two pairs, baseline
+// The contact of several grain pairs at once, one pair per SIMD lane: the force
+// loop's touching-pair arithmetic (force_loop.h), and its "touches?" test of the
+// gap walk, for a monodisperse pile (EqualRadii: every grain R = d/2) and for a
+// polydisperse one (PairRadii: each lane its pair's R_i and R_j, gathered from
+// the grains' shapes). Two lane sets: SSE2 (two pairs, baseline
 // x86-64, always available) and AVX (four pairs, used only where the CPU has it,
 // chosen at run time: see avx_lanes_enabled()).
 //
 // Invariant: each lane performs exactly the IEEE operations of the scalar code,
 // in its order: the pair's kinematics (contact_kinematics.h, ByReciprocal
-// normal, overlap d - r, rolling R (w_i + w_j)) and evaluate_contact
+// normal; monodisperse: overlap d - r, rolling R (w_i + w_j), torque R F_t on
+// both grains; polydisperse: overlap (R_i + R_j) - r, rolling R_i w_i + R_j w_j,
+// torques R_i F_t and R_j F_t) and evaluate_contact
 // (contact_law.h) for the same law families. The packed add, sub, mul, div and
 // sqrt of SSE2 and AVX round each lane as the scalar addsd, subsd, mulsd, divsd
 // and sqrtsd do, a negation is a sign-bit flip in all of them, no FMA is used
@@ -75,7 +79,11 @@ struct Sse2Lanes {
         dvx = _mm_unpacklo_pd(a, b);
         dvz = _mm_unpackhi_pd(a, b);
     }
-    static V spins(const GrainDyn* const* g) { return _mm_loadh_pd(_mm_load_sd(&g[0]->om), &g[1]->om); }
+    // Field f of the lanes' objects g[k] (a spin, a radius).
+    template <class T>
+    static V gather(const T* const* g, const double T::*f) {
+        return _mm_loadh_pd(_mm_load_sd(&(g[0]->*f)), &(g[1]->*f));
+    }
     static V values(const double* x) { return _mm_set_pd(x[1], x[0]); }
     // (F_x, F_z) of lane `lane`.
     static __m128d force(V fx, V fz, int lane) {
@@ -139,7 +147,10 @@ struct AvxLanes {
                   _mm_sub_pd(_mm_load_pd(&i[2]->vx), _mm_load_pd(&j[2]->vx)),
                   _mm_sub_pd(_mm_load_pd(&i[3]->vx), _mm_load_pd(&j[3]->vx)), dvx, dvz);
     }
-    ARCHES_AVX static V spins(const GrainDyn* const* g) { return _mm256_set_pd(g[3]->om, g[2]->om, g[1]->om, g[0]->om); }
+    template <class T>
+    ARCHES_AVX static V gather(const T* const* g, const double T::*f) {
+        return _mm256_set_pd(g[3]->*f, g[2]->*f, g[1]->*f, g[0]->*f);
+    }
     ARCHES_AVX static V values(const double* x) { return _mm256_set_pd(x[3], x[2], x[1], x[0]); }
     ARCHES_AVX static __m128d force(V fx, V fz, int lane) {
         const V v = (lane & 1) == 0 ? _mm256_unpacklo_pd(fx, fz) : _mm256_unpackhi_pd(fx, fz);
@@ -164,10 +175,9 @@ template <class L>
 struct PairLaneConstants {
     using V = typename L::V;
     V kn, gn, neg_ks, gs, mu, dt, ks;  // k_n, gamma_n, -k_s, gamma_s, mu, dt, k_s
-    V radius, diameter, diameter2;     // R, d [d], d^2 [d^2]
     V max_overlap;                     // [d]
 
-    PairLaneConstants(const ContactLawDef& law, double dt_, double R, double d, double max_ov)
+    PairLaneConstants(const ContactLawDef& law, double dt_, double max_ov)
         : kn(L::set1(law.normal_stiffness)),
           gn(L::set1(law.normal_damping)),
           // evaluate_contact's -law.tangential_stiffness, negated the same way.
@@ -176,10 +186,42 @@ struct PairLaneConstants {
           mu(L::set1(law.friction)),
           dt(L::set1(dt_)),
           ks(L::set1(law.tangential_stiffness)),
-          radius(L::set1(R)),
-          diameter(L::set1(d)),
-          diameter2(L::set1(d * d)),
           max_overlap(L::set1(max_ov)) {}
+};
+
+// The sizes of the lanes' pairs, one of two kinds with the same four functions,
+// each the scalar force loop's arithmetic for that kind (force_loop.h's
+// touching_pair and touch2).
+//
+// A monodisperse pile: every grain of radius R = d/2, made once per walk. Its
+// arithmetic is the one the pinned hashes hold: d - r, R (w_i + w_j), R F_t.
+template <class L>
+struct EqualRadii {
+    using V = typename L::V;
+    V radius, diameter, diameter2;  // R, d [d], d^2 [d^2]
+
+    EqualRadii(double R, double d) : radius(L::set1(R)), diameter(L::set1(d)), diameter2(L::set1(d * d)) {}
+    V contact_distance() const { return diameter; }  // [d]
+    V contact_distance2() const { return diameter2; }  // [d^2]
+    V rolling(V om_i, V om_j) const { return L::mul(radius, L::add(om_i, om_j)); }  // [sqrt(gd)]
+    V torque_i(V ft) const { return L::mul(radius, ft); }  // [mgd]
+    V torque_j(V ft) const { return L::mul(radius, ft); }
+};
+// A polydisperse pile: lane k the radii of pair k's grains, gathered per group of
+// pairs from their shapes (GrainShape::radius).
+template <class L>
+struct PairRadii {
+    using V = typename L::V;
+    V ri, rj;  // R_i, R_j [d]
+    V sum;     // R_i + R_j [d]
+
+    PairRadii(const GrainShape* const* si, const GrainShape* const* sj)
+        : ri(L::gather(si, &GrainShape::radius)), rj(L::gather(sj, &GrainShape::radius)), sum(L::add(ri, rj)) {}
+    V contact_distance() const { return sum; }
+    V contact_distance2() const { return L::mul(sum, sum); }
+    V rolling(V om_i, V om_j) const { return L::add(L::mul(ri, om_i), L::mul(rj, om_j)); }
+    V torque_i(V ft) const { return L::mul(ri, ft); }
+    V torque_j(V ft) const { return L::mul(rj, ft); }
 };
 
 // The pairs' results, lane k pair k. Lane masks are movemask bits (bit k pair k).
@@ -193,31 +235,32 @@ struct PairLaneResult {
     V fn, ft;         // F_n, F_t [mg]
     V zeta;           // the spring after this step [d]
     V fx, fz;         // the force on each pair's grain i [mg] (on j the opposite)
-    V torque;         // R F_t [mgd], on both grains of each pair
+    V torque_i;       // R_i F_t [mgd], on each pair's grain i (monodisperse: R F_t)
+    V torque_j;       // R_j F_t [mgd], on grain j (monodisperse: the same R F_t)
 };
 
 // The centre offsets of the pairs (i[k], j[k]), dx = x_j - x_i and dz = z_j - z_i
-// [d], their squares r^2 = dx^2 + dz^2 [d^2], and which touch (r^2 < d^2): the
-// scalar test of the gap walk and of the contact walk.
+// [d], their squares r^2 = dx^2 + dz^2 [d^2], and which touch (r^2 < d^2, or
+// (R_i + R_j)^2): the scalar test of the gap walk and of the contact walk.
 template <class L>
 struct PairLaneOffsets {
     typename L::V dx, dz, r2;
     int touching;  // bit k pair k
 };
-template <class L>
-inline PairLaneOffsets<L> pair_offsets(const PairLaneConstants<L>& c, const GrainDyn* const* i,
-                                       const GrainDyn* const* j) {
+template <class L, class Radii>
+inline PairLaneOffsets<L> pair_offsets(const Radii& radii, const GrainDyn* const* i, const GrainDyn* const* j) {
     PairLaneOffsets<L> o;
     L::offsets(i, j, o.dx, o.dz);
     o.r2 = L::add(L::mul(o.dx, o.dx), L::mul(o.dz, o.dz));
-    o.touching = L::mask(L::lt(o.r2, c.diameter2));
+    o.touching = L::mask(L::lt(o.r2, radii.contact_distance2()));
     return o;
 }
 
-// Pairs (i[k], j[k]), springs before this step zeta[k] [d], k < L::width.
-template <class L, NormalLaw kNormal, TangentialLaw kTangential>
-inline PairLaneResult<L> pair_lanes(const PairLaneConstants<L>& c, const GrainDyn* const* i, const GrainDyn* const* j,
-                                    const double* zeta_before) {
+// Pairs (i[k], j[k]) of sizes `radii` (EqualRadii or PairRadii), springs before
+// this step zeta[k] [d], k < L::width.
+template <class L, NormalLaw kNormal, TangentialLaw kTangential, class Radii>
+inline PairLaneResult<L> pair_lanes(const PairLaneConstants<L>& c, const Radii& radii, const GrainDyn* const* i,
+                                    const GrainDyn* const* j, const double* zeta_before) {
     using V = typename L::V;
     const V sign_bit = L::set1(-0.0);
     auto neg = [&](V x) { return L::bit_xor(x, sign_bit); };
@@ -226,18 +269,18 @@ inline PairLaneResult<L> pair_lanes(const PairLaneConstants<L>& c, const GrainDy
     auto select = [](V mask, V a, V b) { return L::bit_or(L::bit_and(mask, a), L::and_not(mask, b)); };
 
     PairLaneResult<L> out;
-    const PairLaneOffsets<L> o = pair_offsets(c, i, j);
+    const PairLaneOffsets<L> o = pair_offsets<L>(radii, i, j);
     out.touching = o.touching;
     // frame_along<ByReciprocal>: n = (dx, dz) * (1 / r).
     const V r = L::sqrt(o.r2);
     const V inv = L::div(L::set1(1.0), r);
     const V nx = L::mul(o.dx, inv), nz = L::mul(o.dz, inv);
-    const V overlap = L::sub(c.diameter, r);
+    const V overlap = L::sub(radii.contact_distance(), r);
     out.overlap = overlap;
     out.bad_overlap = out.touching & ~L::mask(L::le(overlap, c.max_overlap));
 
-    // R (w_i + w_j); dv = v_i - v_j.
-    const V rolling = L::mul(c.radius, L::add(L::spins(i), L::spins(j)));
+    // R (w_i + w_j), or R_i w_i + R_j w_j; dv = v_i - v_j.
+    const V rolling = radii.rolling(L::gather(i, &GrainDyn::om), L::gather(j, &GrainDyn::om));
     V dvx, dvz;
     L::velocity_differences(i, j, dvx, dvz);
     // v_n = -(dvx nx + dvz nz); v_t = (-dvx) nz + dvz nx + rolling.
@@ -282,7 +325,8 @@ inline PairLaneResult<L> pair_lanes(const PairLaneConstants<L>& c, const GrainDy
     const V neg_fn = neg(fn);
     out.fx = L::sub(L::mul(neg_fn, nx), L::mul(ft, nz));
     out.fz = L::add(L::mul(neg_fn, nz), L::mul(ft, nx));
-    out.torque = L::mul(c.radius, ft);
+    out.torque_i = radii.torque_i(ft);
+    out.torque_j = radii.torque_j(ft);
     return out;
 }
 
