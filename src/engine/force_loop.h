@@ -88,7 +88,7 @@ public:
     }
 
 private:
-    // kPoly: each grain's radius and the sum of radii from GrainStore::shape; else
+    // kPoly: each grain's radius and the sum of radii from GrainStore::radius; else
     // every grain's is ForceStep::radius, and the arithmetic is the monodisperse
     // one (R (w_i + w_j), d - r), whose bits the pinned hashes hold.
     template <bool kPoly, class Events>
@@ -141,11 +141,11 @@ private:
         // the cold paths call the observer, which may read the pile.)
         GrainDyn* const G = t.grains.dyn.data();
         const double R = s.radius, d = s.diameter, d2 = s.diameter * s.diameter, max_ov = s.max_overlap, h = s.dt;
-        const GrainShape* const S = t.grains.shape.data();
+        const double* const RS = t.grains.radius.data();  // each slot's R [d], read only if kPoly
         // The centre distance below which grains i and j touch, squared [d^2].
         auto touch2 = [&](int32_t i, int32_t j) {
             if (!kPoly) return d2;
-            const double sum = S[i].radius + S[j].radius;
+            const double sum = RS[i] + RS[j];
             return sum * sum;
         };
 
@@ -157,7 +157,7 @@ private:
             Pair& p = P[k];
             const double r = std::sqrt(r2);
             const ContactFrame n = frame_along<Normalise::ByReciprocal>(dx, dz, r);
-            const double Ri = kPoly ? S[i].radius : R, Rj = kPoly ? S[j].radius : R;
+            const double Ri = kPoly ? RS[i] : R, Rj = kPoly ? RS[j] : R;
             const double overlap = pair_overlap(kPoly ? Ri + Rj : d, r);
             if (__builtin_expect(!(overlap <= max_ov), 0)) t.events.overlap_fault("grain-grain", overlap, i);
             const double rolling = kPoly ? Ri * G[i].om + Rj * G[j].om : R * (G[i].om + G[j].om);
@@ -206,7 +206,7 @@ private:
             const Pair* const p[2] = {&P[ka], &P[kb]};
             const GrainDyn* const gi[2] = {&G[p[0]->i], &G[p[1]->i]};
             const GrainDyn* const gj[2] = {&G[p[0]->j], &G[p[1]->j]};
-            const int born = pair_offsets<Sse2Lanes>(lane_radii<Sse2Lanes, kPoly>(equal, S, p), gi, gj).touching;
+            const int born = pair_offsets<Sse2Lanes>(lane_radii<Sse2Lanes, kPoly>(equal, RS, p), gi, gj).touching;
             if (__builtin_expect(born != 0, 0)) {
                 if (born & 1) born_.push_back(ka);
                 if (born & 2) born_.push_back(kb);
@@ -272,7 +272,7 @@ private:
                 GrainDyn* const gj[2] = {&G[pa.j], &G[pb.j]};
                 const double zeta[2] = {pa.zeta, pb.zeta};
                 const PairLaneResult<Sse2Lanes> res = pair_lanes<Sse2Lanes, kNormal, kTangential>(
-                    c, lane_radii<Sse2Lanes, kPoly>(equal, S, p), gi, gj, zeta);
+                    c, lane_radii<Sse2Lanes, kPoly>(equal, RS, p), gi, gj, zeta);
                 if (__builtin_expect(res.touching == 3 && res.bad_overlap == 0, 1)) {
                     store_lane<Sse2Lanes, kStore>(res, 0, pa, PF[ka], *gi[0], *gj[0]);
                     store_lane<Sse2Lanes, kStore>(res, 1, pb, PF[kb], *gi[1], *gj[1]);
@@ -296,7 +296,7 @@ private:
 #if ARCHES_AVX_LANES
             if (avx_lanes_enabled()) {
                 for (;;) {
-                    u = avx_walk<kPoly, kNormal, kTangential, kStore>(law, h, R, d, max_ov, W, walk, u, P, PF, G, S);
+                    u = avx_walk<kPoly, kNormal, kTangential, kStore>(law, h, R, d, max_ov, W, walk, u, P, PF, G, RS);
                     if (u + 4 > walk) break;
                     two_pairs(u);
                     two_pairs(u + 2);
@@ -319,7 +319,7 @@ private:
             using Frame = decltype(frame);
             const uint8_t bit = static_cast<uint8_t>(1u << slot);
             if (overlap > 0.0) {
-                const double Ri = kPoly ? S[i].radius : R;
+                const double Ri = kPoly ? RS[i] : R;
                 const ContactKinematics kin = contact_kinematics(frame, overlap, G[i].vx, G[i].vz - vb, Ri * G[i].om);
                 const ContactForces f = wall_contact<kSign>(s, law, t.events, w, WT[i], bit, kin, i, wall_id);
                 G[i].fx += Frame::force_x(f.normal, f.tangential);
@@ -332,7 +332,7 @@ private:
         };
         for (int32_t w_k = 0; w_k < t.near_wall_count; ++w_k) {
             const int32_t i = NW[w_k];
-            const double Ri = kPoly ? S[i].radius : R;
+            const double Ri = kPoly ? RS[i] : R;
             const double ov_floor = floor_overlap(Ri, G[i].z, zb);
             const double ov_left = left_wall_overlap(Ri, G[i].x);
             const double ov_right = right_wall_overlap(Ri, G[i].x, L);
@@ -345,19 +345,18 @@ private:
 
 #if ARCHES_PAIR_LANES
     // The sizes of a group of L::width pairs p[k] for pair_lanes: the pile's
-    // (`equal`), or with kPoly each pair's own radii from the shapes S.
+    // (`equal`), or with kPoly each pair's own radii from the radii RS [d] by slot.
     template <class L, bool kPoly>
-    static auto lane_radii(const EqualRadii<L>& equal, const GrainShape* S, const Pair* const* p) {
+    static auto lane_radii(const EqualRadii<L>& equal, const double* RS, const Pair* const* p) {
         if constexpr (kPoly) {
-            const GrainShape* si[L::width];
-            const GrainShape* sj[L::width];
+            int32_t i[L::width], j[L::width];
             for (int k = 0; k < L::width; ++k) {
-                si[k] = &S[p[k]->i];
-                sj[k] = &S[p[k]->j];
+                i[k] = p[k]->i;
+                j[k] = p[k]->j;
             }
-            return PairRadii<L>(si, sj);
+            return PairRadii<L>(RS, i, j);
         } else {
-            (void)S;
+            (void)RS;
             (void)p;
             return equal;
         }
@@ -388,11 +387,11 @@ private:
     // group the caller's two-pair walk does (a death or a fault), or with fewer
     // than four pairs left. Only where avx_lanes_enabled(). [[gnu::flatten]]
     // inlines the lane-generic code into this AVX function.
-    // kPoly: each pair's radii from the shapes S (else unread).
+    // kPoly: each pair's radii from the radii RS [d] by slot (else unread).
     template <bool kPoly, NormalLaw kNormal, TangentialLaw kTangential, bool kStore>
     [[gnu::target("avx"), gnu::flatten, gnu::noinline]] static size_t avx_walk(
         const ContactLawDef& law, double h, double R, double d, double max_ov, const uint32_t* W, size_t walk,
-        size_t u, Pair* P, PairFormation* PF, GrainDyn* G, const GrainShape* S) {
+        size_t u, Pair* P, PairFormation* PF, GrainDyn* G, const double* RS) {
         const PairLaneConstants<AvxLanes> c(law, h, max_ov);
         const EqualRadii<AvxLanes> equal(R, d);
         for (; u + 4 <= walk; u += 4) {
@@ -403,7 +402,7 @@ private:
             GrainDyn* const gj[4] = {&G[p0.j], &G[p1.j], &G[p2.j], &G[p3.j]};
             const double zeta[4] = {p0.zeta, p1.zeta, p2.zeta, p3.zeta};
             const PairLaneResult<AvxLanes> res = pair_lanes<AvxLanes, kNormal, kTangential>(
-                c, lane_radii<AvxLanes, kPoly>(equal, S, p), gi, gj, zeta);
+                c, lane_radii<AvxLanes, kPoly>(equal, RS, p), gi, gj, zeta);
             if (__builtin_expect(res.touching != 15 || res.bad_overlap != 0, 0)) break;
             store_lane<AvxLanes, kStore>(res, 0, p0, PF[k0], *gi[0], *gj[0]);
             store_lane<AvxLanes, kStore>(res, 1, p1, PF[k1], *gi[1], *gj[1]);

@@ -83,6 +83,10 @@ struct GrainStore {
     std::vector<uint8_t> wall_touching;  // bit k set while wall slot k touches
     std::vector<StayBox> stay;           // see StayBox
     std::vector<GrainShape> shape;       // see GrainShape
+    // R [d], = shape[k].radius (Pile::Impl::set_shape writes both): the polydisperse
+    // force loop's radii, 8 bytes a slot, so its lanes gather each with one scaled
+    // load of the pair's index instead of the address of a 32-byte shape.
+    std::vector<double> radius;
     std::vector<int32_t> id_of;          // slot -> grain index
     std::vector<int32_t> slot_of;        // grain index -> slot: the inverse of id_of, not a slot column
 
@@ -157,6 +161,7 @@ private:
         f(GrainColumn{"wall_touching", 1, G::Grain}, s.wall_touching);
         f(GrainColumn{"stay (StayBox)", 1, G::Grain}, s.stay);
         f(GrainColumn{"shape (GrainShape)", 1, G::Grain}, s.shape);
+        f(GrainColumn{"radius", 1, G::Grain}, s.radius);
         f(GrainColumn{"id_of (slot -> grain)", 1, G::Grain}, s.id_of);
     }
 };

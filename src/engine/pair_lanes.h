@@ -2,7 +2,7 @@
 // loop's touching-pair arithmetic (force_loop.h), and its "touches?" test of the
 // gap walk, for a monodisperse pile (EqualRadii: every grain R = d/2) and for a
 // polydisperse one (PairRadii: each lane its pair's R_i and R_j, gathered from
-// the grains' shapes). Two lane sets: SSE2 (two pairs, baseline
+// the grains' radius column, GrainStore::radius). Two lane sets: SSE2 (two pairs, baseline
 // x86-64, always available) and AVX (four pairs, used only where the CPU has it,
 // chosen at run time: see avx_lanes_enabled()).
 //
@@ -79,12 +79,10 @@ struct Sse2Lanes {
         dvx = _mm_unpacklo_pd(a, b);
         dvz = _mm_unpackhi_pd(a, b);
     }
-    // Field f of the lanes' objects g[k] (a spin, a radius).
-    template <class T>
-    static V gather(const T* const* g, const double T::*f) {
-        return _mm_loadh_pd(_mm_load_sd(&(g[0]->*f)), &(g[1]->*f));
-    }
+    static V spins(const GrainDyn* const* g) { return _mm_loadh_pd(_mm_load_sd(&g[0]->om), &g[1]->om); }
     static V values(const double* x) { return _mm_set_pd(x[1], x[0]); }
+    // x[k[lane]] in each lane.
+    static V at(const double* x, const int32_t* k) { return _mm_loadh_pd(_mm_load_sd(x + k[0]), x + k[1]); }
     // (F_x, F_z) of lane `lane`.
     static __m128d force(V fx, V fz, int lane) {
         return lane == 0 ? _mm_unpacklo_pd(fx, fz) : _mm_unpackhi_pd(fx, fz);
@@ -147,11 +145,9 @@ struct AvxLanes {
                   _mm_sub_pd(_mm_load_pd(&i[2]->vx), _mm_load_pd(&j[2]->vx)),
                   _mm_sub_pd(_mm_load_pd(&i[3]->vx), _mm_load_pd(&j[3]->vx)), dvx, dvz);
     }
-    template <class T>
-    ARCHES_AVX static V gather(const T* const* g, const double T::*f) {
-        return _mm256_set_pd(g[3]->*f, g[2]->*f, g[1]->*f, g[0]->*f);
-    }
+    ARCHES_AVX static V spins(const GrainDyn* const* g) { return _mm256_set_pd(g[3]->om, g[2]->om, g[1]->om, g[0]->om); }
     ARCHES_AVX static V values(const double* x) { return _mm256_set_pd(x[3], x[2], x[1], x[0]); }
+    ARCHES_AVX static V at(const double* x, const int32_t* k) { return _mm256_set_pd(x[k[3]], x[k[2]], x[k[1]], x[k[0]]); }
     ARCHES_AVX static __m128d force(V fx, V fz, int lane) {
         const V v = (lane & 1) == 0 ? _mm256_unpacklo_pd(fx, fz) : _mm256_unpackhi_pd(fx, fz);
         return lane < 2 ? _mm256_castpd256_pd128(v) : _mm256_extractf128_pd(v, 1);
@@ -207,16 +203,15 @@ struct EqualRadii {
     V torque_i(V ft) const { return L::mul(radius, ft); }  // [mgd]
     V torque_j(V ft) const { return L::mul(radius, ft); }
 };
-// A polydisperse pile: lane k the radii of pair k's grains, gathered per group of
-// pairs from their shapes (GrainShape::radius).
+// A polydisperse pile: lane k the radii of pair k's grains i[k] and j[k], gathered
+// per group of pairs from the radii R[slot] (GrainStore::radius).
 template <class L>
 struct PairRadii {
     using V = typename L::V;
     V ri, rj;  // R_i, R_j [d]
     V sum;     // R_i + R_j [d]
 
-    PairRadii(const GrainShape* const* si, const GrainShape* const* sj)
-        : ri(L::gather(si, &GrainShape::radius)), rj(L::gather(sj, &GrainShape::radius)), sum(L::add(ri, rj)) {}
+    PairRadii(const double* R, const int32_t* i, const int32_t* j) : ri(L::at(R, i)), rj(L::at(R, j)), sum(L::add(ri, rj)) {}
     V contact_distance() const { return sum; }
     V contact_distance2() const { return L::mul(sum, sum); }
     V rolling(V om_i, V om_j) const { return L::add(L::mul(ri, om_i), L::mul(rj, om_j)); }
@@ -280,7 +275,7 @@ inline PairLaneResult<L> pair_lanes(const PairLaneConstants<L>& c, const Radii& 
     out.bad_overlap = out.touching & ~L::mask(L::le(overlap, c.max_overlap));
 
     // R (w_i + w_j), or R_i w_i + R_j w_j; dv = v_i - v_j.
-    const V rolling = radii.rolling(L::gather(i, &GrainDyn::om), L::gather(j, &GrainDyn::om));
+    const V rolling = radii.rolling(L::spins(i), L::spins(j));
     V dvx, dvz;
     L::velocity_differences(i, j, dvx, dvz);
     // v_n = -(dvx nx + dvz nz); v_t = (-dvx) nz + dvz nx + rolling.

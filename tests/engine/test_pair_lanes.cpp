@@ -133,19 +133,23 @@ void lanes_of(const ContactLawDef& law, double dt, double max_ov, const PairCase
     const PairLaneConstants<L> c(law, dt, max_ov);
     const GrainDyn* gi[L::width];
     const GrainDyn* gj[L::width];
-    const GrainShape* si[L::width];
-    const GrainShape* sj[L::width];
+    // The radius column of the lanes' grains, as GrainStore::radius: lane k's grain i
+    // at slot 2k, its grain j at 2k + 1 (swapped: the other way round).
+    double radius[2 * L::width];
+    int32_t si[L::width], sj[L::width];
     double zeta[L::width];
     for (int k = 0; k < L::width; ++k) {
         gi[k] = &cases[k].i;
         gj[k] = &cases[k].j;
-        si[k] = swap ? &cases[k].sj : &cases[k].si;
-        sj[k] = swap ? &cases[k].si : &cases[k].sj;
+        radius[2 * k] = cases[k].si.radius;
+        radius[2 * k + 1] = cases[k].sj.radius;
+        si[k] = swap ? 2 * k + 1 : 2 * k;
+        sj[k] = swap ? 2 * k : 2 * k + 1;
         zeta[k] = cases[k].zeta;
     }
     PairLaneResult<L> r;
     if constexpr (kPoly)
-        r = pair_lanes<L, kNormal, kTangential>(c, PairRadii<L>(si, sj), gi, gj, zeta);
+        r = pair_lanes<L, kNormal, kTangential>(c, PairRadii<L>(radius, si, sj), gi, gj, zeta);
     else
         r = pair_lanes<L, kNormal, kTangential>(c, EqualRadii<L>(kR, kD), gi, gj, zeta);
     for (int k = 0; k < L::width; ++k) {

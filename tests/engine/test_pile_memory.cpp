@@ -28,10 +28,10 @@ std::unique_ptr<Pile> dilute_pile(int32_t n, int64_t steps) {
 
 // Layout of one grain, as grain_store.h documents it: the 64-byte dynamics line (x, z, vx, vz,
 // omega, fx, fz, torque), theta, the wall bit mask, the stay box, the shape (radius, mass and
-// their inverses) and the two int32 maps between storage slot and grain index
-// (PileDef::reorder_interval).
+// their inverses), the radius again (the force loop's compact copy) and the two int32 maps
+// between storage slot and grain index (PileDef::reorder_interval).
 constexpr std::size_t kGrainLayoutBytes = 64 + sizeof(double) + sizeof(uint8_t) + sizeof(detail::StayBox) +
-                                          sizeof(detail::GrainShape) + 2 * sizeof(int32_t);
+                                          sizeof(detail::GrainShape) + sizeof(double) + 2 * sizeof(int32_t);
 
 const PileMemoryItem* find(const PileMemory& m, const std::string& name) {
     for (const PileMemoryItem& item : m.items)
