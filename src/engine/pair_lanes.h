@@ -147,7 +147,9 @@ struct AvxLanes {
     }
     ARCHES_AVX static V spins(const GrainDyn* const* g) { return _mm256_set_pd(g[3]->om, g[2]->om, g[1]->om, g[0]->om); }
     ARCHES_AVX static V values(const double* x) { return _mm256_set_pd(x[3], x[2], x[1], x[0]); }
-    ARCHES_AVX static V at(const double* x, const int32_t* k) { return _mm256_set_pd(x[k[3]], x[k[2]], x[k[1]], x[k[0]]); }
+    ARCHES_AVX static V at(const double* x, const int32_t* k) {
+        return _mm256_set_pd(x[k[3]], x[k[2]], x[k[1]], x[k[0]]);
+    }
     ARCHES_AVX static __m128d force(V fx, V fz, int lane) {
         const V v = (lane & 1) == 0 ? _mm256_unpacklo_pd(fx, fz) : _mm256_unpackhi_pd(fx, fz);
         return lane < 2 ? _mm256_castpd256_pd128(v) : _mm256_extractf128_pd(v, 1);
@@ -211,7 +213,8 @@ struct PairRadii {
     V ri, rj;  // R_i, R_j [d]
     V sum;     // R_i + R_j [d]
 
-    PairRadii(const double* R, const int32_t* i, const int32_t* j) : ri(L::at(R, i)), rj(L::at(R, j)), sum(L::add(ri, rj)) {}
+    PairRadii(const double* R, const int32_t* i, const int32_t* j)
+        : ri(L::at(R, i)), rj(L::at(R, j)), sum(L::add(ri, rj)) {}
     V contact_distance() const { return sum; }
     V contact_distance2() const { return L::mul(sum, sum); }
     V rolling(V om_i, V om_j) const { return L::add(L::mul(ri, om_i), L::mul(rj, om_j)); }
