@@ -1,12 +1,16 @@
-// The contact of several monodisperse grain pairs at once, one pair per SIMD
-// lane: the force loop's touching-pair arithmetic (force_loop.h), and its
-// "touches?" test of the gap walk. Two lane sets: SSE2 (two pairs, baseline
+// The contact of several grain pairs at once, one pair per SIMD lane: the force
+// loop's touching-pair arithmetic (force_loop.h), and its "touches?" test of the
+// gap walk, for a monodisperse pile (EqualRadii: every grain R = d/2) and for a
+// polydisperse one (PairRadii: each lane its pair's R_i and R_j, gathered from
+// the grains' radius column, GrainStore::radius). Two lane sets: SSE2 (two pairs, baseline
 // x86-64, always available) and AVX (four pairs, used only where the CPU has it,
 // chosen at run time: see avx_lanes_enabled()).
 //
 // Invariant: each lane performs exactly the IEEE operations of the scalar code,
 // in its order: the pair's kinematics (contact_kinematics.h, ByReciprocal
-// normal, overlap d - r, rolling R (w_i + w_j)) and evaluate_contact
+// normal; monodisperse: overlap d - r, rolling R (w_i + w_j), torque R F_t on
+// both grains; polydisperse: overlap (R_i + R_j) - r, rolling R_i w_i + R_j w_j,
+// torques R_i F_t and R_j F_t) and evaluate_contact
 // (contact_law.h) for the same law families. The packed add, sub, mul, div and
 // sqrt of SSE2 and AVX round each lane as the scalar addsd, subsd, mulsd, divsd
 // and sqrtsd do, a negation is a sign-bit flip in all of them, no FMA is used
@@ -77,6 +81,8 @@ struct Sse2Lanes {
     }
     static V spins(const GrainDyn* const* g) { return _mm_loadh_pd(_mm_load_sd(&g[0]->om), &g[1]->om); }
     static V values(const double* x) { return _mm_set_pd(x[1], x[0]); }
+    // x[k[lane]] in each lane.
+    static V at(const double* x, const int32_t* k) { return _mm_loadh_pd(_mm_load_sd(x + k[0]), x + k[1]); }
     // (F_x, F_z) of lane `lane`.
     static __m128d force(V fx, V fz, int lane) {
         return lane == 0 ? _mm_unpacklo_pd(fx, fz) : _mm_unpackhi_pd(fx, fz);
@@ -141,6 +147,9 @@ struct AvxLanes {
     }
     ARCHES_AVX static V spins(const GrainDyn* const* g) { return _mm256_set_pd(g[3]->om, g[2]->om, g[1]->om, g[0]->om); }
     ARCHES_AVX static V values(const double* x) { return _mm256_set_pd(x[3], x[2], x[1], x[0]); }
+    ARCHES_AVX static V at(const double* x, const int32_t* k) {
+        return _mm256_set_pd(x[k[3]], x[k[2]], x[k[1]], x[k[0]]);
+    }
     ARCHES_AVX static __m128d force(V fx, V fz, int lane) {
         const V v = (lane & 1) == 0 ? _mm256_unpacklo_pd(fx, fz) : _mm256_unpackhi_pd(fx, fz);
         return lane < 2 ? _mm256_castpd256_pd128(v) : _mm256_extractf128_pd(v, 1);
@@ -164,10 +173,9 @@ template <class L>
 struct PairLaneConstants {
     using V = typename L::V;
     V kn, gn, neg_ks, gs, mu, dt, ks;  // k_n, gamma_n, -k_s, gamma_s, mu, dt, k_s
-    V radius, diameter, diameter2;     // R, d [d], d^2 [d^2]
     V max_overlap;                     // [d]
 
-    PairLaneConstants(const ContactLawDef& law, double dt_, double R, double d, double max_ov)
+    PairLaneConstants(const ContactLawDef& law, double dt_, double max_ov)
         : kn(L::set1(law.normal_stiffness)),
           gn(L::set1(law.normal_damping)),
           // evaluate_contact's -law.tangential_stiffness, negated the same way.
@@ -176,10 +184,42 @@ struct PairLaneConstants {
           mu(L::set1(law.friction)),
           dt(L::set1(dt_)),
           ks(L::set1(law.tangential_stiffness)),
-          radius(L::set1(R)),
-          diameter(L::set1(d)),
-          diameter2(L::set1(d * d)),
           max_overlap(L::set1(max_ov)) {}
+};
+
+// The sizes of the lanes' pairs, one of two kinds with the same four functions,
+// each the scalar force loop's arithmetic for that kind (force_loop.h's
+// touching_pair and touch2).
+//
+// A monodisperse pile: every grain of radius R = d/2, made once per walk. Its
+// arithmetic is the one the pinned hashes hold: d - r, R (w_i + w_j), R F_t.
+template <class L>
+struct EqualRadii {
+    using V = typename L::V;
+    V radius, diameter, diameter2;  // R, d [d], d^2 [d^2]
+
+    EqualRadii(double R, double d) : radius(L::set1(R)), diameter(L::set1(d)), diameter2(L::set1(d * d)) {}
+    V contact_distance() const { return diameter; }  // [d]
+    V contact_distance2() const { return diameter2; }  // [d^2]
+    V rolling(V om_i, V om_j) const { return L::mul(radius, L::add(om_i, om_j)); }  // [sqrt(gd)]
+    V torque_i(V ft) const { return L::mul(radius, ft); }  // [mgd]
+    V torque_j(V ft) const { return L::mul(radius, ft); }
+};
+// A polydisperse pile: lane k the radii of pair k's grains i[k] and j[k], gathered
+// per group of pairs from the radii R[slot] (GrainStore::radius).
+template <class L>
+struct PairRadii {
+    using V = typename L::V;
+    V ri, rj;  // R_i, R_j [d]
+    V sum;     // R_i + R_j [d]
+
+    PairRadii(const double* R, const int32_t* i, const int32_t* j)
+        : ri(L::at(R, i)), rj(L::at(R, j)), sum(L::add(ri, rj)) {}
+    V contact_distance() const { return sum; }
+    V contact_distance2() const { return L::mul(sum, sum); }
+    V rolling(V om_i, V om_j) const { return L::add(L::mul(ri, om_i), L::mul(rj, om_j)); }
+    V torque_i(V ft) const { return L::mul(ri, ft); }
+    V torque_j(V ft) const { return L::mul(rj, ft); }
 };
 
 // The pairs' results, lane k pair k. Lane masks are movemask bits (bit k pair k).
@@ -193,31 +233,32 @@ struct PairLaneResult {
     V fn, ft;         // F_n, F_t [mg]
     V zeta;           // the spring after this step [d]
     V fx, fz;         // the force on each pair's grain i [mg] (on j the opposite)
-    V torque;         // R F_t [mgd], on both grains of each pair
+    V torque_i;       // R_i F_t [mgd], on each pair's grain i (monodisperse: R F_t)
+    V torque_j;       // R_j F_t [mgd], on grain j (monodisperse: the same R F_t)
 };
 
 // The centre offsets of the pairs (i[k], j[k]), dx = x_j - x_i and dz = z_j - z_i
-// [d], their squares r^2 = dx^2 + dz^2 [d^2], and which touch (r^2 < d^2): the
-// scalar test of the gap walk and of the contact walk.
+// [d], their squares r^2 = dx^2 + dz^2 [d^2], and which touch (r^2 < d^2, or
+// (R_i + R_j)^2): the scalar test of the gap walk and of the contact walk.
 template <class L>
 struct PairLaneOffsets {
     typename L::V dx, dz, r2;
     int touching;  // bit k pair k
 };
-template <class L>
-inline PairLaneOffsets<L> pair_offsets(const PairLaneConstants<L>& c, const GrainDyn* const* i,
-                                       const GrainDyn* const* j) {
+template <class L, class Radii>
+inline PairLaneOffsets<L> pair_offsets(const Radii& radii, const GrainDyn* const* i, const GrainDyn* const* j) {
     PairLaneOffsets<L> o;
     L::offsets(i, j, o.dx, o.dz);
     o.r2 = L::add(L::mul(o.dx, o.dx), L::mul(o.dz, o.dz));
-    o.touching = L::mask(L::lt(o.r2, c.diameter2));
+    o.touching = L::mask(L::lt(o.r2, radii.contact_distance2()));
     return o;
 }
 
-// Pairs (i[k], j[k]), springs before this step zeta[k] [d], k < L::width.
-template <class L, NormalLaw kNormal, TangentialLaw kTangential>
-inline PairLaneResult<L> pair_lanes(const PairLaneConstants<L>& c, const GrainDyn* const* i, const GrainDyn* const* j,
-                                    const double* zeta_before) {
+// Pairs (i[k], j[k]) of sizes `radii` (EqualRadii or PairRadii), springs before
+// this step zeta[k] [d], k < L::width.
+template <class L, NormalLaw kNormal, TangentialLaw kTangential, class Radii>
+inline PairLaneResult<L> pair_lanes(const PairLaneConstants<L>& c, const Radii& radii, const GrainDyn* const* i,
+                                    const GrainDyn* const* j, const double* zeta_before) {
     using V = typename L::V;
     const V sign_bit = L::set1(-0.0);
     auto neg = [&](V x) { return L::bit_xor(x, sign_bit); };
@@ -226,18 +267,18 @@ inline PairLaneResult<L> pair_lanes(const PairLaneConstants<L>& c, const GrainDy
     auto select = [](V mask, V a, V b) { return L::bit_or(L::bit_and(mask, a), L::and_not(mask, b)); };
 
     PairLaneResult<L> out;
-    const PairLaneOffsets<L> o = pair_offsets(c, i, j);
+    const PairLaneOffsets<L> o = pair_offsets<L>(radii, i, j);
     out.touching = o.touching;
     // frame_along<ByReciprocal>: n = (dx, dz) * (1 / r).
     const V r = L::sqrt(o.r2);
     const V inv = L::div(L::set1(1.0), r);
     const V nx = L::mul(o.dx, inv), nz = L::mul(o.dz, inv);
-    const V overlap = L::sub(c.diameter, r);
+    const V overlap = L::sub(radii.contact_distance(), r);
     out.overlap = overlap;
     out.bad_overlap = out.touching & ~L::mask(L::le(overlap, c.max_overlap));
 
-    // R (w_i + w_j); dv = v_i - v_j.
-    const V rolling = L::mul(c.radius, L::add(L::spins(i), L::spins(j)));
+    // R (w_i + w_j), or R_i w_i + R_j w_j; dv = v_i - v_j.
+    const V rolling = radii.rolling(L::spins(i), L::spins(j));
     V dvx, dvz;
     L::velocity_differences(i, j, dvx, dvz);
     // v_n = -(dvx nx + dvz nz); v_t = (-dvx) nz + dvz nx + rolling.
@@ -282,7 +323,8 @@ inline PairLaneResult<L> pair_lanes(const PairLaneConstants<L>& c, const GrainDy
     const V neg_fn = neg(fn);
     out.fx = L::sub(L::mul(neg_fn, nx), L::mul(ft, nz));
     out.fz = L::add(L::mul(neg_fn, nz), L::mul(ft, nx));
-    out.torque = L::mul(c.radius, ft);
+    out.torque_i = radii.torque_i(ft);
+    out.torque_j = radii.torque_j(ft);
     return out;
 }
 
