@@ -180,6 +180,19 @@ def can_and_cannot(run, claims):
     if causes.get(V.MISSING):
         why.append("%d because the run lacks the number" % causes[V.MISSING])
     out[-1] += (": " + "; ".join(why) + ".") if why else "."
+    alone = [c.alone[0] for c in claims if c.alone]
+    if alone:
+        held = causes.get(V.POINTS, 0)
+        rest = held - len(alone)
+        out.append("Read on their numbers alone, as if their points were steady, %d of the %d claims held back by a "
+                   "point would be %d reproduced, %d not reproduced and %d still undecided by their errors (the last "
+                   "column of the table)%s. These readings are not verdicts: a point whose replicas still drift has "
+                   "an error bar that understates its uncertainty; they say where the numbers stand and which "
+                   "claims more taps could decide."
+                   % (len(alone), held, alone.count(V.REPRODUCED), alone.count(V.NOT_REPRODUCED),
+                      alone.count(V.NOT_RESOLVED),
+                      ("; the other %d have no error to read them with (a lower bound, or Γ_min on a grid point)"
+                       % rest) if rest else ""))
     if decided:
         out.append("Decided: %s." % "; ".join("%s “%s”: %s" % (c.figure, c.statement, c.verdict) for c in decided))
     reps = run.replicas()
@@ -210,7 +223,8 @@ METHOD = (
     "analysis's bootstrap interval) lies inside the range; **not reproduced** — it lies wholly outside; **not "
     "resolved** — it crosses an edge of the range (the reason gives the half-width against the distance), or a "
     "point the claim reads is not steady (convergence.steady; the reason quotes the failing test), or has one replica, or "
-    "the error is only a lower bound. Rule for M = 1: the within-chain sem misses the spread between "
+    "the error is only a lower bound. For a claim held back only by its points the last column gives the "
+    "rule's reading of the number alone, which is provisional and never a verdict. Rule for M = 1: the within-chain sem misses the spread between "
     "depositions, so nothing is called reproduced or not reproduced on it. “In all packings” claims are judged "
     "on the per-packing maximum over every tap and replica of the steady points, not on a mean; a fabric "
     "deviator whose noise floor √(π/(4 N_c)) already reaches the bound is not resolved. Claims over the Γ "
@@ -234,8 +248,16 @@ def _claim_rows(runs, claim_sets, with_run):
         for c in cs:
             statement = ("%s (%s)" % (c.statement, run.label)) if with_run else c.statement
             rows.append([c.figure, statement, c.spec.quantity + " — `%s`, %s" % (c.spec.reads, c.spec.at),
-                         c.number, c.range_text + " (" + c.spec.reading + ")", VERDICT_MARK[c.verdict], c.reason])
+                         c.number, c.range_text + " (" + c.spec.reading + ")", VERDICT_MARK[c.verdict], c.reason,
+                         _alone_text(c)])
     return rows
+
+
+def _alone_text(c):
+    """The rule's reading of the number alone (provisional), for a claim held back by its points."""
+    if not c.alone:
+        return ""
+    return "%s (%s)" % (c.alone[0], c.alone[1])
 
 
 def _bound_rows(runs, bound_sets, with_run):
@@ -301,7 +323,8 @@ def blocks(runs, figures, claim_sets, bound_sets):
         if note:
             b.append(("p", ("%s: " % r.label if many else "") + note))
     b.append(("table", (["fig.", "the paper's statement", "quantity read (analysis.json), where",
-                         "this run's number ± sem (between-replica sd)", "range (our reading)", "verdict", "reason"],
+                         "this run's number ± sem (between-replica sd)", "range (our reading)", "verdict", "reason",
+                         "on the number alone (provisional: as if its points were steady)"],
                         _claim_rows(runs, claim_sets, many))))
     b.append(("h2", "In all packings: the bounds"))
     b.append(("p", BOUNDS_TEXT))

@@ -16,6 +16,9 @@ class Claim:
         self.spec, self.evidence, self.verdict, self.reason, self.cause = spec, evidence, verdict, reason, cause
         self.figure, self.statement = spec.figure, spec.statement
         self.number = evidence.text or evidence.missing or "not available"
+        # (verdict, reason) of the rule on the number alone, for a claim held back only
+        # by a non-steady or one-replica point (verdicts.on_number_alone); None otherwise.
+        self.alone = verdicts.on_number_alone(spec, evidence, cause)
 
     @property
     def range_text(self):
@@ -29,7 +32,8 @@ class Claim:
                 "range": self.range_text, "rule": self.spec.rule, "number": self.number,
                 "value": num(ev.value), "sem": num(ev.sem), "sem_between": num(ev.sem_between),
                 "sd_between": num(ev.sd_between), "dof": ev.dof, "interval": [num(x) for x in ev.interval],
-                "verdict": self.verdict, "reason": self.reason, "unresolved_because": self.cause}
+                "verdict": self.verdict, "reason": self.reason, "unresolved_because": self.cause,
+                "on_number_alone": self.alone[0] if self.alone else None}
 
 
 def points_for(run, at):

@@ -42,6 +42,18 @@ def judge(spec, ev, point_reasons):
     return verdict, reason, (ERRORS if verdict == NOT_RESOLVED else None)
 
 
+def on_number_alone(spec, ev, cause):
+    """What the rule says of the number when the only obstacle is a point that is
+    not steady or has one replica (cause POINTS): (verdict, reason), else None.
+
+    It is not a verdict. A point whose replicas still drift has an error bar
+    that understates its uncertainty, so this reading shows where the number
+    stands, and which claims the next taps could decide, without deciding them."""
+    if cause != POINTS or ev.missing or ev.blocker:
+        return None
+    return RULES[spec.rule](ev, spec)
+
+
 def range_text(spec):
     """The range or bound as the report's table shows it."""
     u = spec.unit

@@ -147,3 +147,19 @@ def test_drift_rules_quote_the_drift_not_rhat(tmp_path, rule, why):
     assert c.verdict == verdicts.NOT_RESOLVED
     assert why in c.reason
     assert "R-hat" not in c.reason
+
+
+def test_a_claim_held_back_by_a_point_carries_the_rule_on_its_number_alone(run_of):
+    # Gamma_min = 4.93 is not steady, so no verdict; the number (+50.0 %, M = 4) reads as inside [35, 65] %.
+    c = claim(run_of("not_steady"), "msc_fn_excess")
+    assert c.verdict == verdicts.NOT_RESOLVED and c.cause == verdicts.POINTS
+    alone, why = c.alone
+    assert alone == verdicts.REPRODUCED
+    assert "[+48.3 %, +51.7 %]" in why and "t_3 = 3.18" in why   # M = 4: Student-t with 3 dof
+    assert c.as_json()["on_number_alone"] == alone
+
+
+def test_a_decided_claim_has_no_number_alone_reading(run_of):
+    c = claim(run_of("steady_in_range"), "msc_fn_excess")
+    assert c.verdict == verdicts.REPRODUCED and c.alone is None
+    assert c.as_json()["on_number_alone"] is None
