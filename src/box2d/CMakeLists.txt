@@ -7,7 +7,6 @@ arches_module(box2d SOURCES
   fixture_geometry.cpp
   game_loop.cpp
   grain_field.cpp
-  grain_tree.cpp
   grain_scalars.cpp
   granular_pile.cpp
   world_sentinel.cpp

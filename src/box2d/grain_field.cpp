@@ -13,10 +13,10 @@
 #include "arches/contact_kinematics.h"
 #include "arches/contact_law.h"
 #include "arches/errors.h"
+#include "arches/grain_kernel.h"
 #include "fixture_geometry.h"
 #include "frame_history.h"
 #include "grain_scalars.h"
-#include "grain_tree.h"
 #include "world_sentinel.h"
 
 namespace arches::box2d {
@@ -66,17 +66,16 @@ uint64_t fixture_key(int32_t id, int32_t grain) {
 
 }  // namespace
 
-struct GrainField::Impl {
+struct GrainField::Impl final : KernelEvents {
     GrainFieldDef def;
     b2World* world;
     ContactLawDef law;
     double dt;
     // The grains, structure of arrays [length, velocity, 1/time, force, ...].
-    std::vector<detail::FieldGrain> grains;
-    std::vector<double> theta, radius, mass, inv_mass, inv_inertia;
-    detail::GrainTree tree;
-    std::vector<detail::FieldPair> pairs;
-    std::vector<detail::PairRecord> pair_records;  // parallel to pairs
+    // The grains and their grain-grain contacts: the engine's machinery (grain store,
+    // integrator, broadphase, candidate list, pair force loop with SIMD lanes), in
+    // the world's units; its tree unit makes b2_aabbExtension the fat margin.
+    GrainKernel kernel;
     std::vector<FixtureContact> fixture_contacts, touching_now;
     std::unordered_map<const b2Fixture*, int32_t> first_child_id;  // fixture -> its child 0's k
     int32_t next_child_id = 0;
@@ -106,14 +105,19 @@ struct GrainField::Impl {
     std::optional<detail::WorldStepSentinel> sentinel;
 
     Impl(b2World* w, const GrainFieldDef& d)
-        : def(d), world(w), law(d.granular.contact_law), dt(d.granular.time_step), tree(d.fat_margin * d.granular.grain_diameter / b2_aabbExtension),
+        : def(d), world(w), law(d.granular.contact_law), dt(d.granular.time_step), kernel(d.fat_margin * d.granular.grain_diameter / b2_aabbExtension, d.granular.grain_diameter, d.granular.grain_mass),
           clock(d.granular.time_step * d.substeps_per_body_step, d.granular.max_substeps_per_frame) {
         if (!world) throw InvalidParameter("world", "nullptr", "a b2World");
         validate(def);
         sentinel.emplace(world);
     }
 
-    int32_t n() const { return static_cast<int32_t>(grains.size()); }
+    int32_t n() const { return kernel.size(); }
+    arches::detail::GrainDyn& dyn(int32_t i) { return kernel.dyn()[i]; }
+    const arches::detail::GrainDyn& dyn(int32_t i) const { return kernel.dyn()[i]; }
+    double radius_of(int32_t i) const { return kernel.shapes()[i].radius; }
+    double mass_of(int32_t i) const { return kernel.shapes()[i].mass; }
+    double theta_of(int32_t i) const { return kernel.theta()[i]; }
 
     void event(ContactEvent::Kind kind, uint64_t order, int32_t i, int32_t j) {
         if (kind == ContactEvent::Kind::Begin)
@@ -123,7 +127,7 @@ struct GrainField::Impl {
         if (observer) observer->on_contact_event({kind, steps, order, i, j});
     }
 
-    [[noreturn]] void overlap_fault(const char* kind, double overlap, int32_t i) const {
+    [[noreturn]] void fault(const char* kind, double overlap, int32_t i) const {
         std::ostringstream os;
         os << "grain field blew up at step " << steps << ": " << kind << " overlap " << overlap << " at grain " << i
            << " (max_overlap " << def.granular.max_overlap << ")";
@@ -183,113 +187,24 @@ struct GrainField::Impl {
     void finish_kick() {
         if (!kick_pending) return;
         kick_pending = false;
-        const double h = 0.5 * dt;
-        const int32_t N = n();
-        for (int32_t i = 0; i < N; ++i) {
-            detail::FieldGrain& a = grains[i];
-            a.vx += a.fx * inv_mass[i] * h;
-            a.vz += a.fz * inv_mass[i] * h;
-            a.om += a.tq * inv_inertia[i] * h;
-        }
+        kernel.finish_kick(dt);
     }
 
-    // The pending second half kick of the last step (if any) and the first half
-    // kick of this one, in one pass (the same two additions, in the same order, as
-    // two passes), then the drift and the force reset to the weight.
-    template <bool kPending>
-    void kick_and_drift(double gx, double gz) {
-        const double h = 0.5 * dt;
-        const int32_t N = n();
-        for (int32_t i = 0; i < N; ++i) {
-            detail::FieldGrain& a = grains[i];
-            const double kx = a.fx * inv_mass[i] * h, kz = a.fz * inv_mass[i] * h, kw = a.tq * inv_inertia[i] * h;
-            if (kPending) {
-                a.vx += kx;
-                a.vz += kz;
-                a.om += kw;
-            }
-            a.vx += kx;
-            a.vz += kz;
-            a.om += kw;
-            a.x += a.vx * dt;
-            a.z += a.vz * dt;
-            theta[i] += a.om * dt;
-            a.fx = mass[i] * gx;
-            a.fz = mass[i] * gz;
-            a.tq = 0.0;
-        }
-    }
+    // ---- the kernel's events (arches/grain_kernel.h), grain-grain contacts ----
 
-    template <NormalLaw kNormal, TangentialLaw kTangential>
-    void pair_forces() {
-        // A local copy with compile-time families (the switches fold away), raw
-        // pointers (the flag stores may alias anything).
-        ContactLawDef l = law;
-        l.normal = kNormal;
-        l.tangential = kTangential;
-        const double max_ov = def.granular.max_overlap, h = dt;
-        detail::FieldGrain* const G = grains.data();
-        const double* const R = radius.data();
-        detail::FieldPair* const P = pairs.data();
-        detail::PairRecord* const PR = pair_records.data();
-        const size_t count = pairs.size();
-        for (size_t k = 0; k < count; ++k) {
-            detail::FieldPair& p = P[k];
-            const int32_t i = p.i, j = p.j;
-            detail::FieldGrain &a = G[i], &b = G[j];
-            const double dx = b.x - a.x, dz = b.z - a.z, r2 = dx * dx + dz * dz;
-            const double sum = R[i] + R[j];
-            if (!(r2 < sum * sum)) {
-                if (__builtin_expect(p.touching, 0)) {
-                    p.touching = 0;
-                    p.sliding = 0;
-                    p.zeta = 0.0;
-                    PR[k].fn = PR[k].ft = 0.0;
-                    event(ContactEvent::Kind::End, PR[k].formed_order, i, j);
-                }
-                continue;
-            }
-            if (__builtin_expect(!p.touching, 0)) {
-                p.touching = 1;
-                p.zeta = 0.0;
-                PR[k].formed_step = steps;
-                PR[k].formed_order = next_order++;
-                event(ContactEvent::Kind::Begin, PR[k].formed_order, i, j);
-            }
-            const double r = std::sqrt(r2);
-            if (__builtin_expect(!(r > 0.0), 0)) continue;  // coincident centres: no normal
-            const ContactFrame nf = frame_along<Normalise::ByReciprocal>(dx, dz, r);
-            const double overlap = pair_overlap(sum, r);
-            if (__builtin_expect(!(overlap <= max_ov), 0)) overlap_fault("grain-grain", overlap, i);
-            const ContactKinematics kin =
-                contact_kinematics(nf, overlap, a.vx - b.vx, a.vz - b.vz, R[i] * a.om + R[j] * b.om);
-            const ContactForces f = evaluate_contact(l, kin, p.zeta, h);
-            p.zeta = f.zeta;
-            p.sliding = f.sliding;
-            PR[k].fn = f.normal;
-            PR[k].ft = f.tangential;
-            const double Fx = nf.force_x(f.normal, f.tangential), Fz = nf.force_z(f.normal, f.tangential);
-            a.fx += Fx;
-            a.fz += Fz;
-            a.tq += R[i] * f.tangential;
-            b.fx -= Fx;
-            b.fz -= Fz;
-            b.tq += R[j] * f.tangential;
-        }
+    void begin_contact(int64_t& formed_step, uint64_t& formed_order, int32_t i, int32_t j) override {
+        formed_step = steps;
+        formed_order = next_order++;
+        event(ContactEvent::Kind::Begin, formed_order, i, j);
     }
-
-    template <NormalLaw kNormal>
-    void pair_forces_for() {
-        switch (law.tangential) {
-            case TangentialLaw::PaperLiteral:
-                return pair_forces<kNormal, TangentialLaw::PaperLiteral>();
-            case TangentialLaw::UntruncatedSignFs:
-                return pair_forces<kNormal, TangentialLaw::UntruncatedSignFs>();
-            case TangentialLaw::TruncatedSpring:
-                return pair_forces<kNormal, TangentialLaw::TruncatedSpring>();
-            case TangentialLaw::TruncatedSpringDashpot:
-                return pair_forces<kNormal, TangentialLaw::TruncatedSpringDashpot>();
-        }
+    void end_contact(double& zeta, double& fn, double& ft, uint8_t& sliding, uint64_t order, int32_t i,
+                     int32_t j) override {
+        zeta = fn = ft = 0.0;
+        sliding = 0;
+        event(ContactEvent::Kind::End, order, i, j);
+    }
+    [[noreturn]] void overlap_fault(const char* kind, double overlap, int32_t i) override {
+        fault(kind, overlap, i);
     }
 
     // The grain-fixture contacts with the bodies at `tau` after the coupling step's start.
@@ -302,10 +217,10 @@ struct GrainField::Impl {
             const detail::BodyPose& pose = poses[static_cast<size_t>(ch.body)];
             double lo_x, lo_z, hi_x, hi_z;
             detail::bounds(ch.shape, pose, lo_x, lo_z, hi_x, hi_z);
-            tree.query(lo_x, lo_z, hi_x, hi_z, near);
+            kernel.query(lo_x, lo_z, hi_x, hi_z, near);
             for (const int32_t g : near) {
                 detail::FixtureTouch t;
-                if (!detail::touch(ch.shape, pose, grains[g].x, grains[g].z, radius[g], t)) continue;
+                if (!detail::touch(ch.shape, pose, dyn(g).x, dyn(g).z, radius_of(g), t)) continue;
                 FixtureContact fc{};
                 fc.key = fixture_key(ch.id, g);
                 fc.grain = g;
@@ -344,40 +259,35 @@ struct GrainField::Impl {
     void apply_fixture_force(FixtureContact& c, const detail::BodyPose& pose) {
         const int32_t g = c.grain;
         const ContactFrame nf{c.touch.nx, c.touch.nz};
-        if (!(c.touch.overlap <= def.granular.max_overlap)) overlap_fault("grain-fixture", c.touch.overlap, g);
-        const ContactPoint p = contact_point(grains[g].x, grains[g].z, radius[g], c.touch.overlap, nf.nx, nf.nz);
+        if (!(c.touch.overlap <= def.granular.max_overlap)) fault("grain-fixture", c.touch.overlap, g);
+        const ContactPoint p = contact_point(dyn(g).x, dyn(g).z, radius_of(g), c.touch.overlap, nf.nx, nf.nz);
         // The body's material point at the contact: v + w x (p - c).
         const double rx = p.x - pose.cx, rz = p.z - pose.cz;
         const double bvx = pose.vx - pose.w * rz, bvz = pose.vz + pose.w * rx;
         const ContactKinematics k =
-            contact_kinematics(nf, c.touch.overlap, grains[g].vx - bvx, grains[g].vz - bvz, radius[g] * grains[g].om);
+            contact_kinematics(nf, c.touch.overlap, dyn(g).vx - bvx, dyn(g).vz - bvz, radius_of(g) * dyn(g).om);
         const ContactForces f = evaluate_contact(law, k, c.zeta, dt);
         c.zeta = f.zeta;
         c.fn = f.normal;
         c.ft = f.tangential;
         c.sliding = f.sliding;
         const double Fx = nf.force_x(f.normal, f.tangential), Fz = nf.force_z(f.normal, f.tangential);
-        grains[g].fx += Fx;
-        grains[g].fz += Fz;
-        grains[g].tq += radius[g] * f.tangential;
+        dyn(g).fx += Fx;
+        dyn(g).fz += Fz;
+        dyn(g).tq += radius_of(g) * f.tangential;
         BodySlot& b = bodies[static_cast<size_t>(children[static_cast<size_t>(c.slot)].body)];
         b.jx -= Fx * dt;
         b.jz -= Fz * dt;
         b.l -= (rx * Fz - rz * Fx) * dt;
     }
 
-    void grain_step(double tau, double gx, double gz) {
-        if (kick_pending)
-            kick_and_drift<true>(gx, gz);
-        else
-            kick_and_drift<false>(gx, gz);
+    // One grain step (the engine's: kicks and drift, candidate list, pair loop),
+    // then the grain-fixture contacts with the bodies at `tau`. store_forces: keep
+    // the pairs' F_n, F_t (the last grain step of a step() call, as the engine).
+    void grain_step(double tau, double gx, double gz, bool store_forces) {
+        kernel.kick_and_drift(dt, gx, gz, kick_pending);
         kick_pending = true;
-        tree.move(grains.data(), radius.data());
-        tree.update_pairs(pairs, pair_records);
-        if (law.normal == NormalLaw::LinearDashpotNoTension)
-            pair_forces_for<NormalLaw::LinearDashpotNoTension>();
-        else
-            pair_forces_for<NormalLaw::LinearDashpot>();
+        kernel.pair_forces(law, dt, def.granular.max_overlap, store_forces, *this);
         fixture_forces(tau);
         ++steps;
     }
@@ -387,112 +297,75 @@ struct GrainField::Impl {
     struct Moved {
         uint64_t order;
         bool pair;
-        size_t at;  // index in moved_pairs or moved_fixtures
+        size_t at;  // index in the kernel's pairs or in fixture_contacts
     };
 
+    // Grain i removed, the last grain taking its index (GrainField::remove_grain).
     void remove(int32_t i) {
         const int32_t last = n() - 1;
+        const std::vector<arches::detail::Pair>& P = kernel.pairs();
+        arches::detail::PairFormation* const PF = kernel.formation_data();
         std::vector<std::pair<uint64_t, std::pair<int32_t, int32_t>>> ended;  // (order, (i, j))
-        std::vector<detail::FieldPair> kept, moved_pairs;
-        std::vector<detail::PairRecord> kept_records, moved_records;
-        for (size_t k = 0; k < pairs.size(); ++k) {
-            const detail::FieldPair& p = pairs[k];
-            if (p.i == i || p.j == i) {
-                if (p.touching) ended.push_back({pair_records[k].formed_order, {p.i, p.j}});
-            } else if (p.i == last || p.j == last) {
-                moved_pairs.push_back(p);
-                moved_records.push_back(pair_records[k]);
-            } else {
-                kept.push_back(p);
-                kept_records.push_back(pair_records[k]);
-            }
+        std::vector<Moved> moved;
+        for (size_t k = 0; k < P.size(); ++k) {
+            const arches::detail::Pair& p = P[k];
+            if (!p.touching) continue;
+            if (p.i == i || p.j == i)
+                ended.push_back({PF[k].formed_order, {p.i, p.j}});
+            else if (p.i == last || p.j == last)
+                moved.push_back({PF[k].formed_order, true, k});
         }
-        std::vector<FixtureContact> kept_fixtures, moved_fixtures;
-        for (const FixtureContact& f : fixture_contacts) {
+        std::vector<FixtureContact> kept_fixtures;
+        for (size_t k = 0; k < fixture_contacts.size(); ++k) {
+            const FixtureContact& f = fixture_contacts[k];
             if (f.grain == i)
                 ended.push_back({f.formed_order, {i, f.id}});
             else if (f.grain == last)
-                moved_fixtures.push_back(f);
-            else
-                kept_fixtures.push_back(f);
+                moved.push_back({f.formed_order, false, k});
         }
         std::sort(ended.begin(), ended.end());
         for (const auto& e : ended) event(ContactEvent::Kind::End, e.first, e.second.first, e.second.second);
         // The moved grain's contacts, in formation order: End under the old index...
-        std::vector<Moved> moved;
-        for (size_t k = 0; k < moved_pairs.size(); ++k)
-            if (moved_pairs[k].touching) moved.push_back({moved_records[k].formed_order, true, k});
-        for (size_t k = 0; k < moved_fixtures.size(); ++k) moved.push_back({moved_fixtures[k].formed_order, false, k});
         std::sort(moved.begin(), moved.end(), [](const Moved& a, const Moved& b) { return a.order < b.order; });
         for (const Moved& m : moved) {
             if (m.pair)
-                event(ContactEvent::Kind::End, m.order, moved_pairs[m.at].i, moved_pairs[m.at].j);
+                event(ContactEvent::Kind::End, m.order, P[m.at].i, P[m.at].j);
             else
-                event(ContactEvent::Kind::End, m.order, last, moved_fixtures[m.at].id);
+                event(ContactEvent::Kind::End, m.order, last, fixture_contacts[m.at].id);
         }
-        // ... renamed, then Begin under the new one with new numbers, springs kept.
-        for (detail::FieldPair& p : moved_pairs) {
-            const int32_t other = p.i == last ? p.j : p.i;
-            p.i = std::min(other, i);
-            p.j = std::max(other, i);
-        }
-        for (FixtureContact& f : moved_fixtures) {
-            f.grain = i;
-            f.key = fixture_key(f.id, i);
-        }
+        // ... then Begin under the new one with new numbers, springs kept (the kernel
+        // renames the pairs in remove_swap; their formation data go with them).
         for (const Moved& m : moved) {
             const uint64_t order = next_order++;
             if (m.pair) {
-                moved_records[m.at].formed_step = steps;
-                moved_records[m.at].formed_order = order;
-                event(ContactEvent::Kind::Begin, order, moved_pairs[m.at].i, moved_pairs[m.at].j);
+                PF[m.at].formed_step = steps;
+                PF[m.at].formed_order = order;
+                const int32_t other = P[m.at].i == last ? P[m.at].j : P[m.at].i;
+                event(ContactEvent::Kind::Begin, order, std::min(other, i), std::max(other, i));
             } else {
-                moved_fixtures[m.at].formed_step = steps;
-                moved_fixtures[m.at].formed_order = order;
-                event(ContactEvent::Kind::Begin, order, i, moved_fixtures[m.at].id);
+                FixtureContact& f = fixture_contacts[m.at];
+                f.formed_step = steps;
+                f.formed_order = order;
+                event(ContactEvent::Kind::Begin, order, i, f.id);
             }
         }
-        // The pairs sorted by (i, j) again: the renamed ones merged into the kept ones.
-        std::vector<size_t> by_key(moved_pairs.size());
-        for (size_t k = 0; k < by_key.size(); ++k) by_key[k] = k;
-        auto pkey = [](const detail::FieldPair& p) {
-            return (static_cast<uint64_t>(static_cast<uint32_t>(p.i)) << 32) | static_cast<uint32_t>(p.j);
-        };
-        std::sort(by_key.begin(), by_key.end(),
-                  [&](size_t a, size_t b) { return pkey(moved_pairs[a]) < pkey(moved_pairs[b]); });
-        pairs.clear();
-        pair_records.clear();
-        size_t m = 0;
-        for (size_t k = 0; k <= kept.size(); ++k) {
-            for (; m < by_key.size() && (k == kept.size() || pkey(moved_pairs[by_key[m]]) < pkey(kept[k])); ++m) {
-                pairs.push_back(moved_pairs[by_key[m]]);
-                pair_records.push_back(moved_records[by_key[m]]);
-            }
-            if (k < kept.size()) {
-                pairs.push_back(kept[k]);
-                pair_records.push_back(kept_records[k]);
+        for (const FixtureContact& f : fixture_contacts) {
+            if (f.grain == i) continue;
+            kept_fixtures.push_back(f);
+            if (f.grain == last) {
+                kept_fixtures.back().grain = i;
+                kept_fixtures.back().key = fixture_key(f.id, i);
             }
         }
-        kept_fixtures.insert(kept_fixtures.end(), moved_fixtures.begin(), moved_fixtures.end());
         std::sort(kept_fixtures.begin(), kept_fixtures.end(),
                   [](const FixtureContact& a, const FixtureContact& b) { return a.key < b.key; });
         fixture_contacts.swap(kept_fixtures);
-        // The grain arrays: the last grain into slot i.
-        auto swap_pop = [&](auto& v) {
-            v[static_cast<size_t>(i)] = v.back();
-            v.pop_back();
-        };
-        swap_pop(grains);
-        swap_pop(theta);
-        swap_pop(radius);
-        swap_pop(mass);
-        swap_pop(inv_mass);
-        swap_pop(inv_inertia);
-        tree.remove_swap(i);
-        history.remove_swap(static_cast<size_t>(i), grains.size() + 1);
+        kernel.remove_swap(i);
+        history.remove_swap(static_cast<size_t>(i), static_cast<size_t>(n()) + 1);
     }
 
-    void couple() {
+    // last: the last coupling step of a step() call (its last grain step stores the pair forces).
+    void couple(bool last) {
         if (world->IsLocked()) throw InvalidParameter("GrainField::step", "inside b2World::Step", "a call between steps");
         if (sentinel->moved()) {
             sentinel->acknowledge();  // reported once: an application that catches this may go on
@@ -505,7 +378,7 @@ struct GrainField::Impl {
         gather_fixtures();
         const b2Vec2 g = world->GetGravity();
         const int32_t K = def.substeps_per_body_step;
-        for (int32_t k = 1; k <= K; ++k) grain_step(k * dt, g.x, g.y);
+        for (int32_t k = 1; k <= K; ++k) grain_step(k * dt, g.x, g.y, last && k == K);
         const double T = K * dt;
         reactions.clear();
         for (const BodySlot& b : bodies) {
@@ -548,13 +421,7 @@ int32_t GrainField::add_grain(const GrainDef& g) {
     const int32_t i = s.n();
     const b2Vec2 grav = s.world->GetGravity();
     // Its first half kick takes its weight only (its contacts are evaluated in its first step).
-    s.grains.push_back({g.x, g.z, g.vx, g.vz, m * grav.x, m * grav.y, g.omega, 0.0});
-    s.theta.push_back(g.theta);
-    s.radius.push_back(0.5 * d);
-    s.mass.push_back(m);
-    s.inv_mass.push_back(1.0 / m);
-    s.inv_inertia.push_back(8.0 / (m * d * d));
-    s.tree.add(g.x, g.z, 0.5 * d);
+    s.kernel.add({g.x, g.z, g.vx, g.vz, g.omega, m * grav.x, m * grav.y, 0.0}, g.theta, d, m);
     return i;
 }
 
@@ -570,9 +437,9 @@ void GrainField::remove_grain(int32_t i) {
 
 bool GrainField::overlaps_grain(double x, double z, double r) const {
     Impl& s = *impl_;
-    s.tree.query(x - r, z - r, x + r, z + r, s.near);
+    s.kernel.query(x - r, z - r, x + r, z + r, s.near);
     for (const int32_t g : s.near) {
-        const double dx = s.grains[g].x - x, dz = s.grains[g].z - z, reach = r + s.radius[g];
+        const double dx = s.dyn(g).x - x, dz = s.dyn(g).z - z, reach = r + s.radius_of(g);
         if (dx * dx + dz * dz < reach * reach) return true;
     }
     return false;
@@ -581,11 +448,11 @@ bool GrainField::overlaps_grain(double x, double z, double r) const {
 GrainState GrainField::grain(int32_t i) const {
     const Impl& s = *impl_;
     if (i < 0 || i >= s.n()) throw InvalidParameter("grain index", std::to_string(i), "a grain index");
-    return {s.grains[i].x, s.grains[i].z, s.theta[i], s.grains[i].vx, s.grains[i].vz, s.grains[i].om};
+    return {s.dyn(i).x, s.dyn(i).z, s.theta_of(i), s.dyn(i).vx, s.dyn(i).vz, s.dyn(i).om};
 }
 
 void GrainField::step(int64_t couplings) {
-    for (int64_t c = 0; c < couplings; ++c) impl_->couple();
+    for (int64_t c = 0; c < couplings; ++c) impl_->couple(c + 1 == couplings);
     impl_->finish_kick();
 }
 
@@ -612,7 +479,7 @@ FrameReport GrainField::advance(double frame_dt) {
     if (r.substeps > 1) step(r.substeps - 1);
     if (r.substeps >= 1) {
         s.history.record(static_cast<size_t>(s.n()), [&](size_t i) {
-            return detail::FramePose{s.grains[i].x, s.grains[i].z, s.theta[i]};
+            return detail::FramePose{s.dyn(i).x, s.dyn(i).z, s.theta_of(i)};
         });
         step(1);
     }
@@ -624,19 +491,19 @@ int64_t GrainField::dropped_steps_total() const { return impl_->clock.dropped_st
 void GrainField::fill_positions(float* xz, double alpha) const {
     const Impl& s = *impl_;
     s.history.fill_positions(xz, static_cast<size_t>(s.n()), alpha,
-                             [&](size_t i) { return detail::FramePosition{s.grains[i].x, s.grains[i].z}; });
+                             [&](size_t i) { return detail::FramePosition{s.dyn(i).x, s.dyn(i).z}; });
 }
 
 void GrainField::fill_angles(float* angle, double alpha) const {
     const Impl& s = *impl_;
-    s.history.fill_angles(angle, static_cast<size_t>(s.n()), alpha, [&](size_t i) { return s.theta[i]; });
+    s.history.fill_angles(angle, static_cast<size_t>(s.n()), alpha, [&](size_t i) { return s.theta_of(i); });
 }
 
 void GrainField::fill_scalars(GranularPile::GrainScalar scalar, float* out) const {
     const Impl& s = *impl_;
     const size_t N = static_cast<size_t>(s.n());
     if (scalar == GranularPile::GrainScalar::Speed) {
-        for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(std::hypot(s.grains[i].vx, s.grains[i].vz));
+        for (size_t i = 0; i < N; ++i) out[i] = static_cast<float>(std::hypot(s.dyn(i).vx, s.dyn(i).vz));
         return;
     }
     detail::fill_configuration_scalars(scalar, configuration(), out);
@@ -653,24 +520,25 @@ Configuration GrainField::configuration() const {
     c.grain_mass = s.def.granular.grain_mass;
     bool poly = false;
     for (int32_t i = 0; i < s.n(); ++i) {
-        c.grains.push_back({s.grains[i].x, s.grains[i].z, s.theta[i], s.grains[i].vx, s.grains[i].vz, s.grains[i].om});
-        poly = poly || 2.0 * s.radius[i] != c.grain_diameter || s.mass[i] != c.grain_mass;
+        c.grains.push_back({s.dyn(i).x, s.dyn(i).z, s.theta_of(i), s.dyn(i).vx, s.dyn(i).vz, s.dyn(i).om});
+        poly = poly || 2.0 * s.radius_of(i) != c.grain_diameter || s.mass_of(i) != c.grain_mass;
     }
     if (poly) {
         for (int32_t i = 0; i < s.n(); ++i) {
-            c.diameters.push_back(2.0 * s.radius[i]);
-            c.masses.push_back(s.mass[i]);
+            c.diameters.push_back(2.0 * s.radius_of(i));
+            c.masses.push_back(s.mass_of(i));
         }
     }
-    for (size_t k = 0; k < s.pairs.size(); ++k) {
-        const detail::FieldPair& p = s.pairs[k];
-        const detail::PairRecord& q = s.pair_records[k];
+    const std::vector<arches::detail::Pair>& P = s.kernel.pairs();
+    for (size_t k = 0; k < P.size(); ++k) {
+        const arches::detail::Pair& p = P[k];
+        const arches::detail::PairFormation& q = s.kernel.formation()[k];
         if (!p.touching) continue;
-        const double dx = s.grains[p.j].x - s.grains[p.i].x, dz = s.grains[p.j].z - s.grains[p.i].z, r = std::sqrt(dx * dx + dz * dz);
+        const double dx = s.dyn(p.j).x - s.dyn(p.i).x, dz = s.dyn(p.j).z - s.dyn(p.i).z, r = std::sqrt(dx * dx + dz * dz);
         if (!(r > 0.0)) continue;
         const ContactFrame n = frame_along<Normalise::ByDivision>(dx, dz, r);
-        const double ov = pair_overlap(s.radius[p.i] + s.radius[p.j], r);
-        const ContactPoint cp = contact_point(s.grains[p.i].x, s.grains[p.i].z, s.radius[p.i], ov, n.nx, n.nz);
+        const double ov = pair_overlap(s.radius_of(p.i) + s.radius_of(p.j), r);
+        const ContactPoint cp = contact_point(s.dyn(p.i).x, s.dyn(p.i).z, s.radius_of(p.i), ov, n.nx, n.nz);
         c.contacts.push_back({p.i, p.j, n.nx, n.nz, cp.x, cp.z, ov, p.zeta, q.fn, q.ft, p.sliding != 0,
                               q.formed_step, q.formed_order});
     }
@@ -691,7 +559,7 @@ std::vector<BodyContact> GrainField::body_contacts() const {
         b.nx = f.touch.nx;
         b.nz = f.touch.nz;
         b.overlap = f.touch.overlap;
-        const ContactPoint cp = contact_point(s.grains[f.grain].x, s.grains[f.grain].z, s.radius[f.grain], b.overlap, b.nx, b.nz);
+        const ContactPoint cp = contact_point(s.dyn(f.grain).x, s.dyn(f.grain).z, s.radius_of(f.grain), b.overlap, b.nx, b.nz);
         b.px = cp.x;
         b.pz = cp.z;
         b.zeta = f.zeta;
@@ -719,17 +587,17 @@ GranularStats GrainField::stats() const {
     GranularStats st;
     st.grains = s.n();
     for (int32_t i = 0; i < s.n(); ++i) {
-        const double m = s.mass[i], d = 2.0 * s.radius[i], I = m * d * d / 8.0;
-        const double v2 = s.grains[i].vx * s.grains[i].vx + s.grains[i].vz * s.grains[i].vz;
-        st.kinetic_energy += 0.5 * m * v2 + 0.5 * I * s.grains[i].om * s.grains[i].om;
+        const double m = s.mass_of(i), d = 2.0 * s.radius_of(i), I = m * d * d / 8.0;
+        const double v2 = s.dyn(i).vx * s.dyn(i).vx + s.dyn(i).vz * s.dyn(i).vz;
+        st.kinetic_energy += 0.5 * m * v2 + 0.5 * I * s.dyn(i).om * s.dyn(i).om;
         st.max_speed = std::max(st.max_speed, std::sqrt(v2));
     }
-    for (const detail::FieldPair& p : s.pairs) {
+    for (const arches::detail::Pair& p : s.kernel.pairs()) {
         if (!p.touching) continue;
         ++st.contacts;
         if (p.sliding) ++st.sliding_contacts;
-        const double dx = s.grains[p.j].x - s.grains[p.i].x, dz = s.grains[p.j].z - s.grains[p.i].z;
-        st.max_overlap = std::max(st.max_overlap, s.radius[p.i] + s.radius[p.j] - std::sqrt(dx * dx + dz * dz));
+        const double dx = s.dyn(p.j).x - s.dyn(p.i).x, dz = s.dyn(p.j).z - s.dyn(p.i).z;
+        st.max_overlap = std::max(st.max_overlap, s.radius_of(p.i) + s.radius_of(p.j) - std::sqrt(dx * dx + dz * dz));
     }
     for (const FixtureContact& f : s.fixture_contacts) {
         ++st.contacts;

@@ -3,6 +3,7 @@
 arches_module(engine SOURCES
   broadphase.cpp
   candidate_list.cpp
+  grain_kernel.cpp
   pair_lanes.cpp
   pile.cpp
   pile_def.cpp

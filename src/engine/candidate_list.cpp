@@ -274,6 +274,7 @@ void CandidateList::relabel(const std::vector<int32_t>& to) {
     std::vector<Carried> carried;
     for (size_t k = 0; k < pairs_.size(); ++k) {
         if (!pairs_[k].touching) continue;
+        if (to[pairs_[k].i] < 0 || to[pairs_[k].j] < 0) continue;  // a removed grain's (GrainKernel)
         Pair p = pairs_[k];
         p.i = to[p.i];
         p.j = to[p.j];

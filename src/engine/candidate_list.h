@@ -28,27 +28,11 @@
 #include <string>
 #include <vector>
 
+#include "arches/grain_records.h"
 #include "arches/pile_memory.h"
 #include "broadphase.h"
 
 namespace arches::detail {
-
-// A candidate pair as the force loop streams it (24 bytes): only what feeds the
-// dynamics back (the spring) and the flags. Its formation data and the forces of
-// the last evaluation, which nothing in the step reads, sit in a parallel array:
-// the forces are stored only by the last step of a Pile::step() call, the one a
-// snapshot can see, so most steps stream 24 bytes a pair instead of 40.
-struct Pair {
-    int32_t i, j;
-    double zeta;  // tangential spring [d]
-    uint8_t touching;
-    uint8_t sliding;
-};
-struct PairFormation {
-    int64_t formed_step = 0;  // valid while touching
-    uint64_t formed_order = 0;
-    double fn = 0.0, ft = 0.0;  // forces of the last stored evaluation [mg]
-};
 
 // A grain re-inserted into the broadphase since the last update(), with the fat
 // box it had before: its old partners overlap that box.
@@ -81,7 +65,8 @@ public:
     // After the slots were permuted (old slot s is now to[s]), with the broadphase
     // to be rebuilt: only the touching pairs are kept, relabelled, with their
     // history; the next update() adds the others (every pair is new to a rebuilt
-    // tree).
+    // tree). A grain with to[s] < 0 is removed (GrainKernel::remove_swap): its
+    // pairs are dropped. (The pile's permutations never remove one.)
     void relabel(const std::vector<int32_t>& to);
 
     // After a pair loop with births (not touching at the start of the step, touching

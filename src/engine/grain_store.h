@@ -16,20 +16,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "arches/grain_records.h"
 #include "arches/pile.h"
 #include "arches/pile_memory.h"
 
 namespace arches::detail {
-
-// Everything the force loop reads or writes for one grain, in one cache line: a
-// candidate pair touches two lines instead of sixteen scattered ones.
-struct alignas(64) GrainDyn {
-    double x, z;    // [d]
-    double vx, vz;  // [sqrt(gd)]
-    double om;      // [sqrt(g/d)]
-    double fx, fz;  // [mg], last force evaluation
-    double tq;      // [mgd]
-};
 
 // History of one grain-wall contact. Whether it is touching lives in the grain's
 // wall bit mask (GrainStore::wall_touching), which the wall pass reads for every
@@ -48,22 +39,6 @@ struct StayBox {
     double lo_x, lo_z, hi_x, hi_z;  // [d]
 };
 constexpr double kStayMargin = 1.0e-6;  // [d], far above double rounding at these coordinates
-
-// A grain's size and inertia. A monodisperse pile gives every grain the same
-// shape, the pile's (shape_of(PileDef::grain_diameter, PileDef::grain_mass)),
-// whose radius R = d/2 is exact, so R_i + R_j == d bit for bit.
-struct GrainShape {
-    double radius;       // R [d]
-    double mass;         // m [m]
-    double inv_mass;     // 1/m [1/m]
-    double inv_inertia;  // 1/I = 1/(m d^2/8) [1/(m d^2)]
-};
-inline GrainShape shape_of(double diameter, double mass) {
-    return {0.5 * diameter, mass, 1.0 / mass, 1.0 / (mass * diameter * diameter / 8.0)};
-}
-inline bool operator==(const GrainShape& a, const GrainShape& b) {
-    return a.radius == b.radius && a.mass == b.mass && a.inv_mass == b.inv_mass && a.inv_inertia == b.inv_inertia;
-}
 
 constexpr int kWallsPerGrain = 3;  // floor, left, right
 constexpr int32_t kWallIds[kWallsPerGrain] = {kFloor, kLeftWall, kRightWall};

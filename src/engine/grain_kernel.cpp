@@ -1,0 +1,235 @@
+// The engine's grain machinery for a host (arches/grain_kernel.h): the pile's
+// grain store, integrator, broadphase, candidate list and force loop, wired as
+// Pile::Impl wires them (pile_impl.h), without the box and its walls.
+#include "arches/grain_kernel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "arches/errors.h"
+#include "arches/pile.h"
+#include "broadphase.h"
+#include "candidate_list.h"
+#include "force_loop.h"
+#include "grain_store.h"
+#include "integrator.h"
+
+namespace arches {
+
+namespace {
+// force_loop.h's Events, forwarded to the host's KernelEvents (cold paths only).
+struct Forward {
+    KernelEvents& host;
+    void begin_contact(int64_t& formed_step, uint64_t& formed_order, int32_t i, int32_t j) {
+        host.begin_contact(formed_step, formed_order, i, j);
+    }
+    void end_contact(double& zeta, double& fn, double& ft, uint8_t& sliding, uint64_t order, int32_t i, int32_t j) {
+        host.end_contact(zeta, fn, ft, sliding, order, i, j);
+    }
+    [[noreturn]] void overlap_fault(const char* kind, double overlap, int32_t i) {
+        host.overlap_fault(kind, overlap, i);
+        __builtin_unreachable();  // the host's must throw (KernelEvents)
+    }
+};
+}  // namespace
+
+struct GrainKernel::Impl {
+    double scale;  // 1 / tree_unit [1/length]
+    detail::GrainShape default_shape;
+    bool poly = false;
+    detail::GrainStore grains;
+    detail::Broadphase broadphase;
+    detail::CandidateList candidates;
+    detail::ForceLoop force_loop;
+    std::vector<detail::MovedGrain> moved;
+    bool dirty = false;  // re-insertions or additions since the last candidate update
+    // After remove_swap: the broadphase's anchors in the new slot order, for the
+    // rebuild at the next use (empty: no rebuild pending).
+    std::vector<detail::FloatBox> pending_anchors;
+    bool rebuild_pending = false;
+    std::vector<int32_t> near_wall;  // the drift's wall list: no walls here, never read
+    std::vector<int32_t> hits;
+
+    Impl(double tree_unit, double d, double m) : scale(1.0 / tree_unit), default_shape(detail::shape_of(d, m)) {
+        if (!(tree_unit > 0.0 && std::isfinite(tree_unit)))
+            throw InvalidParameter("grain_kernel.tree_unit", format_value(tree_unit), "> 0 [length]");
+        require_positive("grain_kernel.diameter", d);
+        require_positive("grain_kernel.mass", m);
+    }
+
+    int32_t n() const { return grains.size(); }
+
+    // The tight box in tree units, rounded outwards to float.
+    detail::FloatBox tight(int32_t i) const {
+        const detail::GrainDyn& g = grains.dyn[static_cast<size_t>(i)];
+        return detail::tight_box(g.x * scale, g.z * scale, grains.shape[static_cast<size_t>(i)].radius * scale);
+    }
+
+    // The stay box [length]: the fat box back in lengths, shrunk by the radius and by
+    // kStayMargin tree units (far above the rounding of x * scale), so that a centre
+    // inside it has its tight box inside the fat one.
+    void refresh_stay(int32_t i) {
+        const detail::FloatBox& f = broadphase.fat(i);
+        const double r = grains.shape[static_cast<size_t>(i)].radius, eps = detail::kStayMargin / scale;
+        grains.stay[static_cast<size_t>(i)] = {f.lo_x / scale + r + eps, f.lo_z / scale + r + eps,
+                                               f.hi_x / scale - r - eps, f.hi_z / scale - r - eps};
+    }
+
+    [[gnu::noinline]] void check_broadphase(int32_t i) {
+        const detail::GrainDyn& g = grains.dyn[static_cast<size_t>(i)];
+        if (!(std::isfinite(g.x) && std::isfinite(g.z))) {
+            std::ostringstream os;
+            os << "grain kernel: non-finite position (" << g.x << ", " << g.z << ") of grain " << i;
+            throw SimulationFault(os.str());
+        }
+        const detail::FloatBox t = tight(i);
+        if (!detail::contains(broadphase.fat(i), t)) {
+            moved.push_back({i, broadphase.fat(i)});
+            broadphase.move(i, t);
+            refresh_stay(i);
+            dirty = true;
+        }
+    }
+
+    // The broadphase of the grains as they are now stored, after removals.
+    void ensure_broadphase() {
+        if (!rebuild_pending) return;
+        rebuild_pending = false;
+        broadphase.clear();
+        for (const detail::FloatBox& a : pending_anchors) broadphase.add(a);
+        pending_anchors.clear();
+        for (int32_t i = 0; i < n(); ++i) refresh_stay(i);
+        moved.clear();
+        dirty = true;
+    }
+};
+
+GrainKernel::GrainKernel(double tree_unit, double diameter, double mass)
+    : impl_(std::make_unique<Impl>(tree_unit, diameter, mass)) {}
+GrainKernel::~GrainKernel() = default;
+
+int32_t GrainKernel::size() const { return impl_->n(); }
+
+int32_t GrainKernel::add(const detail::GrainDyn& g, double theta, double diameter, double mass) {
+    Impl& s = *impl_;
+    s.ensure_broadphase();
+    const int32_t slot = s.grains.add();
+    s.grains.dyn[static_cast<size_t>(slot)] = g;
+    s.grains.theta[static_cast<size_t>(slot)] = theta;
+    const detail::GrainShape shape = detail::shape_of(diameter, mass);
+    s.grains.shape[static_cast<size_t>(slot)] = shape;
+    if (!(shape == s.default_shape)) s.poly = true;
+    s.broadphase.add(s.tight(slot));
+    s.refresh_stay(slot);
+    s.dirty = true;
+    s.candidates.invalidate();
+    return slot;
+}
+
+void GrainKernel::remove_swap(int32_t i) {
+    Impl& s = *impl_;
+    const int32_t last = s.n() - 1;
+    if (i < 0 || i > last)
+        throw InvalidParameter("grain_kernel.remove_swap index", std::to_string(i),
+                               "a grain index in [0, " + std::to_string(s.n()) + ")");
+    if (!s.rebuild_pending) {
+        s.pending_anchors.resize(static_cast<size_t>(s.n()));
+        for (int32_t k = 0; k < s.n(); ++k) s.pending_anchors[static_cast<size_t>(k)] = s.broadphase.anchor(k);
+        s.rebuild_pending = true;
+    }
+    // The pairs: i's dropped, last's renamed to i (touching ones kept with their history).
+    std::vector<int32_t> to(static_cast<size_t>(s.n()));
+    for (int32_t k = 0; k <= last; ++k) to[static_cast<size_t>(k)] = k;
+    to[static_cast<size_t>(i)] = -1;
+    if (i != last) to[static_cast<size_t>(last)] = i;
+    s.candidates.relabel(to);
+    // Every slot column: the last slot's elements into slot i, then one slot fewer.
+    s.grains.for_each_column([&](const detail::GrainColumn& c, auto& v) {
+        std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(last) * c.stride), c.stride,
+                    v.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(i) * c.stride));
+        v.resize(v.size() - c.stride);
+    });
+    if (i < last) s.grains.id_of[static_cast<size_t>(i)] = i;  // slot = index
+    s.grains.slot_of.pop_back();
+    s.pending_anchors[static_cast<size_t>(i)] = s.pending_anchors[static_cast<size_t>(last)];
+    s.pending_anchors.pop_back();
+    s.moved.clear();
+}
+
+detail::GrainDyn* GrainKernel::dyn() { return impl_->grains.dyn.data(); }
+const detail::GrainDyn* GrainKernel::dyn() const { return impl_->grains.dyn.data(); }
+double* GrainKernel::theta() { return impl_->grains.theta.data(); }
+const double* GrainKernel::theta() const { return impl_->grains.theta.data(); }
+const detail::GrainShape* GrainKernel::shapes() const { return impl_->grains.shape.data(); }
+bool GrainKernel::polydisperse() const { return impl_->poly; }
+
+void GrainKernel::kick_and_drift(double dt, double gx, double gz, bool pending_kick) {
+    Impl& s = *impl_;
+    s.ensure_broadphase();
+    detail::DriftStep d;
+    d.dt = dt;
+    d.inv_mass = s.default_shape.inv_mass;
+    d.inv_inertia = s.default_shape.inv_inertia;
+    d.weight_x = gx * s.default_shape.mass;
+    d.weight_z = gz * s.default_shape.mass;
+    d.gravity_x = gx;
+    d.gravity_z = gz;
+    // No walls: every finite grain is clear of them (the wall list is never read).
+    d.floor_clear = -INFINITY;
+    d.left_clear = -INFINITY;
+    d.right_clear = INFINITY;
+    s.near_wall.resize(static_cast<size_t>(s.n()));
+    auto left = [&s](int32_t i) { s.check_broadphase(i); };
+    if (pending_kick) {
+        if (s.poly)
+            detail::kick_and_drift<true, true>(s.grains, d, s.near_wall.data(), left);
+        else
+            detail::kick_and_drift<true, false>(s.grains, d, s.near_wall.data(), left);
+    } else {
+        if (s.poly)
+            detail::kick_and_drift<false, true>(s.grains, d, s.near_wall.data(), left);
+        else
+            detail::kick_and_drift<false, false>(s.grains, d, s.near_wall.data(), left);
+    }
+}
+
+void GrainKernel::finish_kick(double dt) {
+    Impl& s = *impl_;
+    if (s.poly)
+        detail::finish_kick<true>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia);
+    else
+        detail::finish_kick<false>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia);
+}
+
+void GrainKernel::pair_forces(const ContactLawDef& law, double dt, double max_overlap, bool store_forces,
+                              KernelEvents& events) {
+    Impl& s = *impl_;
+    s.ensure_broadphase();
+    if (s.dirty || s.candidates.needs_rebuild()) {
+        s.candidates.update(s.broadphase, s.moved, s.n());
+        s.moved.clear();
+        s.dirty = false;
+    }
+    const detail::ForceStep step{law,      s.default_shape.radius, 2.0 * s.default_shape.radius, s.poly, max_overlap,
+                                 dt,       0.0 /* no box */,       0.0,   0.0,
+                                 PileDef{}.sign_mask_min_pairs,    store_forces};
+    Forward forward{events};
+    s.force_loop.evaluate(step, detail::ForceTarget<Forward>{s.grains, s.candidates, s.near_wall.data(), 0, forward});
+}
+
+void GrainKernel::query(double lo_x, double lo_z, double hi_x, double hi_z, std::vector<int32_t>& out) {
+    Impl& s = *impl_;
+    s.ensure_broadphase();
+    const detail::FloatBox lo = detail::tight_box(lo_x * s.scale, lo_z * s.scale, 0.0);
+    const detail::FloatBox hi = detail::tight_box(hi_x * s.scale, hi_z * s.scale, 0.0);
+    out.clear();
+    s.broadphase.query({lo.lo_x, lo.lo_z, hi.hi_x, hi.hi_z}, out);
+    std::sort(out.begin(), out.end());
+}
+
+const std::vector<detail::Pair>& GrainKernel::pairs() const { return impl_->candidates.pairs(); }
+const std::vector<detail::PairFormation>& GrainKernel::formation() const { return impl_->candidates.formation(); }
+detail::PairFormation* GrainKernel::formation_data() { return impl_->candidates.formation_data(); }
+
+}  // namespace arches

@@ -1,0 +1,97 @@
+// The engine's grain machinery for a host that owns the rest of the world: the
+// grain store, the velocity-Verlet kick-and-drift pass (integrator.h), the
+// b2BroadPhase of fat boxes with stay boxes (broadphase.h), the candidate list
+// with its gap and contact index lists (candidate_list.h) and the pair force loop
+// with its SSE2/AVX lanes (force_loop.h), exactly as Pile uses them, without the
+// pile's box, walls, pulse, re-sorting or snapshots. box2d::GrainField steps its
+// grains with it and does its grain-fixture contacts itself (issue 17 part 2).
+//
+// Units are the host's (a world in metres works): lengths [length], dt [time],
+// forces [force]. The broadphase works in its own unit, `tree_unit` [length]:
+// Box2D's fixed fat-box margin b2_aabbExtension (0.1) is 0.1 tree_unit, so a host
+// in metres with 5 cm grains passes tree_unit = d to keep the pile's 0.1 d margin.
+//
+// Grains are stored in index order (slot = index: no re-sorting). Everything is
+// deterministic: the same calls give the same bits.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "arches/contact_law.h"
+#include "arches/grain_records.h"
+
+namespace arches {
+
+/// What the force loop reports to its host (force_loop.h's Events), i and j grain
+/// indices, i < j. begin_contact: a pair starts touching (its spring already reset):
+/// number it, count it, report it. end_contact: it stops (touching already cleared):
+/// clear its history (zeta, fn, ft, sliding), count it, report it. overlap_fault: an
+/// overlap above the max_overlap of pair_forces(), which must throw.
+class KernelEvents {
+public:
+    virtual void begin_contact(int64_t& formed_step, uint64_t& formed_order, int32_t i, int32_t j) = 0;
+    virtual void end_contact(double& zeta, double& fn, double& ft, uint8_t& sliding, uint64_t order, int32_t i,
+                             int32_t j) = 0;
+    [[noreturn]] virtual void overlap_fault(const char* kind, double overlap, int32_t i) = 0;
+
+protected:
+    ~KernelEvents() = default;
+};
+
+class GrainKernel {
+public:
+    /// tree_unit [length] > 0: see the header comment. diameter [length] and mass
+    /// [mass]: the grains' default shape; a grain of another shape turns the kernel
+    /// polydisperse (the force loop's per-grain radii), for good.
+    GrainKernel(double tree_unit, double diameter, double mass);
+    ~GrainKernel();
+    GrainKernel(const GrainKernel&) = delete;
+    GrainKernel& operator=(const GrainKernel&) = delete;
+
+    int32_t size() const;
+    /// Adds grain size() with state g (its force fx, fz and torque tq are what its
+    /// first half kick takes: the host sets its weight) and angle theta [rad].
+    int32_t add(const detail::GrainDyn& g, double theta, double diameter, double mass);
+    /// Removes grain i: its pairs are dropped, the last grain takes index i with its
+    /// pairs (springs and formation data kept, indices renamed). The broadphase is
+    /// rebuilt once, at the next query or step, whatever the number of removals.
+    void remove_swap(int32_t i);
+
+    detail::GrainDyn* dyn();
+    const detail::GrainDyn* dyn() const;
+    double* theta();
+    const double* theta() const;
+    const detail::GrainShape* shapes() const;
+    bool polydisperse() const;
+
+    /// One pass over the grains: the pending second half kick of the last step (if
+    /// pending_kick), the first half kick of this one, the drift (x, z, theta) by dt
+    /// [time], the force reset to the weight m (gx, gz) and the torque to zero; grains
+    /// whose centre left its stay box are re-inserted in the broadphase. Throws
+    /// SimulationFault naming the grain for a non-finite position.
+    void kick_and_drift(double dt, double gx, double gz, bool pending_kick);
+    /// The second half kick of the last step (between host steps, velocities are full-step).
+    void finish_kick(double dt);
+    /// The candidate list after the drift's re-insertions, then every grain-grain
+    /// contact through `law` (added to the grains' forces and torques). store_forces:
+    /// keep each pair's F_n, F_t in formation() (the host's last step of a call).
+    void pair_forces(const ContactLawDef& law, double dt, double max_overlap, bool store_forces,
+                     KernelEvents& events);
+
+    /// The grains whose fat boxes overlap the box [length], ascending, into out.
+    void query(double lo_x, double lo_z, double hi_x, double hi_z, std::vector<int32_t>& out);
+
+    /// The candidate pairs (holes included: i == j, never touching) sorted by (i, j),
+    /// and their formation data and last stored forces, parallel.
+    const std::vector<detail::Pair>& pairs() const;
+    const std::vector<detail::PairFormation>& formation() const;
+    detail::PairFormation* formation_data();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace arches
