@@ -3,7 +3,7 @@
 //             PreSolve (bench/realtime_pile.h);
 //   field     box2d::GrainField, grains in double beside a b2World holding a chain
 //             container and 10 rigid bodies (bench/realtime_field.h);
-// with the paper's law and the soft preset, at N grains, in reduced units (d = m =
+// with the paper's law, the soft preset and the game preset (presets.h), at N grains, in reduced units (d = m =
 // g = 1) or, for the field, in a world of metres with 5 cm grains of 10 g (--units).
 // It reports the wall time of one display frame of 1/60 of the world's time unit
 // (1/60 sqrt(d/g) in reduced units, 1/60 s in metres: advance(1/60)) and the
@@ -16,10 +16,13 @@
 // test runs it.
 //
 //   arches_realtime_bench --paths presolve,field --sizes 512,2000,20000 --presets paper,soft
-//   arches_realtime_bench --paths field --units metres --sizes 20000 --presets soft
+//   arches_realtime_bench --paths field --units metres --sizes 20000 --presets soft,game
 #include <CLI/CLI.hpp>
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <string>
@@ -49,12 +52,14 @@ struct Options {
     int max_frames = 120;          // per repeat (2 time units)
     double fat_margin = arches::box2d::GrainFieldDef{}.fat_margin;  // the field's [d]
     int32_t body_substeps = 1;  // the field's K
+    arches::box2d::GamePresetDef game;  // the game preset's choices
 };
 
-arches::box2d::GranularDef law_named(const std::string& name) {
+arches::box2d::GranularDef law_named(const std::string& name, const arches::box2d::GamePresetDef& game) {
     if (name == "paper") return arches::box2d::paper_preset();
     if (name == "soft") return arches::box2d::soft_preset();
-    throw arches::InvalidParameter("--presets", name, "paper or soft");
+    if (name == "game") return arches::box2d::game_preset(game);
+    throw arches::InvalidParameter("--presets", name, "paper, soft or game");
 }
 
 struct Row {
@@ -92,7 +97,7 @@ void time_frames(System& system, Time&& time, const Options& opt, Row& row) {
 
 Row measure(const std::string& path, const std::string& units, int32_t n, const std::string& preset,
             const Options& opt) {
-    const arches::box2d::GranularDef law = law_named(preset);
+    const arches::box2d::GranularDef law = law_named(preset, opt.game);
     Row row{path, units, n, 0, preset, law.time_step, 1.0, {}, {}, {}};
     if (path == "presolve") {
         RealtimePile pile(n, law);
@@ -106,9 +111,14 @@ Row measure(const std::string& path, const std::string& units, int32_t n, const 
     row.dt = field.field().def().granular.time_step;
     time_frames(field, [&] { return field.field().time() / field.time_unit(); }, opt, row);
     const arches::box2d::GranularStats st = field.field().stats();
-    std::fprintf(stderr, "  contacts per grain %.2f (of which with bodies %d), births %lld, max overlap %.3g d\n",
+    const arches::box2d::GranularDef& g = field.field().def().granular;
+    const double gd = std::abs(field.field().world()->GetGravity().y) * g.grain_diameter;  // [velocity^2]
+    std::fprintf(stderr,
+                 "  contacts per grain %.2f (of which with bodies %d), births %lld, max overlap %.3g d, "
+                 "max speed %.3g sqrt(gd), kinetic energy %.3g m g d per grain\n",
                  static_cast<double>(st.contacts) / n, st.wall_contacts, static_cast<long long>(st.births_total),
-                 st.max_overlap / field.field().def().granular.grain_diameter);
+                 st.max_overlap / g.grain_diameter, st.max_speed / std::sqrt(gd),
+                 st.kinetic_energy / (g.grain_mass * gd) / n);
     return row;
 }
 
@@ -138,8 +148,12 @@ int main(int argc, char** argv) {
     app.add_option("--units", opt.units, "reduced and/or metres (metres: field only)")->delimiter(',')
         ->check(CLI::IsMember({"reduced", "metres"}));
     app.add_option("--sizes", opt.sizes, "grain counts N")->delimiter(',')->check(CLI::Range(2, 1000000));
-    app.add_option("--presets", opt.presets, "paper and/or soft")->delimiter(',')
-        ->check(CLI::IsMember({"paper", "soft"}));
+    app.add_option("--presets", opt.presets, "paper, soft and/or game")->delimiter(',')
+        ->check(CLI::IsMember({"paper", "soft", "game"}));
+    app.add_option("--game-steps-per-contact", opt.game.steps_per_contact, "the game preset's n_c = t_c / dt")
+        ->capture_default_str();
+    app.add_option("--game-column-overlap", opt.game.column_overlap,
+                   "the game preset's overlap under its column of layers [d]")->capture_default_str();
     app.add_option("--repeats", opt.repeats, "timed repeats per case")->check(CLI::Range(1, 100))->capture_default_str();
     app.add_option("--warmup-frames", opt.warmup_frames, "frames before timing")->check(CLI::NonNegativeNumber)
         ->capture_default_str();

@@ -1,6 +1,7 @@
 // Contact-law presets from a frequency and a damping ratio, and SI scales.
 #include "arches/box2d/presets.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "arches/errors.h"
@@ -19,6 +20,7 @@ void validate(const ContactPresetDef& p) {
     require_non_negative("preset.tangential_stiffness_ratio", p.tangential_stiffness_ratio);
     require_non_negative("preset.tangential_damping_ratio", p.tangential_damping_ratio);
     require_positive("preset.max_overlap", p.max_overlap);
+    require_positive("preset.min_steps_per_contact", p.min_steps_per_contact);
     if (p.compensate_integrator) {
         // exp(-2 b dt) > 0 always; w'^2 > 0 needs the step to sample the oscillation
         // (omega_d dt < pi): validate(GranularDef) asks for far more (10 steps per contact).
@@ -51,6 +53,7 @@ GranularDef granular_from_preset(const ContactPresetDef& p) {
     g.grain_mass = p.grain_mass;
     g.time_step = p.time_step;
     g.max_overlap = p.max_overlap * p.grain_diameter;
+    g.min_steps_per_contact = p.min_steps_per_contact;
     validate(g);
     return g;
 }
@@ -69,6 +72,64 @@ ContactPresetDef soft_preset_def() {
 }
 
 GranularDef soft_preset() { return granular_from_preset(soft_preset_def()); }
+
+void validate(const GamePresetDef& g) {
+    require_positive("game_preset.column_layers", g.column_layers);
+    if (!(g.column_overlap > 0.0 && g.column_overlap <= 0.2))
+        throw InvalidParameter("game_preset.column_overlap", format_value(g.column_overlap),
+                               "in (0, 0.2] grain diameters (the law is linear in the overlap: far above a tenth "
+                               "of d the grains' geometry no longer holds)");
+    if (!(g.steps_per_contact > 1.0 && std::isfinite(g.steps_per_contact)))
+        throw InvalidParameter("game_preset.steps_per_contact", format_value(g.steps_per_contact), "> 1 (finite)");
+    if (!(g.damping_ratio >= 0.0 && g.damping_ratio < 1.0))
+        throw InvalidParameter("game_preset.damping_ratio", format_value(g.damping_ratio), "a ratio in [0, 1)");
+    require_non_negative("game_preset.tangential_damping_ratio", g.tangential_damping_ratio);
+    if (!(g.max_overlap > g.column_overlap && g.max_overlap < 1.0))
+        throw InvalidParameter("game_preset.max_overlap", format_value(g.max_overlap),
+                               "in (column_overlap, 1) grain diameters");
+}
+
+ContactPresetDef game_preset_def(const GamePresetDef& g) {
+    validate(g);
+    const double z = g.damping_ratio, s = std::sqrt(1.0 - z * z);
+    const double x = M_PI / (g.steps_per_contact * s);  // omega_0 dt
+    // k_n' / k_n of the compensated law at this omega_0 dt (granular_from_preset's).
+    const double c = (1.0 + std::exp(-2.0 * z * x) - 2.0 * std::exp(-z * x) * std::cos(x * s)) / (x * x);
+    const double k = g.column_layers / (g.column_overlap * c);  // continuum k_n [m g / d]
+    const double w0 = std::sqrt(k / 0.5);                       // m_eff = m / 2
+    // The compensated pair's w' dt and beta' dt = gamma_n' dt / m_eff = 1 - exp(-2 zeta x).
+    const double wdt = std::sqrt(c) * x, bdt = -std::expm1(-2.0 * z * x);
+    // Normal: the lattice's stiffest mode, w = sqrt(3) w', beta = 3 beta' (presets.h).
+    if (!(3.0 * bdt < 2.0 && std::sqrt(3.0) * wdt < 2.0 * std::sqrt(1.0 - 1.5 * bdt)))
+        throw InvalidParameter("game_preset.steps_per_contact", format_value(g.steps_per_contact),
+                               "more steps per contact: the stiffest mode of a triangular pile (omega = sqrt(3) "
+                               "omega', beta = 3 beta') is unstable at this dt (omega dt = " +
+                                   format_value(std::sqrt(3.0) * wdt) + ", beta dt = " + format_value(3.0 * bdt) +
+                                   ")");
+    // Tangential: Gershgorin over 6 contacts of inverse mass 6/m, beta_t <= 36 gamma_s / m,
+    // gamma_s dt / m = ratio * gamma_n' dt / m = ratio * bdt / 2.
+    const double tdt = 36.0 * g.tangential_damping_ratio * 0.5 * bdt;
+    if (!(tdt < 2.0))
+        throw InvalidParameter("game_preset.tangential_damping_ratio", format_value(g.tangential_damping_ratio),
+                               "< " + format_value(2.0 / (18.0 * bdt)) +
+                                   " at this dt (36 gamma_s dt / m < 2: the rotation modes of a pile of 6 "
+                                   "contacts a grain stay stable)");
+    ContactPresetDef p;
+    p.frequency = w0 / (2.0 * M_PI);
+    p.damping_ratio = z;
+    p.time_step = x / w0;
+    p.tangential_damping_ratio = g.tangential_damping_ratio;
+    p.max_overlap = g.max_overlap;
+    // validate(GranularDef) asks for min_steps_per_contact (10 by default) of the
+    // compensated law's duration, which is longer than t_c: a game preset of fewer
+    // steps per contact must pass, at its own n_c.
+    p.min_steps_per_contact = std::min(p.min_steps_per_contact, g.steps_per_contact);
+    return p;
+}
+
+GranularDef game_preset(const GamePresetDef& g) {
+    return granular_from_preset(game_preset_def(g));
+}
 
 PresetSummary summarize(const GranularDef& def) {
     const double m_eff = 0.5 * def.grain_mass, k = def.contact_law.normal_stiffness;

@@ -52,6 +52,9 @@ struct ContactPresetDef {
     double tangential_damping_ratio = 2.0 / 3.0;    ///< gamma_s / gamma_n [-]
     double max_overlap = 0.1;               ///< overlap that declares a blow-up, in grain diameters [d]
     bool compensate_integrator = true;      ///< match Box2D's symplectic Euler to zeta and omega_d at dt
+    /// The fewest steps per contact validate(GranularDef) accepts for dt [-] (GranularDef's
+    /// default; the game preset lowers it to its own steps_per_contact).
+    double min_steps_per_contact = 10.0;
 };
 
 /// Throws InvalidParameter naming the first bad field (value and range).
@@ -76,6 +79,52 @@ GranularDef paper_preset();
 /// paper's 0.1 would call a fall from ~10 d a blow-up; 0.25 allows ~60 d).
 ContactPresetDef soft_preset_def();
 GranularDef soft_preset();
+
+/// The game preset: grains in a world of metres at display rates (issue 17), in
+/// reduced units (carry it with to_si). The soft preset resolves a contact with 95
+/// steps; a game needs the contact resolved just well enough, so this preset is
+/// derived from its choices (docs/embedding.md, "The game preset"):
+///   - the overlap allowed under a column of n layers: the grain-grain contact at
+///     the bottom carries at most n m g, so k_n = n m g / (eps d) sets the stiffness
+///     (k_n here is the simulated, integrator-compensated one);
+///   - the steps per contact n_c = t_c / dt, which sets dt from the contact;
+///   - the damping ratio, which sets the restitution e = exp(-pi zeta / sqrt(1 - zeta^2));
+///   - the tangential dashpot, lowered from the paper's 2/3 of the normal one so
+///     that a dense pile's rotation modes stay stable at this dt (below).
+/// With x = omega_0 dt = pi / (n_c sqrt(1 - zeta^2)) the compensation
+/// (ContactPresetDef::compensate_integrator) gives k_n' = c(x) k_n with
+///   c(x) = (1 + exp(-2 zeta x) - 2 exp(-zeta x) cos(x sqrt(1 - zeta^2))) / x^2,
+/// so k_n = n m g / (eps d c(x)), omega_0 = sqrt(2 k_n / m), dt = x / omega_0.
+/// Stability (velocity Verlet with the dashpot at the half-step velocity, a mode of
+/// frequency w and damping rate beta is stable while w dt < 2 sqrt(1 - beta dt/2)
+/// and beta dt < 2), checked by game_preset_def():
+///   - normal: the triangular lattice's stiffest mode (zone boundary, M point) has
+///     w^2 = 3 w'^2 and beta = 3 beta' of one pair's (w'^2 = k_n'/m_eff, beta' =
+///     gamma_n'/m_eff), which bounds n_c from below (~7.5 at the paper's zeta);
+///   - tangential: with rotation a contact's tangential inverse mass is 6/m, and a
+///     grain has at most 6 contacts, so (Gershgorin) beta_t <= 36 gamma_s / m; the
+///     paper's gamma_s = 2/3 gamma_n gives 5.2 / dt at n_c = 10 (the pile spins up:
+///     rotational kinetic energy 0.1 m g d a grain), 0.2 gives 1.56 / dt.
+/// Defaults: 40 layers at 5 % of d, 10 steps per contact, the paper's zeta: f = 7.34
+/// / sqrt(d/g), dt = 9.18e-3 sqrt(d/g) (0.656 ms for 5 cm grains: 25.4 steps per 1/60
+/// s frame against the soft preset's 233). The price: the simulated restitution lies
+/// in [e, e exp(2 zeta omega_0 dt)] = [0.058, 0.103] (the contact's end is seen up to
+/// a step early) and the duration in (t_c - dt, t_c].
+struct GamePresetDef {
+    double column_layers = 40.0;     ///< n [-]: the deepest column the overlap bound is for
+    double column_overlap = 0.05;    ///< eps [d]: allowed overlap n m g / k_n of its bottom contact
+    double steps_per_contact = 10.0; ///< n_c = t_c / dt [-]: stability bounds it from below (above)
+    double damping_ratio = 0.67082039324993692;  ///< zeta [-], in [0, 1); default: the paper's
+    double tangential_damping_ratio = 0.2;       ///< gamma_s / gamma_n [-]: stability bounds it (above)
+    double max_overlap = 0.25;       ///< blow-up guard [d], as the soft preset's
+};
+
+/// Throws InvalidParameter naming the first bad field (value and range).
+void validate(const GamePresetDef& game);
+/// The preset (validated, stability included: InvalidParameter names
+/// game_preset.steps_per_contact or game_preset.tangential_damping_ratio and its bound).
+ContactPresetDef game_preset_def(const GamePresetDef& game = {});
+GranularDef game_preset(const GamePresetDef& game = {});
 
 /// What a GranularDef's normal law does in a grain-grain head-on collision.
 struct PresetSummary {
