@@ -62,48 +62,61 @@ TEST(GamePreset, DerivedLawMeetsItsChoices) {
 }
 
 // Two 5 cm grains meet head-on at 1 sqrt(gd), gravity off, entering the contact at
-// 12 phases of a step. The compensated recurrence has the exact flow's
-// eigenvalues, so what is left is the end of the contact seen at a whole step: the
-// rebound velocity misses at most one step of the exit's deceleration (the
-// dashpot alone acts at zero overlap, v' = -2 zeta omega_0 v), e in
-// [e, e exp(2 zeta omega_0 dt)] = [0.058, 0.103], and the duration is a whole
-// number of steps within one step of t_c. (Uncompensated, at 10 steps per contact
-// the restitution would leave that band.)
-TEST(GamePreset, HeadOnCollisionWithinTheIntegratorsBoundsAtTenStepsPerContact) {
+// 12 phases of a step. The compensated recurrence M has the exact flow's
+// eigenvalues exp((-zeta omega_0 +- i omega_d) dt), so M^n_c = -exp(-zeta omega_0 t_c)
+// I = -e I when n_c = t_c / dt is a whole number: n_c steps after the first
+// overlapping sample the state is exactly -e times that sample's (overlap -e
+// delta_1 < 0: the contact has ended; velocity -e v_in). At the default n_c = 10
+// the restitution and the duration are the preset's to rounding, whatever the
+// phase. At a fractional n_c the end is seen at the step after the exact one's,
+// so the duration is within a step of t_c and the exit velocity within one step
+// of the exit's deceleration (the dashpot alone at zero overlap, v' = -2 zeta
+// omega_0 v): e exp(-+2 zeta omega_0 dt) bound it (at 10.5 steps: 0.58 e, 1.72 e).
+TEST(GamePreset, HeadOnCollisionWithinTheIntegratorsBounds) {
     const WorldUnits u;
-    const ContactPresetDef p = arches::box2d::game_preset_def();
-    const GranularDef law = arches::box2d::to_si(arches::box2d::game_preset(), u);
-    const double z = p.damping_ratio, w0 = 2.0 * M_PI * p.frequency / u.time();  // [1/s]
-    const double tc = M_PI / (w0 * std::sqrt(1.0 - z * z)), e = std::exp(-M_PI * z / std::sqrt(1.0 - z * z));
-    const double dt = law.time_step, e_hi = e * std::exp(2.0 * z * w0 * dt);
-    const double d = u.grain_diameter, v = 0.5 * u.velocity();  // each grain's speed [m/s]
-    double e_min = 1.0, e_max = 0.0;
-    for (int k = 0; k < 12; ++k) {
-        b2World world(b2Vec2(0.0f, 0.0f));
-        GrainField f(&world, field_def(law));
-        Steps steps;
-        f.set_contact_observer(&steps);
-        const double gap = (0.3 + k / 12.0) * v * dt;  // each grain's, before its contact begins
-        f.add_grain({-0.5 * d - gap, 0.0, v, 0.0});
-        f.add_grain({0.5 * d + gap, 0.0, -v, 0.0});
-        bool touched = false;
-        for (int s = 0; s < 100000; ++s) {
-            f.step();
-            const int32_t c = f.stats().contacts;
-            touched = touched || c > 0;
-            if (touched && c == 0) break;
+    for (const double nc : {10.0, 10.5}) {
+        GamePresetDef g;
+        g.steps_per_contact = nc;
+        const ContactPresetDef p = arches::box2d::game_preset_def(g);
+        const GranularDef law = arches::box2d::to_si(arches::box2d::game_preset(g), u);
+        const double z = p.damping_ratio, w0 = 2.0 * M_PI * p.frequency / u.time();  // [1/s]
+        const double tc = M_PI / (w0 * std::sqrt(1.0 - z * z)), e = std::exp(-M_PI * z / std::sqrt(1.0 - z * z));
+        const double dt = law.time_step, spread = std::exp(2.0 * z * w0 * dt);
+        const bool whole = nc == std::floor(nc);
+        const double d = u.grain_diameter, v = 0.5 * u.velocity();  // each grain's speed [m/s]
+        double e_min = 1.0, e_max = 0.0;
+        for (int k = 0; k < 12; ++k) {
+            b2World world(b2Vec2(0.0f, 0.0f));
+            GrainField f(&world, field_def(law));
+            Steps steps;
+            f.set_contact_observer(&steps);
+            const double gap = (0.3 + k / 12.0) * v * dt;  // each grain's, before its contact begins
+            f.add_grain({-0.5 * d - gap, 0.0, v, 0.0});
+            f.add_grain({0.5 * d + gap, 0.0, -v, 0.0});
+            bool touched = false;
+            for (int s = 0; s < 100000; ++s) {
+                f.step();
+                const int32_t c = f.stats().contacts;
+                touched = touched || c > 0;
+                if (touched && c == 0) break;
+            }
+            ASSERT_GE(steps.end, 0) << "the collision did not end";
+            const double rebound = (f.grain(1).vx - f.grain(0).vx) / (2.0 * v);
+            const int64_t n = steps.end - steps.begin;
+            e_min = std::min(e_min, rebound);
+            e_max = std::max(e_max, rebound);
+            if (whole) {
+                EXPECT_NEAR(rebound, e, 1e-9 * e) << "phase " << k;
+                EXPECT_EQ(static_cast<double>(n), nc) << "phase " << k;
+            } else {
+                EXPECT_GE(rebound, e / spread) << "n_c " << nc << " phase " << k;
+                EXPECT_LE(rebound, e * spread) << "n_c " << nc << " phase " << k;
+                EXPECT_LT(std::fabs(static_cast<double>(n) * dt - tc), dt) << "n_c " << nc << " phase " << k;
+            }
         }
-        ASSERT_GE(steps.end, 0) << "the collision did not end";
-        const double rebound = (f.grain(1).vx - f.grain(0).vx) / (2.0 * v);
-        const double duration = static_cast<double>(steps.end - steps.begin) * dt;
-        e_min = std::min(e_min, rebound);
-        e_max = std::max(e_max, rebound);
-        EXPECT_GE(rebound, e * (1.0 - 1e-6)) << "phase " << k;
-        EXPECT_LE(rebound, e_hi * (1.0 + 1e-6)) << "phase " << k;
-        EXPECT_LE(std::fabs(duration - tc), dt * (1.0 + 1e-9)) << "phase " << k;
+        std::printf("game head-on, n_c %.1f: e in [%.6f, %.6f] (preset %.6f, band %.4f-%.4f), dt = %.4g s\n", nc,
+                    e_min, e_max, e, e / spread, e * spread, dt);
     }
-    std::printf("game head-on: e in [%.6f, %.6f] (bounds %.6f, %.6f), t_c = %.4g s, dt = %.4g s\n", e_min, e_max, e,
-                e_hi, tc, dt);
 }
 
 // A column of 40 grains of 5 cm on a static box, in metres: at rest the contact

@@ -107,9 +107,12 @@ GranularDef soft_preset();
 ///     rotational kinetic energy 0.1 m g d a grain), 0.2 gives 1.56 / dt.
 /// Defaults: 40 layers at 5 % of d, 10 steps per contact, the paper's zeta: f = 7.34
 /// / sqrt(d/g), dt = 9.18e-3 sqrt(d/g) (0.656 ms for 5 cm grains: 25.4 steps per 1/60
-/// s frame against the soft preset's 233). The price: the simulated restitution lies
-/// in [e, e exp(2 zeta omega_0 dt)] = [0.058, 0.103] (the contact's end is seen up to
-/// a step early) and the duration in (t_c - dt, t_c].
+/// s frame against the soft preset's 233). Head-on, a whole n_c costs nothing: the
+/// compensated step matrix M has the exact eigenvalues, so M^n_c = -e I and the
+/// simulated e and t_c are the preset's to rounding, at any entry phase; a fractional
+/// n_c puts them within e exp(+-2 zeta omega_0 dt) and one step. The price is the
+/// overlap (eps d under n layers, 5x the soft preset's 1 % at 40), the softer
+/// tangential dashpot, and many-contact motion resolved at 10 steps per contact.
 struct GamePresetDef {
     double column_layers = 40.0;     ///< n [-]: the deepest column the overlap bound is for
     double column_overlap = 0.05;    ///< eps [d]: allowed overlap n m g / k_n of its bottom contact
