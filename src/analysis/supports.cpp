@@ -33,10 +33,11 @@ Supports find_supports(const Configuration& config, const SupportDef& def) {
     std::vector<std::vector<int32_t>> of_grain(static_cast<size_t>(n));
     for (size_t k = 0; k < config.contacts.size(); ++k) {
         const ContactState& c = config.contacts[k];
-        if (c.i < 0 || c.i >= n || c.j >= n || c.j < kRightWall)
+        if (c.i < 0 || c.i >= n || c.j >= n || (c.j < kRightWall && !is_body_contact(c.j)))
             throw InvalidParameter("contacts[" + std::to_string(k) + "]",
                                    "(" + std::to_string(c.i) + ", " + std::to_string(c.j) + ")",
-                                   "a grain index in [0, " + std::to_string(n) + ") and a grain index or wall id");
+                                   "a grain index in [0, " + std::to_string(n) +
+                                       ") and a grain index, a wall id or a body id (<= kFirstBodyContact)");
         of_grain[static_cast<size_t>(c.i)].push_back(static_cast<int32_t>(k));
         if (c.j >= 0) of_grain[static_cast<size_t>(c.j)].push_back(static_cast<int32_t>(k));
     }

@@ -542,6 +542,10 @@ Configuration GrainField::configuration() const {
         c.contacts.push_back({p.i, p.j, n.nx, n.nz, cp.x, cp.z, ov, p.zeta, q.fn, q.ft, p.sliding != 0,
                               q.formed_step, q.formed_order});
     }
+    if (s.def.fixture_contacts_in_configuration)
+        for (const BodyContact& b : body_contacts())
+            c.contacts.push_back({b.grain, b.id, b.nx, b.nz, b.px, b.pz, b.overlap, b.zeta, b.normal_force,
+                                  b.tangential_force, b.sliding, b.formed_step, b.formed_order});
     return c;
 }
 

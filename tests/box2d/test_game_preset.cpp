@@ -149,8 +149,9 @@ TEST(GamePreset, ColumnRestsAtItsWeightOverTheStiffness) {
     const int64_t steps = static_cast<int64_t>(std::ceil(20.0 / rate / law.time_step));
     f.step(steps);
     const arches::Configuration c = f.configuration();
-    ASSERT_EQ(c.contacts.size(), static_cast<size_t>(n - 1));
+    ASSERT_EQ(c.contacts.size(), static_cast<size_t>(n));  // n - 1 grain-grain, then the box's
     for (const arches::ContactState& s : c.contacts) {
+        if (s.j < 0) continue;
         const int above = n - std::max(s.i, s.j);  // grains on this contact [-]
         EXPECT_NEAR(s.overlap, above * m * u.gravity / k, 1e-6 * n * m * u.gravity / k) << s.i << "-" << s.j;
         EXPECT_EQ(s.nx, 0.0);

@@ -16,6 +16,7 @@
 #include "arches/box2d/grain_field.h"
 #include "arches/box2d/presets.h"
 #include "arches/errors.h"
+#include "arches/supports.h"
 
 namespace {
 
@@ -310,23 +311,25 @@ TEST(GrainField, ChainAndEdgeFixtures) {
 // The chronology observer sees every birth and death; its live lists equal the
 // snapshot's grain-grain contacts and body_contacts() by formation order.
 namespace {
-// The chronology's per-grain lists equal the snapshot's grain-grain contacts and
-// body_contacts() sorted by formation, and births - deaths the live contacts.
+// The chronology's per-grain lists equal the snapshot's contacts (grain-grain, then
+// grain-fixture with j the fixture's id: they are body_contacts()) sorted by
+// formation, and births - deaths the live contacts.
 void expect_chronology_matches(const GrainField& f, const arches::ContactChronology& chronology) {
     const arches::Configuration c = f.configuration();
     const std::vector<arches::box2d::BodyContact> b = f.body_contacts();
+    size_t with_bodies = 0;
+    for (const auto& k : c.contacts) with_bodies += arches::is_body_contact(k.j) ? 1 : 0;
+    EXPECT_EQ(with_bodies, b.size());
     for (int32_t i = 0; i < f.grain_count(); ++i) {
         std::vector<std::pair<uint64_t, int32_t>> mine;
         for (const auto& k : c.contacts)
             if (k.i == i || k.j == i) mine.push_back({k.formed_order, k.i == i ? k.j : k.i});
-        for (const auto& k : b)
-            if (k.grain == i) mine.push_back({k.formed_order, k.id});
         std::sort(mine.begin(), mine.end());
         const std::vector<int32_t> logged = chronology.contacts_in_formation_order(i);
         ASSERT_EQ(logged.size(), mine.size()) << "grain " << i;
         for (size_t k = 0; k < mine.size(); ++k) EXPECT_EQ(logged[k], mine[k].second) << "grain " << i;
     }
-    EXPECT_EQ(chronology.births() - chronology.deaths(), static_cast<int64_t>(c.contacts.size() + b.size()));
+    EXPECT_EQ(chronology.births() - chronology.deaths(), static_cast<int64_t>(c.contacts.size()));
 }
 }  // namespace
 
@@ -500,4 +503,43 @@ TEST(GrainField, AWorldSteppedByTheApplicationIsReportedOnce) {
     }
     EXPECT_NO_THROW(f.step(10));
     EXPECT_NO_THROW(f.advance(1.0 / 60.0));
+}
+
+// A grain resting in a V of two static boxes tilted by +-30 degrees touches only
+// fixtures. In configuration() those contacts carry the fixtures' ids as j, so the
+// support rule (arches/supports.h, geometric: two contact points on either side
+// below the centre) finds it held by the two bodies; without them
+// (fixture_contacts_in_configuration = false) it has no contact and is a rattler.
+TEST(GrainField, AGrainHeldByBodiesIsSupportedInTheConfiguration) {
+    for (const bool listed : {true, false}) {
+        b2World world(b2Vec2(0.0f, -1.0f));
+        const double a = M_PI / 6.0, hx = 3.0, hz = 0.5;
+        // Each box's top face ends at (0, 0) and rises away from it at 30 degrees.
+        static_box(world, -hx * std::cos(a) - hz * std::sin(a), hx * std::sin(a) - hz * std::cos(a), hx, hz, -a);
+        static_box(world, hx * std::cos(a) + hz * std::sin(a), hx * std::sin(a) - hz * std::cos(a), hx, hz, a);
+        GrainFieldDef def = field_def(arches::box2d::soft_preset());
+        def.fixture_contacts_in_configuration = listed;
+        GrainField f(&world, def);
+        f.add_grain({0.0, 1.2, 0.0, 0.0});
+        f.step(20000);
+        ASSERT_EQ(f.body_contacts().size(), 2u);
+        const arches::Configuration c = f.configuration();
+        const arches::Supports s = arches::find_supports(c);
+        if (listed) {
+            ASSERT_EQ(c.contacts.size(), 2u);
+            EXPECT_TRUE(s.grains[0].stable);
+            EXPECT_EQ(s.grains[0].count, 2);
+            EXPECT_TRUE(arches::is_body_contact(s.grains[0].other[0]));
+            EXPECT_TRUE(arches::is_body_contact(s.grains[0].other[1]));
+            EXPECT_NE(s.grains[0].other[0], s.grains[0].other[1]);
+            // Their vertical forces carry the weight.
+            double up = 0.0;
+            for (const arches::ContactState& k : c.contacts) up += -k.normal_force * k.nz + k.tangential_force * k.nx;
+            EXPECT_NEAR(up, 1.0, 1e-6);
+        } else {
+            EXPECT_TRUE(c.contacts.empty());
+            EXPECT_FALSE(s.grains[0].stable);
+            EXPECT_EQ(s.rattlers, 1);
+        }
+    }
 }

@@ -30,6 +30,13 @@ enum WallId : int32_t {
     kRightWall = -3,
 };
 inline bool is_wall(int32_t id) { return id < 0; }
+/// Ids from kFirstBodyContact down name one of an application's bodies in place of
+/// a grain j: the b2World embedding's fixture children (box2d::GrainField numbers
+/// its k-th as kFirstBodyContact - k). Such a contact is a wall to the analysis (an
+/// infinite-mass support with a normal and a contact point), but not one of the
+/// paper's box: the ids between kRightWall and kFirstBodyContact are unused.
+constexpr int32_t kFirstBodyContact = -16;
+inline bool is_body_contact(int32_t id) { return id <= kFirstBodyContact; }
 
 struct GrainState {
     double x;      ///< centre, horizontal [d]
@@ -42,7 +49,7 @@ struct GrainState {
 
 struct ContactState {
     int32_t i;                ///< grain index
-    int32_t j;                ///< grain index (> i) or a WallId (< 0)
+    int32_t j;                ///< grain index (> i), a WallId (< 0) or a body (is_body_contact)
     double nx, nz;            ///< unit normal from i towards j [-]
     double px, pz;            ///< contact point [d]
     double overlap;           ///< xi [d]

@@ -67,9 +67,10 @@ class b2Fixture;
 
 namespace arches::box2d {
 
-/// Ids of grain-fixture contacts in ContactEvent::j: kFirstFixtureContact - k for
-/// the field's k-th fixture child (numbered as the field first meets them).
-constexpr int32_t kFirstFixtureContact = -16;
+/// Ids of grain-fixture contacts in ContactEvent::j and ContactState::j:
+/// kFirstFixtureContact - k for the field's k-th fixture child (numbered as the field
+/// first meets them); arches/configuration.h's body ids (is_body_contact).
+constexpr int32_t kFirstFixtureContact = kFirstBodyContact;
 
 struct GrainFieldDef {
     /// The law, the grains' d and m, dt, max_overlap, the world's solver iterations,
@@ -87,6 +88,11 @@ struct GrainFieldDef {
     uint16_t category_bits = 0x0001;
     uint16_t mask_bits = 0xFFFF;
     int16_t group_index = 0;
+    /// configuration() lists the grain-fixture contacts after the grain-grain ones (j a
+    /// body id, kFirstFixtureContact - k), so the analysis (supports, arches, stress,
+    /// fill_scalars' ArchId and StressTrace) sees a grain held by a body as supported.
+    /// false: grain-grain contacts only (body_contacts() has the others).
+    bool fixture_contacts_in_configuration = true;
 };
 
 /// Throws InvalidParameter naming the first bad field.
@@ -164,8 +170,9 @@ public:
     /// (fixture id, grain)). Called from inside step(): it must not call back.
     void set_contact_observer(ContactObserver* observer);
 
-    /// Grains and grain-grain contacts (ordered by (i, j)); grain-fixture contacts
-    /// are in body_contacts(). box_width and box_z are 0.
+    /// Grains, grain-grain contacts (ordered by (i, j)) and, with
+    /// GrainFieldDef::fixture_contacts_in_configuration, the grain-fixture contacts
+    /// (by (fixture id, grain), j = the id). box_width and box_z are 0.
     Configuration configuration() const;
     /// The touching grain-fixture contacts, by (fixture id, grain).
     std::vector<BodyContact> body_contacts() const;
