@@ -14,28 +14,19 @@
 #include "arches/box2d/grain_field.h"
 #include "arches/box2d/presets.h"
 #include "arches/errors.h"
+#include "grain_field_helpers.h"
 
 namespace {
 
 using arches::box2d::ContactPresetDef;
 using arches::box2d::GamePresetDef;
 using arches::box2d::GrainField;
-using arches::box2d::GrainFieldDef;
 using arches::box2d::GranularDef;
 using arches::box2d::WorldUnits;
+using arches::box2d::test::field_def;
+using arches::box2d::test::Steps;
+using arches::box2d::test::through_the_collision;
 
-GrainFieldDef field_def(const GranularDef& law) {
-    GrainFieldDef d;
-    d.granular = law;
-    return d;
-}
-
-struct Steps : arches::ContactObserver {
-    int64_t begin = -1, end = -1;
-    void on_contact_event(const arches::ContactEvent& e) override {
-        (e.kind == arches::ContactEvent::Kind::Begin ? begin : end) = e.step;
-    }
-};
 
 }  // namespace
 
@@ -93,13 +84,7 @@ TEST(GamePreset, HeadOnCollisionWithinTheIntegratorsBounds) {
             const double gap = (0.3 + k / 12.0) * v * dt;  // each grain's, before its contact begins
             f.add_grain({-0.5 * d - gap, 0.0, v, 0.0});
             f.add_grain({0.5 * d + gap, 0.0, -v, 0.0});
-            bool touched = false;
-            for (int s = 0; s < 100000; ++s) {
-                f.step();
-                const int32_t c = f.stats().contacts;
-                touched = touched || c > 0;
-                if (touched && c == 0) break;
-            }
+            through_the_collision(f);
             ASSERT_GE(steps.end, 0) << "the collision did not end";
             const double rebound = (f.grain(1).vx - f.grain(0).vx) / (2.0 * v);
             const int64_t n = steps.end - steps.begin;

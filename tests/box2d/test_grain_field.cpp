@@ -17,17 +17,16 @@
 #include "arches/box2d/presets.h"
 #include "arches/errors.h"
 #include "arches/supports.h"
+#include "grain_field_helpers.h"
 
 namespace {
 
 using arches::box2d::GrainField;
 using arches::box2d::GrainFieldDef;
+using arches::box2d::test::field_def;
+using arches::box2d::test::Steps;
+using arches::box2d::test::through_the_collision;
 
-GrainFieldDef field_def(const arches::box2d::GranularDef& law) {
-    GrainFieldDef d;
-    d.granular = law;
-    return d;
-}
 
 b2Body* static_box(b2World& world, double cx, double cz, double hx, double hz, double angle = 0.0) {
     b2BodyDef bd;
@@ -40,25 +39,7 @@ b2Body* static_box(b2World& world, double cx, double cz, double hx, double hz, d
     return b;
 }
 
-// Steps (one coupling each) until the field has touched and every contact has ended again.
-void through_the_collision(GrainField& f) {
-    bool touched = false;
-    for (int k = 0; k < 200000; ++k) {
-        f.step();
-        const int32_t c = f.stats().contacts;
-        touched = touched || c > 0;
-        if (touched && c == 0) return;
-    }
-    FAIL() << "the collision did not end";
-}
 
-// Records the steps of births and deaths.
-struct Steps : arches::ContactObserver {
-    int64_t begin = -1, end = -1;
-    void on_contact_event(const arches::ContactEvent& e) override {
-        (e.kind == arches::ContactEvent::Kind::Begin ? begin : end) = e.step;
-    }
-};
 
 int32_t contacts_at(const GrainField& f, int32_t grain) {
     int32_t n = 0;
