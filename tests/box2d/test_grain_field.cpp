@@ -524,3 +524,31 @@ TEST(GrainField, AGrainHeldByBodiesIsSupportedInTheConfiguration) {
         }
     }
 }
+
+// Grains of their own sizes (the kernel's polydisperse path: per-grain radius, 1/m,
+// 1/I and weight m_i g): a small grain (d = 0.6, m = 0.36) at rest on a big one
+// (d = 1.5, m = 2.25) on a static box, on one vertical line. At rest each contact's
+// overlap is the weight above it over k_n (the dashpot idle), the big grain's centre
+// sits R_big - delta_floor above the box's surface (its skin included), the small
+// one's R_big + R_small - delta_pair above that, and configuration() reports the sizes.
+TEST(GrainField, GrainsOfTheirOwnSizesRestAtTheirWeights) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    const arches::box2d::GranularDef law = arches::box2d::soft_preset();
+    static_box(world, 0.0, -1.0, 5.0, 1.0);
+    GrainField f(&world, field_def(law));
+    const double skin = b2_polygonRadius, k = law.contact_law.normal_stiffness;
+    const double Rb = 0.75, mb = 2.25, Rs = 0.3, ms = 0.36;
+    f.add_grain({0.2, skin + Rb, 0.0, 0.0, 0.0, 0.0, 2.0 * Rb, mb});
+    f.add_grain({0.2, skin + 2.0 * Rb + Rs + 0.01, 0.0, 0.0, 0.0, 0.0, 2.0 * Rs, ms});
+    f.step(30000);  // 30 time units; the slowest decay time is ~1 / ((gamma_n / k_n) omega^2 / 2) ~ 2
+    const double floor_overlap = (mb + ms) / k, pair_overlap = ms / k;
+    EXPECT_NEAR(f.grain(0).z, skin + Rb - floor_overlap, 1e-9);
+    EXPECT_NEAR(f.grain(1).z, f.grain(0).z + Rb + Rs - pair_overlap, 1e-9);
+    const arches::Configuration c = f.configuration();
+    ASSERT_EQ(c.diameters.size(), 2u);
+    EXPECT_EQ(c.diameters[0], 2.0 * Rb);
+    EXPECT_EQ(c.masses[1], ms);
+    ASSERT_EQ(c.contacts.size(), 2u);  // the pair, then the box
+    EXPECT_NEAR(c.contacts[0].normal_force, ms, 1e-9);
+    EXPECT_NEAR(c.contacts[1].normal_force, mb + ms, 1e-9);
+}
