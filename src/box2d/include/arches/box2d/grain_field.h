@@ -1,13 +1,16 @@
 // The fast path of the b2World embedding (issue 17 part 2): grains stepped in
-// double precision by the field itself, the application's b2World kept as the
-// world of its rigid bodies.
+// double precision beside the application's b2World, which stays the world of
+// its rigid bodies.
 //
-// A GrainField is not a set of b2Bodies. Its grains live in structure-of-arrays
-// storage (double x, z, theta, v, omega, force, torque), are integrated by the
-// engine's scheme (velocity Verlet: half kick, drift, forces, half kick) and find
-// their neighbours in a b2BroadPhase of their own (fat AABBs whose margin is
-// GrainFieldDef::fat_margin grain diameters: the tree works in its own length unit,
-// so Box2D's fixed b2_aabbExtension is that margin in a world of metres too). Every contact,
+// A GrainField is not a set of b2Bodies. Its grains are the engine's: an
+// arches::GrainKernel (arches/grain_kernel.h) holds them (the engine's grain store:
+// double x, z, theta, v, omega, force, torque), integrates them by the engine's
+// scheme (velocity Verlet: half kick, drift, forces, half kick), finds their
+// neighbours with the engine's b2BroadPhase and candidate list (fat AABBs whose
+// margin is GrainFieldDef::fat_margin grain diameters: the tree works in its own
+// length unit, so Box2D's fixed b2_aabbExtension is that margin in a world of metres
+// too) and computes the grain-grain contacts in the engine's pair loop (SSE2/AVX
+// lanes). The grain-fixture contacts are the field's own. Every contact,
 // grain-grain or grain-fixture, goes through arches::evaluate_contact (one law,
 // with tangential history) and the kinematics of arches/contact_kinematics.h.
 //
@@ -39,7 +42,7 @@
 // Usage (reduced units or metres, as GranularPile):
 //   b2World world(b2Vec2(0.0f, -9.81f));
 //   ... the application's bodies, a static ground with an edge chain ...
-//   arches::box2d::GrainField field(&world, {to_si(soft_preset(), units)});
+//   arches::box2d::GrainField field(&world, {to_si(game_preset(), units)});  // or soft_preset()
 //   field.add_grain({x, z});
 //   while (running) {
 //       const FrameReport r = field.advance(frame_seconds);  // grains and world
