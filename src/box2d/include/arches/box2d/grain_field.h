@@ -1,13 +1,16 @@
 // The fast path of the b2World embedding (issue 17 part 2): grains stepped in
-// double precision by the field itself, the application's b2World kept as the
-// world of its rigid bodies.
+// double precision beside the application's b2World, which stays the world of
+// its rigid bodies.
 //
-// A GrainField is not a set of b2Bodies. Its grains live in structure-of-arrays
-// storage (double x, z, theta, v, omega, force, torque), are integrated by the
-// engine's scheme (velocity Verlet: half kick, drift, forces, half kick) and find
-// their neighbours in a b2BroadPhase of their own (fat AABBs whose margin is
-// GrainFieldDef::fat_margin grain diameters: the tree works in its own length unit,
-// so Box2D's fixed b2_aabbExtension is that margin in a world of metres too). Every contact,
+// A GrainField is not a set of b2Bodies. Its grains are the engine's: an
+// arches::GrainKernel (arches/grain_kernel.h) holds them (the engine's grain store:
+// double x, z, theta, v, omega, force, torque), integrates them by the engine's
+// scheme (velocity Verlet: half kick, drift, forces, half kick), finds their
+// neighbours with the engine's b2BroadPhase and candidate list (fat AABBs whose
+// margin is GrainFieldDef::fat_margin grain diameters: the tree works in its own
+// length unit, so Box2D's fixed b2_aabbExtension is that margin in a world of metres
+// too) and computes the grain-grain contacts in the engine's pair loop (SSE2/AVX
+// lanes). The grain-fixture contacts are the field's own. Every contact,
 // grain-grain or grain-fixture, goes through arches::evaluate_contact (one law,
 // with tangential history) and the kinematics of arches/contact_kinematics.h.
 //
@@ -39,7 +42,7 @@
 // Usage (reduced units or metres, as GranularPile):
 //   b2World world(b2Vec2(0.0f, -9.81f));
 //   ... the application's bodies, a static ground with an edge chain ...
-//   arches::box2d::GrainField field(&world, {to_si(soft_preset(), units)});
+//   arches::box2d::GrainField field(&world, {to_si(game_preset(), units)});  // or soft_preset()
 //   field.add_grain({x, z});
 //   while (running) {
 //       const FrameReport r = field.advance(frame_seconds);  // grains and world
@@ -67,9 +70,10 @@ class b2Fixture;
 
 namespace arches::box2d {
 
-/// Ids of grain-fixture contacts in ContactEvent::j: kFirstFixtureContact - k for
-/// the field's k-th fixture child (numbered as the field first meets them).
-constexpr int32_t kFirstFixtureContact = -16;
+/// Ids of grain-fixture contacts in ContactEvent::j and ContactState::j:
+/// kFirstFixtureContact - k for the field's k-th fixture child (numbered as the field
+/// first meets them); arches/configuration.h's body ids (is_body_contact).
+constexpr int32_t kFirstFixtureContact = kFirstBodyContact;
 
 struct GrainFieldDef {
     /// The law, the grains' d and m, dt, max_overlap, the world's solver iterations,
@@ -87,6 +91,11 @@ struct GrainFieldDef {
     uint16_t category_bits = 0x0001;
     uint16_t mask_bits = 0xFFFF;
     int16_t group_index = 0;
+    /// configuration() lists the grain-fixture contacts after the grain-grain ones (j a
+    /// body id, kFirstFixtureContact - k), so the analysis (supports, arches, stress,
+    /// fill_scalars' ArchId and StressTrace) sees a grain held by a body as supported.
+    /// false: grain-grain contacts only (body_contacts() has the others).
+    bool fixture_contacts_in_configuration = true;
 };
 
 /// Throws InvalidParameter naming the first bad field.
@@ -164,8 +173,9 @@ public:
     /// (fixture id, grain)). Called from inside step(): it must not call back.
     void set_contact_observer(ContactObserver* observer);
 
-    /// Grains and grain-grain contacts (ordered by (i, j)); grain-fixture contacts
-    /// are in body_contacts(). box_width and box_z are 0.
+    /// Grains, grain-grain contacts (ordered by (i, j)) and, with
+    /// GrainFieldDef::fixture_contacts_in_configuration, the grain-fixture contacts
+    /// (by (fixture id, grain), j = the id). box_width and box_z are 0.
     Configuration configuration() const;
     /// The touching grain-fixture contacts, by (fixture id, grain).
     std::vector<BodyContact> body_contacts() const;
