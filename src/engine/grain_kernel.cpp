@@ -118,7 +118,7 @@ int32_t GrainKernel::add(const detail::GrainDyn& g, double theta, double diamete
     s.grains.dyn[static_cast<size_t>(slot)] = g;
     s.grains.theta[static_cast<size_t>(slot)] = theta;
     const detail::GrainShape shape = detail::shape_of(diameter, mass);
-    s.grains.shape[static_cast<size_t>(slot)] = shape;
+    s.grains.set_shape(slot, shape);  // the shape and the lanes' radius column
     if (!(shape == s.default_shape)) s.poly = true;
     s.broadphase.add(s.tight(slot));
     s.refresh_stay(slot);

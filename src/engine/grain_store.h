@@ -58,12 +58,19 @@ struct GrainStore {
     std::vector<uint8_t> wall_touching;  // bit k set while wall slot k touches
     std::vector<StayBox> stay;           // see StayBox
     std::vector<GrainShape> shape;       // see GrainShape
-    // R [d], = shape[k].radius (Pile::Impl::set_shape writes both): the polydisperse
+    // R [d], = shape[k].radius (set_shape below writes both): the polydisperse
     // force loop's radii, 8 bytes a slot, so its lanes gather each with one scaled
     // load of the pair's index instead of the address of a 32-byte shape.
     std::vector<double> radius;
     std::vector<int32_t> id_of;          // slot -> grain index
     std::vector<int32_t> slot_of;        // grain index -> slot: the inverse of id_of, not a slot column
+
+    // A slot's shape and its radius column together: the polydisperse lanes read the
+    // column, everything else the shape, so they must never disagree.
+    void set_shape(int32_t slot, const GrainShape& g) {
+        shape[static_cast<size_t>(slot)] = g;
+        radius[static_cast<size_t>(slot)] = g.radius;
+    }
 
     // f(const GrainColumn&, std::vector<T>&) for every slot column.
     template <class F>

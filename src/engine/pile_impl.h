@@ -82,8 +82,7 @@ struct Pile::Impl {
 
     // Slot `slot` gets `shape`; the pile turns polydisperse if it is not the default.
     void set_shape(int32_t slot, const detail::GrainShape& shape) {
-        grains.shape[slot] = shape;
-        grains.radius[slot] = shape.radius;
+        grains.set_shape(slot, shape);
         if (!(shape == default_shape)) polydisperse = true;
         largest_radius = std::max(largest_radius, shape.radius);
         smallest_mass = std::min(smallest_mass, shape.mass);

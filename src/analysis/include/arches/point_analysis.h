@@ -199,10 +199,10 @@ private:
     DepthProfile fn_depth_;
     // Samples for PDFs and tail fits (the forces with bootstrap blocks).
     BinnedSamples s_all_fn_, s_msc_fn_, s_non_msc_fn_, s_msc_ft_, s_non_msc_ft_;
+    BinnedSamples s_in_trace_, s_out_trace_, s_in_dev_, s_out_dev_;
     /// F_n of slab contacts by the species of their grains (polydisperse piles only):
     /// [0] small-small, [1] small-large, [2] large-large.
     BinnedSamples s_fn_species_[3];
-    BinnedSamples s_in_trace_, s_out_trace_, s_in_dev_, s_out_dev_;
     Snapshot snapshot_;
 };
 
