@@ -113,6 +113,7 @@ arches_test_binary(cli LABEL cli SOURCES
   cli/test_analyze_cli.cpp
   cli/test_disk_full.cpp
   cli/test_export_cli.cpp
+  cli/test_extend.cpp
   cli/test_external_start.cpp
   cli/test_interrupt.cpp
   cli/test_report.cpp

@@ -1,4 +1,4 @@
-// `arches run SCENARIO --out DIR [--jobs K] [--shard i/n] [--resume] [--set k=v]... [--quiet]`
+// `arches run SCENARIO --out DIR [--jobs K] [--shard i/n] [--resume [--extend]] [--set k=v]... [--quiet]`
 #include <csignal>
 #include <cstdio>
 #include <memory>
@@ -37,7 +37,7 @@ void add_run_command(CLI::App& app) {
     struct Args {
         std::string scenario, out;
         int jobs = 0;
-        bool resume = false, quiet = false;
+        bool resume = false, extend = false, quiet = false;
         std::vector<std::string> sets;
         std::string shard = "0/1";  // i/n: only the units u with u % n == i (docs/scale_out.md)
         bool no_analysis = false;   // analysis: arches, forces, stresses (cmd_analyze.cpp)
@@ -49,6 +49,9 @@ void add_run_command(CLI::App& app) {
     cmd->add_option("--jobs,-j", a->jobs, "worker threads for independent chains (0: all cores, at most 4096)");
     cmd->add_option("--shard", a->shard, "i/n: run only the chains c with c % n == i (then `arches merge`)");
     cmd->add_flag("--resume", a->resume, "continue the run in --out (a new run if --out is empty)");
+    cmd->add_flag("--extend", a->extend,
+                  "with --resume: the scenario may raise protocol.taps_record; every chain continues to the new "
+                  "count, as if planned so (docs/outputs.md, \"Extending a run\")");
     cmd->add_option("--set", a->sets, "override a scenario key: --set protocol.taps_record=20 (repeatable)");
     cmd->add_flag("--quiet,-q", a->quiet, "no progress on stderr");
     cmd->add_flag("--no-analysis", a->no_analysis, "do not write analysis.json and the figure CSVs");
@@ -59,12 +62,16 @@ void add_run_command(CLI::App& app) {
         // count itself.
         if (a->jobs < 0 || a->jobs > 4096)
             throw InvalidParameter("--jobs", std::to_string(a->jobs), "an integer 0 <= jobs <= 4096 (0: all cores)");
+        if (a->extend && !a->resume)
+            throw InvalidParameter("--extend", "set without --resume",
+                                   "--extend together with --resume (it lengthens the chains of an existing run)");
         const Scenario sc = load_scenario(a->scenario, a->sets);
         RunOptions opt;
         opt.shard = parse_shard(a->shard);
         opt.out_dir = a->out;
         opt.jobs = a->jobs > 0 ? a->jobs : std::max(1u, std::thread::hardware_concurrency());
         opt.resume = a->resume;
+        opt.extend = a->extend;
         opt.quiet = a->quiet;
         opt.interrupt = &g_signal;
         // The analysis is fed every recorded configuration as the run goes (one

@@ -828,10 +828,12 @@ PointDef Scenario::chain_def(const ChainId& chain) const {
     return d;
 }
 
-std::string Scenario::hash() const {
+std::string Scenario::hash() const { return hash_of(resolved); }
+
+std::string Scenario::hash_of(const json& other_resolved) const {
     // An external start's bytes count too: a changed file is another scenario.
     const std::string start = start_source.empty() ? std::string() : "\nstart " + std::to_string(start_hash);
-    const uint64_t h = detail::StateHasher::of_text(resolved.dump(2) + start);
+    const uint64_t h = detail::StateHasher::of_text(other_resolved.dump(2) + start);
     char buf[17];
     std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
     return buf;

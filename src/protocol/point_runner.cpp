@@ -98,6 +98,9 @@ void PointRunner::resume(const PileState& state, const Position& position) {
     pile_->restore_state(state);
     position_ = position;
     detector_.set_state(position.detector);
+    // finish_tap ended the chain at its last tap (done, box pulse cleared); a
+    // longer chain would have begun the next one there instead, from the same pile.
+    if (position_.done && position_.tap < total_taps()) begin_tap(position_.tap + 1);
 }
 
 int64_t PointRunner::steps_into_tap() const { return pile_->step_count() - position_.detector.start_step; }

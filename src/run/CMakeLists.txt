@@ -4,5 +4,6 @@ arches_module(run SOURCES
   merged_analysis.cpp
   point_result.cpp
   run_directory_analysis.cpp
+  run_extension.cpp
   run_merge.cpp
   sweep.cpp)

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "arches/checkpoint.h"
 #include "arches/errors.h"
 #include "arches/point_result.h"
+#include "arches/run_extension.h"
 #include "arches/run_lock.h"
 #include "arches/run_outputs.h"
 
@@ -248,10 +250,24 @@ private:
         if (!in) throw RunError(dir_.string() + ": not an arches run directory (no " + kResolvedName + "), refusing to resume into it");
         std::stringstream have;
         have << in.rdbuf();
-        if (have.str() != resolved)
-            throw RunError(dir_.string() + ": the scenario differs from the one this run was started with (" +
-                           kResolvedName + "); resume needs the same scenario and --set values");
-        check_resumed_shard();
+        if (have.str() != resolved) {
+            const json was = json::parse(have.str(), nullptr, false);
+            if (was.is_discarded())
+                throw RunError((dir_ / kResolvedName).string() + ": not valid JSON; it is the scenario this run was "
+                               "started with, so the run cannot be resumed without it");
+            const ExtensionPlan plan = plan_extension(dir_.string(), was, sc_, opt_.extend);
+            check_resumed_shard();
+            if (plan.extends) {
+                record_extension(dir_.string(), was, plan);
+                write_file_atomically((dir_ / kResolvedName).string(), resolved);
+                if (!opt_.quiet)
+                    std::fprintf(stderr, "arches: %s: extended from %d to %d recorded taps per chain\n",
+                                 dir_.string().c_str(), plan.taps_record_before, plan.taps_record_after);
+            }
+        } else {
+            check_resumed_shard();
+        }
+        earlier_hashes_ = earlier_scenario_hashes(dir_.string());
     }
 
     // A shard's directory holds only its own chains: resuming it as another shard
@@ -322,8 +338,11 @@ private:
                 throw UnusableCheckpoint(std::string(e.what()) + "; the chain cannot be resumed from it (delete " +
                                          cdir.string() + " to run this chain again from its start)");
             }
-            if (ck.scenario_hash != sc_.hash() || ck.point != static_cast<int32_t>(id.point) || ck.replica != id.replica)
+            const bool earlier = earlier_hashes_.count(ck.scenario_hash) > 0;  // written before an extension
+            if ((ck.scenario_hash != sc_.hash() && !earlier) || ck.point != static_cast<int32_t>(id.point) ||
+                ck.replica != id.replica)
                 throw RunError(ck_path.string() + ": belongs to another scenario or chain");
+            ck.scenario_hash = sc_.hash();
             runner.resume(ck.pile, ck.position);
             if (!opt_.quiet && !runner.done())
                 std::fprintf(stderr, "arches: %s: resuming at tap %d, step %lld (%lld steps into the tap)\n",
@@ -557,6 +576,7 @@ private:
     Clock::time_point last_print_ = Clock::now();
     Clock::time_point last_summary_ = Clock::now();
     std::map<size_t, int64_t> session_particle_steps_;
+    std::set<std::string> earlier_hashes_;  // the scenarios of the run before its extensions
     int64_t done_at_start_ = -1;
     double last_settle_ = 0.0;
 };

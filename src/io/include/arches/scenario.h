@@ -83,6 +83,9 @@ struct Scenario {
     PointDef point_def(size_t k) const { return chain_def({k, 0}); }
     /// 64-bit FNV-1a hash of resolved.dump(2) (and of an external start's bytes), as 16 hex digits.
     std::string hash() const;
+    /// The hash another resolved scenario would have with this one's start file
+    /// (hash() == hash_of(resolved)): what a run extended from it recorded.
+    std::string hash_of(const nlohmann::json& other_resolved) const;
 };
 
 /// One row of the key table.

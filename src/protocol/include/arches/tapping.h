@@ -103,7 +103,10 @@ public:
     void start_fresh();
     /// Continues an existing pile (e.g. the previous Gamma point's); tap 1 begins.
     void start_from(const PileState& state);
-    /// Restores a checkpoint.
+    /// Restores a checkpoint. A chain that finished at fewer taps than this
+    /// PointDef asks for (its taps_record was raised: `arches run --extend`)
+    /// begins its next tap, exactly as a chain planned that long would have at
+    /// the end of the same tap.
     void resume(const PileState& state, const Position& position);
 
     /// Advances at least one equilibrium check and at most ~max_steps steps

@@ -26,6 +26,9 @@ struct RunOptions {
     std::string out_dir;
     int jobs = 1;             ///< worker threads for independent chains
     bool resume = false;      ///< continue the run in out_dir
+    /// With resume: the scenario may raise /protocol/taps_record, and every chain
+    /// continues to the new count (arches/run_extension.h).
+    bool extend = false;
     bool quiet = false;       ///< no progress on stderr
     double progress_interval = 2.0;  ///< seconds between progress lines [s]
     /// Run only the units u with u % shard.count == shard.index (arches/shard.h):
