@@ -14,17 +14,20 @@
 namespace arches::box2d {
 namespace {
 
-// Is a disk of diameter d at (x, z) free of grains and of other fixtures' boxes?
+// Is a disk of radius r at (x, z) free of grains and of other fixtures' boxes?
 // The grains of a GranularPile are bodies of the world; those of a GrainField are
 // not (the field answers for them, and the world's fixtures are all obstacles).
 class FreePlace : public b2QueryCallback {
 public:
-    FreePlace(const GranularPile* pile, double x, double z, const b2AABB& box) : pile_(pile), x_(x), z_(z), box_(box) {}
+    FreePlace(const GranularPile* pile, double x, double z, double r, const b2AABB& box)
+        : pile_(pile), x_(x), z_(z), r_(r), box_(box) {}
     bool ReportFixture(b2Fixture* f) override {
         if (pile_ && pile_->grain_index(f->GetBody()) >= 0) {
             const b2Vec2 c = f->GetBody()->GetPosition();
-            const double dx = c.x - x_, dz = c.y - z_, d = pile_->def().grain_diameter;
-            if (dx * dx + dz * dz < d * d) free_ = false;
+            // Centres r + R_i apart: d for grains of the pile's one size (its circle
+            // radius d / 2 is exact in float for the reduced d = 1).
+            const double dx = c.x - x_, dz = c.y - z_, reach = r_ + static_cast<double>(f->GetShape()->m_radius);
+            if (dx * dx + dz * dz < reach * reach) free_ = false;
         } else {
             for (int32 k = 0; k < f->GetShape()->GetChildCount(); ++k)
                 if (b2TestOverlap(box_, f->GetAABB(k))) free_ = false;
@@ -35,25 +38,26 @@ public:
 
 private:
     const GranularPile* pile_;
-    double x_, z_;
+    double x_, z_, r_;
     b2AABB box_;
     bool free_ = true;
 };
 
-bool free_place(const GranularPile& pile, double x, double z, const b2AABB& box) {
-    FreePlace query(&pile, x, z, box);
+bool free_place(const GranularPile& pile, double x, double z, double r, const b2AABB& box) {
+    FreePlace query(&pile, x, z, r, box);
     pile.world()->QueryAABB(&query, box);
     return query.free();
 }
-bool free_place(const GrainField& field, double x, double z, const b2AABB& box) {
-    // Grains of the field's diameter: centres at least d apart, as for the pile.
-    if (field.overlaps_grain(x, z, 0.5 * field.def().granular.grain_diameter)) return false;
-    FreePlace query(nullptr, x, z, box);
+bool free_place(const GrainField& field, double x, double z, double r, const b2AABB& box) {
+    if (field.overlaps_grain(x, z, r)) return false;  // centres r + R_i apart, as for the pile
+    FreePlace query(nullptr, x, z, r, box);
     field.world()->QueryAABB(&query, box);
     return query.free();
 }
 double grain_diameter(const GranularPile& pile) { return pile.def().grain_diameter; }
 double grain_diameter(const GrainField& field) { return field.def().granular.grain_diameter; }
+double grain_mass(const GranularPile& pile) { return pile.def().grain_mass; }
+double grain_mass(const GrainField& field) { return field.def().granular.grain_mass; }
 b2Vec2 grain_position(const GranularPile& pile, int32_t i) { return pile.grain_body(i)->GetPosition(); }
 b2Vec2 grain_position(const GrainField& field, int32_t i) {
     const GrainState g = field.grain(i);
@@ -77,6 +81,12 @@ void validate(const EmitterDef& d) {
     if (d.attempts < 1) throw InvalidParameter("emitter.attempts", std::to_string(d.attempts), ">= 1");
     if (d.max_grains < -1)
         throw InvalidParameter("emitter.max_grains", std::to_string(d.max_grains), ">= 0, or -1 for no limit");
+    try {
+        validate(d.sizes);
+    } catch (const InvalidParameter& e) {  // the same check, under the emitter's key
+        const std::string field = e.parameter().substr(e.parameter().find('.') + 1);  // size_distribution.ratio
+        throw InvalidParameter("emitter.sizes." + field, e.value(), e.expected());
+    }
 }
 
 Emitter::Emitter(const EmitterDef& def) : def_(def), state_(def.seed) { validate(def_); }
@@ -99,10 +109,15 @@ int32_t Emitter::emit(Grains& pile, double elapsed) {
     due_ = std::max(0.0, due_ - whole);
     int64_t n = static_cast<int64_t>(whole);
     if (def_.max_grains >= 0) n = std::min<int64_t>(n, def_.max_grains - emitted_ - skipped_);
-    const double r = 0.5 * grain_diameter(pile);
     const Region& g = def_.region;
+    const bool sized = def_.sizes.kind != SizeDistributionKind::Monodisperse;
     int32_t added = 0;
     for (int64_t k = 0; k < n; ++k) {
+        // The grain's size first (one draw, none for one size), then its placements.
+        const double diameter = grain_diameter(pile) * (sized ? relative_diameter(def_.sizes, uniform()) : 1.0);
+        const double relative = diameter / grain_diameter(pile);
+        const double mass = def_.mass == MassRule::Area ? grain_mass(pile) * relative * relative : grain_mass(pile);
+        const double r = 0.5 * diameter;
         bool placed = false;
         for (int32_t a = 0; a < def_.attempts && !placed; ++a) {
             // Centres in the region shrunk by a radius (the whole region if it is narrower).
@@ -113,8 +128,13 @@ int32_t Emitter::emit(Grains& pile, double elapsed) {
             b2AABB box;
             box.lowerBound.Set(static_cast<float>(x - r), static_cast<float>(z - r));
             box.upperBound.Set(static_cast<float>(x + r), static_cast<float>(z + r));
-            if (!free_place(pile, x, z, box)) continue;
-            pile.add_grain({x, z, def_.vx, def_.vz});
+            if (!free_place(pile, x, z, r, box)) continue;
+            GrainDef grain{x, z, def_.vx, def_.vz};
+            if (sized) {  // 0: the pile's own, so one size keeps its grains as they were
+                grain.diameter = diameter;
+                grain.mass = mass;
+            }
+            pile.add_grain(grain);
             placed = true;
         }
         if (placed) {

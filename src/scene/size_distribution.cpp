@@ -18,7 +18,41 @@ double lognormal_moment(double sigma, double cut, int k) {
     return std::exp(0.5 * ks * ks) * (normal_cdf(cut - ks) - normal_cdf(-cut - ks));
 }
 
+// A diameter before any scaling, from one uniform u in [0, 1): bidisperse 1 or
+// ratio, uniform in [min, max], lognormal of median 1 (truncated at +-cut sigma).
+// The arithmetic of draw_diameters' draws, whose bits it keeps.
+double raw_diameter(const SizeDistributionDef& def, double u) {
+    switch (def.kind) {
+        case SizeDistributionKind::Monodisperse: return 1.0;
+        case SizeDistributionKind::Bidisperse: return u < def.fraction ? def.ratio : 1.0;
+        case SizeDistributionKind::Uniform: return def.min + (def.max - def.min) * u;
+        case SizeDistributionKind::Lognormal: {
+            const double lo = normal_cdf(-def.cut), hi = normal_cdf(def.cut);
+            return std::exp(def.sigma * normal_quantile(lo + (hi - lo) * u));
+        }
+    }
+    return 1.0;
+}
+
+// The expectation of raw_diameter over u.
+double raw_mean(const SizeDistributionDef& def) {
+    switch (def.kind) {
+        case SizeDistributionKind::Monodisperse: return 1.0;
+        case SizeDistributionKind::Bidisperse: return 1.0 + def.fraction * (def.ratio - 1.0);
+        case SizeDistributionKind::Uniform: return 0.5 * (def.min + def.max);
+        case SizeDistributionKind::Lognormal:
+            return lognormal_moment(def.sigma, def.cut, 1) / (normal_cdf(def.cut) - normal_cdf(-def.cut));
+    }
+    return 1.0;
+}
+
 }  // namespace
+
+double relative_diameter(const SizeDistributionDef& def, double u) {
+    validate(def);
+    if (!(u >= 0.0 && u < 1.0)) throw InvalidParameter("uniform draw", format_value(u), "0 <= u < 1");
+    return raw_diameter(def, u) / raw_mean(def);
+}
 
 const char* size_distribution_name(SizeDistributionKind kind) {
     switch (kind) {
@@ -64,17 +98,8 @@ std::vector<double> draw_diameters(const SizeDistributionDef& def, int32_t count
     if (!(mean_diameter > 0.0 && std::isfinite(mean_diameter)))
         throw InvalidParameter("mean diameter", format_value(mean_diameter), "a finite number > 0 [d]");
     std::vector<double> d(static_cast<size_t>(count), 1.0);
-    const double lo = normal_cdf(-def.cut), hi = normal_cdf(def.cut);
-    for (double& x : d) {
-        switch (def.kind) {
-            case SizeDistributionKind::Monodisperse: break;
-            case SizeDistributionKind::Bidisperse: x = rng.uniform() < def.fraction ? def.ratio : 1.0; break;
-            case SizeDistributionKind::Uniform: x = rng.uniform(def.min, def.max); break;
-            case SizeDistributionKind::Lognormal:
-                x = std::exp(def.sigma * normal_quantile(lo + (hi - lo) * rng.uniform()));
-                break;
-        }
-    }
+    if (def.kind != SizeDistributionKind::Monodisperse)  // one uniform a grain (none for one size)
+        for (double& x : d) x = raw_diameter(def, rng.uniform());
     double sum = 0.0;
     for (double x : d) sum += x;
     const double scale = count > 0 ? mean_diameter * count / sum : 1.0;

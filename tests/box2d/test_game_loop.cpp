@@ -380,3 +380,104 @@ TEST(GameLoopBuffers, PositionsAnglesAndScalars) {
 }
 
 }  // namespace
+
+namespace {
+
+// 2000 grains emitted at once into a region of 200 x 200 d: they cover 4 % of it,
+// so a placement is refused with p ~ 0.1 and 8 tries almost never all fail, and
+// the sizes that are placed are the sizes that were drawn.
+arches::Configuration emit_sized(const arches::SizeDistributionDef& sizes, arches::MassRule mass,
+                                 int64_t* skipped = nullptr) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    GranularPile pile(&world, {});
+    arches::box2d::EmitterDef e;
+    e.region = {0.0, 200.0, 0.0, 200.0};
+    e.rate = 2000.0;
+    e.sizes = sizes;
+    e.mass = mass;
+    e.seed = 11;
+    arches::box2d::Emitter emitter(e);
+    emitter.update(pile, 1.0);
+    if (skipped) *skipped = emitter.skipped();
+    EXPECT_EQ(emitter.emitted() + emitter.skipped(), 2000);
+    return pile.configuration();
+}
+
+}  // namespace
+
+TEST(GameLoopEmitter, MixedSizesFollowTheirDistribution) {
+    arches::SizeDistributionDef bi;
+    bi.kind = arches::SizeDistributionKind::Bidisperse;  // 50:50 at ratio 1.4
+    int64_t skipped = 0;
+    const arches::Configuration c = emit_sized(bi, arches::MassRule::Area, &skipped);
+    EXPECT_LE(skipped, 20);
+    const size_t n = c.grains.size();
+    ASSERT_EQ(c.diameters.size(), n);
+    // Mean 1 over the distribution: small d_s (1 + 0.5 * 0.4) = 1, large 1.4 d_s.
+    const double small = 1.0 / 1.2, large = 1.4 / 1.2;
+    size_t n_large = 0;
+    double sum = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+        const double d = c.diameters[i];
+        EXPECT_TRUE(std::abs(d - small) < 1e-12 || std::abs(d - large) < 1e-12) << d;
+        EXPECT_NEAR(c.masses[i], d * d, 1e-12);  // by area, m = 1 at d = 1
+        n_large += d > 1.0 ? 1 : 0;
+        sum += d;
+    }
+    // Binomial: the large fraction within 3 sigma = 3 sqrt(0.25 / n); the mean
+    // diameter within 3 of its sampling errors, cv / sqrt(n) with cv = 0.4 * 0.5 / 1.2.
+    EXPECT_NEAR(static_cast<double>(n_large) / n, 0.5, 3.0 * std::sqrt(0.25 / n));
+    EXPECT_NEAR(sum / n, 1.0, 3.0 * (0.4 * 0.5 / 1.2) / std::sqrt(static_cast<double>(n)));
+
+    arches::SizeDistributionDef uni;
+    uni.kind = arches::SizeDistributionKind::Uniform;  // [0.8, 1.2]: mean 1, cv 0.4 / sqrt(12)
+    const arches::Configuration u = emit_sized(uni, arches::MassRule::Constant);
+    double usum = 0.0;
+    for (size_t i = 0; i < u.grains.size(); ++i) {
+        EXPECT_GE(u.diameters[i], 0.8);
+        EXPECT_LT(u.diameters[i], 1.2);
+        EXPECT_EQ(u.masses[i], 1.0);  // constant mass
+        usum += u.diameters[i];
+    }
+    EXPECT_NEAR(usum / u.grains.size(), 1.0, 3.0 * (0.4 / std::sqrt(12.0)) / std::sqrt(double(u.grains.size())));
+
+    // One size (the default) draws no size: the pile's grains, no per-grain columns.
+    EXPECT_TRUE(emit_sized({}, arches::MassRule::Area).diameters.empty());
+}
+
+TEST(GameLoopEmitter, MixedGrainsArePlacedApartByTheirOwnRadii) {
+    arches::SizeDistributionDef bi;
+    bi.kind = arches::SizeDistributionKind::Bidisperse;
+    bi.ratio = 2.0;
+    b2World world(b2Vec2(0.0f, -1.0f));
+    GranularPile pile(&world, {});
+    arches::box2d::EmitterDef e;
+    e.region = {0.0, 12.0, 0.0, 12.0};  // crowded: many placements are refused
+    e.rate = 200.0;
+    e.sizes = bi;
+    e.seed = 3;
+    arches::box2d::Emitter emitter(e);
+    emitter.update(pile, 1.0);
+    const arches::Configuration c = pile.configuration();
+    ASSERT_GT(c.grains.size(), 20u);
+    EXPECT_GT(emitter.skipped(), 0);
+    for (size_t i = 0; i < c.grains.size(); ++i)
+        for (size_t j = i + 1; j < c.grains.size(); ++j) {
+            const double dx = c.grains[i].x - c.grains[j].x, dz = c.grains[i].z - c.grains[j].z;
+            // Float positions of the bodies: apart by the sum of radii to float resolution.
+            EXPECT_GE(std::sqrt(dx * dx + dz * dz), 0.5 * (c.diameters[i] + c.diameters[j]) - 1e-5) << i << " " << j;
+        }
+}
+
+TEST(GameLoopEmitter, ABadSizeDistributionNamesTheEmittersKey) {
+    arches::box2d::EmitterDef e;
+    e.sizes.kind = arches::SizeDistributionKind::Bidisperse;
+    e.sizes.ratio = 0.9;
+    try {
+        arches::box2d::Emitter emitter(e);
+        FAIL() << "accepted a ratio of 0.9";
+    } catch (const arches::InvalidParameter& x) {
+        EXPECT_EQ(x.parameter(), "emitter.sizes.ratio");
+        EXPECT_EQ(std::stod(x.value()), 0.9);
+    }
+}

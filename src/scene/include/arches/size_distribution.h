@@ -46,6 +46,13 @@ void validate(const SizeDistributionDef& def);
 /// `count` diameters [d] drawn from `def` with `rng`, scaled so their mean is `mean_diameter`.
 std::vector<double> draw_diameters(const SizeDistributionDef& def, int32_t count, double mean_diameter, Rng& rng);
 
+/// One diameter relative to the distribution's mean [-] (its expectation is 1),
+/// from one uniform u in [0, 1): the draw of draw_diameters, scaled by the
+/// distribution's own mean instead of the sample's. For a stream of grains whose
+/// number is not known in advance (an emitter): their mean tends to d, and no
+/// grain depends on the ones after it.
+double relative_diameter(const SizeDistributionDef& def, double u);
+
 /// The coefficient of variation (sd / mean) of the distribution before scaling [-]:
 /// what the sample's sd / mean tends to for many grains.
 double size_distribution_cv(const SizeDistributionDef& def);

@@ -9,6 +9,8 @@
 
 #include <cstdint>
 
+#include "arches/size_distribution.h"
+
 namespace arches::box2d {
 
 class GranularPile;
@@ -26,7 +28,15 @@ struct EmitterDef {
     double vx = 0.0, vz = 0.0;              ///< initial velocity of every grain [velocity]
     int32_t attempts = 8;                   ///< placements tried per grain before it is skipped [-]
     int64_t max_grains = -1;                ///< grains to emit in all, then stop; -1: no limit [-]
-    uint64_t seed = 1;                      ///< of the placements [-]
+    uint64_t seed = 1;                      ///< of the placements (and the sizes) [-]
+    /// The emitted grains' sizes: monodisperse (the default) gives every grain the
+    /// pile's diameter and mass, and draws nothing, so the placements are those of
+    /// an emitter without sizes. Otherwise each grain's diameter is the pile's
+    /// times relative_diameter(sizes, u) (arches/size_distribution.h: mean d over
+    /// many grains), u the grain's first draw of the seed's stream, and its mass
+    /// follows `mass` (Area: m (d_i / d)^2).
+    SizeDistributionDef sizes{};
+    MassRule mass = MassRule::Area;
 };
 
 /// Throws InvalidParameter naming the first bad field.
