@@ -103,6 +103,13 @@ struct GrainField::Impl final : KernelEvents {
     // Catches a b2World::Step that is not the field's (docs/embedding.md, "Misuse"):
     // it would move the bodies without the grains' reactions and leave the grains behind.
     std::optional<detail::WorldStepSentinel> sentinel;
+    // Kinematic bodies driven along a box pulse (set_body_pulse): z(t) = z0 + pulse.at(t).z.
+    struct DrivenBody {
+        b2Body* body;
+        BoxPulse pulse;
+        double z0;  // [length]
+    };
+    std::vector<DrivenBody> driven;
 
     Impl(b2World* w, const GrainFieldDef& d)
         : def(d), world(w), law(d.granular.contact_law), dt(d.granular.time_step), kernel(d.fat_margin * d.granular.grain_diameter / b2_aabbExtension, d.granular.grain_diameter, d.granular.grain_mass),
@@ -375,9 +382,18 @@ struct GrainField::Impl final : KernelEvents {
                                    "GrainField::step() or advance() only: a direct Step moves the bodies without the "
                                    "grains' reactions and leaves the grains where they were");
         }
+        const int32_t K = def.substeps_per_body_step;
+        // Driven bodies first, so that the grains see this step's velocity: each ends
+        // the world step at z0 + z(t + K dt), exactly up to float positions.
+        const double t_now = law_time + static_cast<double>(steps - law_step) * dt, T_step = K * dt;
+        for (const DrivenBody& b : driven) {
+            const double z_end = b.z0 + b.pulse.at(t_now + T_step).z;
+            const b2Vec2 v = b.body->GetLinearVelocity();
+            b.body->SetLinearVelocity(
+                b2Vec2(v.x, static_cast<float>((z_end - static_cast<double>(b.body->GetPosition().y)) / T_step)));
+        }
         gather_fixtures();
         const b2Vec2 g = world->GetGravity();
-        const int32_t K = def.substeps_per_body_step;
         for (int32_t k = 1; k <= K; ++k) grain_step(k * dt, g.x, g.y, last && k == K);
         const double T = K * dt;
         reactions.clear();
@@ -449,6 +465,29 @@ GrainState GrainField::grain(int32_t i) const {
     const Impl& s = *impl_;
     if (i < 0 || i >= s.n()) throw InvalidParameter("grain index", std::to_string(i), "a grain index");
     return {s.dyn(i).x, s.dyn(i).z, s.theta_of(i), s.dyn(i).vx, s.dyn(i).vz, s.dyn(i).om};
+}
+
+void GrainField::set_body_pulse(b2Body* body, const BoxPulse& pulse) {
+    Impl& s = *impl_;
+    if (!body || body->GetWorld() != s.world)
+        throw InvalidParameter("set_body_pulse body", body ? "a body of another world" : "nullptr",
+                               "a kinematic body of the field's world");
+    if (body->GetType() != b2_kinematicBody)
+        throw InvalidParameter("set_body_pulse body", body->GetType() == b2_dynamicBody ? "dynamic" : "static",
+                               "a kinematic body (b2_kinematicBody): only its velocity is set, so a dynamic one "
+                               "would also be moved by its forces and a static one never moves");
+    if (!(std::isfinite(pulse.amplitude) && std::isfinite(pulse.start_time) && pulse.angular_frequency > 0.0 &&
+          std::isfinite(pulse.angular_frequency)))
+        throw InvalidParameter("set_body_pulse pulse", format_value(pulse.amplitude),
+                               "a finite amplitude and start time and a finite angular frequency > 0");
+    const double z0 = static_cast<double>(body->GetPosition().y) - pulse.at(time()).z;
+    clear_body_pulse(body);
+    s.driven.push_back({body, pulse, z0});
+}
+
+void GrainField::clear_body_pulse(b2Body* body) {
+    auto& d = impl_->driven;
+    d.erase(std::remove_if(d.begin(), d.end(), [&](const Impl::DrivenBody& b) { return b.body == body; }), d.end());
 }
 
 void GrainField::step(int64_t couplings) {

@@ -552,3 +552,71 @@ TEST(GrainField, GrainsOfTheirOwnSizesRestAtTheirWeights) {
     EXPECT_NEAR(c.contacts[0].normal_force, ms, 1e-9);
     EXPECT_NEAR(c.contacts[1].normal_force, mb + ms, 1e-9);
 }
+
+// A tap of the fast path: a kinematic container driven along BoxPulse::tap follows
+// z0 + z(t) at every world step (to float positions), the grains leave its floor
+// while it decelerates at Gamma g, and it is held at z0 after the pulse.
+TEST(GrainField, AKinematicContainerFollowsItsTapAndThrowsThePileUp) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    b2BodyDef bd;
+    bd.type = b2_kinematicBody;
+    b2Body* box = world.CreateBody(&bd);
+    b2PolygonShape part;
+    part.SetAsBox(4.0f, 0.5f, b2Vec2(0.0f, -0.5f), 0.0f);  // floor, top at z = 0
+    box->CreateFixture(&part, 0.0f);
+    part.SetAsBox(0.5f, 4.0f, b2Vec2(-4.5f, 3.0f), 0.0f);
+    box->CreateFixture(&part, 0.0f);
+    part.SetAsBox(0.5f, 4.0f, b2Vec2(4.5f, 3.0f), 0.0f);
+    box->CreateFixture(&part, 0.0f);
+    GrainField f(&world, field_def(arches::box2d::soft_preset()));
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 7; ++col) f.add_grain({-3.2 + col * 1.05 + (row % 2) * 0.5, 0.6 + row * 1.0, 0.0, 0.0});
+    f.step(20000);  // 20 time units: at rest
+    const int32_t n = f.grain_count();
+    auto mean_z = [&] {
+        double z = 0.0;
+        for (int32_t i = 0; i < n; ++i) z += f.grain(i).z;
+        return z / n;
+    };
+    const double z0 = box->GetPosition().y, rest = mean_z() - z0;
+    const arches::BoxPulse tap = arches::BoxPulse::tap(3.0, f.time() + 0.05);  // Gamma = 3, nu = pi/2
+    f.set_body_pulse(box, tap);
+    double worst = 0.0, lift = 0.0;
+    while (f.time() < tap.end_time() + 5.0) {
+        f.step();
+        worst = std::max(worst, std::abs(box->GetPosition().y - (z0 + tap.at(f.time()).z)));
+        lift = std::max(lift, mean_z() - box->GetPosition().y - rest);
+    }
+    // The body's height is a float: 2^-24 of the amplitude 3 / pi^2 ~ 0.30 d, summed over a few steps.
+    EXPECT_LT(worst, 1e-5);
+    EXPECT_NEAR(box->GetPosition().y, z0, 1e-6);
+    // Thrown: the pile leaves the floor when the floor decelerates at g (phase
+    // sin(phi) = 1 / Gamma) with its speed A w cos(phi), then flies freely while the
+    // floor goes on along z(t). The largest gap of that free flight, for w = 2 pi nu
+    // = pi^2 and A = Gamma / w^2 = 0.031 d:
+    const double w = tap.angular_frequency, A = tap.amplitude, phi = std::asin(1.0 / 3.0);
+    double gap = 0.0;
+    for (double s = 1e-5; phi + w * s < M_PI; s += 1e-5)  // while the floor still moves
+        gap = std::max(gap, A * std::sin(phi) + A * w * std::cos(phi) * s - 0.5 * s * s - A * std::sin(phi + w * s));
+    for (double s = (M_PI - phi) / w;; s += 1e-5) {  // then above the floor at rest
+        const double z = A * std::sin(phi) + A * w * std::cos(phi) * s - 0.5 * s * s;
+        if (z < gap) break;
+        gap = z;
+    }
+    // The pile's centre rises by that gap (0.0513 d) relative to the floor, to 10 %:
+    // soft contacts release the pile over part of a contact time rather
+    // than at one instant.
+    EXPECT_NEAR(lift, gap, 0.1 * gap) << "free-flight gap " << gap;
+    f.clear_body_pulse(box);
+
+    b2BodyDef dyn;
+    dyn.type = b2_dynamicBody;
+    b2Body* ball = world.CreateBody(&dyn);
+    try {
+        f.set_body_pulse(ball, tap);
+        FAIL() << "a dynamic body was accepted";
+    } catch (const arches::InvalidParameter& e) {
+        EXPECT_EQ(e.parameter(), "set_body_pulse body");
+        EXPECT_EQ(e.value(), "dynamic");
+    }
+}

@@ -61,6 +61,7 @@
 #include "arches/box2d/game_loop.h"
 #include "arches/box2d/granular_def.h"
 #include "arches/box2d/granular_pile.h"
+#include "arches/box_motion.h"
 #include "arches/chronology.h"
 #include "arches/configuration.h"
 
@@ -148,6 +149,20 @@ public:
     /// kept; the accumulator's fraction of a coupling step dropped. Throws
     /// InvalidParameter, changing nothing, on a refused law.
     void set_contact_law(const GranularDef& law);
+
+    /// Taps: drives a kinematic body (the application's container) along a box
+    /// pulse (arches/box_motion.h, e.g. BoxPulse::tap(Gamma, time() + 0.1)). Before
+    /// every world step the field sets the body's vertical velocity so that it ends
+    /// the step at z0 + z(t), z0 its height now minus z(time()); the grains see that
+    /// velocity through the step, as they see any body's. After the pulse the body
+    /// is held at z0. Its horizontal velocity and its rotation are the
+    /// application's. Another call replaces the body's pulse; BoxPulse{} holds it at
+    /// rest. The body must stay in the world while it is driven, or be released
+    /// with clear_body_pulse first. Throws InvalidParameter for a body that is not
+    /// kinematic (a dynamic one is moved by its forces, a static one never) or a
+    /// pulse that is not finite.
+    void set_body_pulse(b2Body* body, const BoxPulse& pulse);
+    void clear_body_pulse(b2Body* body);
 
     /// `couplings` coupling steps: K grain steps and one b2World::Step each.
     void step(int64_t couplings = 1);
