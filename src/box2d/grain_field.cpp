@@ -163,9 +163,13 @@ struct GrainField::Impl final : KernelEvents {
                     it = first_child_id.emplace(f, next_child_id).first;
                     next_child_id += f->GetShape()->GetChildCount();
                 }
-                for (int32_t c = 0; c < f->GetShape()->GetChildCount(); ++c)
-                    children.push_back(
-                        {f, c, kFirstFixtureContact - (it->second + c), slot, detail::shape_child(*f->GetShape(), c)});
+                for (int32_t c = 0; c < f->GetShape()->GetChildCount(); ++c) {
+                    detail::ShapeChild shape = detail::shape_child(*f->GetShape(), c);
+                    // The drawn outline: polygons and edges without Box2D's skin (a circle's is its radius).
+                    if (def.fixture_surface == FixtureSurface::Drawn && shape.kind != detail::ShapeChild::Kind::Circle)
+                        shape.skin = 0.0;
+                    children.push_back({f, c, kFirstFixtureContact - (it->second + c), slot, shape});
+                }
                 any = true;
             }
             if (!any) continue;

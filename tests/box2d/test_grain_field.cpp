@@ -114,6 +114,24 @@ TEST(GrainField, GrainRestsOnAStaticPolygonWithItsWeight) {
     EXPECT_NEAR(fx, 0.0, 1e-9);
 }
 
+// The same grain with FixtureSurface::Drawn touches the polygon's drawn outline:
+// it rests lower by exactly the skin, with the same force and overlap.
+TEST(GrainField, GrainRestsOnThePolygonsDrawnOutlineWhenAsked) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    const arches::box2d::GranularDef law = arches::box2d::soft_preset();
+    static_box(world, 0.0, -1.0, 5.0, 1.0);
+    GrainFieldDef def = field_def(law);
+    def.fixture_surface = arches::box2d::FixtureSurface::Drawn;
+    GrainField f(&world, def);
+    f.add_grain({0.3, 0.51, 0.0, 0.0});
+    f.step(20000);
+    const std::vector<arches::box2d::BodyContact> c = f.body_contacts();
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_NEAR(c[0].normal_force, 1.0, 1e-9);
+    EXPECT_NEAR(c[0].overlap, 1.0 / law.contact_law.normal_stiffness, 1e-12);
+    EXPECT_NEAR(f.grain(0).z, 0.5 - 1.0 / law.contact_law.normal_stiffness, 1e-9);  // no skin
+}
+
 // A grain hits a free dynamic disk off-centre, gravity off. The grain's impulse
 // and the body's are the same F dt per evaluation (opposite), so the total
 // momentum is conserved but for Box2D's float32 body state: each of the n_c

@@ -76,6 +76,17 @@ namespace arches::box2d {
 /// first meets them); arches/configuration.h's body ids (is_body_contact).
 constexpr int32_t kFirstFixtureContact = kFirstBodyContact;
 
+/// Which surface of a polygon or an edge the grains touch.
+enum class FixtureSurface {
+    /// Box2D's: the core shape grown by b2_polygonRadius (0.01 length units), the
+    /// surface Box2D's own bodies collide with, so grains and rigid bodies rest at the
+    /// same height on it. In a world of metres a grain rests 1 cm above the drawn line.
+    Box2D,
+    /// The drawn outline: the core shape alone (polygon vertices, edge segment), as a
+    /// renderer draws it. Circles are the same either way (their radius is their skin).
+    Drawn
+};
+
 struct GrainFieldDef {
     /// The law, the grains' d and m, dt, max_overlap, the world's solver iterations,
     /// the sub-step cap of advance(); validated as for GranularPile.
@@ -97,6 +108,8 @@ struct GrainFieldDef {
     /// fill_scalars' ArchId and StressTrace) sees a grain held by a body as supported.
     /// false: grain-grain contacts only (body_contacts() has the others).
     bool fixture_contacts_in_configuration = true;
+    /// The surface of polygons and edges the grains touch (FixtureSurface).
+    FixtureSurface fixture_surface = FixtureSurface::Box2D;
 };
 
 /// Throws InvalidParameter naming the first bad field.
