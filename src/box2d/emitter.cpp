@@ -114,8 +114,8 @@ int32_t Emitter::emit(Grains& pile, double elapsed) {
     int32_t added = 0;
     for (int64_t k = 0; k < n; ++k) {
         // The grain's size first (one draw, none for one size), then its placements.
-        const double diameter = grain_diameter(pile) * (sized ? relative_diameter(def_.sizes, uniform()) : 1.0);
-        const double relative = diameter / grain_diameter(pile);
+        const double relative = sized ? relative_diameter(def_.sizes, uniform()) : 1.0;
+        const double diameter = grain_diameter(pile) * relative;
         const double mass = def_.mass == MassRule::Area ? grain_mass(pile) * relative * relative : grain_mass(pile);
         const double r = 0.5 * diameter;
         bool placed = false;

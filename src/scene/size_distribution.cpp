@@ -112,14 +112,13 @@ double size_distribution_cv(const SizeDistributionDef& def) {
     switch (def.kind) {
         case SizeDistributionKind::Monodisperse: return 0.0;
         case SizeDistributionKind::Bidisperse: {
-            const double f = def.fraction, m = 1.0 + f * (def.ratio - 1.0);
-            return (def.ratio - 1.0) * std::sqrt(f * (1.0 - f)) / m;
+            const double f = def.fraction;
+            return (def.ratio - 1.0) * std::sqrt(f * (1.0 - f)) / raw_mean(def);
         }
-        case SizeDistributionKind::Uniform:
-            return (def.max - def.min) / std::sqrt(12.0) / (0.5 * (def.min + def.max));
+        case SizeDistributionKind::Uniform: return (def.max - def.min) / std::sqrt(12.0) / raw_mean(def);
         case SizeDistributionKind::Lognormal: {
             const double z = normal_cdf(def.cut) - normal_cdf(-def.cut);
-            const double m1 = lognormal_moment(def.sigma, def.cut, 1) / z, m2 = lognormal_moment(def.sigma, def.cut, 2) / z;
+            const double m1 = raw_mean(def), m2 = lognormal_moment(def.sigma, def.cut, 2) / z;
             return std::sqrt(std::max(0.0, m2 / (m1 * m1) - 1.0));
         }
     }
@@ -130,13 +129,9 @@ double smallest_relative_diameter(const SizeDistributionDef& def) {
     validate(def);
     switch (def.kind) {
         case SizeDistributionKind::Monodisperse: return 1.0;
-        case SizeDistributionKind::Bidisperse:
-            return def.fraction >= 1.0 ? 1.0 : 1.0 / (1.0 + def.fraction * (def.ratio - 1.0));
-        case SizeDistributionKind::Uniform: return def.min / (0.5 * (def.min + def.max));
-        case SizeDistributionKind::Lognormal: {
-            const double z = normal_cdf(def.cut) - normal_cdf(-def.cut);
-            return std::exp(-def.cut * def.sigma) / (lognormal_moment(def.sigma, def.cut, 1) / z);
-        }
+        case SizeDistributionKind::Bidisperse: return def.fraction >= 1.0 ? 1.0 : 1.0 / raw_mean(def);
+        case SizeDistributionKind::Uniform: return def.min / raw_mean(def);
+        case SizeDistributionKind::Lognormal: return std::exp(-def.cut * def.sigma) / raw_mean(def);
     }
     return 1.0;
 }
