@@ -28,6 +28,8 @@ CONTACT = np.dtype([
 ])
 assert HEADER.itemsize == 72 and GRAIN.itemsize == 48 and SIZED_GRAIN.itemsize == 64 and CONTACT.itemsize == 96
 WALL_IDS = {-1: "floor", -2: "left wall", -3: "right wall"}
+# Ids <= FIRST_BODY_ID name an application's body (a b2World embedding's fixture child k is -16 - k).
+FIRST_BODY_ID = -16
 
 
 def read_configurations(path):

@@ -115,9 +115,11 @@ int64_t read_configuration_frames(const std::string& path, const std::function<v
             k.formed_order = b.get<uint64_t>();
             k.sliding = b.get<uint8_t>() != 0;
             b.skip(7);
-            if (k.i < 0 || k.i >= grains || k.j >= grains || k.j < kRightWall)
+            // j: a grain, a box wall, or an application body (a b2World embedding's
+            // fixture, written by whoever saves a GrainField's configuration()).
+            if (k.i < 0 || k.i >= grains || k.j >= grains || (k.j < kRightWall && !is_body_contact(k.j)))
                 fail(offset, "contact (" + std::to_string(k.i) + ", " + std::to_string(k.j) +
-                                 ") names no grain or wall of the frame");
+                                 ") names no grain, wall or body of the frame");
         }
         frame(f);
         offset += kHeaderBytes + body;

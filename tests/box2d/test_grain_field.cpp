@@ -17,6 +17,7 @@
 #include "arches/box2d/presets.h"
 #include "arches/errors.h"
 #include "arches/supports.h"
+#include "arches/wall_loads.h"
 #include "grain_field_helpers.h"
 
 namespace {
@@ -345,6 +346,43 @@ TEST(GrainField, ChronologyMatchesTheContacts) {
     expect_chronology_matches(f, chronology);
 }
 
+// A pile held only by an application's static bodies (a chain U: three child
+// edges, ids kFirstBodyContact, -17, -18) has no floor or wall contact, so its
+// supports are all body loads: at rest they carry its weight N m g (to the
+// residual acceleration of a settled pile: 1e-9 N m g after 40 time units, when
+// its kinetic energy is 5e-21 m g d), and their sum is the grains' force on the
+// ground body that body_reaction() reports.
+TEST(GrainField, TheBodiesOfASettledPileCarryItsWeight) {
+    b2World world(b2Vec2(0.0f, -1.0f));
+    b2Body* ground = chain_container(world, 6.0f, 12.0f);
+    GrainField f(&world, field_def(arches::box2d::soft_preset()));
+    const int n = 40;
+    for (int k = 0; k < n; ++k) f.add_grain({0.6 + (k % 5) * 1.1, 1.0 + (k / 5) * 1.1, 0.01 * (k % 3), 0.0});
+    f.step(40000);
+    ASSERT_LT(f.stats().kinetic_energy, 1e-12 * n);  // at rest (at 20 time units a last slip still moved it)
+    const arches::WallLoads w = arches::measure_wall_loads(f.configuration());
+    EXPECT_EQ(w.floor.contacts + w.left.contacts + w.right.contacts, 0);
+    ASSERT_EQ(w.bodies.size(), 3u);  // the floor edge and both sides
+    int32_t contacts = 0;
+    for (const arches::BodyLoad& b : w.bodies) {
+        EXPECT_LE(b.id, arches::kFirstBodyContact);
+        EXPECT_GT(b.id, arches::kFirstBodyContact - 3);
+        contacts += b.contacts;
+    }
+    EXPECT_EQ(contacts, static_cast<int32_t>(f.body_contacts().size()));
+    EXPECT_NEAR(w.support_z(), n, 1e-6 * n);
+    EXPECT_NEAR(w.support_x(), 0.0, 1e-6 * n);
+    double fx = 0.0, fz = 0.0, torque = 0.0;
+    f.body_reaction(ground, fx, fz, torque);
+    double bx = 0.0, bz = 0.0;
+    for (const arches::BodyLoad& b : w.bodies) {
+        bx += b.fx;
+        bz += b.fz;
+    }
+    EXPECT_NEAR(bx, fx, 1e-6 * n);
+    EXPECT_NEAR(bz, fz, 1e-6 * n);
+}
+
 // The emitter and the sink work on a field as on a pile: grains poured into a chain
 // U, a part of them removed, the chronology still equal to the contacts; twin runs
 // give the same grains.
@@ -535,6 +573,7 @@ TEST(GrainField, AGrainHeldByBodiesIsSupportedInTheConfiguration) {
             double up = 0.0;
             for (const arches::ContactState& k : c.contacts) up += -k.normal_force * k.nz + k.tangential_force * k.nx;
             EXPECT_NEAR(up, 1.0, 1e-6);
+            EXPECT_NEAR(arches::measure_wall_loads(c).support_z(), up, 1e-12);
         } else {
             EXPECT_TRUE(c.contacts.empty());
             EXPECT_FALSE(s.grains[0].stable);

@@ -128,6 +128,28 @@ TEST(StartConfiguration, PickedFrameIsTheTapAskedForOrTheLast) {
     fs::remove_all(dir);
 }
 
+// A frame saved from a b2World embedding carries body ids (<= kFirstBodyContact) as
+// contact j; they read back as written. An id in the unused gap between the box's
+// walls and the bodies (-4 .. -15) names nothing and is refused with the contact.
+TEST(StartConfiguration, FramesKeepBodyContactsAndRefuseUnusedIds) {
+    const fs::path dir = fresh_dir("start_body_ids");
+    Configuration c = settled_pile();
+    ASSERT_GT(c.contacts.size(), 2u);
+    c.contacts[0].j = kFirstBodyContact;
+    c.contacts[1].j = kFirstBodyContact - 7;
+    const fs::path p = write_file(dir / "bodies.bin", configuration_frame(0, 1, 3.0, c));
+    const ConfigurationFrame f = read_configuration_frame(p.string(), kLastTap);
+    ASSERT_EQ(f.config.contacts.size(), c.contacts.size());
+    EXPECT_EQ(f.config.contacts[0].j, kFirstBodyContact);
+    EXPECT_EQ(f.config.contacts[1].j, kFirstBodyContact - 7);
+    EXPECT_EQ(f.config.contacts[1].normal_force, c.contacts[1].normal_force);
+    c.contacts[1].j = -4;
+    const fs::path gap = write_file(dir / "gap.bin", configuration_frame(0, 1, 3.0, c));
+    expect_contains(runtime_error_of([&] { read_configuration_frame(gap.string(), kLastTap); }),
+                    {gap.string(), "-4) names no grain, wall or body of the frame"});
+    fs::remove_all(dir);
+}
+
 TEST(StartConfiguration, LoadTellsTheFormatsApartByContent) {
     const fs::path dir = fresh_dir("start_load");
     const std::string data = (dir / "start.data").string();

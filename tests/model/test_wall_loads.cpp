@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <string>
 
 #include "arches/errors.h"
 #include "arches/stress.h"
@@ -19,6 +20,21 @@ namespace {
 
 // Round-off only: each value is a sum of a few products of O(1) numbers.
 constexpr double kRoundOff = 1e-12;
+
+// support_x/z of `w` equal force_on_i summed over the support (wall and body)
+// contacts of `c`: the configuration's own convention.
+void expect_supports_are_the_summed_forces(const WallLoads& w, const Configuration& c) {
+    double fx = 0.0, fz = 0.0;
+    for (const ContactState& k : c.contacts) {
+        if (!is_wall(k.j)) continue;
+        double x, z;
+        force_on_i(k, x, z);
+        fx += x;
+        fz += z;
+    }
+    EXPECT_NEAR(w.support_x(), fx, kRoundOff);
+    EXPECT_NEAR(w.support_z(), fz, kRoundOff);
+}
 
 }  // namespace
 
@@ -52,16 +68,7 @@ TEST(WallLoads, SignsOnEachWall) {
     EXPECT_NEAR(w.support_z(), 3.05, kRoundOff);
     EXPECT_NEAR(w.support_x(), 0.75, kRoundOff);
     // The same as summing force_on_i over the wall contacts (the configuration's convention).
-    double fx = 0.0, fz = 0.0;
-    for (const ContactState& c : h.get().contacts) {
-        if (!is_wall(c.j)) continue;
-        double x, z;
-        force_on_i(c, x, z);
-        fx += x;
-        fz += z;
-    }
-    EXPECT_NEAR(w.support_x(), fx, kRoundOff);
-    EXPECT_NEAR(w.support_z(), fz, kRoundOff);
+    expect_supports_are_the_summed_forces(w, h.get());
 }
 
 TEST(WallLoads, GrainWedgedBetweenWallsHangsOnTheirFriction) {
@@ -86,9 +93,57 @@ TEST(WallLoads, GrainWedgedBetweenWallsHangsOnTheirFriction) {
 TEST(WallLoads, UnknownWallIdIsRefused) {
     HandMadeConfiguration h(4.0, 0.0);
     h.grain(1.0, 0.5);
-    h.contact(0, kFloor, 0, 1.0, 0.0).j = -4;
-    EXPECT_THROW(measure_wall_loads(h.get()), InvalidParameter);
+    h.contact(0, kFloor, 0, 1.0, 0.0).j = -4;  // between kRightWall and kFirstBodyContact: unused
+    try {
+        measure_wall_loads(h.get());
+        FAIL() << "j = -4 was accepted";
+    } catch (const InvalidParameter& e) {
+        EXPECT_EQ(e.parameter(), "configuration.contacts[0].j");
+        EXPECT_NE(std::string(e.what()).find("-4"), std::string::npos) << e.what();
+    }
     EXPECT_EQ(measure_wall_loads(Configuration{}).floor.contacts, 0);
+}
+
+// Grains resting on an application's bodies (ids <= kFirstBodyContact, the b2World
+// embedding's fixtures) on slopes: a slope rising at angle a to the right has n =
+// (sin a, -cos a) from the grain into the body and t = (cos a, sin a), so a grain of
+// weight 1 mg at rest on it has F_n = cos a, F_t = sin a, and pushes the body with
+// (0, -1) mg whatever a.
+TEST(WallLoads, BodiesCarryTheirGrainsAsForcesInTheWorldsAxes) {
+    HandMadeConfiguration h(0.0, 0.0);
+    for (int g = 0; g < 3; ++g) h.grain(3.0 * g, 5.0);
+    auto on_slope = [&](int32_t grain, int32_t body, double a, double weight) {
+        ContactState& c = h.contact(grain, kFloor, static_cast<uint64_t>(grain), weight * std::cos(a),
+                                    weight * std::sin(a));
+        c.j = body;
+        c.nx = std::sin(a);
+        c.nz = -std::cos(a);
+    };
+    on_slope(0, kFirstBodyContact, M_PI / 6.0, 1.0);
+    on_slope(1, kFirstBodyContact, 0.0, 1.0);
+    on_slope(2, kFirstBodyContact - 2, -0.35, 0.5);  // half its weight here, the rest on the floor
+    h.contact(2, kFloor, 3, 0.5, 0.0);
+    const WallLoads w = measure_wall_loads(h.get());
+    ASSERT_EQ(w.bodies.size(), 2u);
+    EXPECT_EQ(w.bodies[0].id, kFirstBodyContact);  // ordered from kFirstBodyContact down
+    EXPECT_EQ(w.bodies[0].contacts, 2);
+    EXPECT_NEAR(w.bodies[0].fx, 0.0, kRoundOff);
+    EXPECT_NEAR(w.bodies[0].fz, -2.0, kRoundOff);
+    EXPECT_EQ(w.bodies[1].id, kFirstBodyContact - 2);
+    EXPECT_EQ(w.bodies[1].contacts, 1);
+    EXPECT_NEAR(w.bodies[1].fx, 0.0, kRoundOff);
+    EXPECT_NEAR(w.bodies[1].fz, -0.5, kRoundOff);
+    EXPECT_EQ(w.floor.contacts, 1);
+    EXPECT_NEAR(w.floor.normal, 0.5, kRoundOff);
+    // Bodies and floor together carry the three weights, and push no net sideways force.
+    EXPECT_NEAR(w.support_z(), 3.0, kRoundOff);
+    EXPECT_NEAR(w.support_x(), 0.0, kRoundOff);
+    // A body with no contact has a zero load under its own id.
+    EXPECT_EQ(w.body(kFirstBodyContact - 1).id, kFirstBodyContact - 1);
+    EXPECT_EQ(w.body(kFirstBodyContact - 1).contacts, 0);
+    EXPECT_EQ(w.body(kFirstBodyContact - 2).contacts, 1);
+    // The same as summing force_on_i over every support contact.
+    expect_supports_are_the_summed_forces(w, h.get());
 }
 
 using arches::testing::PileContext;

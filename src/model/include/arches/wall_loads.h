@@ -24,11 +24,21 @@
 // equals -N m g (N m |g| upwards for a pile at rest) plus sum_i m a_i, which is
 // sum_i of the grains' net forces (Pile::net_force, gravity included).
 //
+// An application's bodies (contacts whose j is a body id, is_body_contact: the
+// b2World embedding's fixtures, box2d::GrainField) are supports too, but their
+// normals point anywhere, so their loads are kept as forces in the world's axes,
+// one BodyLoad per id: F = -f_i summed over the body's contacts. The supports'
+// force on the grains then also counts them: support_z() subtracts sum F_z of the
+// bodies, support_x() sum F_x. A pile held only by a GrainField's static bodies
+// (a container drawn as edges and boxes) has no floor or wall contact at all, and
+// support_z() is still N m |g| at rest.
+//
 // Pure: a function of the configuration's contact list (the forces stored with
 // it), no state.
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "arches/configuration.h"
 
@@ -40,16 +50,33 @@ struct WallLoad {
     int32_t contacts = 0;  ///< touching contacts with this wall [-]
 };
 
-struct WallLoads {
-    WallLoad floor, left, right;
-    /// Vertical force of the walls on the grains [mg]: N m |g| for a pile at rest.
-    double support_z() const { return floor.normal - left.shear - right.shear; }
-    /// Horizontal force of the walls on the grains [mg]: 0 for a pile at rest (g_x = 0).
-    double support_x() const { return left.normal - right.normal - floor.shear; }
+/// The grains' force on one application body (a fixture child of the b2World
+/// embedding), in the world's axes.
+struct BodyLoad {
+    int32_t id = kFirstBodyContact;  ///< the contacts' j (is_body_contact) [-]
+    double fx = 0.0;                 ///< force of the grains on the body along +x [mg]
+    double fz = 0.0;                 ///< force of the grains on the body along +z [mg]
+    int32_t contacts = 0;            ///< touching contacts with this body [-]
 };
 
-/// Sums the wall contacts of `config`. Throws InvalidParameter for a contact whose
-/// j is negative but not kFloor, kLeftWall or kRightWall.
+struct WallLoads {
+    WallLoad floor, left, right;
+    /// One entry per body id that has a contact, ordered by id from
+    /// kFirstBodyContact down (the field's fixture 0, 1, ...). Empty for the box.
+    std::vector<BodyLoad> bodies;
+    /// Vertical force of the walls and bodies on the grains [mg]: N m |g| for a
+    /// pile at rest.
+    double support_z() const;
+    /// Horizontal force of the walls and bodies on the grains [mg]: 0 for a pile
+    /// at rest (g_x = 0).
+    double support_x() const;
+    /// The load of body `id`, or a zero load with that id if it has no contact.
+    BodyLoad body(int32_t id) const;
+};
+
+/// Sums the wall and body contacts of `config`. Throws InvalidParameter for a
+/// contact whose j is negative but neither kFloor, kLeftWall, kRightWall nor a
+/// body id (<= kFirstBodyContact).
 WallLoads measure_wall_loads(const Configuration& config);
 
 }  // namespace arches
