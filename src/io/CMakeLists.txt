@@ -8,4 +8,7 @@ arches_module(io SOURCES
   run_lock.cpp
   run_outputs.cpp
   scenario.cpp
+  scenario_json.cpp
+  scenario_keys.cpp
+  scenario_schema.cpp
   start_configuration.cpp)
