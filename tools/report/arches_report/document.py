@@ -27,6 +27,32 @@ def _num(x, fmt="%.3g"):
     return fmt % x if isinstance(x, (int, float)) and math.isfinite(x) else "n/a"
 
 
+def _finite(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _time_parts(meta):
+    """What summary.json says of the run's cost, each number under the name of what it is.
+    session_wall_seconds is the wall time of the last `arches run` only (a resumed run's
+    earlier sittings are not in it), and a merged run's is a sum over its shards' last
+    sittings, which is no wall time at all: a merged run quotes none. cpu_seconds is the
+    chains' CPU time, summed (null when a chain's was not counted); without it, the
+    chains' own wall clocks (over all their sittings), summed, say what the work took."""
+    parts = []
+    wall = meta.get("session_wall_seconds")
+    if _finite(wall) and not meta.get("merged_from"):
+        parts.append("wall time of the last sitting %s" % _fmt_hours(wall))
+    cpu = meta.get("cpu_seconds")
+    if _finite(cpu):
+        parts.append("CPU time %s (the chains' CPU clocks, summed)" % _fmt_hours(cpu))
+        return parts
+    chains = [r.get("wall_seconds") for p in meta.get("points") or [] for r in p.get("replicas") or []]
+    if chains and all(_finite(c) for c in chains):
+        parts.append("chain time %s (the chains' wall clocks over all their sittings, summed: CPU time "
+                     "was not counted for all of them)" % _fmt_hours(sum(chains)))
+    return parts
+
+
 def run_summary(run):
     """One line per run: size, Gamma points, replicas, taps, wall time if the run recorded it."""
     taps = [p.get("taps", 0) for p in run.points]
@@ -39,15 +65,8 @@ def run_summary(run):
     if taps:
         parts.append("%d–%d recorded taps per point over its replicas (the paper: 500 in one chain, after 500 "
                      "discarded)" % (min(taps), max(taps)))
+    parts.extend(_time_parts(run.metadata))
     meta = run.metadata
-    for key in ("session_wall_seconds", "wall_seconds", "wall_time", "elapsed_seconds"):
-        v = meta.get(key)
-        if isinstance(v, (int, float)) and math.isfinite(v):
-            parts.append("wall time %s" % _fmt_hours(v))
-            break
-    cpu = meta.get("cpu_seconds")  # summary.json: the chains' CPU time, summed (absent or null: not counted)
-    if isinstance(cpu, (int, float)) and math.isfinite(cpu):
-        parts.append("CPU time %s" % _fmt_hours(cpu))
     if meta.get("scenario") and isinstance(meta.get("scenario"), str):
         parts.append("scenario %s" % meta["scenario"])
     if isinstance(meta.get("jobs"), int):

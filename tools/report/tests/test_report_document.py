@@ -39,13 +39,25 @@ def test_steady_report_header_and_manifest(tmp_path):
     assert "What this run did not reproduce" in md
 
 
-def test_run_summary_quotes_the_chains_cpu_time(run_of):
+def test_run_summary_names_each_time_for_what_it_is(run_of):
     """summary.json's cpu_seconds (the chains' CPU clocks, summed) is quoted in CPU-hours;
-    a run that did not count it (null) quotes its wall time only."""
+    session_wall_seconds only as the last sitting's wall time, and not at all for a
+    merged run (there it sums the shards' last sittings); without CPU time, the chains'
+    wall clocks summed, under their own name."""
     from arches_report.document import run_summary
     run = run_of("steady_in_range")
     run.metadata = {"file": "summary.json", "session_wall_seconds": 7200.0, "cpu_seconds": 5400.0}
     line = run_summary(run)
-    assert "wall time" in line and "CPU time 1.5" in line, line
-    run.metadata = {"file": "summary.json", "session_wall_seconds": 7200.0, "cpu_seconds": None}
-    assert "CPU time" not in run_summary(run)
+    assert "wall time of the last sitting 2.00 h" in line and "CPU time 1.50 h" in line, line
+    assert "chain time" not in line
+    chains = {"points": [{"replicas": [{"wall_seconds": 3600.0}, {"wall_seconds": 1800.0}]},
+                         {"replicas": [{"wall_seconds": 5400.0}]}]}
+    run.metadata = dict(chains, file="summary.json", session_wall_seconds=7200.0, cpu_seconds=None,
+                        merged_from=["a", "b"])
+    line = run_summary(run)
+    assert "CPU clocks" not in line and "last sitting" not in line, line
+    assert "chain time 3.00 h" in line, line
+    # One chain without its clock: no sum is quoted.
+    chains["points"][1]["replicas"][0]["wall_seconds"] = None
+    run.metadata = dict(chains, file="summary.json", cpu_seconds=None)
+    assert "chain time" not in run_summary(run)
