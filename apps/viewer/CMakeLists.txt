@@ -14,21 +14,22 @@ if(NOT (OpenGL_FOUND AND glfw3_FOUND AND IMGUI_FOUND))
   return()
 endif()
 # It draws the analysis (supports, arches, per-grain stress) over an embedded pile.
-add_executable(arches_viewer main.cpp demo_scene.cpp gl_batch.cpp law_controls.cpp mouse_controls.cpp mouse_drag.cpp
-  pile_view.cpp saved_frames.cpp screenshot.cpp view_transform.cpp)
+add_executable(arches_viewer main.cpp demo_scene.cpp field_scene.cpp gl_batch.cpp law_controls.cpp live_scene.cpp
+  mouse_controls.cpp mouse_drag.cpp pile_view.cpp saved_frames.cpp screenshot.cpp view_transform.cpp)
 arches_program(arches_viewer apps)
 target_link_libraries(arches_viewer PRIVATE CLI11::CLI11 PkgConfig::IMGUI glfw OpenGL::GL)
 add_executable(arches_viewer_check check_screenshot.cpp)
 target_link_libraries(arches_viewer_check PRIVATE PkgConfig::IMGUI)  # imgui.pc brings stb (stb_image)
 
-# The world-to-screen transform (zoom about the cursor, pan, reset) and the law
-# choices: no window needed.
+# The world-to-screen transform (zoom about the cursor, pan, reset), the law
+# choices and the fast path's scene (field_scene_test.cpp): no window needed (the
+# scene's drawing code is linked, with OpenGL, but not called).
 find_package(GTest QUIET)
 if(BUILD_TESTING AND GTest_FOUND)
   add_executable(arches_viewer_unit_tests view_transform_test.cpp view_transform.cpp law_choice_test.cpp
-    law_controls.cpp)
+    law_controls.cpp field_scene_test.cpp field_scene.cpp live_scene.cpp mouse_drag.cpp pile_view.cpp gl_batch.cpp)
   arches_program(arches_viewer_unit_tests apps)
-  target_link_libraries(arches_viewer_unit_tests PRIVATE PkgConfig::IMGUI GTest::gtest GTest::gtest_main)
+  target_link_libraries(arches_viewer_unit_tests PRIVATE PkgConfig::IMGUI OpenGL::GL GTest::gtest GTest::gtest_main)
   add_test(NAME viewer_unit_tests COMMAND arches_viewer_unit_tests)
   set_tests_properties(viewer_unit_tests PROPERTIES LABELS "unit")
 endif()

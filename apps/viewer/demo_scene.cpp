@@ -4,10 +4,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "arches/arch_finder.h"
 #include "arches/box_motion.h"
 #include "arches/errors.h"
 #include "arches/pile.h"
 #include "arches/scene.h"
+#include "arches/supports.h"
 
 namespace arches::viewer {
 
@@ -55,19 +57,24 @@ bool DemoScene::tapping() const { return pile_->time() < tap_end_; }
 void DemoScene::drop_box(double x) {
     double top = 0.0;
     for (const GrainState& g : snapshot_.grains) top = std::max(top, g.z);
-    b2BodyDef bd;
-    bd.type = b2_dynamicBody;
-    bd.position.Set(static_cast<float>(x), static_cast<float>(top + 3.0));
-    bd.angle = 0.2f;
-    b2Body* body = world_.CreateBody(&bd);
-    b2PolygonShape shape;
-    shape.SetAsBox(1.0f, 0.6f);  // 2 d x 1.2 d
-    b2FixtureDef fd;
-    fd.shape = &shape;
-    fd.density = 2.0f;  // 2.4 m: a few grains' weight
-    fd.friction = 0.5f;
-    body->CreateFixture(&fd);
-    boxes_.push_back(body);
+    boxes_.push_back(drop_demo_box(world_, x, top));
+}
+
+SceneCounts DemoScene::counts() const {
+    SceneCounts n;
+    n.time = time();
+    n.grains = static_cast<int64_t>(snapshot_.grains.size());
+    n.contacts = static_cast<int64_t>(snapshot_.contacts.size());
+    n.births = chronology_.births();
+    const ArchStructure a = find_arches(snapshot_, find_supports(snapshot_));
+    n.arches = static_cast<int64_t>(a.arches.size());
+    n.grains_in_arches = a.grains_in_arches;
+    for (const GrainState& g : snapshot_.grains) {
+        n.mean_z += g.z;
+        n.top_z = std::max(n.top_z, g.z);
+    }
+    if (n.grains > 0) n.mean_z /= static_cast<double>(n.grains);
+    return n;
 }
 
 Configuration read_dump_last_frame(const std::string& path) {

@@ -1,5 +1,7 @@
-// The viewer's live pile: an application-style b2World with an embedded
-// granular pile (arches::box2d::GranularPile) and the rigid boxes the user drops.
+// The viewer's live pile on the PreSolve path (--path pile, the default): an
+// application-style b2World with an embedded granular pile
+// (arches::box2d::GranularPile: every grain a b2Body) and the rigid boxes the user
+// drops. The fast path's scene is field_scene.h.
 #pragma once
 
 #include <box2d/box2d.h>
@@ -12,6 +14,7 @@
 #include "arches/box2d/presets.h"
 #include "arches/chronology.h"
 #include "arches/configuration.h"
+#include "live_scene.h"
 #include "mouse_drag.h"
 
 namespace arches::viewer {
@@ -24,7 +27,7 @@ struct DemoDef {
     box2d::GranularDef law = box2d::paper_preset();  ///< the live pile's contact law and dt
 };
 
-class DemoScene {
+class DemoScene : public LiveScene {
 public:
     /// A fresh pile: dilute start, settled in the double-precision engine, then
     /// carried (with its contact histories) into the b2World.
@@ -32,28 +35,33 @@ public:
     /// A pile from a saved configuration (e.g. a frame of a run's configurations.bin).
     DemoScene(const Configuration& saved, const box2d::GranularDef& law);
 
-    void step(int64_t steps);
-    /// Half-sine tap of intensity Gamma starting now (the paper's nu = pi/2).
-    void tap(double gamma);
-    bool tapping() const;
-    /// A rigid box (Box2D's own solver) dropped from above the pile at x.
-    void drop_box(double x);
+    const char* path() const override { return "pile"; }
+    void step(int64_t steps) override;
+    void tap(double gamma) override;
+    bool tapping() const override;
+    void drop_box(double x) override;
 
     /// Mouse drag (mouse_drag.h) of the grain or box under `point` [d]: false if none.
-    bool grab(b2Vec2 point) { return drag_.grab(point); }
-    void drag_to(b2Vec2 target) { drag_.drag_to(target); }
-    void release() { drag_.release(); }
-    bool dragging() const { return drag_.active(); }
+    bool grab(b2Vec2 point) override { return drag_.grab(point); }
+    void drag_to(b2Vec2 target) override { drag_.drag_to(target); }
+    void release() override { drag_.release(); }
+    bool dragging() const override { return drag_.active(); }
 
-    /// Another contact law for the live pile (GranularPile::set_contact_law: time,
-    /// contacts and bodies kept); throws InvalidParameter, changing nothing, if refused.
-    void set_contact_law(const box2d::GranularDef& law) { pile_->set_contact_law(law); }
-    const box2d::GranularDef& law() const { return pile_->def(); }
+    /// GranularPile::set_contact_law: time, contacts and bodies kept.
+    void set_contact_law(const box2d::GranularDef& law) override { pile_->set_contact_law(law); }
+    const box2d::GranularDef& law() const override { return pile_->def(); }
 
     const Configuration& configuration() const { return snapshot_; }
     const std::vector<b2Body*>& boxes() const { return boxes_; }
-    int64_t contact_births() const { return chronology_.births(); }
-    double time() const { return pile_->time(); }
+    double time() const override { return pile_->time(); }
+    double box_width() const override { return snapshot_.box_width; }
+    /// With the arches (find_supports and find_arches of the snapshot, every call).
+    SceneCounts counts() const override;
+    WorldRect extent() const override { return pile_extent(snapshot_, boxes_); }
+    void draw(TriangleBatch& batch, const WorldToScreen& view, double wall_top, const ViewOptions& options,
+              ColourScale& scale) override {
+        draw_pile(batch, view, wall_top, snapshot_, boxes_, options, scale);
+    }
 
 private:
     void build(const Configuration& start, const box2d::GranularDef& law);

@@ -20,6 +20,9 @@ TEST(ViewerLaw, PresetsByNameAreTheLibraryPresets) {
     EXPECT_EQ(paper.time_step, 1e-4);
     const auto soft = arches::viewer::law_of(arches::viewer::law_choice_named("soft"));
     EXPECT_EQ(soft.contact_law.normal_stiffness, arches::box2d::soft_preset().contact_law.normal_stiffness);
+    const auto game = arches::viewer::law_of(arches::viewer::law_choice_named("game"));
+    EXPECT_EQ(game.contact_law.normal_stiffness, arches::box2d::game_preset().contact_law.normal_stiffness);
+    EXPECT_EQ(game.time_step, arches::box2d::game_preset().time_step);
     EXPECT_THROW(arches::viewer::law_choice_named("hard"), arches::InvalidParameter);
 }
 

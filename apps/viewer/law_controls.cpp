@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "arches/box2d/presets.h"
 #include "arches/errors.h"
@@ -12,6 +13,7 @@ namespace arches::viewer {
 box2d::GranularDef law_of(const LawChoice& choice) {
     if (choice.preset == LawPreset::Paper) return box2d::paper_preset();
     if (choice.preset == LawPreset::Soft) return box2d::soft_preset();
+    if (choice.preset == LawPreset::Game) return box2d::game_preset();
     box2d::ContactPresetDef p;
     p.frequency = choice.frequency;
     p.damping_ratio = choice.damping_ratio;
@@ -29,9 +31,23 @@ LawChoice law_choice_named(const std::string& name) {
         c.preset = LawPreset::Paper;
     else if (name == "soft")
         c.preset = LawPreset::Soft;
+    else if (name == "game")
+        c.preset = LawPreset::Game;
     else
-        throw InvalidParameter("--preset", name, "paper or soft");
+        throw InvalidParameter("--preset", name, "paper, soft or game");
     return c;
+}
+
+std::string law_name(const LawChoice& choice) {
+    switch (choice.preset) {
+        case LawPreset::Paper: return "paper";
+        case LawPreset::Soft: return "soft";
+        case LawPreset::Game: return "game";
+        case LawPreset::Custom: break;
+    }
+    char text[64];
+    std::snprintf(text, sizeof text, "f = %.3g, zeta = %.3g", choice.frequency, choice.damping_ratio);
+    return text;
 }
 
 bool law_controls(LawChoice& choice, const box2d::GranularDef& current) {
@@ -39,6 +55,8 @@ bool law_controls(LawChoice& choice, const box2d::GranularDef& current) {
     ImGui::RadioButton("paper law", &preset, 0);
     ImGui::SameLine();
     ImGui::RadioButton("soft", &preset, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("game", &preset, 3);
     ImGui::SameLine();
     ImGui::RadioButton("f, zeta", &preset, 2);
     choice.preset = static_cast<LawPreset>(preset);

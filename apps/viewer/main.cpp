@@ -1,5 +1,7 @@
 // arches_viewer: a live pile inside a b2World (the embedding API), drawn with
-// Dear ImGui on GLFW + OpenGL 2. Tap with a chosen Gamma, colour by Tr sigma or
+// Dear ImGui on GLFW + OpenGL 2, on either path of the library: --path pile (the
+// default: GranularPile, every grain a b2Body, demo_scene.h) or --path field
+// (GrainField, the fast path: thousands to 20 000 grains, field_scene.h). Tap with a chosen Gamma, colour by Tr sigma or
 // arch membership, arches as segments, forces as line widths, pause / step /
 // sub-steps per frame, the contact law (paper, soft, or f and zeta), zoom and pan,
 // drag grains and boxes with the mouse, drop rigid boxes, load and replay the
@@ -12,7 +14,9 @@
 #include <backends/imgui_impl_opengl2.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -22,6 +26,7 @@
 #include "arches/errors.h"
 #include "arches/supports.h"
 #include "demo_scene.h"
+#include "field_scene.h"
 #include "law_controls.h"
 #include "mouse_controls.h"
 #include "pile_view.h"
@@ -32,16 +37,23 @@
 namespace {
 
 using arches::viewer::DemoScene;
+using arches::viewer::FieldScene;
+using arches::viewer::LiveScene;
 using arches::viewer::WorldPoint;
 
+// Defaults of --path field where the pile path's differ (taken when the option is not given).
+constexpr int kFieldGrains = 5000;
+constexpr double kFieldPresettle = 10.0;  // [sqrt(d/g)], in the field with the live law
+
 struct Options {
+    std::string path = "pile";    // pile: GranularPile (PreSolve); field: GrainField
     int grains = 200;
     double box_width = 12.39;     // L of a fresh pile [d]
     double presettle = 20.0;      // settling of a fresh pile in the double engine [sqrt(d/g)]
     uint64_t seed = 1;
     std::string load;             // a run's configurations.bin or a LAMMPS-style dump
     int64_t frame = -1;           // frame index of a configurations.bin; -1: the last
-    std::string preset = "paper"; // contact law of the live pile
+    std::string preset = "paper"; // contact law of the live pile (the field's default: game)
     int frames = 0;               // 0: run until the window is closed
     std::string screenshot;       // written after the last frame
     int steps_per_frame = 200;    // sub-steps of dt per frame
@@ -54,6 +66,9 @@ struct Options {
     int drag_at = -1;             // frame at which a scripted drag grabs drag_from
     std::string drag_from, drag_to;  // "x,z" [d]
     int width = 1200, height = 800;
+    // Which options were given (the field path has its own defaults for the others).
+    bool grains_given = false, box_width_given = false, presettle_given = false, preset_given = false,
+         steps_given = false;
 };
 
 struct Ui {
@@ -71,6 +86,8 @@ struct Ui {
     int frame = 0;                // index into saved->frames
     double ms_per_step = 0.0;     // wall time of the last frame's steps per step [ms]
     double ms_per_frame = 0.0;    // the same for the whole frame's simulation [ms]
+    double ms_total = 0.0;        // the simulation's wall time over all frames [ms]
+    int64_t frames_simulated = 0;
 };
 
 // "x,z" to a point; throws InvalidParameter naming the option.
@@ -82,26 +99,33 @@ WorldPoint parse_point(const std::string& option, const std::string& text) {
     return {x, z};
 }
 
-std::unique_ptr<DemoScene> scene_of_frame(const Ui& ui, const arches::box2d::GranularDef& law) {
+std::unique_ptr<LiveScene> scene_of_frame(const Ui& ui, const arches::box2d::GranularDef& law) {
     return std::make_unique<DemoScene>(ui.saved->frames.at(static_cast<size_t>(ui.frame)).config, law);
 }
 
-void readouts(const Ui& ui, const DemoScene& scene) {
-    const arches::Configuration& c = scene.configuration();
-    const arches::Supports s = arches::find_supports(c);
-    const arches::ArchStructure a = arches::find_arches(c, s);
-    ImGui::Text("t = %.2f   N = %zu   contacts %zu", scene.time(), c.grains.size(), c.contacts.size());
-    ImGui::Text("arches %zu (%d grains), births %lld", a.arches.size(), a.grains_in_arches,
-                static_cast<long long>(scene.contact_births()));
+void readouts(const Ui& ui, const LiveScene& scene) {
+    const arches::viewer::SceneCounts n = scene.counts();
+    const bool field = std::string(scene.path()) == "field";
+    ImGui::Text("path %s (%s), law %s", scene.path(), field ? "GrainField" : "GranularPile",
+                arches::viewer::law_name(ui.law).c_str());
+    ImGui::Text("t = %.2f   N = %lld   contacts %lld", n.time, static_cast<long long>(n.grains),
+                static_cast<long long>(n.contacts));
+    if (n.arches >= 0)
+        ImGui::Text("arches %lld (%lld grains), births %lld", static_cast<long long>(n.arches),
+                    static_cast<long long>(n.grains_in_arches), static_cast<long long>(n.births));
+    else
+        ImGui::Text("births %lld", static_cast<long long>(n.births));
     const float fps = ImGui::GetIO().Framerate;
     ImGui::Text("%.1f fps  sim %.1f ms/frame  %.3f ms/step", fps, ui.ms_per_frame, ui.ms_per_step);
     // Real-time factor: simulated time per wall second at this frame rate [sqrt(d/g) / s].
     const double per_frame = ui.steps_per_frame * scene.law().time_step;
-    ImGui::Text("%.3g tau/frame, %.3g tau/s%s", per_frame, ui.paused ? 0.0 : per_frame * fps,
-                scene.dragging() ? ", dragging" : "");
+    const double tau_per_s = ui.paused ? 0.0 : per_frame * fps;
+    ImGui::Text("%.3g tau/frame, %.3g tau/s%s", per_frame, tau_per_s, scene.dragging() ? ", dragging" : "");
+    // The same for a game's world of 5 cm grains (a time unit of 0.0714 s).
+    if (field) ImGui::Text("%.2f x real time for 5 cm grains", tau_per_s * arches::box2d::WorldUnits{}.time());
 }
 
-void run_controls(Ui& ui, DemoScene& scene) {
+void run_controls(Ui& ui, LiveScene& scene) {
     ImGui::Checkbox("pause", &ui.paused);
     ImGui::SameLine();
     if (ImGui::Button("step")) scene.step(1);
@@ -118,19 +142,21 @@ void run_controls(Ui& ui, DemoScene& scene) {
     }
 }
 
-void tap_controls(Ui& ui, DemoScene& scene) {
+void tap_controls(Ui& ui, LiveScene& scene) {
     ImGui::SliderFloat("Gamma", &ui.gamma, 0.5f, 10.0f, "%.2f");
     if (ImGui::Button(scene.tapping() ? "tapping..." : "tap")) scene.tap(ui.gamma);
-    ImGui::SliderFloat("box x", &ui.box_x, 1.0f, static_cast<float>(scene.configuration().box_width - 1.0));
+    ImGui::SliderFloat("box x", &ui.box_x, 1.0f, static_cast<float>(scene.box_width() - 1.0));
     if (ImGui::Button("drop box")) scene.drop_box(ui.box_x);
 }
 
 void view_controls(Ui& ui) {
-    int colour = ui.view.colour == arches::viewer::ColourBy::StressTrace ? 0 : 1;
-    ImGui::RadioButton("colour: Tr sigma", &colour, 0);
+    int colour = static_cast<int>(ui.view.colour);
+    ImGui::RadioButton("colour: Tr sigma", &colour, static_cast<int>(arches::viewer::ColourBy::StressTrace));
     ImGui::SameLine();
-    ImGui::RadioButton("arches", &colour, 1);
-    ui.view.colour = colour == 0 ? arches::viewer::ColourBy::StressTrace : arches::viewer::ColourBy::ArchMembership;
+    ImGui::RadioButton("arches", &colour, static_cast<int>(arches::viewer::ColourBy::ArchMembership));
+    ImGui::SameLine();
+    ImGui::RadioButton("speed", &colour, static_cast<int>(arches::viewer::ColourBy::Speed));
+    ui.view.colour = static_cast<arches::viewer::ColourBy>(colour);
     ImGui::Checkbox("arch segments", &ui.view.show_arches);
     ImGui::SameLine();
     ImGui::Checkbox("forces", &ui.view.show_forces);
@@ -144,7 +170,7 @@ void view_controls(Ui& ui) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("wheel: zoom about the cursor; right or middle drag: pan");
 }
 
-void file_controls(Ui& ui, std::unique_ptr<DemoScene>& scene) {
+void file_controls(Ui& ui, std::unique_ptr<LiveScene>& scene) {
     ImGui::InputText("file", ui.path, sizeof(ui.path));
     if (ImGui::Button("load")) {
         try {
@@ -165,7 +191,7 @@ void file_controls(Ui& ui, std::unique_ptr<DemoScene>& scene) {
     ImGui::Text("%s", arches::viewer::describe_frame(*ui.saved, static_cast<size_t>(ui.frame)).c_str());
 }
 
-void panel(Ui& ui, std::unique_ptr<DemoScene>& scene) {
+void panel(Ui& ui, std::unique_ptr<LiveScene>& scene) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("arches");
@@ -176,16 +202,27 @@ void panel(Ui& ui, std::unique_ptr<DemoScene>& scene) {
     tap_controls(ui, *scene);
     ImGui::Separator();
     view_controls(ui);
-    ImGui::Separator();
-    file_controls(ui, scene);
+    // A file is loaded into the pile path's scene (GrainField has no add_configuration).
+    if (std::string(scene->path()) == "pile") {
+        ImGui::Separator();
+        file_controls(ui, scene);
+    }
     if (!ui.message.empty()) ImGui::TextWrapped("%s", ui.message.c_str());
     ImGui::End();
 }
 
 void add_options(CLI::App& app, Options& opt) {
-    app.add_option("-n,--grains", opt.grains, "grains of a fresh pile")->capture_default_str();
-    app.add_option("--box-width", opt.box_width, "box width L of a fresh pile [d]")->capture_default_str();
-    app.add_option("--presettle", opt.presettle, "settling of a fresh pile in the double engine [sqrt(d/g)]")
+    app.add_option("--path", opt.path,
+                   "pile: GranularPile (every grain a b2Body, Box2D's contact pipeline); field: GrainField (the fast "
+                   "path: grains stepped beside the b2World, the box a tapped kinematic body)")
+        ->check(CLI::IsMember({"pile", "field"}))
+        ->capture_default_str();
+    app.add_option("-n,--grains", opt.grains, "grains of a fresh pile (--path field: 5000)")->capture_default_str();
+    app.add_option("--box-width", opt.box_width, "box width L of a fresh pile [d] (--path field: 12.39 N/512)")
+        ->capture_default_str();
+    app.add_option("--presettle", opt.presettle,
+                   "settling of a fresh pile in the double engine [sqrt(d/g)] (--path field: 10, in the field with the "
+                   "live law)")
         ->capture_default_str();
     app.add_option("--seed", opt.seed, "seed of the dilute start")->capture_default_str();
     app.add_option("--load", opt.load,
@@ -193,14 +230,18 @@ void add_options(CLI::App& app, Options& opt) {
                    "dump (its last frame)");
     app.add_option("--frame", opt.frame, "frame index of the --load configurations.bin to start from (-1: the last)")
         ->capture_default_str();
-    app.add_option("--preset", opt.preset, "contact law of the live pile: paper or soft")->capture_default_str();
+    app.add_option("--preset", opt.preset, "contact law of the live pile: paper, soft or game (--path field: game)")
+        ->capture_default_str();
     app.add_option("--frames", opt.frames, "stop after this many frames (0: until closed)")->capture_default_str();
     app.add_option("--screenshot", opt.screenshot, "write a PNG of the last frame");
-    app.add_option("--steps-per-frame", opt.steps_per_frame, "sub-steps of dt per frame")->capture_default_str();
+    app.add_option("--steps-per-frame", opt.steps_per_frame,
+                   "sub-steps of dt per frame (--path field: those of 1/60 s for 5 cm grains, 25 with the game preset)")
+        ->capture_default_str();
     app.add_option("--drop-box-at", opt.drop_box_at, "frame at which a rigid box is dropped");
     app.add_option("--tap-at", opt.tap_at, "frame at which a tap starts");
     app.add_option("--gamma", opt.gamma, "tap intensity Gamma")->capture_default_str();
-    app.add_option("--colour", opt.colour, "stress or arches")->check(CLI::IsMember({"stress", "arches"}));
+    app.add_option("--colour", opt.colour, "stress, arches or speed")
+        ->check(CLI::IsMember({"stress", "arches", "speed"}));
     app.add_option("--zoom", opt.zoom, "zoom of the fitted view")->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--center", opt.centre, "x,z [d] at the middle of the view (default: the fitted view's)");
     app.add_option("--drag-at", opt.drag_at, "frame at which a scripted drag grabs the body at --drag-from");
@@ -209,9 +250,26 @@ void add_options(CLI::App& app, Options& opt) {
     app.add_option("--size", opt.width, "window width [px]")->capture_default_str();
 }
 
+// The fast path's scene from the options: their field defaults where not given.
+std::unique_ptr<LiveScene> start_field(const Options& opt, const arches::box2d::GranularDef& law, Ui& ui) {
+    if (!opt.load.empty())
+        throw arches::InvalidParameter("--load", opt.load, "no file with --path field (GrainField has no "
+                                                           "add_configuration yet; use --path pile)");
+    arches::viewer::FieldDef def;
+    def.grains = opt.grains_given ? opt.grains : kFieldGrains;
+    def.box_width = opt.box_width_given ? opt.box_width : 0.0;
+    def.presettle_time = opt.presettle_given ? opt.presettle : kFieldPresettle;
+    def.seed = opt.seed;
+    def.law = law;
+    if (!opt.steps_given)
+        ui.steps_per_frame = std::max(1, static_cast<int>(std::lround(arches::viewer::game_frame_time() / law.time_step)));
+    return std::make_unique<FieldScene>(def);
+}
+
 // The scene and the state of the UI from the options; throws InvalidParameter.
-std::unique_ptr<DemoScene> start(const Options& opt, Ui& ui) {
-    ui.law = arches::viewer::law_choice_named(opt.preset);
+std::unique_ptr<LiveScene> start(const Options& opt, Ui& ui) {
+    const bool field = opt.path == "field";
+    ui.law = arches::viewer::law_choice_named(field && !opt.preset_given ? "game" : opt.preset);
     const arches::box2d::GranularDef law = arches::viewer::law_of(ui.law);
     if (opt.frame != -1 && opt.load.empty())
         throw arches::InvalidParameter("--frame", std::to_string(opt.frame), "-1 without --load (a file to take it from)");
@@ -226,8 +284,10 @@ std::unique_ptr<DemoScene> start(const Options& opt, Ui& ui) {
     }
     ui.steps_per_frame = opt.steps_per_frame;
     ui.gamma = static_cast<float>(opt.gamma);
-    ui.view.colour = opt.colour == "arches" ? arches::viewer::ColourBy::ArchMembership
-                                            : arches::viewer::ColourBy::StressTrace;
+    ui.view.colour = opt.colour == "arches"  ? arches::viewer::ColourBy::ArchMembership
+                     : opt.colour == "speed" ? arches::viewer::ColourBy::Speed
+                                             : arches::viewer::ColourBy::StressTrace;
+    if (field) return start_field(opt, law, ui);
     if (!opt.load.empty()) {
         ui.saved = arches::viewer::read_saved_frames(opt.load);
         ui.frame = static_cast<int>(arches::viewer::frame_index(*ui.saved, opt.frame));
@@ -246,7 +306,7 @@ std::unique_ptr<DemoScene> start(const Options& opt, Ui& ui) {
 }
 
 // The frame's scripted events (headless tests); false if the scripted drag found nothing to grab.
-bool scripted_events(const Options& opt, int frame, Ui& ui, DemoScene& scene) {
+bool scripted_events(const Options& opt, int frame, Ui& ui, LiveScene& scene) {
     if (frame == opt.drop_box_at) scene.drop_box(ui.box_x);
     if (frame == opt.tap_at) scene.tap(ui.gamma);
     if (opt.drag_at < 0 || frame < opt.drag_at) return true;
@@ -260,18 +320,32 @@ bool scripted_events(const Options& opt, int frame, Ui& ui, DemoScene& scene) {
     return true;
 }
 
-void simulate(Ui& ui, DemoScene& scene) {
+void simulate(Ui& ui, LiveScene& scene) {
     if (ui.paused) return;
     try {
         const auto t0 = std::chrono::steady_clock::now();
         scene.step(ui.steps_per_frame);
         ui.ms_per_frame = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         ui.ms_per_step = ui.ms_per_frame / ui.steps_per_frame;
+        ui.ms_total += ui.ms_per_frame;
+        ++ui.frames_simulated;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "arches_viewer: %s\n", e.what());
         ui.paused = true;
         ui.message = e.what();
     }
+}
+
+// The headless run's last read-out (the tests read mean z; docs/embedding.md quotes the times).
+void print_summary(const Ui& ui, const LiveScene& scene, int frames, std::chrono::steady_clock::time_point start) {
+    const arches::viewer::SceneCounts n = scene.counts();
+    const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::printf("arches_viewer: path %s, N = %lld, law %s, %d steps/frame, t = %.4f, mean z = %.5f d, top z = %.4f d\n",
+                scene.path(), static_cast<long long>(n.grains), arches::viewer::law_name(ui.law).c_str(),
+                ui.steps_per_frame, n.time, n.mean_z, n.top_z);
+    std::printf("arches_viewer: sim %.2f ms/frame (mean of %lld frames), wall %.2f ms/frame (%.1f fps)\n",
+                ui.frames_simulated > 0 ? ui.ms_total / static_cast<double>(ui.frames_simulated) : 0.0,
+                static_cast<long long>(ui.frames_simulated), wall / frames, 1000.0 * frames / wall);
 }
 
 }  // namespace
@@ -282,18 +356,23 @@ int main(int argc, char** argv) {
     add_options(app, opt);
     CLI11_PARSE(app, argc, argv);
     opt.height = opt.width * 2 / 3;
+    opt.grains_given = app.count("--grains") > 0;
+    opt.box_width_given = app.count("--box-width") > 0;
+    opt.presettle_given = app.count("--presettle") > 0;
+    opt.preset_given = app.count("--preset") > 0;
+    opt.steps_given = app.count("--steps-per-frame") > 0;
 
     // Files and options are checked before a window is opened: a bad --frame is one
     // line on stderr, with or without a display.
     Ui ui;
-    std::unique_ptr<DemoScene> scene;
+    std::unique_ptr<LiveScene> scene;
     try {
         scene = start(opt, ui);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "arches_viewer: %s\n", e.what());
         return 1;
     }
-    ui.box_x = static_cast<float>(0.5 * scene->configuration().box_width);
+    ui.box_x = static_cast<float>(0.5 * scene->box_width());
 
     if (!glfwInit()) {
         std::fprintf(stderr, "arches_viewer: glfwInit failed (no display? run under xvfb-run)\n");
@@ -317,6 +396,7 @@ int main(int argc, char** argv) {
 
     int exit_code = 0;
     arches::viewer::TriangleBatch batch;
+    const auto loop_start = std::chrono::steady_clock::now();
     for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
         glfwPollEvents();
         if (!scripted_events(opt, frame, ui, *scene)) {
@@ -332,11 +412,11 @@ int main(int argc, char** argv) {
         glfwGetFramebufferSize(window, &w, &h);
         // The pile's screen rectangle: right of the panel.
         const ImVec2 lo(320.0f, 10.0f), hi(static_cast<float>(w) - 10.0f, static_cast<float>(h) - 10.0f);
-        const arches::viewer::WorldRect fit = arches::viewer::pile_extent(scene->configuration(), scene->boxes());
+        const arches::viewer::WorldRect fit = scene->extent();
         const arches::viewer::WorldToScreen view = arches::viewer::make_transform(lo, hi, fit, ui.camera);
         if (opt.drag_at < 0) arches::viewer::handle_mouse(ui.camera, *scene, view, lo, hi);  // a script holds its own drag
         batch.clear();
-        arches::viewer::draw_pile(batch, view, fit.z_max, scene->configuration(), scene->boxes(), ui.view, ui.scale);
+        scene->draw(batch, view, fit.z_max, ui.view, ui.scale);
         arches::viewer::draw_legend(ui.view, ui.scale);
         ImGui::Render();
         glViewport(0, 0, w, h);
@@ -351,6 +431,7 @@ int main(int argc, char** argv) {
         glDisable(GL_SCISSOR_TEST);
         ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
         const bool last = opt.frames > 0 && frame + 1 >= opt.frames;
+        if (last) print_summary(ui, *scene, frame + 1, loop_start);
         if (last && !opt.screenshot.empty()) {
             try {
                 arches::viewer::save_screenshot(opt.screenshot, w, h);

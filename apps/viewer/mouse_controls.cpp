@@ -7,7 +7,7 @@ namespace arches::viewer {
 namespace {
 b2Vec2 to_b2(WorldPoint p) { return b2Vec2(static_cast<float>(p.x), static_cast<float>(p.z)); }
 
-void drag_bodies(DemoScene& scene, const WorldToScreen& view, const ImGuiIO& io, bool mouse_free) {
+void drag_bodies(LiveScene& scene, const WorldToScreen& view, const ImGuiIO& io, bool mouse_free) {
     // A drag started over the pile goes on (and ends) even if the cursor crosses a panel.
     if (scene.dragging()) {
         if (!ImGui::IsMouseDown(ImGuiMouseButton_Left))
@@ -20,7 +20,7 @@ void drag_bodies(DemoScene& scene, const WorldToScreen& view, const ImGuiIO& io,
 }
 }  // namespace
 
-void handle_mouse(Camera& camera, DemoScene& scene, const WorldToScreen& view, ImVec2 lo, ImVec2 hi) {
+void handle_mouse(Camera& camera, LiveScene& scene, const WorldToScreen& view, ImVec2 lo, ImVec2 hi) {
     const ImGuiIO& io = ImGui::GetIO();
     const bool mouse_free = !io.WantCaptureMouse;
     drag_bodies(scene, view, io, mouse_free);

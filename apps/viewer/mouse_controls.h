@@ -5,7 +5,7 @@
 
 #include <imgui.h>
 
-#include "demo_scene.h"
+#include "live_scene.h"
 #include "view_transform.h"
 
 namespace arches::viewer {
@@ -16,6 +16,6 @@ constexpr double kWheelZoom = 1.15;
 /// Reads this frame's ImGui mouse state (call after ImGui::NewFrame) and updates the
 /// camera and the scene's drag; `view` is the transform the frame is drawn with, over
 /// the screen rectangle [lo, hi].
-void handle_mouse(Camera& camera, DemoScene& scene, const WorldToScreen& view, ImVec2 lo, ImVec2 hi);
+void handle_mouse(Camera& camera, LiveScene& scene, const WorldToScreen& view, ImVec2 lo, ImVec2 hi);
 
 }  // namespace arches::viewer

@@ -2,7 +2,9 @@
 // disks coloured by Tr sigma or by arch membership, arches as segments between the
 // centres of grains joined by mutually stabilizing contacts, contact forces as
 // lines whose width is proportional to F_n relative to the pile's mean contact
-// force, and the application's boxes as polygons.
+// force, and the application's boxes as polygons. The pieces the fast path's
+// scene draws too (field_scene.cpp: grains from bulk buffers, the container a
+// chain) are public: grain colours, one disk, the bodies, the fit.
 #pragma once
 
 #include <box2d/box2d.h>
@@ -16,7 +18,10 @@
 
 namespace arches::viewer {
 
-enum class ColourBy { StressTrace, ArchMembership };
+enum class ColourBy { StressTrace, ArchMembership, Speed };
+
+/// Speed drawn red [sqrt(gd)]: a Gamma = 4 tap throws the grains up at ~0.4.
+constexpr double kSpeedScaleRed = 0.5;
 
 struct ViewOptions {
     ColourBy colour = ColourBy::StressTrace;
@@ -42,6 +47,22 @@ struct ColourScale {
 /// What the automatic fit shows: the box with half a grain of margin, up to one
 /// grain above the highest grain or 1.5 d above the highest body (at least 4 d) [d].
 WorldRect pile_extent(const Configuration& c, const std::vector<b2Body*>& boxes);
+/// The same fit for a box of width `box_width` whose highest grain centre is at `top_z` [d].
+WorldRect fit_extent(double box_width, double top_z, const std::vector<b2Body*>& boxes);
+
+/// One colour per grain from per-grain values: Tr sigma [mg/d] (updates `scale`
+/// towards their 95th percentile; grains without stress do not count), arch ids
+/// (-1: none) or speeds [sqrt(gd)] (red at kSpeedScaleRed).
+template <class Value>
+std::vector<Rgba> grain_colours(ColourBy by, const std::vector<Value>& values, ColourScale& scale);
+
+/// A grain as a disk of radius r [px] centred at (px, py): a dark rim one pixel wide
+/// when r >= 3 px, 8 to 24 segments by size.
+void add_grain_disk(TriangleBatch& batch, float px, float py, float r, Rgba fill);
+
+/// The application's bodies: polygon fixtures filled with a light outline, edges
+/// and chains (a container) as wall-coloured segments, circles as disks.
+void draw_bodies(TriangleBatch& batch, const WorldToScreen& view, const std::vector<b2Body*>& bodies);
 
 /// Adds the pile to `batch` through `view`, the side walls drawn up to `wall_top`
 /// [d]; updates `scale`.

@@ -1,0 +1,115 @@
+// The fast path's scene (field_scene.h) without a window: a fresh pile's grains
+// inside the container without overlap, the container kinematic and following its
+// tap, the pile thrown up by the tap, a grain dragged through its stand-in disk,
+// and the options' errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "arches/box_motion.h"
+#include "arches/errors.h"
+#include "field_scene.h"
+
+namespace {
+
+using arches::viewer::FieldDef;
+using arches::viewer::FieldScene;
+
+FieldDef small_pile(double presettle) {
+    FieldDef def;
+    def.grains = 600;
+    def.presettle_time = presettle;
+    return def;
+}
+
+TEST(ViewerFieldScene, FreshPileIsInsideTheBoxWithoutOverlap) {
+    const FieldScene scene(small_pile(0.0));
+    ASSERT_EQ(scene.field().grain_count(), 600);
+    EXPECT_NEAR(scene.box_width(), 12.39 * 600 / 512.0, 1e-12);  // the paper's depth kept
+    const std::vector<float>& xz = scene.positions();
+    double closest = 1e9;
+    for (int i = 0; i < 600; ++i) {
+        EXPECT_GE(xz[2 * i], 0.5f);
+        EXPECT_LE(xz[2 * i], scene.box_width() - 0.5);
+        EXPECT_GE(xz[2 * i + 1], 0.5f);
+        for (int j = 0; j < i; ++j)
+            closest = std::min<double>(closest, std::hypot(xz[2 * i] - xz[2 * j], xz[2 * i + 1] - xz[2 * j + 1]));
+    }
+    EXPECT_GE(closest, 1.0);  // no two grains overlap, far below max_overlap
+    EXPECT_EQ(scene.field().stats().max_overlap, 0.0);
+    EXPECT_EQ(scene.container()->GetType(), b2_kinematicBody);
+    EXPECT_EQ(std::string(scene.path()), "field");
+}
+
+TEST(ViewerFieldScene, PresettledPileRestsWithinTheGamePresetsOverlap) {
+    const FieldScene scene(small_pile(10.0));
+    const auto stats = scene.field().stats();
+    EXPECT_LT(stats.kinetic_energy / 600, 1e-2);  // [m g d] a grain
+    EXPECT_LT(stats.max_overlap, scene.law().max_overlap);  // the game preset's guard, 0.25 d (measured 0.1)
+    EXPECT_GT(stats.contacts, 2 * 600);
+}
+
+TEST(ViewerFieldScene, TheContainerFollowsItsTapAndLiftsThePile) {
+    // Twin piles from the same start, one tapped: the settled pile still breathes
+    // (its mean z swings by ~0.015 d over ~2 time units), so the tap's lift is read
+    // against the untapped twin at the same time.
+    FieldScene tapped(small_pile(10.0)), still(small_pile(10.0));
+    const double t0 = tapped.time();
+    tapped.tap(4.0);
+    EXPECT_TRUE(tapped.tapping());
+    const arches::BoxPulse pulse = arches::BoxPulse::tap(4.0, t0);
+    while (tapped.time() < t0 + 0.5) {
+        tapped.step(1);
+        still.step(1);
+        if (tapped.time() < pulse.end_time()) {  // float positions: 1e-5 d
+            EXPECT_NEAR(tapped.container()->GetPosition().y, pulse.at(tapped.time()).z, 1e-4) << tapped.time();
+        }
+    }
+    EXPECT_FALSE(tapped.tapping());
+    EXPECT_NEAR(tapped.container()->GetPosition().y, 0.0, 1e-4);  // held at rest after the pulse
+    EXPECT_EQ(still.container()->GetPosition().y, 0.0f);
+    // A soft pile 37 d deep is not thrown up as a rigid block: the floor's kick of
+    // A w = 0.4 sqrt(gd) travels up at ~28 d per time unit (game preset) while the
+    // pulse lasts 0.32. Measured lift of the mean z at t0 + 0.5: +0.015 d.
+    EXPECT_GT(tapped.counts().mean_z - still.counts().mean_z, 0.005);
+}
+
+TEST(ViewerFieldScene, AGrainIsDraggedThroughItsStandInDisk) {
+    FieldScene scene(small_pile(5.0));
+    const std::vector<float> xz = scene.positions();
+    int top = 0;
+    for (int i = 0; i < 600; ++i)
+        if (xz[2 * i + 1] > xz[2 * top + 1]) top = i;
+    const b2Vec2 grabbed(xz[2 * top], xz[2 * top + 1]);
+    ASSERT_TRUE(scene.grab(grabbed));
+    EXPECT_TRUE(scene.dragging());
+    EXPECT_EQ(scene.field().grain_count(), 599);  // the grain is a b2Body while held
+    const b2Vec2 goal(grabbed.x, grabbed.y + 4.0f);
+    scene.drag_to(goal);
+    for (int k = 0; k < 40; ++k) scene.step(25);  // 9 time units
+    scene.release();
+    EXPECT_FALSE(scene.dragging());
+    ASSERT_EQ(scene.field().grain_count(), 600);  // back in the field, at the end of the list
+    const arches::GrainState g = scene.field().grain(599);
+    EXPECT_NEAR(g.x, goal.x, 0.3);
+    EXPECT_NEAR(g.z, goal.y, 0.3);
+    EXPECT_FALSE(scene.grab(b2Vec2(-5.0f, -5.0f)));  // nothing there
+}
+
+TEST(ViewerFieldScene, OptionsOutOfRangeNameTheOption) {
+    FieldDef def = small_pile(0.0);
+    def.grains = 0;
+    try {
+        FieldScene scene(def);
+        FAIL() << "N = 0 accepted";
+    } catch (const arches::InvalidParameter& e) {
+        EXPECT_EQ(e.parameter(), "--grains");
+    }
+    def = small_pile(0.0);
+    def.box_width = 2.0;
+    EXPECT_THROW(FieldScene{def}, arches::InvalidParameter);
+    def = small_pile(-1.0);
+    EXPECT_THROW(FieldScene{def}, arches::InvalidParameter);
+}
+
+}  // namespace
