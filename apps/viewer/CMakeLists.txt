@@ -45,6 +45,18 @@ if(BUILD_TESTING AND XVFB_RUN)
   set_tests_properties(viewer_headless_screenshot PROPERTIES TIMEOUT 300 LABELS "cli;slow")
 endif()
 
+# Headless tests of --path field (headless_field_test.cmake): a screenshot of
+# N = 5000 judged as above, the option errors, and a tap that lifts the pile.
+if(BUILD_TESTING AND XVFB_RUN)
+  foreach(mode screenshot tap)
+    add_test(NAME viewer_field_${mode}
+      COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:arches_viewer>
+        -DCHECK=$<TARGET_FILE:arches_viewer_check> -DPNG=${CMAKE_CURRENT_BINARY_DIR}/viewer_field_test.png -DMODE=${mode}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/headless_field_test.cmake)
+    set_tests_properties(viewer_field_${mode} PROPERTIES TIMEOUT 300 LABELS "cli;slow")
+  endforeach()
+endif()
+
 # Headless test of the controls (headless_controls_test.cmake): --frame on a file
 # the test writes (and its range error), a scripted zoom and a scripted mouse drag,
 # judged by the foreground fraction of rectangles of the screenshots.

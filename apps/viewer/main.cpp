@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <optional>
 #include <string>
@@ -86,7 +87,9 @@ struct Ui {
     int frame = 0;                // index into saved->frames
     double ms_per_step = 0.0;     // wall time of the last frame's steps per step [ms]
     double ms_per_frame = 0.0;    // the same for the whole frame's simulation [ms]
+    double cpu_ms_per_frame = 0.0;  // the main thread's CPU time of the frame's simulation [ms]
     double ms_total = 0.0;        // the simulation's wall time over all frames [ms]
+    double cpu_ms_total = 0.0;    // its CPU time [ms]
     int64_t frames_simulated = 0;
 };
 
@@ -116,7 +119,8 @@ void readouts(const Ui& ui, const LiveScene& scene) {
     else
         ImGui::Text("births %lld", static_cast<long long>(n.births));
     const float fps = ImGui::GetIO().Framerate;
-    ImGui::Text("%.1f fps  sim %.1f ms/frame  %.3f ms/step", fps, ui.ms_per_frame, ui.ms_per_step);
+    ImGui::Text("%.1f fps  sim %.1f ms/frame (CPU %.1f)  %.3f ms/step", fps, ui.ms_per_frame, ui.cpu_ms_per_frame,
+                ui.ms_per_step);
     // Real-time factor: simulated time per wall second at this frame rate [sqrt(d/g) / s].
     const double per_frame = ui.steps_per_frame * scene.law().time_step;
     const double tau_per_s = ui.paused ? 0.0 : per_frame * fps;
@@ -149,7 +153,7 @@ void tap_controls(Ui& ui, LiveScene& scene) {
     if (ImGui::Button("drop box")) scene.drop_box(ui.box_x);
 }
 
-void view_controls(Ui& ui) {
+void view_controls(Ui& ui, bool overlays) {
     int colour = static_cast<int>(ui.view.colour);
     ImGui::RadioButton("colour: Tr sigma", &colour, static_cast<int>(arches::viewer::ColourBy::StressTrace));
     ImGui::SameLine();
@@ -157,12 +161,14 @@ void view_controls(Ui& ui) {
     ImGui::SameLine();
     ImGui::RadioButton("speed", &colour, static_cast<int>(arches::viewer::ColourBy::Speed));
     ui.view.colour = static_cast<arches::viewer::ColourBy>(colour);
-    ImGui::Checkbox("arch segments", &ui.view.show_arches);
-    ImGui::SameLine();
-    ImGui::Checkbox("forces", &ui.view.show_forces);
-    float fw = static_cast<float>(ui.view.force_width);
-    ImGui::SliderFloat("force width [R]", &fw, 0.05f, 0.8f, "%.2f");
-    ui.view.force_width = fw;
+    if (overlays) {  // the pile path draws them from its configuration
+        ImGui::Checkbox("arch segments", &ui.view.show_arches);
+        ImGui::SameLine();
+        ImGui::Checkbox("forces", &ui.view.show_forces);
+        float fw = static_cast<float>(ui.view.force_width);
+        ImGui::SliderFloat("force width [R]", &fw, 0.05f, 0.8f, "%.2f");
+        ui.view.force_width = fw;
+    }
     ImGui::Checkbox("fixed colour scale", &ui.scale.fixed);
     if (ImGui::Button("reset view")) ui.camera.reset();
     ImGui::SameLine();
@@ -201,7 +207,7 @@ void panel(Ui& ui, std::unique_ptr<LiveScene>& scene) {
     ImGui::Separator();
     tap_controls(ui, *scene);
     ImGui::Separator();
-    view_controls(ui);
+    view_controls(ui, std::string(scene->path()) == "pile");
     // A file is loaded into the pile path's scene (GrainField has no add_configuration).
     if (std::string(scene->path()) == "pile") {
         ImGui::Separator();
@@ -261,6 +267,7 @@ std::unique_ptr<LiveScene> start_field(const Options& opt, const arches::box2d::
     def.presettle_time = opt.presettle_given ? opt.presettle : kFieldPresettle;
     def.seed = opt.seed;
     def.law = law;
+    ui.view.show_arches = ui.view.show_forces = false;  // not drawn on this path (field_scene.h)
     if (!opt.steps_given)
         ui.steps_per_frame = std::max(1, static_cast<int>(std::lround(arches::viewer::game_frame_time() / law.time_step)));
     return std::make_unique<FieldScene>(def);
@@ -320,14 +327,25 @@ bool scripted_events(const Options& opt, int frame, Ui& ui, LiveScene& scene) {
     return true;
 }
 
+// This thread's CPU time [ms]: on a shared machine the wall time moves with the
+// other jobs' load, the CPU time much less (Mesa's render threads are not counted).
+double thread_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 void simulate(Ui& ui, LiveScene& scene) {
     if (ui.paused) return;
     try {
         const auto t0 = std::chrono::steady_clock::now();
+        const double cpu0 = thread_cpu_ms();
         scene.step(ui.steps_per_frame);
         ui.ms_per_frame = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        ui.cpu_ms_per_frame = thread_cpu_ms() - cpu0;
         ui.ms_per_step = ui.ms_per_frame / ui.steps_per_frame;
         ui.ms_total += ui.ms_per_frame;
+        ui.cpu_ms_total += ui.cpu_ms_per_frame;
         ++ui.frames_simulated;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "arches_viewer: %s\n", e.what());
@@ -343,9 +361,11 @@ void print_summary(const Ui& ui, const LiveScene& scene, int frames, std::chrono
     std::printf("arches_viewer: path %s, N = %lld, law %s, %d steps/frame, t = %.4f, mean z = %.5f d, top z = %.4f d\n",
                 scene.path(), static_cast<long long>(n.grains), arches::viewer::law_name(ui.law).c_str(),
                 ui.steps_per_frame, n.time, n.mean_z, n.top_z);
-    std::printf("arches_viewer: sim %.2f ms/frame (mean of %lld frames), wall %.2f ms/frame (%.1f fps)\n",
-                ui.frames_simulated > 0 ? ui.ms_total / static_cast<double>(ui.frames_simulated) : 0.0,
-                static_cast<long long>(ui.frames_simulated), wall / frames, 1000.0 * frames / wall);
+    const double simulated = std::max<double>(1.0, static_cast<double>(ui.frames_simulated));
+    std::printf("arches_viewer: sim %.2f ms/frame wall, %.2f CPU (mean of %lld frames); whole frame %.2f ms wall "
+                "(%.1f fps)\n",
+                ui.ms_total / simulated, ui.cpu_ms_total / simulated, static_cast<long long>(ui.frames_simulated),
+                wall / frames, 1000.0 * frames / wall);
 }
 
 }  // namespace

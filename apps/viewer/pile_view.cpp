@@ -207,7 +207,7 @@ void draw_legend(const ViewOptions& o, const ColourScale& scale) {
         ImGui::Dummy(ImVec2(w, h));
         ImGui::Text("arch index mod 8; grey: in no arch");
     }
-    ImGui::Text("force line: %.2f R at the mean F_n", o.force_width);
+    if (o.show_forces) ImGui::Text("force line: %.2f R at the mean F_n", o.force_width);
     ImGui::End();
 }
 
