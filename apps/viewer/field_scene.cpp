@@ -170,7 +170,11 @@ SceneCounts FieldScene::counts() const {
     return n;
 }
 
-WorldRect FieldScene::extent() const { return fit_extent(width_, counts().top_z, boxes_); }
+WorldRect FieldScene::extent() const {
+    std::vector<b2Body*> bodies = boxes_;
+    if (held_) bodies.push_back(held_);  // a dragged grain stays in view
+    return fit_extent(width_, counts().top_z, bodies);
+}
 
 void FieldScene::draw(TriangleBatch& batch, const WorldToScreen& view, double /*wall_top*/, const ViewOptions& o,
                       ColourScale& scale) {

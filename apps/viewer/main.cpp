@@ -387,7 +387,12 @@ int main(int argc, char** argv) {
     Ui ui;
     std::unique_ptr<LiveScene> scene;
     try {
+        const auto t0 = std::chrono::steady_clock::now();
         scene = start(opt, ui);
+        // The start's cost (a fresh field pile settles first): bounded, and quoted in docs/embedding.md.
+        std::printf("arches_viewer: path %s, %lld grains ready in %.2f s\n", scene->path(),
+                    static_cast<long long>(scene->counts().grains),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "arches_viewer: %s\n", e.what());
         return 1;
