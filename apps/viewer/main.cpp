@@ -82,7 +82,8 @@ struct Ui {
     arches::viewer::ViewOptions view;
     arches::viewer::ColourScale scale;
     arches::viewer::Camera camera;
-    arches::viewer::LawChoice law;
+    arches::viewer::LawChoice law;  // the controls' choice
+    std::string law_in_use;         // the applied one's name, for the read-out
     std::optional<arches::viewer::SavedFrames> saved;  // the loaded file, for the frame slider
     int frame = 0;                // index into saved->frames
     double ms_per_step = 0.0;     // wall time of the last frame's steps per step [ms]
@@ -110,7 +111,7 @@ void readouts(const Ui& ui, const LiveScene& scene) {
     const arches::viewer::SceneCounts n = scene.counts();
     const bool field = std::string(scene.path()) == "field";
     ImGui::Text("path %s (%s), law %s", scene.path(), field ? "GrainField" : "GranularPile",
-                arches::viewer::law_name(ui.law).c_str());
+                ui.law_in_use.c_str());
     ImGui::Text("t = %.2f   N = %lld   contacts %lld", n.time, static_cast<long long>(n.grains),
                 static_cast<long long>(n.contacts));
     if (n.arches >= 0)
@@ -139,6 +140,7 @@ void run_controls(Ui& ui, LiveScene& scene) {
     if (arches::viewer::law_controls(ui.law, scene.law())) {
         try {
             scene.set_contact_law(arches::viewer::law_of(ui.law));
+            ui.law_in_use = arches::viewer::law_name(ui.law);
             ui.message.clear();
         } catch (const std::exception& e) {
             ui.message = e.what();
@@ -277,6 +279,7 @@ std::unique_ptr<LiveScene> start_field(const Options& opt, const arches::box2d::
 std::unique_ptr<LiveScene> start(const Options& opt, Ui& ui) {
     const bool field = opt.path == "field";
     ui.law = arches::viewer::law_choice_named(field && !opt.preset_given ? "game" : opt.preset);
+    ui.law_in_use = arches::viewer::law_name(ui.law);
     const arches::box2d::GranularDef law = arches::viewer::law_of(ui.law);
     if (opt.frame != -1 && opt.load.empty())
         throw arches::InvalidParameter("--frame", std::to_string(opt.frame), "-1 without --load (a file to take it from)");
@@ -359,7 +362,7 @@ void print_summary(const Ui& ui, const LiveScene& scene, int frames, std::chrono
     const arches::viewer::SceneCounts n = scene.counts();
     const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::printf("arches_viewer: path %s, N = %lld, law %s, %d steps/frame, t = %.4f, mean z = %.5f d, top z = %.4f d\n",
-                scene.path(), static_cast<long long>(n.grains), arches::viewer::law_name(ui.law).c_str(),
+                scene.path(), static_cast<long long>(n.grains), ui.law_in_use.c_str(),
                 ui.steps_per_frame, n.time, n.mean_z, n.top_z);
     const double simulated = std::max<double>(1.0, static_cast<double>(ui.frames_simulated));
     std::printf("arches_viewer: sim %.2f ms/frame wall, %.2f CPU (mean of %lld frames); whole frame %.2f ms wall "
