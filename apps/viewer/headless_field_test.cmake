@@ -4,8 +4,9 @@
 #   screenshot: 20 frames of 1/60 s of 5 cm grains (25 steps), a box dropped at
 #     frame 5, coloured by Tr sigma; the PNG judged by arches_viewer_check as the
 #     pile path's (not blank, grains drawn, coloured pixels); the read-out's path
-#     and N printed; and the option errors (before any window): --grains 0 and
-#     --load with --path field, each named with its value and what is allowed.
+#     and N printed; and the option errors (before any window): --grains 0,
+#     --load with --path field and --steps-per-frame 0, each named with its value
+#     and what is allowed.
 #   tap: twin runs from the same start, one tapped (--tap-at 10 --gamma 6), both
 #     stopped 3 frames (0.69 time units) after the tap starts; the tapped pile's
 #     mean height must be above the untapped one's by more than 0.004 d. The
@@ -41,6 +42,7 @@ endfunction()
 if(MODE STREQUAL "screenshot")
   refused("--grains 0" "invalid --grains = 0: expected N >= 1 \\(--path field\\)" --grains 0)
   refused("--load" "invalid --load = x.bin: expected no file with --path field" --load x.bin)
+  refused("--steps-per-frame 0" "invalid --steps-per-frame = 0: expected a whole number >= 1" --steps-per-frame 0)
   file(REMOVE ${PNG})
   run_field(out --frames 20 --drop-box-at 5 --colour stress --screenshot ${PNG})
   mean_z(z "${out}")

@@ -281,6 +281,8 @@ std::unique_ptr<LiveScene> start(const Options& opt, Ui& ui) {
     ui.law = arches::viewer::law_choice_named(field && !opt.preset_given ? "game" : opt.preset);
     ui.law_in_use = arches::viewer::law_name(ui.law);
     const arches::box2d::GranularDef law = arches::viewer::law_of(ui.law);
+    if (opt.steps_per_frame < 1)
+        throw arches::InvalidParameter("--steps-per-frame", std::to_string(opt.steps_per_frame), "a whole number >= 1");
     if (opt.frame != -1 && opt.load.empty())
         throw arches::InvalidParameter("--frame", std::to_string(opt.frame), "-1 without --load (a file to take it from)");
     ui.camera.zoom = opt.zoom;
