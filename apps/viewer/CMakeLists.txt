@@ -46,9 +46,10 @@ if(BUILD_TESTING AND XVFB_RUN)
 endif()
 
 # Headless tests of --path field (headless_field_test.cmake): a screenshot of
-# N = 5000 judged as above, the option errors, and a tap that lifts the pile.
+# N = 5000 judged as above, the option errors, a tap that lifts the pile, and a
+# scripted grain drag.
 if(BUILD_TESTING AND XVFB_RUN)
-  foreach(mode screenshot tap)
+  foreach(mode screenshot tap drag)
     add_test(NAME viewer_field_${mode}
       COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:arches_viewer>
         -DCHECK=$<TARGET_FILE:arches_viewer_check> -DPNG=${CMAKE_CURRENT_BINARY_DIR}/viewer_field_test.png -DMODE=${mode}

@@ -12,6 +12,8 @@
 #     mean height must be above the untapped one's by more than 0.004 d. The
 #     settled pile still breathes (its mean z swings ~0.015 d over ~2 time units),
 #     hence the twin rather than a before/after; measured +0.011 d.
+#   drag: a scripted drag (--drag-at 2) of the bottom-left grain: while held it is
+#     a b2Body disk, out of the field, so the last frame reads N = 4999.
 function(run_field out_var)
   execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x900x24" ${VIEWER} --path field --grains 5000 ${ARGN}
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -64,6 +66,11 @@ elseif(MODE STREQUAL "tap")
   if(NOT lift GREATER 400)
     message(FATAL_ERROR "the tap did not lift the field pile (mean z ${z_tapped} d against ${z_still} d untapped)")
   endif()
+elseif(MODE STREQUAL "drag")
+  run_field(out --frames 6 --drag-at 2 --drag-from 0.55,0.5 --drag-to 0.55,2 --colour speed)
+  if(NOT out MATCHES "path field, N = 4999,")
+    message(FATAL_ERROR "the dragged grain is not out of the field (expected N = 4999 while held)")
+  endif()
 else()
-  message(FATAL_ERROR "MODE = ${MODE}: expected screenshot or tap")
+  message(FATAL_ERROR "MODE = ${MODE}: expected screenshot, tap or drag")
 endif()
