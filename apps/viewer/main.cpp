@@ -120,8 +120,8 @@ void readouts(const Ui& ui, const LiveScene& scene) {
     else
         ImGui::Text("births %lld", static_cast<long long>(n.births));
     const float fps = ImGui::GetIO().Framerate;
-    ImGui::Text("%.1f fps  sim %.1f ms/frame (CPU %.1f)  %.3f ms/step", fps, ui.ms_per_frame, ui.cpu_ms_per_frame,
-                ui.ms_per_step);
+    ImGui::Text("%.1f fps  sim %.1f ms/frame (CPU %.1f)", fps, ui.ms_per_frame, ui.cpu_ms_per_frame);
+    ImGui::Text("%.3f ms/step", ui.ms_per_step);
     // Real-time factor: simulated time per wall second at this frame rate [sqrt(d/g) / s].
     const double per_frame = ui.steps_per_frame * scene.law().time_step;
     const double tau_per_s = ui.paused ? 0.0 : per_frame * fps;
