@@ -10,6 +10,11 @@
 
 namespace arches::viewer {
 
+const box2d::GranularDef& default_field_law() {
+    static const box2d::GranularDef law = box2d::game_preset();
+    return law;
+}
+
 namespace {
 // A fresh pile's triangular lattice. Measured at N = 600 (game preset): pitch 1.05 d
 // settles to 6e-4 m g d a grain in 10 time units; 1.1 d still rang at 4e-3 after 15,

@@ -43,12 +43,17 @@ inline double game_frame_time() { return (1.0 / 60.0) / box2d::WorldUnits{}.time
 /// kept as N grows (docs/embedding.md's bench scene) [d].
 inline double field_box_width(int32_t grains) { return 12.39 * grains / 512.0; }
 
+/// The fast path's default law: game_preset() in reduced units, made once (a call
+/// in the member initialiser would build a GamePresetDef temporary in every inlined
+/// FieldDef(), which GCC 12 reports as a dangling pointer).
+const box2d::GranularDef& default_field_law();
+
 struct FieldDef {
     int32_t grains = 5000;         ///< N [-], >= 1
     double box_width = 0.0;        ///< L [d]; 0: field_box_width(grains). At least 3 d
     uint64_t seed = 1;             ///< the lattice's shifts and velocities
     double presettle_time = 10.0;  ///< settling in the field before the first frame [sqrt(d/g)], >= 0
-    box2d::GranularDef law = box2d::game_preset();  ///< reduced units
+    box2d::GranularDef law = default_field_law();  ///< reduced units
     /// The grains' fat-AABB margin [d]: 0.15 was the fastest for the game preset
     /// (docs/embedding.md, "Real time: what the fast path reaches").
     double fat_margin = 0.15;
