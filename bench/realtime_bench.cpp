@@ -52,6 +52,7 @@ struct Options {
     int max_frames = 120;          // per repeat (2 time units)
     double fat_margin = arches::box2d::GrainFieldDef{}.fat_margin;  // the field's [d]
     int32_t body_substeps = 1;  // the field's K
+    double motion_lead = arches::box2d::GrainFieldDef{}.motion_lead_steps;  // the field's [grain steps]
     arches::box2d::GamePresetDef game;  // the game preset's choices
 };
 
@@ -105,7 +106,7 @@ Row measure(const std::string& path, const std::string& units, int32_t n, const 
         return row;
     }
     const arches::box2d::WorldUnits si;  // 5 cm, 10 g, 9.81 m/s^2
-    RealtimeField field(n, law, units == "metres", si, opt.fat_margin, opt.body_substeps);
+    RealtimeField field(n, law, units == "metres", si, opt.fat_margin, opt.body_substeps, opt.motion_lead);
     row.bodies = field.body_count();
     row.time_unit = field.time_unit();
     row.dt = field.field().def().granular.time_step;
@@ -115,10 +116,10 @@ Row measure(const std::string& path, const std::string& units, int32_t n, const 
     const double gd = std::abs(field.field().world()->GetGravity().y) * g.grain_diameter;  // [velocity^2]
     std::fprintf(stderr,
                  "  contacts per grain %.2f (of which with bodies %d), births %lld, max overlap %.3g d, "
-                 "max speed %.3g sqrt(gd), kinetic energy %.3g m g d per grain\n",
+                 "max speed %.3g sqrt(gd), kinetic energy %.3g m g d per grain, broadphase re-insertions %lld\n",
                  static_cast<double>(st.contacts) / n, st.wall_contacts, static_cast<long long>(st.births_total),
                  st.max_overlap / g.grain_diameter, st.max_speed / std::sqrt(gd),
-                 st.kinetic_energy / (g.grain_mass * gd) / n);
+                 st.kinetic_energy / (g.grain_mass * gd) / n, static_cast<long long>(field.field().broadphase_moves()));
     return row;
 }
 
@@ -165,6 +166,9 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--fat-margin", opt.fat_margin, "the field's fat AABB margin [d]")->check(CLI::Range(1e-3, 10.0))
         ->capture_default_str();
+    app.add_option("--motion-lead", opt.motion_lead,
+                   "the field's motion-predictive fat boxes: grain steps of motion ahead (GrainFieldDef::motion_lead_steps)")
+        ->check(CLI::Range(0.0, 1.0e6))->capture_default_str();
     app.add_option("--substeps-per-body-step", opt.body_substeps, "the field's K: grain steps per b2World::Step")
         ->check(CLI::Range(1, 1000))->capture_default_str();
     CLI11_PARSE(app, argc, argv);

@@ -9,7 +9,7 @@
 namespace arches::bench {
 
 RealtimeField::RealtimeField(int32_t n, const box2d::GranularDef& law, bool metres, const box2d::WorldUnits& units,
-                             double fat_margin, int32_t substeps_per_body_step) {
+                             double fat_margin, int32_t substeps_per_body_step, double motion_lead_steps) {
     const double len = metres ? units.length() : 1.0;       // one d in world lengths
     const double mass = metres ? units.grain_mass : 1.0;    // one m in world masses
     const double g = metres ? units.gravity : 1.0;
@@ -18,6 +18,7 @@ RealtimeField::RealtimeField(int32_t n, const box2d::GranularDef& law, bool metr
     box2d::GrainFieldDef def;
     def.granular = metres ? box2d::to_si(law, units) : law;
     def.fat_margin = fat_margin;
+    def.motion_lead_steps = motion_lead_steps;
     def.substeps_per_body_step = substeps_per_body_step;
     field_ = std::make_unique<box2d::GrainField>(&world_, def);
 

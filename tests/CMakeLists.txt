@@ -76,6 +76,7 @@ arches_test_binary(model LABEL unit SOURCES
   model/test_wall_loads.cpp)
 arches_test_binary(engine LABEL unit SOURCES
   engine/test_candidate_list.cpp
+  engine/test_motion_lead.cpp
   engine/test_chronology.cpp
   engine/test_determinism.cpp
   engine/test_friction.cpp

@@ -25,6 +25,12 @@ void validate(const GrainFieldDef& def) {
     validate(def.granular);
     if (!(def.fat_margin > 0.0 && def.fat_margin <= 10.0))
         throw InvalidParameter("grain_field.fat_margin", format_value(def.fat_margin), "in (0, 10] grain diameters");
+    if (!(def.motion_lead_steps >= 0.0 && def.motion_lead_steps <= 1.0e6))
+        throw InvalidParameter("grain_field.motion_lead_steps", format_value(def.motion_lead_steps),
+                               "in [0, 1e6] grain steps");
+    if (!(def.motion_lead_cap > 0.0 && def.motion_lead_cap <= 10.0))
+        throw InvalidParameter("grain_field.motion_lead_cap", format_value(def.motion_lead_cap),
+                               "in (0, 10] grain diameters");
     if (def.substeps_per_body_step < 1)
         throw InvalidParameter("grain_field.substeps_per_body_step", std::to_string(def.substeps_per_body_step),
                                ">= 1");
@@ -116,6 +122,7 @@ struct GrainField::Impl final : KernelEvents {
           clock(d.granular.time_step * d.substeps_per_body_step, d.granular.max_substeps_per_frame) {
         if (!world) throw InvalidParameter("world", "nullptr", "a b2World");
         validate(def);
+        kernel.set_motion_lead(def.motion_lead_steps, def.motion_lead_cap * def.granular.grain_diameter);
         sentinel.emplace(world);
     }
 
@@ -628,6 +635,8 @@ void GrainField::body_reaction(const b2Body* body, double& fx, double& fz, doubl
     fz = it->second.fz;
     torque = it->second.tq;
 }
+
+int64_t GrainField::broadphase_moves() const { return impl_->kernel.reinsertions(); }
 
 GranularStats GrainField::stats() const {
     const Impl& s = *impl_;

@@ -33,19 +33,34 @@ FloatBox tight_box(double x, double z, double radius) {
     return {round_down(x - radius), round_down(z - radius), round_up(x + radius), round_up(z + radius)};
 }
 
-void Broadphase::add(const FloatBox& anchor) {
+void Broadphase::add(const FloatBox& anchor, float lead_x, float lead_z) {
     const int32_t i = size();
-    const int32_t id = tree_.CreateProxy(to_b2(anchor), user_data(i));
+    const bool lead = lead_x != 0.0f || lead_z != 0.0f;
+    // With a lead, the proxy is created beside its anchor and then moved onto it:
+    // CreateProxy has no displacement, and MoveProxy re-inserts (with the fat box's
+    // arithmetic of move()) only a proxy whose fat box does not contain the anchor.
+    FloatBox start = anchor;
+    if (lead) {
+        const float w = (anchor.hi_x - anchor.lo_x) + 4.0f * b2_aabbExtension;
+        start.lo_x += w + w;
+        start.hi_x += w + w;
+    }
+    const int32_t id = tree_.CreateProxy(to_b2(start), user_data(i));
+    if (lead) tree_.MoveProxy(id, to_b2(anchor), b2Vec2(lead_x / b2_aabbMultiplier, lead_z / b2_aabbMultiplier));
     proxy_.push_back(id);
     anchor_.push_back(anchor);
+    lead_.push_back({lead_x, lead_z});
     fat_.push_back(from_b2(tree_.GetFatAABB(id)));
 }
 
-void Broadphase::move(int32_t i, const FloatBox& anchor) {
-    // Zero displacement: the fat box is exactly anchor +- b2_aabbExtension, the same
-    // arithmetic CreateProxy does, so a rebuilt tree reproduces it exactly.
-    tree_.MoveProxy(proxy_[i], to_b2(anchor), b2Vec2(0.0f, 0.0f));
+void Broadphase::move(int32_t i, const FloatBox& anchor, float lead_x, float lead_z) {
+    // Zero lead: the fat box is exactly anchor +- b2_aabbExtension, the same
+    // arithmetic CreateProxy does, so a rebuilt tree reproduces it exactly. A lead
+    // goes through Box2D's displacement, which Box2D multiplies by b2_aabbMultiplier
+    // (a power of two: lead / 4 * 4 is exact); add() reproduces that box too.
+    tree_.MoveProxy(proxy_[i], to_b2(anchor), b2Vec2(lead_x / b2_aabbMultiplier, lead_z / b2_aabbMultiplier));
     anchor_[i] = anchor;
+    lead_[i] = {lead_x, lead_z};
     fat_[i] = from_b2(tree_.GetFatAABB(proxy_[i]));
     ++moves_;
 }
@@ -54,6 +69,7 @@ void Broadphase::clear() {
     for (const int32_t id : proxy_) tree_.DestroyProxy(id);
     proxy_.clear();
     anchor_.clear();
+    lead_.clear();
     fat_.clear();
 }
 

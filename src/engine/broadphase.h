@@ -40,10 +40,15 @@ public:
     Broadphase(const Broadphase&) = delete;
     Broadphase& operator=(const Broadphase&) = delete;
 
-    /// Adds grain `index` (indices must be added in order 0, 1, 2, ...).
-    void add(const FloatBox& anchor);
-    /// Re-inserts grain i with a new anchor (tight box).
-    void move(int32_t i, const FloatBox& anchor);
+    /// Adds grain `index` (indices must be added in order 0, 1, 2, ...). With a
+    /// nonzero `lead` [tree units] its fat box is the one move(i, anchor, lead) gives,
+    /// to the bit (a rebuilt tree reproduces a moved grain's box).
+    void add(const FloatBox& anchor, float lead_x = 0.0f, float lead_z = 0.0f);
+    /// Re-inserts grain i with a new anchor (tight box). `lead` [tree units]: the fat
+    /// box reaches this much further on the side the grain moves towards (Box2D's
+    /// motion prediction, b2DynamicTree::MoveProxy's displacement divided by
+    /// b2_aabbMultiplier); zero (Pile) gives anchor +- b2_aabbExtension.
+    void move(int32_t i, const FloatBox& anchor, float lead_x = 0.0f, float lead_z = 0.0f);
     /// Removes every proxy (the next add() is index 0 again); the move count stays.
     void clear();
     /// Collects the new pairs of every proxy added or moved since the last call,
@@ -55,6 +60,10 @@ public:
 
     const FloatBox& fat(int32_t i) const { return fat_[i]; }
     const FloatBox& anchor(int32_t i) const { return anchor_[i]; }
+    /// The lead [tree units] of grain i's last add() or move(): with its anchor, what
+    /// add() needs to give a rebuilt tree the same fat box.
+    float lead_x(int32_t i) const { return lead_[i].x; }
+    float lead_z(int32_t i) const { return lead_[i].z; }
     int32_t size() const { return static_cast<int32_t>(fat_.size()); }
     int64_t moves() const { return moves_; }
 
@@ -67,6 +76,10 @@ private:
     std::vector<int32_t> proxy_;
     std::vector<FloatBox> fat_;
     std::vector<FloatBox> anchor_;
+    struct Lead {
+        float x, z;
+    };
+    std::vector<Lead> lead_;
     std::vector<uint64_t>* sink_ = nullptr;
     std::vector<int32_t>* query_sink_ = nullptr;
     int64_t moves_ = 0;

@@ -115,19 +115,29 @@ void CandidateList::merge_all(const Broadphase& broadphase, uint32_t slack) {
 }
 
 bool CandidateList::update_rows(Broadphase& broadphase, const std::vector<MovedGrain>& moved) {
-    touched_rows_.clear();
+    // The touched rows, ascending without duplicates, through a bit a row (a sort of
+    // the ~10 rows each moved grain names cost more than the moves' tree queries
+    // when hundreds of grains move in a step).
+    const size_t words = (static_cast<size_t>(grains_) + 63) / 64;
+    if (touched_mask_.size() < words) touched_mask_.resize(words, 0);
+    uint64_t* const mask = touched_mask_.data();
+    auto touch = [mask](int32_t r) { mask[static_cast<uint32_t>(r) >> 6] |= uint64_t{1} << (r & 63); };
     for (const MovedGrain& mg : moved) {
-        touched_rows_.push_back(mg.slot);
+        touch(mg.slot);
         query_hits_.clear();
         broadphase.query(mg.old_fat, query_hits_);
         for (const int32_t i : query_hits_)
-            if (i < mg.slot) touched_rows_.push_back(i);
+            if (i < mg.slot) touch(i);
     }
     const uint64_t* const K = scratch_keys_.data();
     const size_t key_count = scratch_keys_.size();
-    for (size_t b = 0; b < key_count; ++b) touched_rows_.push_back(key_i(K[b]));
-    std::sort(touched_rows_.begin(), touched_rows_.end());
-    touched_rows_.erase(std::unique(touched_rows_.begin(), touched_rows_.end()), touched_rows_.end());
+    for (size_t b = 0; b < key_count; ++b) touch(key_i(K[b]));
+    touched_rows_.clear();
+    for (size_t w = 0; w < words; ++w) {
+        for (uint64_t bits = mask[w]; bits != 0; bits &= bits - 1)
+            touched_rows_.push_back(static_cast<int32_t>(w * 64 + static_cast<size_t>(__builtin_ctzll(bits))));
+        mask[w] = 0;
+    }
 
     // Each row's new pairs: its old pairs kept or not, as in merge_all(), merged
     // with its reported keys (both sorted by j; keys are sorted by (i, j) and

@@ -112,6 +112,7 @@ public:
         f("scratch_formation", G::Scratch, scratch_formation_);
         f("scratch_index", G::Scratch, scratch_index_);
         f("touched_rows", G::Scratch, touched_rows_);
+        f("touched_mask", G::Scratch, touched_mask_);
         f("query_hits", G::Scratch, query_hits_);
         f("row_edits (RowEdit)", G::Scratch, row_edits_);
         f("row_pairs (Pair)", G::Scratch, row_pairs_);
@@ -173,6 +174,7 @@ private:
     std::vector<PairFormation> scratch_formation_;
     std::vector<uint32_t> scratch_index_;
     std::vector<int32_t> touched_rows_, query_hits_;
+    std::vector<uint64_t> touched_mask_;  // update_rows(): a bit a row, zero between calls
     std::vector<RowEdit> row_edits_;
     std::vector<Pair> row_pairs_;
     std::vector<PairFormation> row_formation_;

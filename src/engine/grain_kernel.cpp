@@ -48,6 +48,13 @@ struct GrainKernel::Impl {
     // rebuild at the next use (empty: no rebuild pending).
     std::vector<detail::FloatBox> pending_anchors;
     bool rebuild_pending = false;
+    double lead_steps = 0.0;  // set_motion_lead: grain steps of motion ahead [-]
+    double lead_cap = 0.0;    // ... at most this far [tree units]
+    double drift_dt = 0.0;    // dt of the drift under way [time]
+    struct Lead {
+        float x, z;
+    };
+    std::vector<Lead> pending_leads;  // with pending_anchors
     std::vector<int32_t> near_wall;  // the drift's wall list: no walls here, never read
     std::vector<int32_t> hits;
 
@@ -86,10 +93,18 @@ struct GrainKernel::Impl {
         const detail::FloatBox t = tight(i);
         if (!detail::contains(broadphase.fat(i), t)) {
             moved.push_back({i, broadphase.fat(i)});
-            broadphase.move(i, t);
+            const Lead l = lead_steps > 0.0 ? lead(g) : Lead{0.0f, 0.0f};
+            broadphase.move(i, t, l.x, l.z);
             refresh_stay(i);
             dirty = true;
         }
+    }
+
+    // The lead of a grain re-inserted with velocity (vx, vz) [tree units], as float.
+    Lead lead(const detail::GrainDyn& g) const {
+        const double k = drift_dt * lead_steps * scale;
+        return {static_cast<float>(std::clamp(g.vx * k, -lead_cap, lead_cap)),
+                static_cast<float>(std::clamp(g.vz * k, -lead_cap, lead_cap))};
     }
 
     // The broadphase of the grains as they are now stored, after removals.
@@ -97,8 +112,10 @@ struct GrainKernel::Impl {
         if (!rebuild_pending) return;
         rebuild_pending = false;
         broadphase.clear();
-        for (const detail::FloatBox& a : pending_anchors) broadphase.add(a);
+        for (size_t k = 0; k < pending_anchors.size(); ++k)
+            broadphase.add(pending_anchors[k], pending_leads[k].x, pending_leads[k].z);
         pending_anchors.clear();
+        pending_leads.clear();
         for (int32_t i = 0; i < n(); ++i) refresh_stay(i);
         moved.clear();
         dirty = true;
@@ -135,7 +152,11 @@ void GrainKernel::remove_swap(int32_t i) {
                                "a grain index in [0, " + std::to_string(s.n()) + ")");
     if (!s.rebuild_pending) {
         s.pending_anchors.resize(static_cast<size_t>(s.n()));
-        for (int32_t k = 0; k < s.n(); ++k) s.pending_anchors[static_cast<size_t>(k)] = s.broadphase.anchor(k);
+        s.pending_leads.resize(static_cast<size_t>(s.n()));
+        for (int32_t k = 0; k < s.n(); ++k) {
+            s.pending_anchors[static_cast<size_t>(k)] = s.broadphase.anchor(k);
+            s.pending_leads[static_cast<size_t>(k)] = {s.broadphase.lead_x(k), s.broadphase.lead_z(k)};
+        }
         s.rebuild_pending = true;
     }
     // The pairs: i's dropped, last's renamed to i (touching ones kept with their history).
@@ -154,6 +175,8 @@ void GrainKernel::remove_swap(int32_t i) {
     s.grains.slot_of.pop_back();
     s.pending_anchors[static_cast<size_t>(i)] = s.pending_anchors[static_cast<size_t>(last)];
     s.pending_anchors.pop_back();
+    s.pending_leads[static_cast<size_t>(i)] = s.pending_leads[static_cast<size_t>(last)];
+    s.pending_leads.pop_back();
     s.moved.clear();
 }
 
@@ -167,6 +190,7 @@ bool GrainKernel::polydisperse() const { return impl_->poly; }
 void GrainKernel::kick_and_drift(double dt, double gx, double gz, bool pending_kick) {
     Impl& s = *impl_;
     s.ensure_broadphase();
+    s.drift_dt = dt;
     detail::DriftStep d;
     d.dt = dt;
     d.inv_mass = s.default_shape.inv_mass;
@@ -216,6 +240,25 @@ void GrainKernel::pair_forces(const ContactLawDef& law, double dt, double max_ov
                                  PileDef{}.sign_mask_min_pairs,    store_forces};
     Forward forward{events};
     s.force_loop.evaluate(step, detail::ForceTarget<Forward>{s.grains, s.candidates, s.near_wall.data(), 0, forward});
+}
+
+void GrainKernel::set_motion_lead(double steps, double cap) {
+    Impl& s = *impl_;
+    if (!(steps >= 0.0 && steps <= 1.0e6))
+        throw InvalidParameter("grain_kernel.motion_lead steps", format_value(steps), "in [0, 1e6] grain steps");
+    if (!(cap > 0.0 && std::isfinite(cap)))
+        throw InvalidParameter("grain_kernel.motion_lead cap", format_value(cap), "> 0 [length]");
+    s.lead_steps = steps;
+    s.lead_cap = cap * s.scale;
+}
+
+int64_t GrainKernel::reinsertions() const { return impl_->broadphase.moves(); }
+
+std::array<float, 4> GrainKernel::fat_box(int32_t i) {
+    Impl& s = *impl_;
+    s.ensure_broadphase();
+    const detail::FloatBox& f = s.broadphase.fat(i);
+    return {f.lo_x, f.lo_z, f.hi_x, f.hi_z};
 }
 
 void GrainKernel::query(double lo_x, double lo_z, double hi_x, double hi_z, std::vector<int32_t>& out) {

@@ -15,6 +15,7 @@
 // deterministic: the same calls give the same bits.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -79,6 +80,22 @@ public:
     /// keep each pair's F_n, F_t in formation() (the host's last step of a call).
     void pair_forces(const ContactLawDef& law, double dt, double max_overlap, bool store_forces,
                      KernelEvents& events);
+
+    /// Motion-predictive fat boxes (Box2D's own prediction, b2DynamicTree::MoveProxy's
+    /// displacement): a grain re-inserted with velocity (vx, vz) gets a fat box that
+    /// reaches further, by `steps` grain steps of its motion (vx dt steps, vz dt steps
+    /// [length], each capped at `cap` [length]), on the side it moves towards. A grain
+    /// that moves steadily is then re-inserted about 1 + steps / (margin / (v dt))
+    /// times less often; the candidates grow a little. steps = 0 (the default): the
+    /// fixed margin, the pile's. The candidates stay exactly the pairs whose fat boxes
+    /// overlap, and contacts a subset of them, so the trajectories keep their bits
+    /// whatever the lead. steps in [0, 1e6], cap > 0 [length].
+    void set_motion_lead(double steps, double cap);
+    /// Re-insertions into the broadphase since the kernel was made.
+    int64_t reinsertions() const;
+    /// Grain i's fat box in tree units (lo_x, lo_z, hi_x, hi_z): what its candidates
+    /// are made of (the tests check them against every pair).
+    std::array<float, 4> fat_box(int32_t i);
 
     /// The grains whose fat boxes overlap the box [length], ascending, into out.
     void query(double lo_x, double lo_z, double hi_x, double hi_z, std::vector<int32_t>& out);

@@ -98,6 +98,18 @@ struct GrainFieldDef {
     /// are candidates. (The tree's length unit is set so that Box2D's fixed
     /// b2_aabbExtension is this margin.)
     double fat_margin = 0.1;
+    /// Motion-predictive fat boxes, Box2D's prediction (b2DynamicTree::MoveProxy's
+    /// displacement) for the grains: a re-inserted grain's fat box reaches further on
+    /// the side it moves towards, by this many grain steps of its motion (|v| dt
+    /// motion_lead_steps per axis) [grain steps, in [0, 1e6]]. A grain that keeps
+    /// moving one way (a collapsing lattice, a pile flowing under a body) is then
+    /// re-inserted less often. 0 (the default): the fixed margin alone. The physics
+    /// does not depend on it (the candidates are a superset of the contacts either
+    /// way): trajectories keep their bits.
+    double motion_lead_steps = 0.0;
+    /// The lead's cap per axis, in grain diameters [d], > 0: a grain in flight does not
+    /// get a fat box across the world.
+    double motion_lead_cap = 0.5;
     /// The grains' collision filter, tested against each fixture's b2Filter with
     /// Box2D's rule (group index, then category and mask bits).
     uint16_t category_bits = 0x0001;
@@ -213,6 +225,10 @@ public:
     void body_reaction(const b2Body* body, double& fx, double& fz, double& torque) const;
     /// Contacts counts include grain-fixture contacts (wall_contacts).
     GranularStats stats() const;
+    /// The grains' re-insertions into their broadphase since the field was made (each
+    /// a fat box left by its tight box: what GrainFieldDef::fat_margin and
+    /// motion_lead_steps trade against candidates).
+    int64_t broadphase_moves() const;
 
 private:
     struct Impl;
