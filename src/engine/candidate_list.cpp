@@ -34,7 +34,7 @@ void CandidateList::update(Broadphase& broadphase, const std::vector<MovedGrain>
     grains_ = grains;
     broadphase.new_pairs(scratch_keys_);
     const bool incremental = !rebuild_ && moved.size() * 10 <= static_cast<size_t>(grains);
-    if (!incremental || !update_rows(broadphase, moved)) merge_all(broadphase, rebuild_ ? 0 : kRowSlack);
+    if (!incremental || !update_rows(broadphase, moved)) merge_all(broadphase, rebuild_ ? 0 : row_slack_);
     rebuild_ = false;
 #ifndef NDEBUG
     validate();

@@ -47,6 +47,12 @@ public:
     // for a grain to gain a partner in a step, and the list grows by N entries
     // (a third at ~3 candidates a grain).
     static constexpr uint32_t kRowSlack = 1;
+    // Holes a row gets in a full merge [entries], kRowSlack unless set: a host whose
+    // re-inserted grains gain several partners at once (motion-predictive fat boxes,
+    // GrainKernel::set_motion_lead) sets more, so that a row rarely outgrows its span
+    // (each time it does, the whole list is merged). The layout only: the
+    // candidates and their order are the same for any slack.
+    void set_row_slack(uint32_t holes) { row_slack_ = holes; }
 
     // The list after the broadphase re-inserted the `moved` grains (N grains in
     // all): newly reported pairs merged in, pairs whose fat boxes no longer overlap
@@ -154,6 +160,7 @@ private:
                       const std::vector<uint32_t>& in);
 
     int32_t grains_ = 0;  // N of the last update()
+    uint32_t row_slack_ = kRowSlack;
     bool rebuild_ = true;
     std::vector<Pair> pairs_;               // candidates sorted by (i, j), and holes
     std::vector<PairFormation> formation_;  // parallel to pairs_

@@ -34,6 +34,9 @@ struct Forward {
 };
 }  // namespace
 
+// Holes a candidate row keeps with motion-predictive fat boxes (set_motion_lead).
+constexpr uint32_t kLeadSlack = 3;
+
 struct GrainKernel::Impl {
     double scale;  // 1 / tree_unit [1/length]
     detail::GrainShape default_shape;
@@ -250,6 +253,9 @@ void GrainKernel::set_motion_lead(double steps, double cap) {
         throw InvalidParameter("grain_kernel.motion_lead cap", format_value(cap), "> 0 [length]");
     s.lead_steps = steps;
     s.lead_cap = cap * s.scale;
+    // A leading box gains its partners ahead several at a time: rows with kLeadSlack
+    // holes outgrow their spans (and force a merge of the whole list) less often.
+    s.candidates.set_row_slack(steps > 0.0 ? kLeadSlack : detail::CandidateList::kRowSlack);
 }
 
 int64_t GrainKernel::reinsertions() const { return impl_->broadphase.moves(); }

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <string>
 
 #include "arches/box2d/emitter.h"
 #include "arches/box2d/grain_field.h"
@@ -391,8 +392,9 @@ TEST(GrainField, EmitterAndRemovalKeepTheChronology) {
 
 namespace {
 // A run with a dynamic box dropped on grains, a kinematic rotating paddle and a
-// chain floor: the hash of the grains' and bodies' state after it.
-uint64_t twin_run() {
+// chain floor: the hash of the grains' and bodies' state after it; `lead`:
+// GrainFieldDef::motion_lead_steps, and its re-insertions into `moves`.
+uint64_t twin_run(double lead = 0.0, int64_t* moves = nullptr) {
     b2World world(b2Vec2(0.0f, -1.0f));
     chain_container(world, 12.0f, 12.0f);
     b2BodyDef bd;
@@ -408,9 +410,12 @@ uint64_t twin_run() {
     b2Body* paddle = world.CreateBody(&bd);
     shape.SetAsBox(1.5f, 0.2f);
     paddle->CreateFixture(&shape, 0.0f);
-    GrainField f(&world, field_def(arches::box2d::soft_preset()));
+    GrainFieldDef def = field_def(arches::box2d::soft_preset());
+    def.motion_lead_steps = lead;
+    GrainField f(&world, def);
     for (int k = 0; k < 60; ++k) f.add_grain({0.6 + (k % 10) * 1.05, 0.6 + (k / 10) * 1.05, 0.0, 0.0});
     for (int frame = 0; frame < 120; ++frame) f.advance(1.0 / 60.0);
+    if (moves) *moves = f.broadphase_moves();
     uint64_t h = 1469598103934665603ull;
     auto mix = [&](double v) {
         uint64_t bits;
@@ -430,6 +435,28 @@ uint64_t twin_run() {
 }  // namespace
 
 TEST(GrainField, TwinRunsAreBitIdentical) { EXPECT_EQ(twin_run(), twin_run()); }
+
+// Motion-predictive fat boxes change the candidates, never a contact: the same bits,
+// with fewer re-insertions (the 60 grains fall 0.05 d apart and flow under the box:
+// they move one way for many steps). A bad lead is refused by name.
+TEST(GrainField, MotionLeadKeepsTheBitsWithFewerReinsertions) {
+    int64_t plain = 0, led = 0;
+    EXPECT_EQ(twin_run(0.0, &plain), twin_run(60.0, &led));
+    EXPECT_GT(plain, 0);
+    EXPECT_LT(led, plain);
+    b2World world(b2Vec2(0.0f, -1.0f));
+    GrainFieldDef def = field_def(arches::box2d::soft_preset());
+    def.motion_lead_steps = -1.0;
+    try {
+        GrainField f(&world, def);
+        ADD_FAILURE() << "a negative lead was accepted";
+    } catch (const arches::InvalidParameter& e) {
+        EXPECT_NE(std::string(e.what()).find("grain_field.motion_lead_steps"), std::string::npos) << e.what();
+    }
+    def.motion_lead_steps = 10.0;
+    def.motion_lead_cap = 0.0;
+    EXPECT_THROW(GrainField(&world, def), arches::InvalidParameter);
+}
 
 // The game loop: whole coupling steps of K dt per frame, the world stepped with
 // them, and a refused definition.
