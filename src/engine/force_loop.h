@@ -232,8 +232,19 @@ private:
         const uint32_t* W = CI;
         size_t walk = contacts;
         if (__builtin_expect(born_count > 0, 0)) {
+            // The newborn are few (ascending, as the gap walk found them): the runs
+            // of contacts between them are block copies, not a merge's compare and
+            // branch per contact (6 % of a collapsing field's instructions).
             walk_.resize(contacts + born_count);
-            std::merge(CI, CI + contacts, born_.begin(), born_.end(), walk_.begin());
+            uint32_t* out = walk_.data();
+            const uint32_t *from = CI, *const end = CI + contacts;
+            for (const uint32_t k : born_) {
+                const uint32_t* const at = std::lower_bound(from, end, k);
+                out = std::copy(from, at, out);
+                *out++ = k;
+                from = at;
+            }
+            std::copy(from, end, out);
             for (const uint32_t k : born_) {
                 P[k].touching = 1;
                 P[k].zeta = 0.0;
