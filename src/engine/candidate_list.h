@@ -47,6 +47,12 @@ public:
     // for a grain to gain a partner in a step, and the list grows by N entries
     // (a third at ~3 candidates a grain).
     static constexpr uint32_t kRowSlack = 1;
+    // Holes a row gets in a full merge [entries], kRowSlack unless set: a host whose
+    // re-inserted grains gain several partners at once (motion-predictive fat boxes,
+    // GrainKernel::set_motion_lead) sets more, so that a row rarely outgrows its span
+    // (each time it does, the whole list is merged). The layout only: the
+    // candidates and their order are the same for any slack.
+    void set_row_slack(uint32_t holes) { row_slack_ = holes; }
 
     // The list after the broadphase re-inserted the `moved` grains (N grains in
     // all): newly reported pairs merged in, pairs whose fat boxes no longer overlap
@@ -112,6 +118,7 @@ public:
         f("scratch_formation", G::Scratch, scratch_formation_);
         f("scratch_index", G::Scratch, scratch_index_);
         f("touched_rows", G::Scratch, touched_rows_);
+        f("touched_mask", G::Scratch, touched_mask_);
         f("query_hits", G::Scratch, query_hits_);
         f("row_edits (RowEdit)", G::Scratch, row_edits_);
         f("row_pairs (Pair)", G::Scratch, row_pairs_);
@@ -153,6 +160,7 @@ private:
                       const std::vector<uint32_t>& in);
 
     int32_t grains_ = 0;  // N of the last update()
+    uint32_t row_slack_ = kRowSlack;
     bool rebuild_ = true;
     std::vector<Pair> pairs_;               // candidates sorted by (i, j), and holes
     std::vector<PairFormation> formation_;  // parallel to pairs_
@@ -173,6 +181,7 @@ private:
     std::vector<PairFormation> scratch_formation_;
     std::vector<uint32_t> scratch_index_;
     std::vector<int32_t> touched_rows_, query_hits_;
+    std::vector<uint64_t> touched_mask_;  // update_rows(): a bit a row, zero between calls
     std::vector<RowEdit> row_edits_;
     std::vector<Pair> row_pairs_;
     std::vector<PairFormation> row_formation_;
