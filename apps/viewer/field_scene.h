@@ -57,6 +57,10 @@ struct FieldDef {
     /// The grains' fat-AABB margin [d]: 0.15 was the fastest for the game preset
     /// (docs/embedding.md, "Real time: what the fast path reaches").
     double fat_margin = 0.15;
+    /// Motion-predictive fat boxes (GrainFieldDef::motion_lead_steps) [grain steps]:
+    /// 60 halved the game preset's cost while a 20 000-grain pile collapses, and the
+    /// physics keeps its bits whatever the value (docs/embedding.md).
+    double motion_lead_steps = 60.0;
 };
 
 /// Throws InvalidParameter naming the viewer's option (--grains, --box-width,
