@@ -154,6 +154,7 @@ void FieldScene::return_held_grain() {
     g.vx = held_->GetLinearVelocity().x;
     g.vz = held_->GetLinearVelocity().y;
     g.omega = held_->GetAngularVelocity();
+    field_->forget_body(held_);  // the next grab's disk may take this one's memory
     world_.DestroyBody(held_);
     held_ = nullptr;
     field_->add_grain(g);

@@ -83,8 +83,17 @@ struct GrainField::Impl final : KernelEvents {
     // the world's units; its tree unit makes b2_aabbExtension the fat margin.
     GrainKernel kernel;
     std::vector<FixtureContact> fixture_contacts, touching_now;
-    std::unordered_map<const b2Fixture*, int32_t> first_child_id;  // fixture -> its child 0's k
+    // Fixture -> its child 0's k, and the gather that last saw it. Box2D reuses a
+    // destroyed fixture's memory for the next one, so an entry lives only while its
+    // fixture is seen: one missing from a gather is retired, and a fixture at that
+    // address later is another fixture, with new ids (and so no contact history).
+    struct FixtureIds {
+        int32_t first;
+        int64_t seen;
+    };
+    std::unordered_map<const b2Fixture*, FixtureIds> first_child_id;
     int32_t next_child_id = 0;
+    int64_t gathers = 0;
     std::vector<Child> children;
     std::vector<BodySlot> bodies;
     std::vector<detail::BodyPose> poses;  // of the bodies, this grain step
@@ -160,6 +169,7 @@ struct GrainField::Impl final : KernelEvents {
     void gather_fixtures() {
         children.clear();
         bodies.clear();
+        ++gathers;
         for (b2Body* b = world->GetBodyList(); b; b = b->GetNext()) {
             const int32_t slot = static_cast<int32_t>(bodies.size());
             bool any = false;
@@ -167,15 +177,16 @@ struct GrainField::Impl final : KernelEvents {
                 if (!collides(*f)) continue;
                 auto it = first_child_id.find(f);
                 if (it == first_child_id.end()) {
-                    it = first_child_id.emplace(f, next_child_id).first;
+                    it = first_child_id.emplace(f, FixtureIds{next_child_id, 0}).first;
                     next_child_id += f->GetShape()->GetChildCount();
                 }
+                it->second.seen = gathers;
                 for (int32_t c = 0; c < f->GetShape()->GetChildCount(); ++c) {
                     detail::ShapeChild shape = detail::shape_child(*f->GetShape(), c);
                     // The drawn outline: polygons and edges without Box2D's skin (a circle's is its radius).
                     if (def.fixture_surface == FixtureSurface::Drawn && shape.kind != detail::ShapeChild::Kind::Circle)
                         shape.skin = 0.0;
-                    children.push_back({f, c, kFirstFixtureContact - (it->second + c), slot, shape});
+                    children.push_back({f, c, kFirstFixtureContact - (it->second.first + c), slot, shape});
                 }
                 any = true;
             }
@@ -186,6 +197,39 @@ struct GrainField::Impl final : KernelEvents {
             s.start = {c.x, c.y, std::cos(a), std::sin(a), lc.x, lc.y, v.x, v.y, b->GetAngularVelocity()};
             bodies.push_back(s);
         }
+        // Retire the fixtures this gather did not see (destroyed, or filtered out):
+        // their contacts end in this step's merge, as they are not touching now.
+        for (auto it = first_child_id.begin(); it != first_child_id.end();)
+            it = it->second.seen == gathers ? std::next(it) : first_child_id.erase(it);
+    }
+
+    // forget_body: ends the contacts of `body`'s fixtures now and retires their ids.
+    void forget(const b2Body* body) {
+        std::vector<std::pair<int32_t, int32_t>> ranges;  // [lo, hi] of the contact ids
+        for (const b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) {
+            const auto it = first_child_id.find(f);
+            if (it == first_child_id.end()) continue;
+            const int32_t first = it->second.first, count = f->GetShape()->GetChildCount();
+            ranges.push_back({kFirstFixtureContact - (first + count - 1), kFirstFixtureContact - first});
+            first_child_id.erase(it);
+        }
+        auto forgotten = [&](const FixtureContact& c) {
+            for (const auto& r : ranges)
+                if (c.id >= r.first && c.id <= r.second) return true;
+            return false;
+        };
+        std::vector<FixtureContact> kept;
+        kept.reserve(fixture_contacts.size());
+        for (const FixtureContact& c : fixture_contacts) {
+            if (forgotten(c))
+                event(ContactEvent::Kind::End, c.formed_order, c.grain, c.id);
+            else
+                kept.push_back(c);
+        }
+        fixture_contacts.swap(kept);
+        reactions.erase(body);
+        driven.erase(std::remove_if(driven.begin(), driven.end(), [&](const DrivenBody& b) { return b.body == body; }),
+                     driven.end());
     }
 
     // A body's pose `tau` [time] after the coupling step's start: velocity held.
@@ -494,6 +538,14 @@ void GrainField::set_body_pulse(b2Body* body, const BoxPulse& pulse) {
     const double z0 = static_cast<double>(body->GetPosition().y) - pulse.at(time()).z;
     clear_body_pulse(body);
     s.driven.push_back({body, pulse, z0});
+}
+
+void GrainField::forget_body(const b2Body* body) {
+    if (!body || body->GetWorld() != impl_->world)
+        throw InvalidParameter("forget_body body", body ? "a body of another world" : "nullptr",
+                               "a body of the field's world");
+    if (impl_->world->IsLocked()) throw InvalidParameter("forget_body", "inside b2World::Step", "a call between steps");
+    impl_->forget(body);
 }
 
 void GrainField::clear_body_pulse(b2Body* body) {

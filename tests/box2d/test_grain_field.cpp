@@ -384,6 +384,53 @@ TEST(GrainField, TheBodiesOfASettledPileCarryItsWeight) {
     EXPECT_NEAR(bz, fz, 1e-6 * n);
 }
 
+// Box2D hands a destroyed body's memory to the next body it creates, and the field
+// knows fixtures by address. A grain at rest on a box: the box destroyed and
+// replaced by an identical one must give a new contact (a new id, a new formation
+// number, one death and one birth), whether the application calls forget_body
+// before DestroyBody or the field notices the missing box in a step between.
+TEST(GrainField, ADestroyedBodysContactsDoNotPassToItsSuccessor) {
+    for (const bool forget : {true, false}) {
+        b2World world(b2Vec2(0.0f, -1.0f));
+        b2Body* box = static_box(world, 0.0, -1.0, 5.0, 1.0);
+        GrainField f(&world, field_def(arches::box2d::soft_preset()));
+        arches::ContactChronology chronology(1);
+        f.set_contact_observer(&chronology);
+        f.add_grain({0.0, 0.6, 0.0, 0.0});
+        f.step(5000);
+        ASSERT_EQ(f.body_contacts().size(), 1u);
+        const arches::box2d::BodyContact before = f.body_contacts()[0];
+        const int64_t births = chronology.births(), deaths = chronology.deaths();
+        ASSERT_EQ(births - deaths, 1);
+        if (forget) {
+            f.forget_body(box);
+            EXPECT_TRUE(f.body_contacts().empty());
+            EXPECT_EQ(chronology.deaths(), deaths + 1);  // ended at once
+        }
+        world.DestroyBody(box);
+        if (!forget) {
+            f.step(1);  // no box: the field retires its fixture, the contact ends
+            EXPECT_TRUE(f.body_contacts().empty());
+        }
+        static_box(world, 0.0, -1.0, 5.0, 1.0);
+        f.step(1);
+        ASSERT_EQ(f.body_contacts().size(), 1u) << (forget ? "forget_body" : "a step between");
+        const arches::box2d::BodyContact after = f.body_contacts()[0];
+        // (Box2D 2.4.1's block allocator gives the new box's fixture the old one's
+        // address here, in both branches: the case this guards against.)
+        EXPECT_NE(after.id, before.id);
+        EXPECT_GT(after.formed_order, before.formed_order);
+        EXPECT_EQ(after.formed_step, f.step_count() - 1);
+        EXPECT_EQ(chronology.births(), births + 1);
+        EXPECT_EQ(chronology.deaths(), deaths + 1);
+    }
+    b2World world(b2Vec2(0.0f, -1.0f));
+    b2World other(b2Vec2(0.0f, -1.0f));
+    GrainField f(&world, field_def(arches::box2d::soft_preset()));
+    EXPECT_THROW(f.forget_body(nullptr), arches::InvalidParameter);
+    EXPECT_THROW(f.forget_body(static_box(other, 0.0, 0.0, 1.0, 1.0)), arches::InvalidParameter);
+}
+
 // The emitter and the sink work on a field as on a pile: grains poured into a chain
 // U, a part of them removed, the chronology still equal to the contacts; twin runs
 // give the same grains.

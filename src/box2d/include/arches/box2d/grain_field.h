@@ -189,6 +189,17 @@ public:
     void set_body_pulse(b2Body* body, const BoxPulse& pulse);
     void clear_body_pulse(b2Body* body);
 
+    /// Call before b2World::DestroyBody of a body the grains may touch (between
+    /// steps): its grain contacts end now (End events), its fixtures' ids are
+    /// retired, and its pulse and reaction are dropped. Box2D reuses a destroyed
+    /// body's memory for the next one it creates, and the field knows fixtures by
+    /// address: a body created before the field's next step could otherwise take
+    /// over the old one's contacts and tangential springs. (Without the call, a
+    /// body destroyed and not replaced before the next step is noticed there: its
+    /// contacts end in that step.) Throws InvalidParameter for nullptr, a body of
+    /// another world, or a call inside b2World::Step.
+    void forget_body(const b2Body* body);
+
     /// `couplings` coupling steps: K grain steps and one b2World::Step each.
     void step(int64_t couplings = 1);
     /// Grain steps taken, and their time [time].
