@@ -100,7 +100,7 @@ void FieldScene::tap(double gamma) {
 }
 bool FieldScene::tapping() const { return field_->time() < tap_end_; }
 
-void FieldScene::drop_box(double x) { boxes_.push_back(drop_demo_box(world_, x, counts().top_z)); }
+void FieldScene::drop_box(double x) { boxes_.push_back(drop_demo_box(world_, x, top_z())); }
 
 bool FieldScene::grab(b2Vec2 point) {
     release();
@@ -169,18 +169,22 @@ SceneCounts FieldScene::counts() const {
     n.contacts = s.contacts;
     n.births = s.births_total;
     const size_t count = xz_.size() / 2;
-    for (size_t i = 0; i < count; ++i) {
-        n.mean_z += xz_[2 * i + 1];
-        n.top_z = std::max<double>(n.top_z, xz_[2 * i + 1]);
-    }
+    for (size_t i = 0; i < count; ++i) n.mean_z += xz_[2 * i + 1];
     if (count > 0) n.mean_z /= static_cast<double>(count);
+    n.top_z = top_z();
     return n;
+}
+
+double FieldScene::top_z() const {
+    double top = 0.0;
+    for (size_t i = 1; i < xz_.size(); i += 2) top = std::max<double>(top, xz_[i]);
+    return top;
 }
 
 WorldRect FieldScene::extent() const {
     std::vector<b2Body*> bodies = boxes_;
     if (held_) bodies.push_back(held_);  // a dragged grain stays in view
-    return fit_extent(width_, counts().top_z, bodies);
+    return fit_extent(width_, top_z(), bodies);
 }
 
 void FieldScene::draw(TriangleBatch& batch, const WorldToScreen& view, double /*wall_top*/, const ViewOptions& o,

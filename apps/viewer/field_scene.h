@@ -107,6 +107,9 @@ public:
 
 private:
     void refresh_positions();
+    /// The highest grain centre of the drawn positions [d]: what the view's fit and a
+    /// dropped box need, without counts()' pass over the field's contacts (stats()).
+    double top_z() const;
     void return_held_grain();
     b2World world_{b2Vec2(0.0f, -1.0f)};
     MouseDrag drag_{&world_};

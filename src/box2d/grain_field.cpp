@@ -109,6 +109,7 @@ struct GrainField::Impl final : KernelEvents {
     // time() is law_time + (steps - law_step) dt: set_contact_law may change dt.
     int64_t law_step = 0;
     double law_time = 0.0;  // [time] at law_step
+    double now() const { return law_time + static_cast<double>(steps - law_step) * dt; }
     // Velocities are half a kick short between the grain steps of one step() or
     // advance() call (the second half kick of a step and the first of the next run
     // in one pass, as in the engine); finish_kick() ends every call.
@@ -228,6 +229,11 @@ struct GrainField::Impl final : KernelEvents {
         }
         fixture_contacts.swap(kept);
         reactions.erase(body);
+        release_pulse(body);
+    }
+
+    // set_body_pulse's body released (clear_body_pulse, forget_body).
+    void release_pulse(const b2Body* body) {
         driven.erase(std::remove_if(driven.begin(), driven.end(), [&](const DrivenBody& b) { return b.body == body; }),
                      driven.end());
     }
@@ -440,7 +446,7 @@ struct GrainField::Impl final : KernelEvents {
         const int32_t K = def.substeps_per_body_step;
         // Driven bodies first, so that the grains see this step's velocity: each ends
         // the world step at z0 + z(t + K dt), exactly up to float positions.
-        const double t_now = law_time + static_cast<double>(steps - law_step) * dt, T_step = K * dt;
+        const double t_now = now(), T_step = K * dt;
         for (const DrivenBody& b : driven) {
             const double z_end = b.z0 + b.pulse.at(t_now + T_step).z;
             const b2Vec2 v = b.body->GetLinearVelocity();
@@ -548,10 +554,7 @@ void GrainField::forget_body(const b2Body* body) {
     impl_->forget(body);
 }
 
-void GrainField::clear_body_pulse(b2Body* body) {
-    auto& d = impl_->driven;
-    d.erase(std::remove_if(d.begin(), d.end(), [&](const Impl::DrivenBody& b) { return b.body == body; }), d.end());
-}
+void GrainField::clear_body_pulse(b2Body* body) { impl_->release_pulse(body); }
 
 void GrainField::step(int64_t couplings) {
     for (int64_t c = 0; c < couplings; ++c) impl_->couple(c + 1 == couplings);
@@ -559,10 +562,7 @@ void GrainField::step(int64_t couplings) {
 }
 
 int64_t GrainField::step_count() const { return impl_->steps; }
-double GrainField::time() const {
-    const Impl& s = *impl_;
-    return s.law_time + static_cast<double>(s.steps - s.law_step) * s.dt;
-}
+double GrainField::time() const { return impl_->now(); }
 
 void GrainField::set_contact_law(const GranularDef& law) {
     Impl& s = *impl_;
