@@ -10,7 +10,7 @@ from . import model_findings
 from . import verdicts as V
 from .captions import captions
 from .claims import PAPER_BOUNDS
-from .evidence import CONFIDENCE, t_factor, unusable
+from .evidence import CONFIDENCE, fin, t_factor, unusable
 from .run_data import value
 from .units import PERCENT
 
@@ -27,10 +27,6 @@ def _num(x, fmt="%.3g"):
     return fmt % x if isinstance(x, (int, float)) and math.isfinite(x) else "n/a"
 
 
-def _finite(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-
-
 def _time_parts(meta):
     """What summary.json says of the run's cost, each number under the name of what it is.
     session_wall_seconds is the wall time of the last `arches run` only (a resumed run's
@@ -40,14 +36,14 @@ def _time_parts(meta):
     chains' own wall clocks (over all their sittings), summed, say what the work took."""
     parts = []
     wall = meta.get("session_wall_seconds")
-    if _finite(wall) and not meta.get("merged_from"):
+    if fin(wall) and not meta.get("merged_from"):
         parts.append("wall time of the last sitting %s" % _fmt_hours(wall))
     cpu = meta.get("cpu_seconds")
-    if _finite(cpu):
+    if fin(cpu):
         parts.append("CPU time %s (the chains' CPU clocks, summed)" % _fmt_hours(cpu))
         return parts
     chains = [r.get("wall_seconds") for p in meta.get("points") or [] for r in p.get("replicas") or []]
-    if chains and all(_finite(c) for c in chains):
+    if chains and fin(*chains):
         parts.append("chain time %s (the chains' wall clocks over all their sittings, summed: CPU time "
                      "was not counted for all of them)" % _fmt_hours(sum(chains)))
     return parts
