@@ -53,6 +53,7 @@ struct Options {
     double fat_margin = arches::box2d::GrainFieldDef{}.fat_margin;  // the field's [d]
     int32_t body_substeps = 1;  // the field's K
     double motion_lead = arches::box2d::GrainFieldDef{}.motion_lead_steps;  // the field's [grain steps]
+    bool sleep = false;  // the field's GrainSleepDef, its defaults
     arches::box2d::GamePresetDef game;  // the game preset's choices
 };
 
@@ -106,7 +107,9 @@ Row measure(const std::string& path, const std::string& units, int32_t n, const 
         return row;
     }
     const arches::box2d::WorldUnits si;  // 5 cm, 10 g, 9.81 m/s^2
-    RealtimeField field(n, law, units == "metres", si, opt.fat_margin, opt.body_substeps, opt.motion_lead);
+    arches::box2d::GrainSleepDef sleep;
+    sleep.enabled = opt.sleep;
+    RealtimeField field(n, law, units == "metres", si, opt.fat_margin, opt.body_substeps, opt.motion_lead, sleep);
     row.bodies = field.body_count();
     row.time_unit = field.time_unit();
     row.dt = field.field().def().granular.time_step;
@@ -116,10 +119,13 @@ Row measure(const std::string& path, const std::string& units, int32_t n, const 
     const double gd = std::abs(field.field().world()->GetGravity().y) * g.grain_diameter;  // [velocity^2]
     std::fprintf(stderr,
                  "  contacts per grain %.2f (of which with bodies %d), births %lld, max overlap %.3g d, "
-                 "max speed %.3g sqrt(gd), kinetic energy %.3g m g d per grain, broadphase re-insertions %lld\n",
+                 "max speed %.3g sqrt(gd), kinetic energy %.3g m g d per grain, broadphase re-insertions %lld, "
+                 "asleep %d (fell asleep %lld times, woke %lld)\n",
                  static_cast<double>(st.contacts) / n, st.wall_contacts, static_cast<long long>(st.births_total),
                  st.max_overlap / g.grain_diameter, st.max_speed / std::sqrt(gd),
-                 st.kinetic_energy / (g.grain_mass * gd) / n, static_cast<long long>(field.field().broadphase_moves()));
+                 st.kinetic_energy / (g.grain_mass * gd) / n, static_cast<long long>(field.field().broadphase_moves()),
+                 field.field().asleep_count(), static_cast<long long>(field.field().sleeps_total()),
+                 static_cast<long long>(field.field().wakes_total()));
     return row;
 }
 
@@ -169,6 +175,7 @@ int main(int argc, char** argv) {
     app.add_option("--motion-lead", opt.motion_lead,
                    "the field's motion-predictive fat boxes: grain steps of motion ahead (GrainFieldDef::motion_lead_steps)")
         ->check(CLI::Range(0.0, 1.0e6))->capture_default_str();
+    app.add_flag("--sleep", opt.sleep, "the field's sleeping grains (GrainFieldDef::sleep, its defaults)");
     app.add_option("--substeps-per-body-step", opt.body_substeps, "the field's K: grain steps per b2World::Step")
         ->check(CLI::Range(1, 1000))->capture_default_str();
     CLI11_PARSE(app, argc, argv);

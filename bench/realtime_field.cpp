@@ -9,7 +9,8 @@
 namespace arches::bench {
 
 RealtimeField::RealtimeField(int32_t n, const box2d::GranularDef& law, bool metres, const box2d::WorldUnits& units,
-                             double fat_margin, int32_t substeps_per_body_step, double motion_lead_steps) {
+                             double fat_margin, int32_t substeps_per_body_step, double motion_lead_steps,
+                             const box2d::GrainSleepDef& sleep) {
     const double len = metres ? units.length() : 1.0;       // one d in world lengths
     const double mass = metres ? units.grain_mass : 1.0;    // one m in world masses
     const double g = metres ? units.gravity : 1.0;
@@ -20,6 +21,7 @@ RealtimeField::RealtimeField(int32_t n, const box2d::GranularDef& law, bool metr
     def.fat_margin = fat_margin;
     def.motion_lead_steps = motion_lead_steps;
     def.substeps_per_body_step = substeps_per_body_step;
+    def.sleep = sleep;
     field_ = std::make_unique<box2d::GrainField>(&world_, def);
 
     const double L = realtime_box_width(n), row_height = std::sqrt(3.0) / 2.0;

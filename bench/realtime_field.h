@@ -31,7 +31,8 @@ public:
     RealtimeField(int32_t grain_count, const box2d::GranularDef& law, bool metres,
                   const box2d::WorldUnits& units = {}, double fat_margin = box2d::GrainFieldDef{}.fat_margin,
                   int32_t substeps_per_body_step = 1,
-                  double motion_lead_steps = box2d::GrainFieldDef{}.motion_lead_steps);
+                  double motion_lead_steps = box2d::GrainFieldDef{}.motion_lead_steps,
+                  const box2d::GrainSleepDef& sleep = {});
     /// `frames` calls of advance(frame_dt) [world time]; returns their wall time [s].
     double run_frames(int32_t frames, double frame_dt);
     const box2d::GrainField& field() const { return *field_; }

@@ -89,7 +89,7 @@ arches_test_binary(engine LABEL unit SOURCES
 target_link_libraries(arches_tests_engine PRIVATE box2d::box2d)  # the private headers use Box2D's
 target_compile_options(arches_tests_engine PRIVATE -Wno-psabi)  # pair_lanes.h, see src/engine/CMakeLists.txt
 arches_test_binary(box2d LABEL unit SOURCES box2d/test_box2d_embedding.cpp box2d/test_game_loop.cpp
-  box2d/test_set_contact_law.cpp box2d/test_grain_field.cpp box2d/test_game_preset.cpp)
+  box2d/test_set_contact_law.cpp box2d/test_grain_field.cpp box2d/test_grain_sleep.cpp box2d/test_game_preset.cpp)
 arches_test_binary(scene LABEL unit SOURCES
   scene/test_collisions.cpp
   scene/test_size_distribution.cpp

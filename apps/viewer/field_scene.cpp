@@ -42,6 +42,7 @@ FieldScene::FieldScene(const FieldDef& def) {
     fd.granular = def.law;
     fd.fat_margin = def.fat_margin;
     fd.motion_lead_steps = def.motion_lead_steps;
+    fd.sleep = def.sleep;
     field_ = std::make_unique<box2d::GrainField>(&world_, fd);
 
     // Sites from 0.5 d + the gap off the walls; odd rows shifted by half a pitch.

@@ -61,6 +61,9 @@ struct FieldDef {
     /// 60 halved the game preset's cost while a 20 000-grain pile collapses, and the
     /// physics keeps its bits whatever the value (docs/embedding.md).
     double motion_lead_steps = 60.0;
+    /// Sleeping grains (GrainFieldDef::sleep; the viewer's --sleep): off by default,
+    /// as in the library, because it changes the physics.
+    box2d::GrainSleepDef sleep;
 };
 
 /// Throws InvalidParameter naming the viewer's option (--grains, --box-width,

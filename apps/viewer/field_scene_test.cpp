@@ -1,7 +1,7 @@
 // The fast path's scene (field_scene.h) without a window: a fresh pile's grains
 // inside the container without overlap, the container kinematic and following its
-// tap, the pile thrown up by the tap, a grain dragged through its stand-in disk,
-// and the options' errors.
+// tap, the pile thrown up by the tap, a sleeping pile woken by its tap, a grain
+// dragged through its stand-in disk, and the options' errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,6 +72,24 @@ TEST(ViewerFieldScene, TheContainerFollowsItsTapAndLiftsThePile) {
     // A w = 0.4 sqrt(gd) travels up at ~28 d per time unit (game preset) while the
     // pulse lasts 0.32. Measured lift of the mean z at t0 + 0.5: +0.015 d.
     EXPECT_GT(tapped.counts().mean_z - still.counts().mean_z, 0.005);
+}
+
+// --sleep: the presettled pile falls asleep; a tap moves the container under it at
+// up to A w = 0.4 sqrt(gd), 20 times the wake speed, so the grains on its floor and
+// walls wake and pass the shock on, and the pile is lifted as the awake one is.
+TEST(ViewerFieldScene, ASleepingPileWakesWhenItsContainerIsTapped) {
+    FieldDef def = small_pile(10.0);
+    def.sleep.enabled = true;
+    FieldScene scene(def);
+    for (int k = 0; k < 400 && scene.field().asleep_count() < 600; ++k) scene.step(100);
+    ASSERT_EQ(scene.field().asleep_count(), 600);
+    const double z0 = scene.counts().mean_z;
+    const int64_t wakes = scene.field().wakes_total();
+    const double t0 = scene.time();
+    scene.tap(4.0);
+    while (scene.time() < t0 + 0.5) scene.step(1);
+    EXPECT_GT(scene.field().wakes_total() - wakes, 300);  // at least half the pile
+    EXPECT_GT(scene.counts().mean_z - z0, 0.005);          // the awake pile's lift (test above): +0.015 d
 }
 
 TEST(ViewerFieldScene, AGrainIsDraggedThroughItsStandInDisk) {

@@ -55,6 +55,7 @@ struct Options {
     std::string load;             // a run's configurations.bin or a LAMMPS-style dump
     int64_t frame = -1;           // frame index of a configurations.bin; -1: the last
     std::string preset = "paper"; // contact law of the live pile (the field's default: game)
+    bool sleep = false;           // --path field: sleeping grains (GrainFieldDef::sleep, its defaults)
     int frames = 0;               // 0: run until the window is closed
     std::string screenshot;       // written after the last frame
     int steps_per_frame = 200;    // sub-steps of dt per frame
@@ -127,7 +128,11 @@ void readouts(const Ui& ui, const LiveScene& scene) {
     const double tau_per_s = ui.paused ? 0.0 : per_frame * fps;
     ImGui::Text("%.3g tau/frame, %.3g tau/s%s", per_frame, tau_per_s, scene.dragging() ? ", dragging" : "");
     // The same for a game's world of 5 cm grains (a time unit of 0.0714 s).
-    if (field) ImGui::Text("%.2f x real time for 5 cm grains", tau_per_s * arches::box2d::WorldUnits{}.time());
+    if (field) {
+        ImGui::Text("%.2f x real time for 5 cm grains", tau_per_s * arches::box2d::WorldUnits{}.time());
+        const auto& f = static_cast<const arches::viewer::FieldScene&>(scene).field();
+        if (f.def().sleep.enabled) ImGui::Text("asleep %d of %d grains", f.asleep_count(), f.grain_count());
+    }
 }
 
 void run_controls(Ui& ui, LiveScene& scene) {
@@ -233,6 +238,9 @@ void add_options(CLI::App& app, Options& opt) {
                    "live law)")
         ->capture_default_str();
     app.add_option("--seed", opt.seed, "seed of the dilute start")->capture_default_str();
+    app.add_flag("--sleep", opt.sleep,
+                 "--path field: grains at rest fall asleep and are not stepped until something touches them "
+                 "(GrainFieldDef::sleep, docs/embedding.md \"Sleeping grains\")");
     app.add_option("--load", opt.load,
                    "start from a run's configurations.bin (a recorded tap, with contact histories) or a LAMMPS-style "
                    "dump (its last frame)");
@@ -269,6 +277,7 @@ std::unique_ptr<LiveScene> start_field(const Options& opt, const arches::box2d::
     def.presettle_time = opt.presettle_given ? opt.presettle : kFieldPresettle;
     def.seed = opt.seed;
     def.law = law;
+    def.sleep.enabled = opt.sleep;
     ui.view.show_arches = ui.view.show_forces = false;  // not drawn on this path (field_scene.h)
     if (!opt.steps_given)
         ui.steps_per_frame = std::max(1, static_cast<int>(std::lround(arches::viewer::game_frame_time() / law.time_step)));
@@ -300,6 +309,9 @@ std::unique_ptr<LiveScene> start(const Options& opt, Ui& ui) {
                      : opt.colour == "speed" ? arches::viewer::ColourBy::Speed
                                              : arches::viewer::ColourBy::StressTrace;
     if (field) return start_field(opt, law, ui);
+    if (opt.sleep)
+        throw arches::InvalidParameter("--sleep", "given with --path pile",
+                                       "--path field (GranularPile's grains are b2Bodies that never sleep)");
     if (!opt.load.empty()) {
         ui.saved = arches::viewer::read_saved_frames(opt.load);
         ui.frame = static_cast<int>(arches::viewer::frame_index(*ui.saved, opt.frame));

@@ -31,6 +31,13 @@ void validate(const GrainFieldDef& def) {
     if (!(def.motion_lead_cap > 0.0 && def.motion_lead_cap <= 10.0))
         throw InvalidParameter("grain_field.motion_lead_cap", format_value(def.motion_lead_cap),
                                "in (0, 10] grain diameters");
+    if (!(def.sleep.speed > 0.0 && std::isfinite(def.sleep.speed)))
+        throw InvalidParameter("grain_field.sleep.speed", format_value(def.sleep.speed), "> 0 [sqrt(|g| d)]");
+    if (!(def.sleep.time > 0.0 && std::isfinite(def.sleep.time)))
+        throw InvalidParameter("grain_field.sleep.time", format_value(def.sleep.time), "> 0 [sqrt(d / |g|)]");
+    if (!(def.sleep.wake_speed >= def.sleep.speed && std::isfinite(def.sleep.wake_speed)))
+        throw InvalidParameter("grain_field.sleep.wake_speed", format_value(def.sleep.wake_speed),
+                               ">= sleep.speed (" + format_value(def.sleep.speed) + ") [sqrt(|g| d)]");
     if (def.substeps_per_body_step < 1)
         throw InvalidParameter("grain_field.substeps_per_body_step", std::to_string(def.substeps_per_body_step),
                                ">= 1");
@@ -133,8 +140,22 @@ struct GrainField::Impl final : KernelEvents {
         if (!world) throw InvalidParameter("world", "nullptr", "a b2World");
         validate(def);
         kernel.set_motion_lead(def.motion_lead_steps, def.motion_lead_cap * def.granular.grain_diameter);
+        if (def.sleep.enabled) {
+            const b2Vec2 gv = world->GetGravity();
+            const double g = std::hypot(static_cast<double>(gv.x), static_cast<double>(gv.y)),
+                         d = def.granular.grain_diameter;
+            if (!(g > 0.0))
+                throw InvalidParameter("grain_field.sleep.enabled", "true in a world without gravity",
+                                       "a world with gravity: the sleep speeds are in sqrt(|g| d)");
+            const double v = std::sqrt(g * d);
+            wake_speed = def.sleep.wake_speed * v;
+            kernel.enable_sleep(def.sleep.speed * v, def.sleep.time * std::sqrt(d / g), wake_speed);
+        }
         sentinel.emplace(world);
     }
+
+    double wake_speed = 0.0;  // [length/time], with sleeping on
+    bool sleeping() const { return def.sleep.enabled; }
 
     int32_t n() const { return kernel.size(); }
     arches::detail::GrainDyn& dyn(int32_t i) { return kernel.dyn()[i]; }
@@ -222,9 +243,10 @@ struct GrainField::Impl final : KernelEvents {
         std::vector<FixtureContact> kept;
         kept.reserve(fixture_contacts.size());
         for (const FixtureContact& c : fixture_contacts) {
-            if (forgotten(c))
+            if (forgotten(c)) {
                 event(ContactEvent::Kind::End, c.formed_order, c.grain, c.id);
-            else
+                kernel.wake(c.grain);  // its support is gone
+            } else
                 kept.push_back(c);
         }
         fixture_contacts.swap(kept);
@@ -303,25 +325,32 @@ struct GrainField::Impl final : KernelEvents {
         // Merge with the live contacts: continued ones keep their history, the others end or begin.
         size_t k = 0;
         for (FixtureContact& now : touching_now) {
-            for (; k < fixture_contacts.size() && fixture_contacts[k].key < now.key; ++k)
-                event(ContactEvent::Kind::End, fixture_contacts[k].formed_order, fixture_contacts[k].grain,
-                      fixture_contacts[k].id);
+            for (; k < fixture_contacts.size() && fixture_contacts[k].key < now.key; ++k) end_fixture_contact(k);
             if (k < fixture_contacts.size() && fixture_contacts[k].key == now.key) {
                 now.zeta = fixture_contacts[k].zeta;
                 now.formed_step = fixture_contacts[k].formed_step;
                 now.formed_order = fixture_contacts[k].formed_order;
+                // A sleeping grain is at rest: an overlap that changes means a body that
+                // moved (also one set by SetTransform, which has no velocity).
+                if (sleeping() && std::abs(now.touch.overlap - fixture_contacts[k].touch.overlap) > wake_speed * dt)
+                    kernel.request_wake(now.grain);
                 ++k;
             } else {
                 now.formed_step = steps;
                 now.formed_order = next_order++;
                 event(ContactEvent::Kind::Begin, now.formed_order, now.grain, now.id);
+                kernel.request_wake(now.grain);
             }
             apply_fixture_force(now, poses[static_cast<size_t>(children[static_cast<size_t>(now.slot)].body)]);
         }
-        for (; k < fixture_contacts.size(); ++k)
-            event(ContactEvent::Kind::End, fixture_contacts[k].formed_order, fixture_contacts[k].grain,
-                  fixture_contacts[k].id);
+        for (; k < fixture_contacts.size(); ++k) end_fixture_contact(k);
         fixture_contacts.swap(touching_now);
+    }
+
+    void end_fixture_contact(size_t k) {
+        const FixtureContact& c = fixture_contacts[k];
+        event(ContactEvent::Kind::End, c.formed_order, c.grain, c.id);
+        kernel.request_wake(c.grain);
     }
 
     void apply_fixture_force(FixtureContact& c, const detail::BodyPose& pose) {
@@ -332,6 +361,7 @@ struct GrainField::Impl final : KernelEvents {
         // The body's material point at the contact: v + w x (p - c).
         const double rx = p.x - pose.cx, rz = p.z - pose.cz;
         const double bvx = pose.vx - pose.w * rz, bvz = pose.vz + pose.w * rx;
+        if (sleeping() && bvx * bvx + bvz * bvz > wake_speed * wake_speed) kernel.request_wake(g);
         const ContactKinematics k =
             contact_kinematics(nf, c.touch.overlap, dyn(g).vx - bvx, dyn(g).vz - bvz, radius_of(g) * dyn(g).om);
         const ContactForces f = evaluate_contact(law, k, c.zeta, dt);
@@ -357,6 +387,7 @@ struct GrainField::Impl final : KernelEvents {
         kick_pending = true;
         kernel.pair_forces(law, dt, def.granular.max_overlap, store_forces, *this);
         fixture_forces(tau);
+        kernel.update_sleep(dt);  // the wake rules, then who falls asleep (nothing with sleeping off)
         ++steps;
     }
 
@@ -393,6 +424,12 @@ struct GrainField::Impl final : KernelEvents {
         }
         std::sort(ended.begin(), ended.end());
         for (const auto& e : ended) event(ContactEvent::Kind::End, e.first, e.second.first, e.second.second);
+        // Its sleeping partners lose a contact: they wake (after the renaming below).
+        std::vector<int32_t> partners;
+        for (const auto& e : ended) {
+            const int32_t other = e.second.first == i ? e.second.second : e.second.first;
+            if (other >= 0) partners.push_back(other == last ? i : other);
+        }
         // The moved grain's contacts, in formation order: End under the old index...
         std::sort(moved.begin(), moved.end(), [](const Moved& a, const Moved& b) { return a.order < b.order; });
         for (const Moved& m : moved) {
@@ -430,6 +467,7 @@ struct GrainField::Impl final : KernelEvents {
         fixture_contacts.swap(kept_fixtures);
         kernel.remove_swap(i);
         history.remove_swap(static_cast<size_t>(i), static_cast<size_t>(n()) + 1);
+        for (const int32_t p : partners) kernel.wake(p);
     }
 
     // last: the last coupling step of a step() call (its last grain step stores the pair forces).
@@ -573,6 +611,7 @@ void GrainField::set_contact_law(const GranularDef& law) {
     s.law = next.contact_law;
     s.dt = next.time_step;
     s.clock = FrameClock(next.time_step * s.def.substeps_per_body_step, next.max_substeps_per_frame);
+    s.kernel.wake_all();  // every force changes
 }
 
 FrameReport GrainField::advance(double frame_dt) {
@@ -689,6 +728,15 @@ void GrainField::body_reaction(const b2Body* body, double& fx, double& fz, doubl
 }
 
 int64_t GrainField::broadphase_moves() const { return impl_->kernel.reinsertions(); }
+
+bool GrainField::grain_asleep(int32_t i) const {
+    if (i < 0 || i >= impl_->n()) throw InvalidParameter("grain index", std::to_string(i), "a grain index");
+    return impl_->kernel.asleep(i);
+}
+int32_t GrainField::asleep_count() const { return impl_->kernel.asleep_count(); }
+int64_t GrainField::sleeps_total() const { return impl_->kernel.sleeps_total(); }
+int64_t GrainField::wakes_total() const { return impl_->kernel.wakes_total(); }
+void GrainField::wake_grains() { impl_->kernel.wake_all(); }
 
 GranularStats GrainField::stats() const {
     const Impl& s = *impl_;

@@ -61,6 +61,13 @@ struct ForceTarget {
     const int32_t* near_wall;
     int32_t near_wall_count;
     Events& events;
+    // GrainKernel's sleeping (Pile: nullptr): the pairs of two grains with asleep[]
+    // != 0 are not walked. Neither grain moves, so such a pair's force is constant
+    // and neither integrates it; the others are walked in the same ascending k.
+    const uint8_t* asleep = nullptr;
+    // The candidates or the mask changed since the last evaluation with `asleep`:
+    // the lists without the sleeping pairs are made again (else the last ones serve).
+    bool asleep_changed = true;
 };
 
 class ForceLoop {
@@ -86,6 +93,13 @@ public:
         f("died", PileMemoryGroup::Scratch, died_);
         f("walk", PileMemoryGroup::Scratch, walk_);
     }
+
+    // The last evaluation's births and deaths (pair indices k, ascending), and with
+    // ForceTarget::asleep its walked contacts of one sleeping and one awake grain:
+    // what GrainKernel's wake rules read.
+    const std::vector<uint32_t>& born() const { return born_; }
+    const std::vector<uint32_t>& died() const { return died_; }
+    const std::vector<uint32_t>& boundary() const { return boundary_; }
 
 private:
     // kPoly: each grain's radius and the sum of radii from GrainStore::radius; else
@@ -193,8 +207,16 @@ private:
         // The gaps: is one born? Rarely, so the branch is predicted. A birth's
         // history is reset before the contact walk; its order number and its
         // event wait for emit_pair_events(), which numbers births in ascending k.
-        const uint32_t* const GI = t.candidates.gaps();
-        const size_t gaps = t.candidates.gap_count(), contacts = t.candidates.contact_count();
+        const uint32_t* GI = t.candidates.gaps();
+        size_t gaps = t.candidates.gap_count(), contacts = t.candidates.contact_count();
+        const uint32_t* CI = t.candidates.contacts();
+        if (t.asleep) {
+            if (t.asleep_changed || !awake_lists_valid_) skip_sleeping_pairs(P, t.asleep, GI, gaps, CI, contacts);
+            GI = awake_gaps_.data();
+            gaps = awake_gap_count_;
+            CI = awake_contacts_.data();
+            contacts = awake_contact_count_;
+        }
         born_.clear();
         size_t g = 0;
 #if ARCHES_PAIR_LANES
@@ -223,7 +245,6 @@ private:
         // grain sums its forces in ascending k as in the one-pass loop. That a
         // contact dies is rare too. (One code path for both, so the force is
         // inlined once and the law's families fold away.)
-        const uint32_t* const CI = t.candidates.contacts();
         const size_t born_count = born_.size();
         died_.clear();
         // The walk: the contacts, or on a step with births the contacts and the
@@ -319,7 +340,10 @@ private:
         }
 #endif
         for (; u < walk; ++u) one_pair(W[u]);
-        if (__builtin_expect(born_count + died_.size() > 0, 0)) emit_pair_events(t);
+        if (__builtin_expect(born_count + died_.size() > 0, 0)) {
+            emit_pair_events(t);
+            awake_lists_valid_ = false;  // the index lists moved
+        }
 
         const double L = s.box_width, zb = s.box_z, vb = s.box_vz;
         uint8_t* const WT = t.grains.wall_touching.data();
@@ -466,7 +490,40 @@ private:
         return f;
     }
 
+    // With ForceTarget::asleep: the gap and contact lists without the pairs of two
+    // sleeping grains (subsequences, so ascending k), and the boundary() contacts.
+    // A pass over the lists, a load of each pair's grains and two mask bytes, made
+    // only when the candidates, the index lists or the mask changed: a sleeping
+    // pile reuses its lists from step to step.
+    [[gnu::noinline]] void skip_sleeping_pairs(const Pair* P, const uint8_t* asleep, const uint32_t* gaps,
+                                               size_t gap_count, const uint32_t* contacts, size_t contact_count) {
+        awake_gaps_.resize(gap_count);
+        awake_contacts_.resize(contact_count);
+        boundary_.clear();
+        size_t n = 0;
+        for (size_t g = 0; g < gap_count; ++g) {
+            const uint32_t k = gaps[g];
+            awake_gaps_[n] = k;
+            n += (asleep[P[k].i] & asleep[P[k].j]) ? 0 : 1;
+        }
+        awake_gap_count_ = n;
+        n = 0;
+        for (size_t c = 0; c < contact_count; ++c) {
+            const uint32_t k = contacts[c];
+            const uint8_t a = asleep[P[k].i], b = asleep[P[k].j];
+            awake_contacts_[n] = k;
+            n += (a & b) ? 0 : 1;
+            if (__builtin_expect(a != b, 0)) boundary_.push_back(k);
+        }
+        awake_contact_count_ = n;
+        awake_lists_valid_ = true;
+    }
+
     std::vector<uint32_t> born_, died_;  // scratch of one pair loop, ascending k
+    // skip_sleeping_pairs' (not in the memory report: Pile never fills them).
+    std::vector<uint32_t> awake_gaps_, awake_contacts_, boundary_;
+    size_t awake_gap_count_ = 0, awake_contact_count_ = 0;
+    bool awake_lists_valid_ = false;
     std::vector<uint32_t> walk_;         // contacts and newborn merged, on a step with births
 };
 

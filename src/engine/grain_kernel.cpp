@@ -60,6 +60,31 @@ struct GrainKernel::Impl {
     std::vector<Lead> pending_leads;  // with pending_anchors
     std::vector<int32_t> near_wall;  // the drift's wall list: no walls here, never read
     std::vector<int32_t> hits;
+    // Sleeping (enable_sleep), by slot: asleep[i] != 0, and how long grain i has been
+    // slower than the sleep speed [time]. Empty while sleeping is off.
+    bool sleep_on = false;
+    double sleep_speed2 = 0.0, wake_speed2 = 0.0;  // squared [length^2/time^2]
+    double sleep_time = 0.0;                       // [time]
+    std::vector<uint8_t> asleep;
+    std::vector<double> still;
+    std::vector<int32_t> wake_requests;
+    int32_t asleep_count = 0;
+    int64_t sleeps = 0, wakes = 0;
+    // The mask or the candidates changed since the last pair loop (ForceTarget::asleep_changed).
+    bool asleep_changed = true;
+
+    // Grain i awake, at rest, with no force for its next half kick.
+    void wake(int32_t i) {
+        const size_t k = static_cast<size_t>(i);
+        if (!sleep_on || !asleep[k]) return;
+        asleep[k] = 0;
+        still[k] = 0.0;
+        asleep_changed = true;
+        detail::GrainDyn& g = grains.dyn[k];
+        g.fx = g.fz = g.tq = 0.0;
+        --asleep_count;
+        ++wakes;
+    }
 
     Impl(double tree_unit, double d, double m) : scale(1.0 / tree_unit), default_shape(detail::shape_of(d, m)) {
         if (!(tree_unit > 0.0 && std::isfinite(tree_unit)))
@@ -135,6 +160,10 @@ int32_t GrainKernel::add(const detail::GrainDyn& g, double theta, double diamete
     Impl& s = *impl_;
     s.ensure_broadphase();
     const int32_t slot = s.grains.add();
+    if (s.sleep_on) {
+        s.asleep.push_back(0);
+        s.still.push_back(0.0);
+    }
     s.grains.dyn[static_cast<size_t>(slot)] = g;
     s.grains.theta[static_cast<size_t>(slot)] = theta;
     const detail::GrainShape shape = detail::shape_of(diameter, mass);
@@ -168,6 +197,7 @@ void GrainKernel::remove_swap(int32_t i) {
     to[static_cast<size_t>(i)] = -1;
     if (i != last) to[static_cast<size_t>(last)] = i;
     s.candidates.relabel(to);
+    s.asleep_changed = true;
     // Every slot column: the last slot's elements into slot i, then one slot fewer.
     s.grains.for_each_column([&](const detail::GrainColumn& c, auto& v) {
         std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(last) * c.stride), c.stride,
@@ -180,6 +210,14 @@ void GrainKernel::remove_swap(int32_t i) {
     s.pending_anchors.pop_back();
     s.pending_leads[static_cast<size_t>(i)] = s.pending_leads[static_cast<size_t>(last)];
     s.pending_leads.pop_back();
+    if (s.sleep_on) {
+        s.asleep_count -= s.asleep[static_cast<size_t>(i)];
+        s.asleep[static_cast<size_t>(i)] = s.asleep[static_cast<size_t>(last)];
+        s.still[static_cast<size_t>(i)] = s.still[static_cast<size_t>(last)];
+        s.asleep.pop_back();
+        s.still.pop_back();
+        s.wake_requests.clear();
+    }
     s.moved.clear();
 }
 
@@ -208,6 +246,23 @@ void GrainKernel::kick_and_drift(double dt, double gx, double gz, bool pending_k
     d.right_clear = INFINITY;
     s.near_wall.resize(static_cast<size_t>(s.n()));
     auto left = [&s](int32_t i) { s.check_broadphase(i); };
+    if (s.asleep_count > 0) {
+        // Sleeping grains skipped (integrator.h's kAsleep). (With none asleep the
+        // plain pass is the same arithmetic.)
+        const uint8_t* const A = s.asleep.data();
+        if (pending_kick) {
+            if (s.poly)
+                detail::kick_and_drift<true, true, true>(s.grains, d, s.near_wall.data(), left, A);
+            else
+                detail::kick_and_drift<true, false, true>(s.grains, d, s.near_wall.data(), left, A);
+        } else {
+            if (s.poly)
+                detail::kick_and_drift<false, true, true>(s.grains, d, s.near_wall.data(), left, A);
+            else
+                detail::kick_and_drift<false, false, true>(s.grains, d, s.near_wall.data(), left, A);
+        }
+        return;
+    }
     if (pending_kick) {
         if (s.poly)
             detail::kick_and_drift<true, true>(s.grains, d, s.near_wall.data(), left);
@@ -223,6 +278,14 @@ void GrainKernel::kick_and_drift(double dt, double gx, double gz, bool pending_k
 
 void GrainKernel::finish_kick(double dt) {
     Impl& s = *impl_;
+    if (s.asleep_count > 0) {
+        const uint8_t* const A = s.asleep.data();
+        if (s.poly)
+            detail::finish_kick<true, true>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia, A);
+        else
+            detail::finish_kick<false, true>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia, A);
+        return;
+    }
     if (s.poly)
         detail::finish_kick<true>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia);
     else
@@ -237,13 +300,111 @@ void GrainKernel::pair_forces(const ContactLawDef& law, double dt, double max_ov
         s.candidates.update(s.broadphase, s.moved, s.n());
         s.moved.clear();
         s.dirty = false;
+        s.asleep_changed = true;
     }
     const detail::ForceStep step{law,      s.default_shape.radius, 2.0 * s.default_shape.radius, s.poly, max_overlap,
                                  dt,       0.0 /* no box */,       0.0,   0.0,
                                  PileDef{}.sign_mask_min_pairs,    store_forces};
     Forward forward{events};
-    s.force_loop.evaluate(step, detail::ForceTarget<Forward>{s.grains, s.candidates, s.near_wall.data(), 0, forward});
+    s.force_loop.evaluate(step, detail::ForceTarget<Forward>{s.grains, s.candidates, s.near_wall.data(), 0, forward,
+                                                             s.asleep_count > 0 ? s.asleep.data() : nullptr,
+                                                             s.asleep_changed});
+    // With no grain asleep, every pair was walked (the same arithmetic) and no rule applies.
+    if (s.asleep_count == 0) return;
+    s.asleep_changed = false;
+    // The wake rules of the pairs: a sleeping grain whose contact was born or died,
+    // or whose awake partner moves faster than the wake speed (the boundary's
+    // contacts, walked this step; a dead one is among the deaths).
+    const detail::Pair* const P = s.candidates.pairs().data();
+    const uint8_t* const A = s.asleep.data();
+    auto changed = [&](uint32_t k) {
+        if (A[P[k].i]) s.wake_requests.push_back(P[k].i);
+        if (A[P[k].j]) s.wake_requests.push_back(P[k].j);
+    };
+    for (const uint32_t k : s.force_loop.born()) changed(k);
+    for (const uint32_t k : s.force_loop.died()) changed(k);
+    const detail::GrainDyn* const G = s.grains.dyn.data();
+    for (const uint32_t k : s.force_loop.boundary()) {
+        const int32_t i = P[k].i, j = P[k].j, awake = A[i] ? j : i;
+        const double v2 = G[awake].vx * G[awake].vx + G[awake].vz * G[awake].vz;
+        if (v2 > s.wake_speed2) s.wake_requests.push_back(A[i] ? i : j);
+    }
 }
+
+void GrainKernel::enable_sleep(double speed, double time, double wake_speed) {
+    Impl& s = *impl_;
+    if (!(speed > 0.0 && std::isfinite(speed)))
+        throw InvalidParameter("grain_kernel.sleep speed", format_value(speed), "> 0 [length/time]");
+    if (!(time > 0.0 && std::isfinite(time)))
+        throw InvalidParameter("grain_kernel.sleep time", format_value(time), "> 0 [time]");
+    if (!(wake_speed >= speed && std::isfinite(wake_speed)))
+        throw InvalidParameter("grain_kernel.sleep wake_speed", format_value(wake_speed),
+                               ">= the sleep speed " + format_value(speed) + " [length/time]");
+    s.sleep_speed2 = speed * speed;
+    s.wake_speed2 = wake_speed * wake_speed;
+    s.sleep_time = time;
+    if (s.sleep_on) return;
+    s.sleep_on = true;
+    s.asleep.assign(static_cast<size_t>(s.n()), 0);
+    s.still.assign(static_cast<size_t>(s.n()), 0.0);
+}
+
+bool GrainKernel::sleep_enabled() const { return impl_->sleep_on; }
+
+void GrainKernel::request_wake(int32_t i) {
+    Impl& s = *impl_;
+    if (s.sleep_on && s.asleep[static_cast<size_t>(i)]) s.wake_requests.push_back(i);
+}
+
+void GrainKernel::wake(int32_t i) { impl_->wake(i); }
+
+void GrainKernel::wake_all() {
+    Impl& s = *impl_;
+    if (!s.sleep_on) return;
+    for (int32_t i = 0; i < s.n(); ++i) s.wake(i);
+    s.wake_requests.clear();
+}
+
+void GrainKernel::update_sleep(double dt) {
+    Impl& s = *impl_;
+    if (!s.sleep_on) return;
+    for (const int32_t i : s.wake_requests) s.wake(i);
+    s.wake_requests.clear();
+    detail::GrainDyn* const G = s.grains.dyn.data();
+    const detail::GrainShape* const SH = s.grains.shape.data();
+    uint8_t* const A = s.asleep.data();
+    double* const T = s.still.data();
+    const double v2max = s.sleep_speed2, t_sleep = s.sleep_time;
+    for (int32_t i = 0; i < s.n(); ++i) {
+        // A sleeping grain's force (what its awake partners and the host's contacts
+        // added: its sleeping pairs were skipped) is no one's: the kicks skip it, and
+        // the next drift pass zeroes it.
+        if (A[i]) continue;
+        detail::GrainDyn& g = G[i];
+        const double rim = SH[i].radius * g.om;
+        if (g.vx * g.vx + g.vz * g.vz < v2max && rim * rim < v2max) {
+            T[i] += dt;
+            if (T[i] >= t_sleep) {
+                A[i] = 1;
+                s.asleep_changed = true;
+                g.vx = g.vz = g.om = 0.0;
+                g.fx = g.fz = g.tq = 0.0;
+                ++s.asleep_count;
+                ++s.sleeps;
+            }
+        } else {
+            T[i] = 0.0;
+        }
+    }
+}
+
+bool GrainKernel::asleep(int32_t i) const {
+    const Impl& s = *impl_;
+    return s.sleep_on && s.asleep[static_cast<size_t>(i)] != 0;
+}
+int32_t GrainKernel::asleep_count() const { return impl_->asleep_count; }
+int64_t GrainKernel::sleeps_total() const { return impl_->sleeps; }
+int64_t GrainKernel::wakes_total() const { return impl_->wakes; }
 
 void GrainKernel::set_motion_lead(double steps, double cap) {
     Impl& s = *impl_;

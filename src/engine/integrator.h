@@ -39,8 +39,13 @@ struct DriftStep {
 // clear of the walls as DriftStep says, or touching one) to near_wall, ascending;
 // it returns their count. near_wall has room for every grain. kPoly: each grain's
 // 1/m, 1/I and weight from GrainStore::shape (the same operations per grain).
-template <bool kPendingKick, bool kPoly, class LeftStayBox>
-inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* near_wall, LeftStayBox&& left_stay_box) {
+// kAsleep (GrainKernel's sleeping; Pile never): a grain with asleep[i] != 0 is
+// skipped, its force and torque set to zero (its pairs with sleeping grains are
+// not evaluated, so what its awake partners add is not its force), and it is not
+// listed; the other grains' operations are unchanged.
+template <bool kPendingKick, bool kPoly, bool kAsleep = false, class LeftStayBox>
+inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* near_wall, LeftStayBox&& left_stay_box,
+                              const uint8_t* asleep = nullptr) {
     const int32_t N = grains.size();
     const double h = 0.5 * s.dt, full = s.dt;
     const double im = s.inv_mass, ii = s.inv_inertia;
@@ -60,6 +65,10 @@ inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* n
     const __m128d weight = _mm_set_pd(gz, gx), clear_lo = _mm_set_pd(floor_clear, left_clear);
     for (int32_t i = 0; i < N; ++i) {
         GrainDyn& a = G[i];
+        if (kAsleep && asleep[i]) {
+            a.fx = a.fz = a.tq = 0.0;
+            continue;
+        }
         const __m128d k =
             _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(&a.fx), kPoly ? _mm_set1_pd(SH[i].inv_mass) : im2), h2);
         const double kw = a.tq * (kPoly ? SH[i].inv_inertia : ii) * h;
@@ -88,6 +97,10 @@ inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* n
 #else
     for (int32_t i = 0; i < N; ++i) {
         GrainDyn& a = G[i];
+        if (kAsleep && asleep[i]) {
+            a.fx = a.fz = a.tq = 0.0;
+            continue;
+        }
         const double mi = kPoly ? SH[i].inv_mass : im, iii = kPoly ? SH[i].inv_inertia : ii;
         const double kx = a.fx * mi * h, kz = a.fz * mi * h, kw = a.tq * iii * h;
         a.fx = kPoly ? s.gravity_x * SH[i].mass : gx;
@@ -116,13 +129,16 @@ inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* n
 }
 
 // The second half kick of the last step, with the forces of its evaluation.
-template <bool kPoly>
-inline void finish_kick(GrainStore& grains, double dt, double inv_mass, double inv_inertia) {
+// kAsleep: grains with asleep[i] != 0 are skipped (kick_and_drift's).
+template <bool kPoly, bool kAsleep = false>
+inline void finish_kick(GrainStore& grains, double dt, double inv_mass, double inv_inertia,
+                        const uint8_t* asleep = nullptr) {
     const double h = 0.5 * dt;
     const int32_t N = grains.size();
     GrainDyn* const G = grains.dyn.data();
     const GrainShape* const SH = grains.shape.data();
     for (int32_t i = 0; i < N; ++i) {
+        if (kAsleep && asleep[i]) continue;
         GrainDyn& a = G[i];
         const double im = kPoly ? SH[i].inv_mass : inv_mass, ii = kPoly ? SH[i].inv_inertia : inv_inertia;
         a.vx += a.fx * im * h;

@@ -7,6 +7,8 @@
 
 #include <cstdint>
 
+#include <box2d/box2d.h>
+
 #include "arches/box2d/grain_field.h"
 #include "arches/chronology.h"
 
@@ -16,6 +18,30 @@ inline GrainFieldDef field_def(const GranularDef& law) {
     GrainFieldDef d;
     d.granular = law;
     return d;
+}
+
+// A static box of half sizes (hx, hz) centred at (cx, cz), turned by angle [rad].
+inline b2Body* static_box(b2World& world, double cx, double cz, double hx, double hz, double angle = 0.0) {
+    b2BodyDef bd;
+    bd.position.Set(static_cast<float>(cx), static_cast<float>(cz));
+    bd.angle = static_cast<float>(angle);
+    b2Body* b = world.CreateBody(&bd);
+    b2PolygonShape box;
+    box.SetAsBox(static_cast<float>(hx), static_cast<float>(hz));
+    b->CreateFixture(&box, 0.0f);
+    return b;
+}
+
+// A static U of one chain (floor and walls, three one-sided edges, the inside on
+// their right), w wide and h high, its floor at z = 0.
+inline b2Body* chain_container(b2World& world, float w, float h) {
+    b2BodyDef bd;
+    b2Body* ground = world.CreateBody(&bd);
+    const b2Vec2 u[4] = {{w, h}, {w, 0.0f}, {0.0f, 0.0f}, {0.0f, h}};
+    b2ChainShape chain;
+    chain.CreateChain(u, 4, b2Vec2(w, h + 1.0f), b2Vec2(0.0f, h + 1.0f));
+    ground->CreateFixture(&chain, 0.0f);
+    return ground;
 }
 
 // Records the steps of births and deaths.

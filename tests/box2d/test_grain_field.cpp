@@ -27,39 +27,15 @@ using arches::box2d::GrainField;
 using arches::box2d::GrainFieldDef;
 using arches::box2d::test::field_def;
 using arches::box2d::test::Steps;
+using arches::box2d::test::chain_container;
+using arches::box2d::test::static_box;
 using arches::box2d::test::through_the_collision;
-
-
-b2Body* static_box(b2World& world, double cx, double cz, double hx, double hz, double angle = 0.0) {
-    b2BodyDef bd;
-    bd.position.Set(static_cast<float>(cx), static_cast<float>(cz));
-    bd.angle = static_cast<float>(angle);
-    b2Body* b = world.CreateBody(&bd);
-    b2PolygonShape box;
-    box.SetAsBox(static_cast<float>(hx), static_cast<float>(hz));
-    b->CreateFixture(&box, 0.0f);
-    return b;
-}
-
-
 
 int32_t contacts_at(const GrainField& f, int32_t grain) {
     int32_t n = 0;
     for (const auto& c : f.body_contacts()) n += c.grain == grain ? 1 : 0;
     return n;
 }
-
-// A static chain U of width w and height h from x = 0, z = 0 (its inside on the right of its edges).
-b2Body* chain_container(b2World& world, float w, float h) {
-    b2BodyDef bd;
-    b2Body* ground = world.CreateBody(&bd);
-    const b2Vec2 u[4] = {{w, h}, {w, 0.0f}, {0.0f, 0.0f}, {0.0f, h}};
-    b2ChainShape chain;
-    chain.CreateChain(u, 4, b2Vec2(w, h + 1.0f), b2Vec2(0.0f, h + 1.0f));
-    ground->CreateFixture(&chain, 0.0f);
-    return ground;
-}
-
 }  // namespace
 
 // Gravity off, two grains meet head-on at 1 sqrt(gd). Velocity Verlet with the

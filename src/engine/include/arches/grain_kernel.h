@@ -97,6 +97,37 @@ public:
     /// are made of (the tests check them against every pair).
     std::array<float, 4> fat_box(int32_t i);
 
+    /// Sleeping (box2d::GrainField's GrainSleepDef; docs/embedding.md "Sleeping"),
+    /// off until enable_sleep. A grain falls asleep when its speed |v| and its rim
+    /// speed |omega| r have stayed below `speed` [length/time] for `time` [time]: its
+    /// velocity is set to zero, it is not integrated, and its pairs with other
+    /// sleeping grains are not evaluated (neither grain moves, so their force is
+    /// constant and neither uses it). Its pairs with awake grains are evaluated as
+    /// always (the awake grain feels a sleeping one as a grain at rest). It wakes
+    /// (wake rules, applied by update_sleep) when one of its contacts is born or
+    /// dies, when an awake grain it touches moves faster than `wake_speed` [length/
+    /// time], or on request_wake. A woken grain starts at rest with no force for
+    /// its next half kick (its forces were not all evaluated while it slept).
+    /// speed > 0, time > 0, wake_speed >= speed, all finite.
+    void enable_sleep(double speed, double time, double wake_speed);
+    bool sleep_enabled() const;
+    /// Wakes grain i at the next update_sleep (inside a grain step, after
+    /// pair_forces: the host's contact rules). Ignored for an awake grain.
+    void request_wake(int32_t i);
+    /// Wakes grain i now (between grain steps). Ignored for an awake grain.
+    void wake(int32_t i);
+    /// Wakes every grain now (between grain steps).
+    void wake_all();
+    /// After a grain step's forces (the kernel's pairs and the host's contacts):
+    /// the wake rules, then every awake grain's still time by dt [time] and who
+    /// falls asleep. (The kicks skip sleeping grains, and the drift pass zeroes their forces.)
+    void update_sleep(double dt);
+    bool asleep(int32_t i) const;
+    int32_t asleep_count() const;
+    /// Grains fallen asleep and woken since the kernel was made.
+    int64_t sleeps_total() const;
+    int64_t wakes_total() const;
+
     /// The grains whose fat boxes overlap the box [length], ascending, into out.
     void query(double lo_x, double lo_z, double hi_x, double hi_z, std::vector<int32_t>& out);
 

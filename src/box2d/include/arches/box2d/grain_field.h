@@ -87,6 +87,33 @@ enum class FixtureSurface {
     Drawn
 };
 
+/// Sleeping grains (off by default; docs/embedding.md "Sleeping"), as Box2D's bodies
+/// sleep, but grain by grain instead of island by island: a pile is one island
+/// (every grain touches its neighbours), so Box2D's rule would keep all of it awake
+/// while anything on it moves. A grain falls asleep when its speed and its rim speed
+/// |omega| d/2 have stayed below `speed` for `time`: it stops (velocity zero), is not
+/// integrated, and its contacts with other sleeping grains are not evaluated (both
+/// are at rest, so their force is constant). Its contacts with awake grains and with
+/// the application's fixtures are evaluated as always, so a body resting on a
+/// sleeping pile keeps its support and the floor keeps carrying the pile. It wakes,
+/// at rest, when one of its contacts (grain or fixture) begins or ends, when a grain
+/// it touches moves faster than `wake_speed`, when a fixture it touches moves at the
+/// contact faster than `wake_speed` (or its overlap changes by more than wake_speed
+/// dt in a step: a teleported body), and on wake_grains(), remove_grain of a grain
+/// it touches, forget_body of a body it touches and set_contact_law. What it
+/// changes: a load that grows slower than the wake rules see (a grain or body
+/// pressing at less than wake_speed) is carried by sleeping grains as by grains
+/// fixed in place, so a sleeping pile does not creep. Speeds in sqrt(|g| d), times in
+/// sqrt(d / |g|), with g the world's gravity when the field is made (so a world in
+/// metres with 5 cm grains sleeps a grain slower than 7 mm/s for 0.71 s, about
+/// Box2D's b2_linearSleepTolerance of 1 cm/s and b2_timeToSleep of 0.5 s).
+struct GrainSleepDef {
+    bool enabled = false;
+    double speed = 0.01;       ///< a grain slower than this may fall asleep [sqrt(|g| d)], > 0
+    double time = 10.0;        ///< ... once it has been so for this long [sqrt(d / |g|)], > 0
+    double wake_speed = 0.02;  ///< a partner faster than this wakes it [sqrt(|g| d)], >= speed
+};
+
 struct GrainFieldDef {
     /// The law, the grains' d and m, dt, max_overlap, the world's solver iterations,
     /// the sub-step cap of advance(); validated as for GranularPile.
@@ -122,6 +149,9 @@ struct GrainFieldDef {
     bool fixture_contacts_in_configuration = true;
     /// The surface of polygons and edges the grains touch (FixtureSurface).
     FixtureSurface fixture_surface = FixtureSurface::Box2D;
+    /// Sleeping grains (GrainSleepDef): off by default, as it changes the physics.
+    /// Needs a world with gravity (its speeds are in sqrt(|g| d)).
+    GrainSleepDef sleep;
 };
 
 /// Throws InvalidParameter naming the first bad field.
@@ -236,6 +266,16 @@ public:
     void body_reaction(const b2Body* body, double& fx, double& fz, double& torque) const;
     /// Contacts counts include grain-fixture contacts (wall_contacts).
     GranularStats stats() const;
+    /// Sleeping (GrainFieldDef::sleep): whether grain i sleeps, how many do, and how
+    /// many times grains fell asleep and woke since the field was made (0 with
+    /// sleeping off).
+    bool grain_asleep(int32_t i) const;
+    int32_t asleep_count() const;
+    int64_t sleeps_total() const;
+    int64_t wakes_total() const;
+    /// Wakes every grain (between steps): they start at rest.
+    void wake_grains();
+
     /// The grains' re-insertions into their broadphase since the field was made (each
     /// a fat box left by its tight box: what GrainFieldDef::fat_margin and
     /// motion_lead_steps trade against candidates).
