@@ -7,6 +7,7 @@
 #include "arches/box_motion.h"
 #include "arches/errors.h"
 #include "arches/rng.h"
+#include "arches/supports.h"
 
 namespace arches::viewer {
 
@@ -199,9 +200,17 @@ void FieldScene::draw(TriangleBatch& batch, const WorldToScreen& view, double /*
                          scalars_.data());
     const std::vector<Rgba> fill = grain_colours(o.colour, scalars_, scale);
     const float r = static_cast<float>(0.5 * field_->def().granular.grain_diameter * view.pixels_per_length());
+    disks_.resize(count);
     for (size_t i = 0; i < count; ++i) {
         const ImVec2 p = view.to_screen(xz_[2 * i], xz_[2 * i + 1]);
-        add_grain_disk(batch, p.x, p.y, r, fill[i]);
+        disks_[i] = {p.x, p.y, r, fill[i]};
+    }
+    add_grain_points(batch, disks_);
+    if (o.show_arches || o.show_forces) {
+        // The analysis of the live configuration (grain-fixture contacts included):
+        // off by default on this path, as at 20 000 grains it costs more than the step.
+        const Configuration c = field_->configuration();
+        draw_contact_overlays(batch, view, c, find_arches(c, find_supports(c)), o);
     }
     std::vector<b2Body*> bodies = boxes_;
     bodies.push_back(container_);

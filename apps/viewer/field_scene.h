@@ -33,6 +33,7 @@
 #include "arches/box2d/presets.h"
 #include "live_scene.h"
 #include "mouse_drag.h"
+#include "pile_view.h"
 
 namespace arches::viewer {
 
@@ -96,8 +97,9 @@ public:
     SceneCounts counts() const override;
     WorldRect extent() const override;
     /// Grains from fill_positions and, for the colour, fill_scalars (Speed,
-    /// StressTrace or ArchId); the container, the boxes and a dragged grain's disk
-    /// from their fixtures. No arch segments or force lines on this path.
+    /// StressTrace or ArchId); the arch segments and force lines of configuration()
+    /// when the options ask (the viewer's default on this path: off); the
+    /// container, the boxes and a dragged grain's disk from their fixtures.
     void draw(TriangleBatch& batch, const WorldToScreen& view, double wall_top, const ViewOptions& options,
               ColourScale& scale) override;
 
@@ -120,6 +122,7 @@ private:
     b2Body* container_ = nullptr;  ///< kinematic, a chain U of height height_
     double width_ = 0.0, height_ = 0.0;
     std::vector<b2Body*> boxes_;
+    std::vector<ScreenDisk> disks_;  ///< the grains on screen, the last draw's
     b2Body* held_ = nullptr;  ///< the disk standing in for a dragged grain
     double tap_end_ = -1.0;
     std::vector<float> xz_, scalars_;

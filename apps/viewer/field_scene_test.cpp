@@ -9,6 +9,7 @@
 #include "arches/box_motion.h"
 #include "arches/errors.h"
 #include "field_scene.h"
+#include "view_transform.h"
 
 namespace {
 
@@ -90,6 +91,28 @@ TEST(ViewerFieldScene, ASleepingPileWakesWhenItsContainerIsTapped) {
     while (scene.time() < t0 + 0.5) scene.step(1);
     EXPECT_GT(scene.field().wakes_total() - wakes, 300);  // at least half the pile
     EXPECT_GT(scene.counts().mean_z - z0, 0.005);          // the awake pile's lift (test above): +0.015 d
+}
+
+// The draw: one round point a grain and pass (a rim pass when the disks are 3 px
+// wide or more, then the fills), and the arch segments and force lines of the
+// configuration only when the options ask: each is a quad of 6 vertices.
+TEST(ViewerFieldScene, GrainsAreRoundPointsAndTheOverlaysAreDrawnWhenAsked) {
+    FieldScene scene(small_pile(10.0));
+    const arches::viewer::WorldToScreen view = arches::viewer::make_transform(
+        ImVec2(0.0f, 0.0f), ImVec2(400.0f, 800.0f), scene.extent(), arches::viewer::Camera{});
+    ASSERT_GE(0.5 * view.pixels_per_length(), 3.0);  // rims drawn
+    arches::viewer::ViewOptions o;
+    arches::viewer::ColourScale scale;
+    o.show_arches = o.show_forces = false;
+    arches::viewer::TriangleBatch plain, overlays;
+    scene.draw(plain, view, 0.0, o, scale);
+    EXPECT_EQ(plain.points(), 2u * 600u);
+    o.show_arches = o.show_forces = true;
+    scene.draw(overlays, view, 0.0, o, scale);
+    EXPECT_EQ(overlays.points(), 2u * 600u);
+    // A settled pile of 600 has ~1400 contacts carrying force: hundreds of force lines
+    // at least (lines thinner than 0.3 px are skipped), each 6 vertices.
+    EXPECT_GT(overlays.vertices(), plain.vertices() + 6u * 300u);
 }
 
 TEST(ViewerFieldScene, AGrainIsDraggedThroughItsStandInDisk) {

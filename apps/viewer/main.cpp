@@ -160,7 +160,7 @@ void tap_controls(Ui& ui, LiveScene& scene) {
     if (ImGui::Button("drop box")) scene.drop_box(ui.box_x);
 }
 
-void view_controls(Ui& ui, bool overlays) {
+void view_controls(Ui& ui, bool overlays_cheap) {
     int colour = static_cast<int>(ui.view.colour);
     ImGui::RadioButton("colour: Tr sigma", &colour, static_cast<int>(arches::viewer::ColourBy::StressTrace));
     ImGui::SameLine();
@@ -168,14 +168,16 @@ void view_controls(Ui& ui, bool overlays) {
     ImGui::SameLine();
     ImGui::RadioButton("speed", &colour, static_cast<int>(arches::viewer::ColourBy::Speed));
     ui.view.colour = static_cast<arches::viewer::ColourBy>(colour);
-    if (overlays) {  // the pile path draws them from its configuration
-        ImGui::Checkbox("arch segments", &ui.view.show_arches);
+    ImGui::Checkbox("arch segments", &ui.view.show_arches);
+    ImGui::SameLine();
+    ImGui::Checkbox("forces", &ui.view.show_forces);
+    if (!overlays_cheap && (ui.view.show_arches || ui.view.show_forces)) {
         ImGui::SameLine();
-        ImGui::Checkbox("forces", &ui.view.show_forces);
-        float fw = static_cast<float>(ui.view.force_width);
-        ImGui::SliderFloat("force width [R]", &fw, 0.05f, 0.8f, "%.2f");
-        ui.view.force_width = fw;
+        ImGui::TextDisabled("(the analysis of every frame)");
     }
+    float fw = static_cast<float>(ui.view.force_width);
+    ImGui::SliderFloat("force width [R]", &fw, 0.05f, 0.8f, "%.2f");
+    ui.view.force_width = fw;
     ImGui::Checkbox("fixed colour scale", &ui.scale.fixed);
     if (ImGui::Button("reset view")) ui.camera.reset();
     ImGui::SameLine();
@@ -278,7 +280,8 @@ std::unique_ptr<LiveScene> start_field(const Options& opt, const arches::box2d::
     def.seed = opt.seed;
     def.law = law;
     def.sleep.enabled = opt.sleep;
-    ui.view.show_arches = ui.view.show_forces = false;  // not drawn on this path (field_scene.h)
+    // Off by default on this path: at 20 000 grains the analysis of a frame costs more than its steps.
+    ui.view.show_arches = ui.view.show_forces = false;
     if (!opt.steps_given)
         ui.steps_per_frame = std::max(1, static_cast<int>(std::lround(arches::viewer::game_frame_time() / law.time_step)));
     return std::make_unique<FieldScene>(def);

@@ -84,6 +84,14 @@ void add_grain_disk(TriangleBatch& batch, float px, float py, float r, Rgba fill
     batch.add_disk(px, py, outline ? r - 1.0f : r, fill, segments);
 }
 
+void add_grain_points(TriangleBatch& batch, const std::vector<ScreenDisk>& disks) {
+    batch.begin_point_pass();
+    for (const ScreenDisk& d : disks)
+        if (d.r >= 3.0f) batch.add_round_point(d.x, d.y, d.r, {20, 20, 20, 255});
+    batch.begin_point_pass();
+    for (const ScreenDisk& d : disks) batch.add_round_point(d.x, d.y, d.r >= 3.0f ? d.r - 1.0f : d.r, d.fill);
+}
+
 void draw_bodies(TriangleBatch& batch, const WorldToScreen& view, const std::vector<b2Body*>& bodies) {
     auto at = [&](const b2Body* b, const b2Vec2& local) {
         const b2Vec2 w = b->GetWorldPoint(local);
@@ -130,8 +138,6 @@ void draw_pile(TriangleBatch& batch, const WorldToScreen& view, double top, cons
     const double scale = view.pixels_per_length();
     auto sx = [&](double x) { return view.to_screen(x, 0.0).x; };
     auto sy = [&](double z) { return view.to_screen(0.0, z).y; };
-    // R: the mean grain radius on screen [px], for line widths; each disk is drawn at its own.
-    const float R = static_cast<float>(0.5 * c.grain_diameter * scale);
 
     // Box: floor and side walls, moved with the box during a tap.
     batch.add_segment(sx(0), sy(c.box_z), sx(c.box_width), sy(c.box_z), 3.0f, kWall);
@@ -150,9 +156,19 @@ void draw_pile(TriangleBatch& batch, const WorldToScreen& view, double top, cons
         for (size_t i = 0; i < c.grains.size(); ++i) values[i] = std::hypot(c.grains[i].vx, c.grains[i].vz);
     }
     const std::vector<Rgba> fill = grain_colours(o.colour, values, scale_);
+    std::vector<ScreenDisk> disks(c.grains.size());
     for (size_t i = 0; i < c.grains.size(); ++i)
-        add_grain_disk(batch, sx(c.grains[i].x), sy(c.grains[i].z), static_cast<float>(radius_of(c, i) * scale),
-                       fill[i]);
+        disks[i] = {sx(c.grains[i].x), sy(c.grains[i].z), static_cast<float>(radius_of(c, i) * scale), fill[i]};
+    add_grain_points(batch, disks);
+    draw_contact_overlays(batch, view, c, arches, o);
+    draw_bodies(batch, view, boxes);
+}
+
+void draw_contact_overlays(TriangleBatch& batch, const WorldToScreen& view, const Configuration& c,
+                           const ArchStructure& arches, const ViewOptions& o) {
+    auto sx = [&](double x) { return view.to_screen(x, 0.0).x; };
+    auto sy = [&](double z) { return view.to_screen(0.0, z).y; };
+    const float R = static_cast<float>(0.5 * c.grain_diameter * view.pixels_per_length());
     if (o.show_forces) {
         double sum = 0.0;
         int64_t n = 0;
@@ -178,7 +194,6 @@ void draw_pile(TriangleBatch& batch, const WorldToScreen& view, double top, cons
                               std::max(2.0f, 0.25f * R), {255, 230, 0, 255});
         }
     }
-    draw_bodies(batch, view, boxes);
 }
 
 void draw_legend(const ViewOptions& o, const ColourScale& scale) {

@@ -12,6 +12,7 @@
 
 #include <vector>
 
+#include "arches/arch_finder.h"
 #include "arches/configuration.h"
 #include "gl_batch.h"
 #include "view_transform.h"
@@ -56,9 +57,19 @@ WorldRect fit_extent(double box_width, double top_z, const std::vector<b2Body*>&
 template <class Value>
 std::vector<Rgba> grain_colours(ColourBy by, const std::vector<Value>& values, ColourScale& scale);
 
-/// A grain as a disk of radius r [px] centred at (px, py): a dark rim one pixel wide
-/// when r >= 3 px, 8 to 24 segments by size.
+/// A disk of radius r [px] centred at (px, py) as triangles: a dark rim one pixel
+/// wide when r >= 3 px, 8 to 24 segments by size (the bodies' circles).
 void add_grain_disk(TriangleBatch& batch, float px, float py, float r, Rgba fill);
+
+/// A grain on screen: centre [px], radius [px], colour.
+struct ScreenDisk {
+    float x, y, r;
+    Rgba fill;
+};
+/// Grains as round points (TriangleBatch::add_round_point): a pass of dark rims one
+/// pixel wide for disks of r >= 3 px, then a pass of fills, as add_grain_disk draws
+/// one, with one vertex a disk and pass.
+void add_grain_points(TriangleBatch& batch, const std::vector<ScreenDisk>& disks);
 
 /// The application's bodies: polygon fixtures filled with a light outline, edges
 /// and chains (a container) as wall-coloured segments, circles as disks.
@@ -68,6 +79,13 @@ void draw_bodies(TriangleBatch& batch, const WorldToScreen& view, const std::vec
 /// [d]; updates `scale`.
 void draw_pile(TriangleBatch& batch, const WorldToScreen& view, double wall_top, const Configuration& c,
                const std::vector<b2Body*>& boxes, const ViewOptions& options, ColourScale& scale);
+
+/// Over the grains: each contact's normal force as a line whose width is
+/// options.force_width R at the mean F_n (show_forces), and the arches' mutually
+/// stabilizing contacts as yellow segments (show_arches). R is the mean grain
+/// radius on screen [px]; each disk is drawn at its own.
+void draw_contact_overlays(TriangleBatch& batch, const WorldToScreen& view, const Configuration& c,
+                           const ArchStructure& arches, const ViewOptions& options);
 
 /// An ImGui window with the colour legend: the ramp from 0 to scale.value, or the
 /// arch palette.
