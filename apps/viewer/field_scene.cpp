@@ -28,7 +28,14 @@ constexpr double kHeadroom = 20.0;    // the container's walls above the lattice
 }  // namespace
 
 void validate(const FieldDef& def) {
-    if (def.grains < 1) throw InvalidParameter("--grains", std::to_string(def.grains), "N >= 1 (--path field)");
+    if (def.start) {
+        if (!(def.start->box_width >= 3.0 && std::isfinite(def.start->box_width)))
+            throw InvalidParameter("--load", "a frame of box width " + format_value(def.start->box_width),
+                                   "a frame of a box at least 3 d wide (--path field builds its container from it)");
+        if (def.start->grains.empty()) throw InvalidParameter("--load", "a frame without grains", "N >= 1");
+    } else if (def.grains < 1) {
+        throw InvalidParameter("--grains", std::to_string(def.grains), "N >= 1 (--path field)");
+    }
     if (!(def.box_width == 0.0 || def.box_width >= 3.0))
         throw InvalidParameter("--box-width", format_value(def.box_width),
                                "L >= 3 d, or 0 for 12.39 N/512 d (--path field)");
@@ -38,7 +45,9 @@ void validate(const FieldDef& def) {
 
 FieldScene::FieldScene(const FieldDef& def) {
     validate(def);
-    width_ = def.box_width > 0.0 ? def.box_width : std::max(3.0, field_box_width(def.grains));
+    width_ = def.start                ? def.start->box_width
+             : def.box_width > 0.0    ? def.box_width
+                                      : std::max(3.0, field_box_width(def.grains));
     box2d::GrainFieldDef fd;
     fd.granular = def.law;
     fd.fat_margin = def.fat_margin;
@@ -51,6 +60,11 @@ FieldScene::FieldScene(const FieldDef& def) {
     const int32_t columns = 1 + static_cast<int32_t>(std::floor((width_ - 1.0 - 2.0 * gap - 0.5 * kPitch) / kPitch));
     const int32_t rows = (def.grains + columns - 1) / columns;
     height_ = 0.5 + gap + (rows - 1) * kRow + kHeadroom;
+    if (def.start) {
+        double top = 0.0;
+        for (const GrainState& g : def.start->grains) top = std::max(top, g.z - def.start->box_z);
+        height_ = top + kHeadroom;
+    }
 
     // The container: a kinematic chain U, inside on the chain's right (one-sided
     // edges); no skin, so the walls are the drawn segments (a chain's
@@ -65,7 +79,8 @@ FieldScene::FieldScene(const FieldDef& def) {
     container_->CreateFixture(&chain, 0.0f)->GetShape()->m_radius = 0.0f;
 
     Rng rng(def.seed);
-    for (int32_t k = 0; k < def.grains; ++k) {
+    if (def.start) field_->add_configuration(*def.start, 0.0, -def.start->box_z);
+    for (int32_t k = 0; !def.start && k < def.grains; ++k) {
         box2d::GrainDef g;
         const int32_t row = k / columns, column = k % columns;
         g.x = 0.5 + gap + (column + (row % 2 ? 0.5 : 0.0)) * kPitch + rng.uniform(-kShift, kShift);

@@ -65,10 +65,14 @@ struct FieldDef {
     /// Sleeping grains (GrainFieldDef::sleep; the viewer's --sleep): off by default,
     /// as in the library, because it changes the physics.
     box2d::GrainSleepDef sleep;
+    /// A saved frame to start from (the viewer's --load): its box width, grains and
+    /// contacts with their springs (GrainField::add_configuration), the floor put at
+    /// z = 0. grains, box_width and seed are then not used; presettle_time is.
+    std::shared_ptr<const Configuration> start;
 };
 
 /// Throws InvalidParameter naming the viewer's option (--grains, --box-width,
-/// --presettle), its value and the allowed range.
+/// --presettle, --load), its value and the allowed range.
 void validate(const FieldDef& def);
 
 class FieldScene : public LiveScene {

@@ -64,6 +64,12 @@ check_region(${WORK}/frame1.png "frame 1, left empty" ${LEFT} 0.0 0.05)
 check_region(${WORK}/frame1.png "frame 1, right block" ${RIGHT} 0.5 1.0)
 check_region(${WORK}/frame1.png "frame 1, middle empty" ${MIDDLE} 0.0 0.05)
 
+# 2b. The same frame on the fast path (--path field): GrainField::add_configuration in a
+# container of the frame's width, the block where the file has it.
+run_viewer(${WORK}/field1.png "path field, N = 15," --path field --frame 1 --frames 2 --steps-per-frame 10)
+check_region(${WORK}/field1.png "field, frame 1, left empty" ${LEFT} 0.0 0.05)
+check_region(${WORK}/field1.png "field, frame 1, right block" ${RIGHT} 0.5 1.0)
+
 # 3. Scripted zoom about a point of the right block.
 run_viewer(${WORK}/zoom.png "tap 9" --frame 1 --frames 2 --steps-per-frame 10 --zoom 4 --center 17,1.5)
 check_region(${WORK}/zoom.png "zoom 4 at (17, 1.5), middle inside the block" ${MIDDLE} 0.5 1.0)

@@ -5,7 +5,7 @@
 #     frame 5, coloured by Tr sigma; the PNG judged by arches_viewer_check as the
 #     pile path's (not blank, grains drawn, coloured pixels); the read-out's path
 #     and N printed; and the option errors (before any window): --grains 0,
-#     --load with --path field and --steps-per-frame 0, each named with its value
+#     --load of a missing file and --steps-per-frame 0, each named with its value
 #     and what is allowed.
 #   tap: twin runs from the same start, one tapped (--tap-at 10 --gamma 6), both
 #     stopped 3 frames (0.69 time units) after the tap starts; the tapped pile's
@@ -43,7 +43,7 @@ endfunction()
 
 if(MODE STREQUAL "screenshot")
   refused("--grains 0" "invalid --grains = 0: expected N >= 1 \\(--path field\\)" --grains 0)
-  refused("--load" "invalid --load = x.bin: expected no file with --path field" --load x.bin)
+  refused("--load" "x.bin" --load x.bin)  # no such file: named (the loaded frame: headless_controls_test.cmake)
   refused("--steps-per-frame 0" "invalid --steps-per-frame = 0: expected a whole number >= 1" --steps-per-frame 0)
   file(REMOVE ${PNG})
   run_field(out --frames 20 --drop-box-at 5 --colour stress --screenshot ${PNG})

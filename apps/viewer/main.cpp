@@ -87,6 +87,8 @@ struct Ui {
     std::string law_in_use;         // the applied one's name, for the read-out
     std::optional<arches::viewer::SavedFrames> saved;  // the loaded file, for the frame slider
     int frame = 0;                // index into saved->frames
+    bool field = false;           // --path field: loaded frames go into a FieldScene
+    arches::box2d::GrainSleepDef sleep;  // --path field: its sleeping (--sleep)
     double ms_per_step = 0.0;     // wall time of the last frame's steps per step [ms]
     double ms_per_frame = 0.0;    // the same for the whole frame's simulation [ms]
     double cpu_ms_per_frame = 0.0;  // the main thread's CPU time of the frame's simulation [ms]
@@ -105,7 +107,14 @@ WorldPoint parse_point(const std::string& option, const std::string& text) {
 }
 
 std::unique_ptr<LiveScene> scene_of_frame(const Ui& ui, const arches::box2d::GranularDef& law) {
-    return std::make_unique<DemoScene>(ui.saved->frames.at(static_cast<size_t>(ui.frame)).config, law);
+    const arches::Configuration& c = ui.saved->frames.at(static_cast<size_t>(ui.frame)).config;
+    if (!ui.field) return std::make_unique<DemoScene>(c, law);
+    arches::viewer::FieldDef def;  // the fast path: the frame's grains and contacts in a container of its width
+    def.start = std::make_shared<const arches::Configuration>(c);
+    def.presettle_time = 0.0;
+    def.law = law;
+    def.sleep = ui.sleep;
+    return std::make_unique<FieldScene>(def);
 }
 
 void readouts(const Ui& ui, const LiveScene& scene) {
@@ -217,11 +226,8 @@ void panel(Ui& ui, std::unique_ptr<LiveScene>& scene) {
     tap_controls(ui, *scene);
     ImGui::Separator();
     view_controls(ui, std::string(scene->path()) == "pile");
-    // A file is loaded into the pile path's scene (GrainField has no add_configuration).
-    if (std::string(scene->path()) == "pile") {
-        ImGui::Separator();
-        file_controls(ui, scene);
-    }
+    ImGui::Separator();
+    file_controls(ui, scene);
     if (!ui.message.empty()) ImGui::TextWrapped("%s", ui.message.c_str());
     ImGui::End();
 }
@@ -268,18 +274,33 @@ void add_options(CLI::App& app, Options& opt) {
     app.add_option("--size", opt.width, "window width [px]")->capture_default_str();
 }
 
+// --load's file and --frame into the UI's saved frames, the frame described.
+void load_frames(const Options& opt, Ui& ui) {
+    ui.saved = arches::viewer::read_saved_frames(opt.load);
+    ui.frame = static_cast<int>(arches::viewer::frame_index(*ui.saved, opt.frame));
+    std::snprintf(ui.path, sizeof ui.path, "%s", opt.load.c_str());
+    std::printf("arches_viewer: %s: %s\n", opt.load.c_str(),
+                arches::viewer::describe_frame(*ui.saved, static_cast<size_t>(ui.frame)).c_str());
+}
+
 // The fast path's scene from the options: their field defaults where not given.
 std::unique_ptr<LiveScene> start_field(const Options& opt, const arches::box2d::GranularDef& law, Ui& ui) {
-    if (!opt.load.empty())
-        throw arches::InvalidParameter("--load", opt.load, "no file with --path field (GrainField has no "
-                                                           "add_configuration yet; use --path pile)");
     arches::viewer::FieldDef def;
+    ui.field = true;
+    ui.sleep.enabled = opt.sleep;
+    if (!opt.load.empty()) {
+        // A saved frame in a container of its box's width, at rest with its springs
+        // (GrainField::add_configuration); no presettling unless asked.
+        load_frames(opt, ui);
+        def.start = std::make_shared<const arches::Configuration>(
+            ui.saved->frames.at(static_cast<size_t>(ui.frame)).config);
+    }
     def.grains = opt.grains_given ? opt.grains : kFieldGrains;
     def.box_width = opt.box_width_given ? opt.box_width : 0.0;
-    def.presettle_time = opt.presettle_given ? opt.presettle : kFieldPresettle;
+    def.presettle_time = opt.presettle_given ? opt.presettle : def.start ? 0.0 : kFieldPresettle;
     def.seed = opt.seed;
     def.law = law;
-    def.sleep.enabled = opt.sleep;
+    def.sleep = ui.sleep;
     // Off by default on this path: at 20 000 grains the analysis of a frame costs more than its steps.
     ui.view.show_arches = ui.view.show_forces = false;
     if (!opt.steps_given)
@@ -316,11 +337,7 @@ std::unique_ptr<LiveScene> start(const Options& opt, Ui& ui) {
         throw arches::InvalidParameter("--sleep", "given with --path pile",
                                        "--path field (GranularPile's grains are b2Bodies that never sleep)");
     if (!opt.load.empty()) {
-        ui.saved = arches::viewer::read_saved_frames(opt.load);
-        ui.frame = static_cast<int>(arches::viewer::frame_index(*ui.saved, opt.frame));
-        std::snprintf(ui.path, sizeof ui.path, "%s", opt.load.c_str());
-        std::printf("arches_viewer: %s: %s\n", opt.load.c_str(),
-                    arches::viewer::describe_frame(*ui.saved, static_cast<size_t>(ui.frame)).c_str());
+        load_frames(opt, ui);
         return scene_of_frame(ui, law);
     }
     arches::viewer::DemoDef def;

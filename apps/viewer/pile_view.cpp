@@ -197,7 +197,7 @@ void draw_contact_overlays(TriangleBatch& batch, const WorldToScreen& view, cons
 }
 
 void draw_legend(const ViewOptions& o, const ColourScale& scale) {
-    ImGui::SetNextWindowPos(ImVec2(10, 560), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(10, 680), ImGuiCond_FirstUseEver);  // below the panel, file controls included
     ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("legend");
     ImDrawList* list = ImGui::GetWindowDrawList();

@@ -225,6 +225,41 @@ struct GrainField::Impl final : KernelEvents {
             it = it->second.seen == gathers ? std::next(it) : first_child_id.erase(it);
     }
 
+    // add_configuration's grain-fixture contacts: kept where a fixture child of this
+    // world has the contact's id and touches the grain now (poses of this moment).
+    void restore_fixture_contacts(const std::vector<const ContactState*>& saved) {
+        gather_fixtures();
+        fixture_contacts.clear();
+        poses.resize(bodies.size());
+        for (size_t b = 0; b < bodies.size(); ++b) poses[b] = pose_at(bodies[b], 0.0, bodies[b].body->GetAngle());
+        for (const ContactState* k : saved) {
+            for (size_t c = 0; c < children.size(); ++c) {
+                const Child& ch = children[c];
+                if (ch.id != k->j) continue;
+                detail::FixtureTouch t;
+                if (!detail::touch(ch.shape, poses[static_cast<size_t>(ch.body)], dyn(k->i).x, dyn(k->i).z,
+                                   radius_of(k->i), t))
+                    break;
+                FixtureContact fc{};
+                fc.key = fixture_key(ch.id, k->i);
+                fc.grain = k->i;
+                fc.id = ch.id;
+                fc.slot = static_cast<int32_t>(c);
+                fc.touch = t;
+                fc.zeta = k->zeta;
+                fc.fn = k->normal_force;
+                fc.ft = k->tangential_force;
+                fc.sliding = k->sliding ? 1 : 0;
+                fc.formed_step = k->formed_step;
+                fc.formed_order = k->formed_order;
+                fixture_contacts.push_back(fc);
+                break;
+            }
+        }
+        std::sort(fixture_contacts.begin(), fixture_contacts.end(),
+                  [](const FixtureContact& a, const FixtureContact& b) { return a.key < b.key; });
+    }
+
     // forget_body: ends the contacts of `body`'s fixtures now and retires their ids.
     void forget(const b2Body* body) {
         std::vector<std::pair<int32_t, int32_t>> ranges;  // [lo, hi] of the contact ids
@@ -538,6 +573,66 @@ int32_t GrainField::add_grain(const GrainDef& g) {
     // Its first half kick takes its weight only (its contacts are evaluated in its first step).
     s.kernel.add({g.x, g.z, g.vx, g.vz, g.omega, m * grav.x, m * grav.y, 0.0}, g.theta, d, m);
     return i;
+}
+
+void GrainField::add_configuration(const Configuration& c, double dx, double dz) {
+    Impl& s = *impl_;
+    if (s.n() > 0)
+        throw InvalidParameter("add_configuration", std::to_string(s.n()) + " grains in the field",
+                               "an empty field to load into");
+    if (s.world->IsLocked())
+        throw InvalidParameter("add_configuration", "inside b2World::Step", "a call between steps");
+    const size_t N = c.grains.size();
+    const bool sized = !c.diameters.empty() || !c.masses.empty();
+    if (sized && (c.diameters.size() != N || c.masses.size() != N))
+        throw InvalidParameter("configuration.diameters", std::to_string(c.diameters.size()) + " diameters and " +
+                                                              std::to_string(c.masses.size()) + " masses",
+                               "none, or one each for the " + std::to_string(N) + " grains");
+    for (const ContactState& k : c.contacts)  // before any change
+        if (k.i < 0 || static_cast<size_t>(k.i) >= N || k.j >= static_cast<int64_t>(N) || (k.j >= 0 && k.j <= k.i))
+            throw InvalidParameter("configuration contact " + std::to_string(k.i) + "-" + std::to_string(k.j),
+                                   "out of range", "grain indices i < j below " + std::to_string(N) +
+                                                       " (or j a wall or body id)");
+    for (size_t k = 0; k < N; ++k) {
+        const GrainState& g = c.grains[k];
+        add_grain({g.x + dx, g.z + dz, g.vx, g.vz, g.omega, g.theta, sized ? c.diameters[k] : c.grain_diameter,
+                   sized ? c.masses[k] : c.grain_mass});
+    }
+    // The forces of the saved step on each grain (its weight is already there), for
+    // its first half kick; the contacts' histories.
+    std::vector<KernelContact> pairs;
+    std::vector<const ContactState*> fixtures;
+    for (const ContactState& k : c.contacts) {
+        const ContactFrame f{k.nx, k.nz};
+        const double Fx = f.force_x(k.normal_force, k.tangential_force),
+                     Fz = f.force_z(k.normal_force, k.tangential_force);
+        s.dyn(k.i).fx += Fx;
+        s.dyn(k.i).fz += Fz;
+        s.dyn(k.i).tq += s.radius_of(k.i) * k.tangential_force;
+        if (k.j >= 0) {
+            s.dyn(k.j).fx -= Fx;
+            s.dyn(k.j).fz -= Fz;
+            s.dyn(k.j).tq += s.radius_of(k.j) * k.tangential_force;
+            pairs.push_back({k.i, k.j, k.zeta, k.normal_force, k.tangential_force, k.sliding, k.formed_step,
+                             k.formed_order});
+        } else if (is_body_contact(k.j)) {
+            fixtures.push_back(&k);
+        }
+    }
+    s.kernel.restore_contacts(pairs);
+    s.restore_fixture_contacts(fixtures);
+    s.steps = c.step;
+    s.law_step = c.step;
+    s.law_time = c.time > 0.0 && std::isfinite(c.time) ? c.time : static_cast<double>(c.step) * s.dt;
+    // Births of the restored contacts, in formation order.
+    std::vector<std::pair<uint64_t, std::pair<int32_t, int32_t>>> born;
+    for (const KernelContact& k : pairs) born.push_back({k.formed_order, {k.i, k.j}});
+    for (const FixtureContact& f : s.fixture_contacts) born.push_back({f.formed_order, {f.grain, f.id}});
+    std::sort(born.begin(), born.end());
+    for (const auto& b : born) {
+        s.next_order = std::max(s.next_order, b.first + 1);
+        s.event(ContactEvent::Kind::Begin, b.first, b.second.first, b.second.second);
+    }
 }
 
 int32_t GrainField::grain_count() const { return impl_->n(); }

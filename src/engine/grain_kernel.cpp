@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "arches/errors.h"
 #include "arches/pile.h"
@@ -133,6 +134,16 @@ struct GrainKernel::Impl {
         const double k = drift_dt * lead_steps * scale;
         return {static_cast<float>(std::clamp(g.vx * k, -lead_cap, lead_cap)),
                 static_cast<float>(std::clamp(g.vz * k, -lead_cap, lead_cap))};
+    }
+
+    // The candidate list of the grains as they are now (after re-insertions, additions or a rebuild).
+    void ensure_candidates() {
+        ensure_broadphase();
+        if (!dirty && !candidates.needs_rebuild()) return;
+        candidates.update(broadphase, moved, n());
+        moved.clear();
+        dirty = false;
+        asleep_changed = true;
     }
 
     // The broadphase of the grains as they are now stored, after removals.
@@ -295,13 +306,7 @@ void GrainKernel::finish_kick(double dt) {
 void GrainKernel::pair_forces(const ContactLawDef& law, double dt, double max_overlap, bool store_forces,
                               KernelEvents& events) {
     Impl& s = *impl_;
-    s.ensure_broadphase();
-    if (s.dirty || s.candidates.needs_rebuild()) {
-        s.candidates.update(s.broadphase, s.moved, s.n());
-        s.moved.clear();
-        s.dirty = false;
-        s.asleep_changed = true;
-    }
+    s.ensure_candidates();
     const detail::ForceStep step{law,      s.default_shape.radius, 2.0 * s.default_shape.radius, s.poly, max_overlap,
                                  dt,       0.0 /* no box */,       0.0,   0.0,
                                  PileDef{}.sign_mask_min_pairs,    store_forces};
@@ -329,6 +334,31 @@ void GrainKernel::pair_forces(const ContactLawDef& law, double dt, double max_ov
         const double v2 = G[awake].vx * G[awake].vx + G[awake].vz * G[awake].vz;
         if (v2 > s.wake_speed2) s.wake_requests.push_back(A[i] ? i : j);
     }
+}
+
+void GrainKernel::restore_contacts(const std::vector<KernelContact>& contacts) {
+    Impl& s = *impl_;
+    s.ensure_candidates();
+    detail::Pair* const P = s.candidates.pair_data();
+    detail::PairFormation* const PF = s.candidates.formation_data();
+    for (const KernelContact& c : contacts) {
+        const std::string name = "configuration contact " + std::to_string(c.i) + "-" + std::to_string(c.j);
+        if (!(c.i >= 0 && c.i < c.j && c.j < s.n()))
+            throw InvalidParameter(name, "grain indices " + std::to_string(c.i) + ", " + std::to_string(c.j),
+                                   "0 <= i < j < " + std::to_string(s.n()));
+        const size_t k = s.candidates.find(c.i, c.j);
+        if (k == s.candidates.size())
+            throw InvalidParameter(name, "two grains whose fat boxes do not overlap", "a touching pair");
+        P[k].touching = 1;
+        P[k].zeta = c.zeta;
+        P[k].sliding = c.sliding ? 1 : 0;
+        PF[k].formed_step = c.formed_step;
+        PF[k].formed_order = c.formed_order;
+        PF[k].fn = c.fn;
+        PF[k].ft = c.ft;
+    }
+    s.candidates.reindex();
+    s.asleep_changed = true;
 }
 
 void GrainKernel::enable_sleep(double speed, double time, double wake_speed) {

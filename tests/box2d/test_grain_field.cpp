@@ -727,3 +727,59 @@ TEST(GrainField, AKinematicContainerFollowsItsTapAndThrowsThePileUp) {
         EXPECT_EQ(e.value(), "dynamic");
     }
 }
+
+// A settled pile saved by configuration() and loaded into a second field whose world
+// is built the same way: every contact comes back with its spring, forces and
+// formation order (the box's three edges have the same ids), the loads are births
+// in formation order, and the loaded pile goes on as the saved one does. They
+// differ only through the first half kick's force, rebuilt from the saved F_n, F_t
+// and normals (ContactState's divided normal, not the pair loop's reciprocal one):
+// a rounding of 1e-16 relative, which a pile at rest does not amplify beyond 1e-9 d
+// in 2000 steps.
+TEST(GrainField, ASavedPileLoadsWithItsSpringsAndGoesOnAsTheSavedOne) {
+    b2World world_a(b2Vec2(0.0f, -1.0f)), world_b(b2Vec2(0.0f, -1.0f));
+    chain_container(world_a, 8.0f, 20.0f);
+    chain_container(world_b, 8.0f, 20.0f);
+    GrainField a(&world_a, field_def(arches::box2d::game_preset()));
+    GrainField b(&world_b, field_def(arches::box2d::game_preset()));
+    for (int k = 0; k < 60; ++k) a.add_grain({0.6 + (k % 6) * 1.1 + 0.05 * ((k / 6) % 2), 0.6 + (k / 6) * 1.1});
+    a.step(6000);
+    const arches::Configuration saved = a.configuration();
+    ASSERT_GT(saved.contacts.size(), 100u);
+    struct Births : arches::ContactObserver {
+        std::vector<uint64_t> orders;
+        void on_contact_event(const arches::ContactEvent& e) override {
+            if (e.kind == arches::ContactEvent::Kind::Begin) orders.push_back(e.order);
+        }
+    } births;
+    b.set_contact_observer(&births);
+    b.add_configuration(saved);
+    EXPECT_EQ(b.step_count(), a.step_count());
+    EXPECT_EQ(b.time(), a.time());
+    ASSERT_EQ(births.orders.size(), saved.contacts.size());
+    EXPECT_TRUE(std::is_sorted(births.orders.begin(), births.orders.end()));
+    const arches::Configuration loaded = b.configuration();
+    ASSERT_EQ(loaded.contacts.size(), saved.contacts.size());
+    for (size_t k = 0; k < saved.contacts.size(); ++k) {
+        EXPECT_EQ(loaded.contacts[k].i, saved.contacts[k].i);
+        EXPECT_EQ(loaded.contacts[k].j, saved.contacts[k].j);
+        EXPECT_EQ(loaded.contacts[k].zeta, saved.contacts[k].zeta);
+        EXPECT_EQ(loaded.contacts[k].formed_order, saved.contacts[k].formed_order);
+        EXPECT_EQ(loaded.contacts[k].normal_force, saved.contacts[k].normal_force);
+    }
+    const int64_t births_a = a.stats().births_total;
+    a.step(2000);
+    b.step(2000);
+    double worst = 0.0;
+    for (int32_t i = 0; i < a.grain_count(); ++i)
+        worst = std::max(worst, std::hypot(a.grain(i).x - b.grain(i).x, a.grain(i).z - b.grain(i).z));
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_EQ(b.stats().births_total - static_cast<int64_t>(saved.contacts.size()), a.stats().births_total - births_a);
+
+    GrainField c(&world_b, field_def(arches::box2d::game_preset()));  // the same world: its ids differ
+    EXPECT_THROW(b.add_configuration(saved), arches::InvalidParameter);  // not empty
+    arches::Configuration bad = saved;
+    bad.contacts[0].j = 1000;
+    EXPECT_THROW(c.add_configuration(bad), arches::InvalidParameter);
+    EXPECT_EQ(c.grain_count(), 0);  // refused before any change
+}

@@ -41,6 +41,17 @@ protected:
     ~KernelEvents() = default;
 };
 
+/// A grain-grain contact with its history, to restore (GrainKernel::restore_contacts):
+/// i < j grain indices, zeta [length], the last stored forces fn, ft [force], the
+/// sliding flag and the formation step and order.
+struct KernelContact {
+    int32_t i = 0, j = 0;
+    double zeta = 0.0, fn = 0.0, ft = 0.0;
+    bool sliding = false;
+    int64_t formed_step = 0;
+    uint64_t formed_order = 0;
+};
+
 class GrainKernel {
 public:
     /// tree_unit [length] > 0: see the header comment. diameter [length] and mass
@@ -96,6 +107,14 @@ public:
     /// Grain i's fat box in tree units (lo_x, lo_z, hi_x, hi_z): what its candidates
     /// are made of (the tests check them against every pair).
     std::array<float, 4> fat_box(int32_t i);
+
+    /// Marks each of `contacts` touching with its history (a saved configuration
+    /// loaded: box2d::GrainField::add_configuration), the candidate list made first
+    /// from the grains as they are. The next pair loop continues them (no birth); one
+    /// whose grains no longer touch then dies. Throws InvalidParameter naming the
+    /// contact for indices out of range or not i < j, or grains whose fat boxes do
+    /// not overlap (they cannot touch).
+    void restore_contacts(const std::vector<KernelContact>& contacts);
 
     /// Sleeping (box2d::GrainField's GrainSleepDef; docs/embedding.md "Sleeping"),
     /// off until enable_sleep. A grain falls asleep when its speed |v| and its rim

@@ -188,6 +188,24 @@ public:
 
     /// Adds a grain (between steps); returns its index.
     int32_t add_grain(const GrainDef& grain);
+    /// Adds the grains of a saved configuration, shifted by (dx, dz) [length]: a
+    /// run's configurations.bin frame, a dump, or another field's configuration(),
+    /// in the field's units (a run's are d, m and sqrt(d/g): a world in metres scales
+    /// them first). The field must be empty. Each grain keeps its position,
+    /// velocity, angle, diameter and mass (the configuration's d and m if it has no
+    /// per-grain ones). Its grain-grain contacts keep their tangential springs,
+    /// forces and formation order, and so do its grain-fixture contacts (j a body id)
+    /// whose fixture child has the same id here and touches the grain now: a world
+    /// built in the same order as the one that saved it gives the same ids. The
+    /// paper box's wall contacts (j = -1, -2, -3) and the other body contacts begin
+    /// afresh in the first step. Each grain's first half kick takes its weight plus
+    /// the restored contacts' forces, so a saved pile at rest starts at rest. The
+    /// restored contacts are reported as births now, in formation order (step
+    /// config.step); step_count() goes on from config.step and time() from
+    /// config.time (if > 0; else config.step dt). Throws InvalidParameter naming the
+    /// part: a field with grains, per-grain sizes of the wrong length, a contact out
+    /// of range or between grains that cannot touch.
+    void add_configuration(const Configuration& config, double dx = 0.0, double dz = 0.0);
     /// Removes grain i (between steps; not from an observer): its contacts end (End
     /// events, in formation order), and the last grain takes index i, its contacts
     /// reported as ended under the old index and begun under the new one (new
