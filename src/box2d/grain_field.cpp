@@ -105,6 +105,36 @@ struct GrainField::Impl final : KernelEvents {
     std::vector<BodySlot> bodies;
     std::vector<detail::BodyPose> poses;  // of the bodies, this grain step
     std::vector<int32_t> near;
+    // The grains near each fixture child (by its slot in `children`) as of the last
+    // query: reused while the child, its bounds and the grains' fat boxes
+    // (GrainKernel::tree_version) are the same, e.g. a static ground under a pile
+    // that sleeps or settles.
+    struct NearGrains {
+        const b2Fixture* fixture = nullptr;
+        int32_t child = -1;
+        double lo_x = 0.0, lo_z = 0.0, hi_x = 0.0, hi_z = 0.0;
+        uint64_t version = 0;
+        std::vector<int32_t> grains;
+    };
+    std::vector<NearGrains> near_cache;
+    const std::vector<int32_t>& grains_near(size_t c, double lo_x, double lo_z, double hi_x, double hi_z) {
+        if (near_cache.size() < children.size()) near_cache.resize(children.size());
+        NearGrains& q = near_cache[c];
+        const Child& ch = children[c];
+        const uint64_t v = kernel.tree_version();
+        if (q.fixture != ch.fixture || q.child != ch.child || q.version != v || q.lo_x != lo_x || q.lo_z != lo_z ||
+            q.hi_x != hi_x || q.hi_z != hi_z) {
+            kernel.query(lo_x, lo_z, hi_x, hi_z, q.grains);
+            q.fixture = ch.fixture;
+            q.child = ch.child;
+            q.lo_x = lo_x;
+            q.lo_z = lo_z;
+            q.hi_x = hi_x;
+            q.hi_z = hi_z;
+            q.version = v;
+        }
+        return q.grains;
+    }
     struct Reaction {
         double fx, fz, tq;
     };
@@ -342,8 +372,7 @@ struct GrainField::Impl final : KernelEvents {
             const detail::BodyPose& pose = poses[static_cast<size_t>(ch.body)];
             double lo_x, lo_z, hi_x, hi_z;
             detail::bounds(ch.shape, pose, lo_x, lo_z, hi_x, hi_z);
-            kernel.query(lo_x, lo_z, hi_x, hi_z, near);
-            for (const int32_t g : near) {
+            for (const int32_t g : grains_near(c, lo_x, lo_z, hi_x, hi_z)) {
                 detail::FixtureTouch t;
                 if (!detail::touch(ch.shape, pose, dyn(g).x, dyn(g).z, radius_of(g), t)) continue;
                 FixtureContact fc{};

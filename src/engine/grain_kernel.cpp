@@ -48,6 +48,7 @@ struct GrainKernel::Impl {
     detail::ForceLoop force_loop;
     std::vector<detail::MovedGrain> moved;
     bool dirty = false;  // re-insertions or additions since the last candidate update
+    uint64_t tree_version = 0;  // tree_version(): fat boxes or slots changed
     // After remove_swap: the broadphase's anchors in the new slot order, for the
     // rebuild at the next use (empty: no rebuild pending).
     std::vector<detail::FloatBox> pending_anchors;
@@ -73,6 +74,19 @@ struct GrainKernel::Impl {
     int64_t sleeps = 0, wakes = 0;
     // The mask or the candidates changed since the last pair loop (ForceTarget::asleep_changed).
     bool asleep_changed = true;
+    // The awake grains, ascending, for the passes over grains while some sleep; made
+    // again after the mask changes (a scan of the mask: ~N bytes).
+    std::vector<int32_t> awake_list;
+    bool awake_list_stale = true;
+    const std::vector<int32_t>& awake_grains() {
+        if (awake_list_stale) {
+            awake_list.clear();
+            for (int32_t i = 0; i < n(); ++i)
+                if (!asleep[static_cast<size_t>(i)]) awake_list.push_back(i);
+            awake_list_stale = false;
+        }
+        return awake_list;
+    }
 
     // Grain i awake, at rest, with no force for its next half kick.
     void wake(int32_t i) {
@@ -80,7 +94,7 @@ struct GrainKernel::Impl {
         if (!sleep_on || !asleep[k]) return;
         asleep[k] = 0;
         still[k] = 0.0;
-        asleep_changed = true;
+        asleep_changed = awake_list_stale = true;
         detail::GrainDyn& g = grains.dyn[k];
         g.fx = g.fz = g.tq = 0.0;
         --asleep_count;
@@ -126,6 +140,7 @@ struct GrainKernel::Impl {
             broadphase.move(i, t, l.x, l.z);
             refresh_stay(i);
             dirty = true;
+            ++tree_version;
         }
     }
 
@@ -174,6 +189,7 @@ int32_t GrainKernel::add(const detail::GrainDyn& g, double theta, double diamete
     if (s.sleep_on) {
         s.asleep.push_back(0);
         s.still.push_back(0.0);
+        s.awake_list_stale = true;
     }
     s.grains.dyn[static_cast<size_t>(slot)] = g;
     s.grains.theta[static_cast<size_t>(slot)] = theta;
@@ -183,6 +199,7 @@ int32_t GrainKernel::add(const detail::GrainDyn& g, double theta, double diamete
     s.broadphase.add(s.tight(slot));
     s.refresh_stay(slot);
     s.dirty = true;
+    ++s.tree_version;
     s.candidates.invalidate();
     return slot;
 }
@@ -209,6 +226,7 @@ void GrainKernel::remove_swap(int32_t i) {
     if (i != last) to[static_cast<size_t>(last)] = i;
     s.candidates.relabel(to);
     s.asleep_changed = true;
+    ++s.tree_version;
     // Every slot column: the last slot's elements into slot i, then one slot fewer.
     s.grains.for_each_column([&](const detail::GrainColumn& c, auto& v) {
         std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(last) * c.stride), c.stride,
@@ -228,6 +246,7 @@ void GrainKernel::remove_swap(int32_t i) {
         s.asleep.pop_back();
         s.still.pop_back();
         s.wake_requests.clear();
+        s.awake_list_stale = true;
     }
     s.moved.clear();
 }
@@ -258,19 +277,21 @@ void GrainKernel::kick_and_drift(double dt, double gx, double gz, bool pending_k
     s.near_wall.resize(static_cast<size_t>(s.n()));
     auto left = [&s](int32_t i) { s.check_broadphase(i); };
     if (s.asleep_count > 0) {
-        // Sleeping grains skipped (integrator.h's kAsleep). (With none asleep the
-        // plain pass is the same arithmetic.)
-        const uint8_t* const A = s.asleep.data();
+        // The awake grains only (integrator.h's kOnly). (With none asleep the plain
+        // pass is the same arithmetic.)
+        const std::vector<int32_t>& W = s.awake_grains();
+        const int32_t* const A = W.data();
+        const int32_t n = static_cast<int32_t>(W.size());
         if (pending_kick) {
             if (s.poly)
-                detail::kick_and_drift<true, true, true>(s.grains, d, s.near_wall.data(), left, A);
+                detail::kick_and_drift<true, true, true>(s.grains, d, s.near_wall.data(), left, A, n);
             else
-                detail::kick_and_drift<true, false, true>(s.grains, d, s.near_wall.data(), left, A);
+                detail::kick_and_drift<true, false, true>(s.grains, d, s.near_wall.data(), left, A, n);
         } else {
             if (s.poly)
-                detail::kick_and_drift<false, true, true>(s.grains, d, s.near_wall.data(), left, A);
+                detail::kick_and_drift<false, true, true>(s.grains, d, s.near_wall.data(), left, A, n);
             else
-                detail::kick_and_drift<false, false, true>(s.grains, d, s.near_wall.data(), left, A);
+                detail::kick_and_drift<false, false, true>(s.grains, d, s.near_wall.data(), left, A, n);
         }
         return;
     }
@@ -290,11 +311,14 @@ void GrainKernel::kick_and_drift(double dt, double gx, double gz, bool pending_k
 void GrainKernel::finish_kick(double dt) {
     Impl& s = *impl_;
     if (s.asleep_count > 0) {
-        const uint8_t* const A = s.asleep.data();
+        const std::vector<int32_t>& W = s.awake_grains();
+        const int32_t n = static_cast<int32_t>(W.size());
         if (s.poly)
-            detail::finish_kick<true, true>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia, A);
+            detail::finish_kick<true, true>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia,
+                                            W.data(), n);
         else
-            detail::finish_kick<false, true>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia, A);
+            detail::finish_kick<false, true>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia,
+                                             W.data(), n);
         return;
     }
     if (s.poly)
@@ -375,6 +399,7 @@ void GrainKernel::enable_sleep(double speed, double time, double wake_speed) {
     s.sleep_time = time;
     if (s.sleep_on) return;
     s.sleep_on = true;
+    s.awake_list_stale = true;
     s.asleep.assign(static_cast<size_t>(s.n()), 0);
     s.still.assign(static_cast<size_t>(s.n()), 0.0);
 }
@@ -405,18 +430,21 @@ void GrainKernel::update_sleep(double dt) {
     uint8_t* const A = s.asleep.data();
     double* const T = s.still.data();
     const double v2max = s.sleep_speed2, t_sleep = s.sleep_time;
-    for (int32_t i = 0; i < s.n(); ++i) {
-        // A sleeping grain's force (what its awake partners and the host's contacts
-        // added: its sleeping pairs were skipped) is no one's: the kicks skip it, and
-        // the next drift pass zeroes it.
-        if (A[i]) continue;
+    // The awake grains (all of them while none sleeps). A sleeping grain's force
+    // (what its awake partners and the host's contacts added: its sleeping pairs were
+    // skipped) is no one's: the kicks skip it, and wake() zeroes it.
+    const bool all = s.asleep_count == 0;
+    const std::vector<int32_t>* const W = all ? nullptr : &s.awake_grains();
+    const int32_t count = all ? s.n() : static_cast<int32_t>(W->size());
+    for (int32_t k = 0; k < count; ++k) {
+        const int32_t i = all ? k : (*W)[static_cast<size_t>(k)];
         detail::GrainDyn& g = G[i];
         const double rim = SH[i].radius * g.om;
         if (g.vx * g.vx + g.vz * g.vz < v2max && rim * rim < v2max) {
             T[i] += dt;
             if (T[i] >= t_sleep) {
                 A[i] = 1;
-                s.asleep_changed = true;
+                s.asleep_changed = s.awake_list_stale = true;
                 g.vx = g.vz = g.om = 0.0;
                 g.fx = g.fz = g.tq = 0.0;
                 ++s.asleep_count;
@@ -450,6 +478,7 @@ void GrainKernel::set_motion_lead(double steps, double cap) {
 }
 
 int64_t GrainKernel::reinsertions() const { return impl_->broadphase.moves(); }
+uint64_t GrainKernel::tree_version() const { return impl_->tree_version; }
 
 std::array<float, 4> GrainKernel::fat_box(int32_t i) {
     Impl& s = *impl_;

@@ -39,14 +39,13 @@ struct DriftStep {
 // clear of the walls as DriftStep says, or touching one) to near_wall, ascending;
 // it returns their count. near_wall has room for every grain. kPoly: each grain's
 // 1/m, 1/I and weight from GrainStore::shape (the same operations per grain).
-// kAsleep (GrainKernel's sleeping; Pile never): a grain with asleep[i] != 0 is
-// skipped, its force and torque set to zero (its pairs with sleeping grains are
-// not evaluated, so what its awake partners add is not its force), and it is not
-// listed; the other grains' operations are unchanged.
-template <bool kPendingKick, bool kPoly, bool kAsleep = false, class LeftStayBox>
+// kOnly (GrainKernel's sleeping; Pile never): only the grains only[0, only_count),
+// ascending (the awake ones), are visited, each with the same operations; the
+// others are not touched.
+template <bool kPendingKick, bool kPoly, bool kOnly = false, class LeftStayBox>
 inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* near_wall, LeftStayBox&& left_stay_box,
-                              const uint8_t* asleep = nullptr) {
-    const int32_t N = grains.size();
+                              const int32_t* only = nullptr, int32_t only_count = 0) {
+    const int32_t N = kOnly ? only_count : grains.size();
     const double h = 0.5 * s.dt, full = s.dt;
     const double im = s.inv_mass, ii = s.inv_inertia;
     const double gx = s.weight_x, gz = s.weight_z;
@@ -63,12 +62,9 @@ inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* n
     // a time: each lane is the scalar loop's IEEE operation, so the same bits.
     const __m128d im2 = _mm_set1_pd(im), h2 = _mm_set1_pd(h), full2 = _mm_set1_pd(full);
     const __m128d weight = _mm_set_pd(gz, gx), clear_lo = _mm_set_pd(floor_clear, left_clear);
-    for (int32_t i = 0; i < N; ++i) {
+    for (int32_t n = 0; n < N; ++n) {
+        const int32_t i = kOnly ? only[n] : n;
         GrainDyn& a = G[i];
-        if (kAsleep && asleep[i]) {
-            a.fx = a.fz = a.tq = 0.0;
-            continue;
-        }
         const __m128d k =
             _mm_mul_pd(_mm_mul_pd(_mm_loadu_pd(&a.fx), kPoly ? _mm_set1_pd(SH[i].inv_mass) : im2), h2);
         const double kw = a.tq * (kPoly ? SH[i].inv_inertia : ii) * h;
@@ -95,12 +91,9 @@ inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* n
         listed += clear ? 0 : 1;
     }
 #else
-    for (int32_t i = 0; i < N; ++i) {
+    for (int32_t n = 0; n < N; ++n) {
+        const int32_t i = kOnly ? only[n] : n;
         GrainDyn& a = G[i];
-        if (kAsleep && asleep[i]) {
-            a.fx = a.fz = a.tq = 0.0;
-            continue;
-        }
         const double mi = kPoly ? SH[i].inv_mass : im, iii = kPoly ? SH[i].inv_inertia : ii;
         const double kx = a.fx * mi * h, kz = a.fz * mi * h, kw = a.tq * iii * h;
         a.fx = kPoly ? s.gravity_x * SH[i].mass : gx;
@@ -129,16 +122,16 @@ inline int32_t kick_and_drift(GrainStore& grains, const DriftStep& s, int32_t* n
 }
 
 // The second half kick of the last step, with the forces of its evaluation.
-// kAsleep: grains with asleep[i] != 0 are skipped (kick_and_drift's).
-template <bool kPoly, bool kAsleep = false>
+// kOnly: the grains only[0, only_count) alone (kick_and_drift's).
+template <bool kPoly, bool kOnly = false>
 inline void finish_kick(GrainStore& grains, double dt, double inv_mass, double inv_inertia,
-                        const uint8_t* asleep = nullptr) {
+                        const int32_t* only = nullptr, int32_t only_count = 0) {
     const double h = 0.5 * dt;
-    const int32_t N = grains.size();
+    const int32_t N = kOnly ? only_count : grains.size();
     GrainDyn* const G = grains.dyn.data();
     const GrainShape* const SH = grains.shape.data();
-    for (int32_t i = 0; i < N; ++i) {
-        if (kAsleep && asleep[i]) continue;
+    for (int32_t n = 0; n < N; ++n) {
+        const int32_t i = kOnly ? only[n] : n;
         GrainDyn& a = G[i];
         const double im = kPoly ? SH[i].inv_mass : inv_mass, ii = kPoly ? SH[i].inv_inertia : inv_inertia;
         a.vx += a.fx * im * h;

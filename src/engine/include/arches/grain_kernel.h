@@ -104,6 +104,9 @@ public:
     void set_motion_lead(double steps, double cap);
     /// Re-insertions into the broadphase since the kernel was made.
     int64_t reinsertions() const;
+    /// Changes with every re-insertion, addition and removal: while it stays the
+    /// same, query() of the same box gives the same grains (a host may keep them).
+    uint64_t tree_version() const;
     /// Grain i's fat box in tree units (lo_x, lo_z, hi_x, hi_z): what its candidates
     /// are made of (the tests check them against every pair).
     std::array<float, 4> fat_box(int32_t i);
@@ -139,7 +142,8 @@ public:
     void wake_all();
     /// After a grain step's forces (the kernel's pairs and the host's contacts):
     /// the wake rules, then every awake grain's still time by dt [time] and who
-    /// falls asleep. (The kicks skip sleeping grains, and the drift pass zeroes their forces.)
+    /// falls asleep. (The passes over grains visit the awake ones only; wake() zeroes
+    /// a woken grain's force.)
     void update_sleep(double dt);
     bool asleep(int32_t i) const;
     int32_t asleep_count() const;
