@@ -2,7 +2,8 @@
 // "Sleeping"): a settled pile falls asleep, stops and keeps carrying its weight; a
 // grain dropped on it, a grain removed from under it and a floor moved under it wake
 // what they touch; while nothing sleeps the run keeps the bits of one without
-// sleeping; bad definitions are refused by name.
+// sleeping; twin runs through sleep and wake keep every bit; bad definitions are
+// refused by name.
 #include <box2d/box2d.h>
 #include <gtest/gtest.h>
 
@@ -183,6 +184,23 @@ TEST(GrainSleep, ABoxOnASleepingPileIsCarriedAtRest) {
     double fx = 0.0, fz = 0.0, tq = 0.0;
     pile.field->body_reaction(box, fx, fz, tq);
     EXPECT_NEAR(fz, box->GetMass() * 1.0, 1.0e-2 * box->GetMass());
+}
+
+// Determinism with sleeping: twin fields through settling, falling asleep, a grain
+// dropped on them and waking again give the same bits and the same counts.
+TEST(GrainSleep, TwinRunsThroughSleepAndWakeKeepEveryBit) {
+    Pile a(200, 20.0f, sleep_on(1.0e-3)), b(200, 20.0f, sleep_on(1.0e-3));
+    for (Pile* p : {&a, &b}) {
+        p->until_asleep(60000);
+        p->field->add_grain({3.0, 20.0});
+        p->field->step(3000);
+    }
+    EXPECT_GT(a.field->wakes_total(), 0);
+    EXPECT_EQ(a.positions(), b.positions());
+    EXPECT_EQ(a.field->sleeps_total(), b.field->sleeps_total());
+    EXPECT_EQ(a.field->wakes_total(), b.field->wakes_total());
+    EXPECT_EQ(a.field->asleep_count(), b.field->asleep_count());
+    EXPECT_EQ(a.field->stats().births_total, b.field->stats().births_total);
 }
 
 TEST(GrainSleep, BadDefinitionsAreRefusedByName) {
