@@ -101,6 +101,8 @@ FieldScene::~FieldScene() {
 void FieldScene::refresh_positions() {
     xz_.resize(2 * static_cast<size_t>(field_->grain_count()));
     field_->fill_positions(xz_.data());
+    diameters_.resize(static_cast<size_t>(field_->grain_count()));
+    field_->fill_diameters(diameters_.data());  // a loaded polydisperse frame: each grain its size
 }
 
 void FieldScene::step(int64_t steps) {
@@ -123,18 +125,23 @@ bool FieldScene::grab(b2Vec2 point) {
     release();
     if (drag_.grab(point)) return true;  // a box
     // The grain whose disk holds the point (the nearest centre if several).
-    const double r = 0.5 * field_->def().granular.grain_diameter;
     int32_t found = -1;
-    double best = r * r;
+    double best = INFINITY;
     for (int32_t i = 0; i < field_->grain_count(); ++i) {
         const double dx = xz_[2 * i] - point.x, dz = xz_[2 * i + 1] - point.y, d2 = dx * dx + dz * dz;
-        if (d2 <= best) {
+        const double ri = 0.5 * diameters_[static_cast<size_t>(i)];
+        if (d2 <= ri * ri && d2 < best) {
             best = d2;
             found = i;
         }
     }
     if (found < 0) return false;
     const GrainState g = field_->grain(found);
+    // Its size and mass (a loaded frame may hold grains of several).
+    const double r = 0.5 * diameters_[static_cast<size_t>(found)];
+    const Configuration c = field_->configuration();
+    held_mass_ = c.masses.empty() ? field_->def().granular.grain_mass : c.masses[static_cast<size_t>(found)];
+    held_diameter_ = 2.0 * r;
     field_->remove_grain(found);
     b2BodyDef bd;
     bd.type = b2_dynamicBody;
@@ -148,7 +155,7 @@ bool FieldScene::grab(b2Vec2 point) {
     b2FixtureDef fix;
     fix.shape = &disk;
     // The grain's mass m (I = m d^2 / 8, a disk's): density m / (pi r^2).
-    fix.density = static_cast<float>(field_->def().granular.grain_mass / (M_PI * r * r));
+    fix.density = static_cast<float>(held_mass_ / (M_PI * r * r));
     fix.friction = 0.5f;
     held_->CreateFixture(&fix);
     refresh_positions();
@@ -171,6 +178,8 @@ void FieldScene::return_held_grain() {
     g.vx = held_->GetLinearVelocity().x;
     g.vz = held_->GetLinearVelocity().y;
     g.omega = held_->GetAngularVelocity();
+    g.diameter = held_diameter_;
+    g.mass = held_mass_;
     field_->forget_body(held_);  // the next grab's disk may take this one's memory
     world_.DestroyBody(held_);
     held_ = nullptr;
@@ -214,11 +223,11 @@ void FieldScene::draw(TriangleBatch& batch, const WorldToScreen& view, double /*
                                                                 : Scalar::Speed,
                          scalars_.data());
     const std::vector<Rgba> fill = grain_colours(o.colour, scalars_, scale);
-    const float r = static_cast<float>(0.5 * field_->def().granular.grain_diameter * view.pixels_per_length());
+    const float half_px = static_cast<float>(0.5 * view.pixels_per_length());  // a diameter to a radius [px]
     disks_.resize(count);
     for (size_t i = 0; i < count; ++i) {
         const ImVec2 p = view.to_screen(xz_[2 * i], xz_[2 * i + 1]);
-        disks_[i] = {p.x, p.y, r, fill[i]};
+        disks_[i] = {p.x, p.y, half_px * diameters_[i], fill[i]};
     }
     add_grain_points(batch, disks_);
     if (o.show_arches || o.show_forces) {

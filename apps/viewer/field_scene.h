@@ -128,8 +128,9 @@ private:
     std::vector<b2Body*> boxes_;
     std::vector<ScreenDisk> disks_;  ///< the grains on screen, the last draw's
     b2Body* held_ = nullptr;  ///< the disk standing in for a dragged grain
+    double held_diameter_ = 0.0, held_mass_ = 0.0;  ///< the dragged grain's [d], [m]
     double tap_end_ = -1.0;
-    std::vector<float> xz_, scalars_;
+    std::vector<float> xz_, scalars_, diameters_;
 };
 
 }  // namespace arches::viewer

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "arches/box_motion.h"
 #include "arches/errors.h"
@@ -135,6 +136,32 @@ TEST(ViewerFieldScene, AGrainIsDraggedThroughItsStandInDisk) {
     EXPECT_NEAR(g.x, goal.x, 0.3);
     EXPECT_NEAR(g.z, goal.y, 0.3);
     EXPECT_FALSE(scene.grab(b2Vec2(-5.0f, -5.0f)));  // nothing there
+}
+
+// A loaded frame of two sizes (FieldDef::start, the viewer's --load): each grain is
+// drawn and grabbed at its own size, and a dragged large grain goes back into the
+// field with its diameter and mass.
+TEST(ViewerFieldScene, ALoadedFrameOfTwoSizesIsDrawnAndDraggedAtEachGrainsSize) {
+    auto frame = std::make_shared<arches::Configuration>();
+    frame->box_width = 10.0;
+    frame->grains = {{3.0, 0.5, 0.0, 0.0, 0.0, 0.0}, {6.0, 0.7, 0.0, 0.0, 0.0, 0.0}};
+    frame->diameters = {1.0, 1.4};
+    frame->masses = {1.0, 1.96};  // by area
+    FieldDef def;
+    def.start = frame;
+    def.presettle_time = 0.0;
+    FieldScene scene(def);
+    std::vector<float> d(2);
+    scene.field().fill_diameters(d.data());
+    EXPECT_FLOAT_EQ(d[1], 1.4f);
+    // 0.6 d from the large grain's centre: inside it (r = 0.7), outside a grain of d.
+    ASSERT_TRUE(scene.grab(b2Vec2(6.6f, 0.7f)));
+    for (int k = 0; k < 4; ++k) scene.step(25);
+    scene.release();
+    ASSERT_EQ(scene.field().grain_count(), 2);
+    scene.field().fill_diameters(d.data());
+    EXPECT_FLOAT_EQ(d[1], 1.4f);  // it went back as itself (at the end of the list)
+    EXPECT_DOUBLE_EQ(scene.field().configuration().masses.at(1), 1.96);
 }
 
 TEST(ViewerFieldScene, OptionsOutOfRangeNameTheOption) {

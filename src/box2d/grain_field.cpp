@@ -764,6 +764,11 @@ void GrainField::fill_angles(float* angle, double alpha) const {
     s.history.fill_angles(angle, static_cast<size_t>(s.n()), alpha, [&](size_t i) { return s.theta_of(i); });
 }
 
+void GrainField::fill_diameters(float* diameter) const {
+    const Impl& s = *impl_;
+    for (int32_t i = 0; i < s.n(); ++i) diameter[i] = static_cast<float>(2.0 * s.radius_of(i));
+}
+
 void GrainField::fill_scalars(GranularPile::GrainScalar scalar, float* out) const {
     const Impl& s = *impl_;
     const size_t N = static_cast<size_t>(s.n());

@@ -264,6 +264,9 @@ public:
     /// Bulk buffers, index i = grain i, as GranularPile's: 2N floats, N floats.
     void fill_positions(float* xz, double alpha = 1.0) const;
     void fill_angles(float* angle, double alpha = 1.0) const;
+    /// N floats: each grain's diameter [length] (a renderer's disk sizes; the same
+    /// for all unless grains of other sizes were added).
+    void fill_diameters(float* diameter) const;
     /// Speed, StressTrace (of configuration()) or ArchId (find_arches of configuration()).
     void fill_scalars(GranularPile::GrainScalar scalar, float* out) const;
 
