@@ -103,10 +103,13 @@ enum class FixtureSurface {
 /// it touches, forget_body of a body it touches and set_contact_law. What it
 /// changes: a load that grows slower than the wake rules see (a grain or body
 /// pressing at less than wake_speed) is carried by sleeping grains as by grains
-/// fixed in place, so a sleeping pile does not creep. Speeds in sqrt(|g| d), times in
-/// sqrt(d / |g|), with g the world's gravity when the field is made (so a world in
-/// metres with 5 cm grains sleeps a grain slower than 7 mm/s for 0.71 s, about
-/// Box2D's b2_linearSleepTolerance of 1 cm/s and b2_timeToSleep of 0.5 s).
+/// fixed in place, so a sleeping pile does not creep; a body that keeps pushing
+/// that slowly squeezes them until the max_overlap guard throws, so call
+/// wake_grains() when such a move starts (a slow platform or piston). Speeds in
+/// sqrt(|g| d), times in sqrt(d / |g|), with g the world's gravity when the field is
+/// made (so a world in metres with 5 cm grains sleeps a grain slower than 7 mm/s
+/// for 0.71 s, about Box2D's b2_linearSleepTolerance of 1 cm/s and b2_timeToSleep
+/// of 0.5 s).
 struct GrainSleepDef {
     bool enabled = false;
     double speed = 0.01;       ///< a grain slower than this may fall asleep [sqrt(|g| d)], > 0
