@@ -255,27 +255,38 @@ struct GrainField::Impl final : KernelEvents {
             it = it->second.seen == gathers ? std::next(it) : first_child_id.erase(it);
     }
 
+    // The bodies' poses `tau` after the coupling step's start, into `poses`.
+    void pose_bodies(double tau) {
+        poses.resize(bodies.size());
+        for (size_t b = 0; b < bodies.size(); ++b) poses[b] = pose_at(bodies[b], tau, bodies[b].body->GetAngle());
+    }
+
+    // Whether grain g touches fixture child c (at `poses`); if so, fc is that contact
+    // without its history (key, grain, id, slot, geometry).
+    bool touching(size_t c, int32_t g, FixtureContact& fc) const {
+        const Child& ch = children[c];
+        detail::FixtureTouch t;
+        if (!detail::touch(ch.shape, poses[static_cast<size_t>(ch.body)], dyn(g).x, dyn(g).z, radius_of(g), t))
+            return false;
+        fc.key = fixture_key(ch.id, g);
+        fc.grain = g;
+        fc.id = ch.id;
+        fc.slot = static_cast<int32_t>(c);
+        fc.touch = t;
+        return true;
+    }
+
     // add_configuration's grain-fixture contacts: kept where a fixture child of this
     // world has the contact's id and touches the grain now (poses of this moment).
     void restore_fixture_contacts(const std::vector<const ContactState*>& saved) {
         gather_fixtures();
         fixture_contacts.clear();
-        poses.resize(bodies.size());
-        for (size_t b = 0; b < bodies.size(); ++b) poses[b] = pose_at(bodies[b], 0.0, bodies[b].body->GetAngle());
+        pose_bodies(0.0);
         for (const ContactState* k : saved) {
             for (size_t c = 0; c < children.size(); ++c) {
-                const Child& ch = children[c];
-                if (ch.id != k->j) continue;
-                detail::FixtureTouch t;
-                if (!detail::touch(ch.shape, poses[static_cast<size_t>(ch.body)], dyn(k->i).x, dyn(k->i).z,
-                                   radius_of(k->i), t))
-                    break;
+                if (children[c].id != k->j) continue;
                 FixtureContact fc{};
-                fc.key = fixture_key(ch.id, k->i);
-                fc.grain = k->i;
-                fc.id = ch.id;
-                fc.slot = static_cast<int32_t>(c);
-                fc.touch = t;
+                if (!touching(c, k->i, fc)) break;
                 fc.zeta = k->zeta;
                 fc.fn = k->normal_force;
                 fc.ft = k->tangential_force;
@@ -365,23 +376,13 @@ struct GrainField::Impl final : KernelEvents {
     // The grain-fixture contacts with the bodies at `tau` after the coupling step's start.
     void fixture_forces(double tau) {
         touching_now.clear();
-        poses.resize(bodies.size());
-        for (size_t b = 0; b < bodies.size(); ++b) poses[b] = pose_at(bodies[b], tau, bodies[b].body->GetAngle());
+        pose_bodies(tau);
         for (size_t c = 0; c < children.size(); ++c) {
-            const Child& ch = children[c];
-            const detail::BodyPose& pose = poses[static_cast<size_t>(ch.body)];
             double lo_x, lo_z, hi_x, hi_z;
-            detail::bounds(ch.shape, pose, lo_x, lo_z, hi_x, hi_z);
+            detail::bounds(children[c].shape, poses[static_cast<size_t>(children[c].body)], lo_x, lo_z, hi_x, hi_z);
             for (const int32_t g : grains_near(c, lo_x, lo_z, hi_x, hi_z)) {
-                detail::FixtureTouch t;
-                if (!detail::touch(ch.shape, pose, dyn(g).x, dyn(g).z, radius_of(g), t)) continue;
                 FixtureContact fc{};
-                fc.key = fixture_key(ch.id, g);
-                fc.grain = g;
-                fc.id = ch.id;
-                fc.slot = static_cast<int32_t>(c);
-                fc.touch = t;
-                touching_now.push_back(fc);
+                if (touching(c, g, fc)) touching_now.push_back(fc);
             }
         }
         std::sort(touching_now.begin(), touching_now.end(),

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "arches/errors.h"
 #include "arches/pile.h"
@@ -34,6 +35,24 @@ struct Forward {
     }
 };
 }  // namespace
+
+// f(std::bool_constant<a>{}, ...) for run-time flags: the template pass compiled for
+// each combination, chosen once per pass.
+template <class F>
+void with_flags(bool a, F&& f) {
+    if (a)
+        f(std::true_type{});
+    else
+        f(std::false_type{});
+}
+template <class F>
+void with_flags(bool a, bool b, F&& f) {
+    with_flags(a, [&](auto x) { with_flags(b, [&](auto y) { f(x, y); }); });
+}
+template <class F>
+void with_flags(bool a, bool b, bool c, F&& f) {
+    with_flags(a, [&](auto x) { with_flags(b, c, [&](auto y, auto z) { f(x, y, z); }); });
+}
 
 // Holes a candidate row keeps with motion-predictive fat boxes (set_motion_lead).
 constexpr uint32_t kLeadSlack = 3;
@@ -276,55 +295,26 @@ void GrainKernel::kick_and_drift(double dt, double gx, double gz, bool pending_k
     d.right_clear = INFINITY;
     s.near_wall.resize(static_cast<size_t>(s.n()));
     auto left = [&s](int32_t i) { s.check_broadphase(i); };
-    if (s.asleep_count > 0) {
-        // The awake grains only (integrator.h's kOnly). (With none asleep the plain
-        // pass is the same arithmetic.)
-        const std::vector<int32_t>& W = s.awake_grains();
-        const int32_t* const A = W.data();
-        const int32_t n = static_cast<int32_t>(W.size());
-        if (pending_kick) {
-            if (s.poly)
-                detail::kick_and_drift<true, true, true>(s.grains, d, s.near_wall.data(), left, A, n);
-            else
-                detail::kick_and_drift<true, false, true>(s.grains, d, s.near_wall.data(), left, A, n);
-        } else {
-            if (s.poly)
-                detail::kick_and_drift<false, true, true>(s.grains, d, s.near_wall.data(), left, A, n);
-            else
-                detail::kick_and_drift<false, false, true>(s.grains, d, s.near_wall.data(), left, A, n);
-        }
-        return;
-    }
-    if (pending_kick) {
-        if (s.poly)
-            detail::kick_and_drift<true, true>(s.grains, d, s.near_wall.data(), left);
-        else
-            detail::kick_and_drift<true, false>(s.grains, d, s.near_wall.data(), left);
-    } else {
-        if (s.poly)
-            detail::kick_and_drift<false, true>(s.grains, d, s.near_wall.data(), left);
-        else
-            detail::kick_and_drift<false, false>(s.grains, d, s.near_wall.data(), left);
-    }
+    // While some grains sleep, the awake ones only (integrator.h's kOnly); with none
+    // asleep the plain pass, the same arithmetic.
+    const std::vector<int32_t>* const W = s.asleep_count > 0 ? &s.awake_grains() : nullptr;
+    const int32_t* const only = W ? W->data() : nullptr;
+    const int32_t only_count = W ? static_cast<int32_t>(W->size()) : 0;
+    with_flags(pending_kick, s.poly, W != nullptr, [&](auto pending, auto poly, auto listed) {
+        detail::kick_and_drift<decltype(pending)::value, decltype(poly)::value, decltype(listed)::value>(
+            s.grains, d, s.near_wall.data(), left, only, only_count);
+    });
 }
 
 void GrainKernel::finish_kick(double dt) {
     Impl& s = *impl_;
-    if (s.asleep_count > 0) {
-        const std::vector<int32_t>& W = s.awake_grains();
-        const int32_t n = static_cast<int32_t>(W.size());
-        if (s.poly)
-            detail::finish_kick<true, true>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia,
-                                            W.data(), n);
-        else
-            detail::finish_kick<false, true>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia,
-                                             W.data(), n);
-        return;
-    }
-    if (s.poly)
-        detail::finish_kick<true>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia);
-    else
-        detail::finish_kick<false>(s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia);
+    const std::vector<int32_t>* const W = s.asleep_count > 0 ? &s.awake_grains() : nullptr;
+    const int32_t* const only = W ? W->data() : nullptr;
+    const int32_t only_count = W ? static_cast<int32_t>(W->size()) : 0;
+    with_flags(s.poly, W != nullptr, [&](auto poly, auto listed) {
+        detail::finish_kick<decltype(poly)::value, decltype(listed)::value>(
+            s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia, only, only_count);
+    });
 }
 
 void GrainKernel::pair_forces(const ContactLawDef& law, double dt, double max_overlap, bool store_forces,
