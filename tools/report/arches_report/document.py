@@ -53,14 +53,14 @@ def run_summary(run):
     """One line per run: size, Gamma points, replicas, taps, wall time if the run recorded it."""
     taps = [p.get("taps", 0) for p in run.points]
     reps = run.replicas()
-    parts = ["%s: %d Γ points (%s)" % (run.label, len(run.points),
+    parts = ["%s: %d Γ point%s (%s)" % (run.label, len(run.points), "" if len(run.points) == 1 else "s",
                                         ", ".join("%.2f" % p["gamma"] for p in run.points))]
     if reps:
         parts.append("M = %s replica%s per point" % (str(min(reps)) if min(reps) == max(reps)
                                                       else "%d–%d" % (min(reps), max(reps)), "s" * (max(reps) > 1)))
     if taps:
-        parts.append("%d–%d recorded taps per point over its replicas (the paper: 500 in one chain, after 500 "
-                     "discarded)" % (min(taps), max(taps)))
+        parts.append("%s recorded taps per point over its replicas (the paper: 500 in one chain, after 500 "
+                     "discarded)" % (str(min(taps)) if min(taps) == max(taps) else "%d–%d" % (min(taps), max(taps))))
     parts.extend(_time_parts(run.metadata))
     meta = run.metadata
     if meta.get("scenario") and isinstance(meta.get("scenario"), str):

@@ -4,7 +4,7 @@ import math
 
 from . import derived, readers, verdicts
 from .claims import BOUND_SPECS, EVERY, GAMMA_MIN, LOWEST, LOWEST_VS_GAMMA_MIN, PAPER_BOUNDS, SPECS
-from .evidence import Evidence, list_reasons, unusable
+from .evidence import Evidence, left_out, unusable
 
 READERS = {**readers.READERS, **derived.READERS}
 
@@ -57,13 +57,14 @@ def evaluate_spec(run, spec):
     points, why = points_for(run, spec.at)
     if points is None:
         return Claim(spec, Evidence(missing=why), verdicts.NOT_RESOLVED, "not available: " + why, verdicts.MISSING)
-    reasons = [r for r in (unusable(p) for p in points) if r]
+    why_not = left_out(points)
+    reasons = [why_not] if why_not else []
     note = ""
     if spec.at == EVERY:
         # Judged on the usable points; with none, the number over all is shown, undecided.
         usable = [p for p in points if not unusable(p)]
         if usable and reasons:
-            note = "judged on %d of %d points, left out: %s" % (len(usable), len(points), list_reasons(reasons))
+            note = "judged on %d of %d points, left out: %s" % (len(usable), len(points), why_not)
         points, reasons = (usable, []) if usable else (points, reasons)
     ev = READERS[spec.reader[0]](run, points, spec.unit, *spec.reader[1:])
     if ev is None:

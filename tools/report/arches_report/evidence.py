@@ -205,6 +205,18 @@ def unusable(point):
     return "; ".join(reasons)
 
 
+def left_out(points):
+    """Why these points cannot carry a verdict, in one phrase ("" if all can): one
+    point's reason in full; for several, their Γ and the first one's reason (each
+    point's failing test is in the report's table "Replicas and convergence")."""
+    bad = [(p, r) for p, r in ((p, unusable(p)) for p in points) if r]
+    if len(bad) <= 1:
+        return bad[0][1] if bad else ""
+    return ("%d points cannot carry a verdict (Γ = %s; each point's failing test is in the table "
+            "“Replicas and convergence”); the first, %s"
+            % (len(bad), ", ".join("%.2f" % p.get("gamma", NAN) for p, _ in bad), bad[0][1]))
+
+
 def list_reasons(reasons, at_most=3, noun="point"):
     """At most `at_most` reasons joined, with the count of the rest."""
     shown = "; ".join(reasons[:at_most])

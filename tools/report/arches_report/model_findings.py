@@ -25,6 +25,16 @@ def _pm(mean, sem, fmt="%.3f"):
     return (fmt % mean) + ((" ± " + fmt % sem) if math.isfinite(sem) else "")
 
 
+def _span(lo, hi, fmt="%.2f"):
+    """A range as "lo–hi", or one number when both ends print alike."""
+    a, b = fmt % lo, fmt % hi
+    return a if a == b else a + "–" + b
+
+
+def _points_phrase(count):
+    return "%d Γ point%s" % (count, "" if count == 1 else "s")
+
+
 def _gamma(point):
     return "%.2f%s" % (point["gamma"], "" if value(point, "convergence", "steady") is True else DAGGER)
 
@@ -63,13 +73,15 @@ def crystallization(run):
     slope, _ = np.polyfit(xs, ys, 1)
     r = float(np.corrcoef(xs, ys)[0, 1])
     means = [mean_sem(p, "phi")[0] for p in run.points]
-    text = ("%s: over the %d replicas of all Γ points, a replica's φ %s its ψ6 (least squares dφ/dψ6 = %.3f, "
+    spread = _span(min(spreads), max(spreads), "%.4f") if spreads else "n/a"
+    compared = ("compares with the change of the mean φ over the whole Γ range (%.4f)" % (max(means) - min(means))
+                if len(means) > 1 else "is the whole spread at its one Γ point")
+    text = ("%s: over the %d replicas of %s, a replica's φ %s its ψ6 (least squares dφ/dψ6 = %.3f, "
             "r = %.2f). Tapped monodisperse disks crystallize, and each deposit stops at its own degree of "
-            "order: the spread of φ between replicas at one Γ (sd %.4f–%.4f) compares with the change of the "
-            "mean φ over the whole Γ range (%.4f). The paper's φ(Γ) is one chain per point, so this spread was "
-            "in its curve but not in its error bars."
-            % (run.label, len(xs), _trend(r), slope, r, min(spreads) if spreads else math.nan,
-               max(spreads) if spreads else math.nan, max(means) - min(means)))
+            "order: the spread of φ between replicas at one Γ (sd %s) %s. The paper's φ(Γ) is one chain per "
+            "point, so this spread was in its curve but not in its error bars."
+            % (run.label, len(xs), "all Γ points" if len(means) > 1 else "its one Γ point", _trend(r), slope, r,
+               spread, compared))
     return table, text
 
 
@@ -88,8 +100,13 @@ def wall_loads(run):
     table = (["Γ", "floor normal / Nmg", "side-wall normal (mean of both) / Nmg", "left shear / Nmg",
               "right shear / Nmg"], rows)
     finite = [(g, s) for g, s in side if math.isfinite(s[0])]
-    if len(finite) < 2:
+    if not finite:
         return table, "%s: the wall loads are not available." % run.label
+    if len(finite) == 1:
+        g0, a = finite[0]
+        return table, ("%s: a pile at rest presses on its side walls with a mean normal load of %s N m g at "
+                       "Γ = %.2f, the one point of this run: stress the tap locks in (see the other size for its "
+                       "change with Γ)." % (run.label, _pm(*a), g0))
     (g0, a), (g1, b) = finite[0], finite[-1]
     diff, err = b[0] - a[0], math.hypot(a[1], b[1])
     z = diff / err if err > 0 else math.inf
@@ -122,15 +139,15 @@ def near_tie(run):
     ratio = [l / m for l, m in zip(literal, margin) if m > 0]
     text = ("%s: which contact pairs count as stable decides the supports, and so the arches. With the near-tie "
             "margin (the default: a pair is stable only if it stays so when its contact points move by one mean "
-            "overlap, ~1e-4 d) %.2f–%.2f of the grains are in arches; with the literal geometric test (no "
-            "margin) %.2f–%.2f, %.1f–%.1f times as many. A fraction %.2f–%.2f of the grains have a pair whose "
+            "overlap, ~1e-4 d) %s of the grains are in arches; with the literal geometric test (no "
+            "margin) %s, %s times as many. A fraction %s of the grains have a pair whose "
             "stability lies inside the margin, decided by the elasticity of the contacts rather than by the "
             "packing's geometry. The history-free column takes the lowest stable pair instead of the earliest, "
             "to show how much the chronology matters. The paper's in-arch fractions carry a systematic "
             "uncertainty of the literal-to-margin size, which its statistics do not show."
-            % (run.label, min(margin), max(margin), min(literal), max(literal),
-               min(ratio) if ratio else math.nan, max(ratio) if ratio else math.nan,
-               min(tied) if tied else math.nan, max(tied) if tied else math.nan))
+            % (run.label, _span(min(margin), max(margin)), _span(min(literal), max(literal)),
+               _span(min(ratio), max(ratio), "%.1f") if ratio else "n/a",
+               _span(min(tied), max(tied)) if tied else "n/a"))
     return table, text
 
 
@@ -149,8 +166,8 @@ def species(run):
     mix = [mean_sem(p, "mixing_index")[0] for p in run.points]
     mix = [m for m in mix if math.isfinite(m)]
     text = ("%s is polydisperse: its species (larger and smaller than the mean diameter) are measured apart. "
-            "The mixing index, unlike-neighbour bonds over their number in a random mix, lies in %.2f–%.2f."
-            % (run.label, min(mix), max(mix)) if mix else "%s is polydisperse." % run.label)
+            "The mixing index, unlike-neighbour bonds over their number in a random mix, is %s."
+            % (run.label, _span(min(mix), max(mix))) if mix else "%s is polydisperse." % run.label)
     return table, text
 
 
@@ -182,8 +199,8 @@ def sizes(runs):
     if not rows:
         return table, "The two sizes share no Γ point."
     big = [z for z in zs if z[0] >= 2]
-    text = ("%s against %s at the %d Γ points both ran: %s"
-            % (large.label, small.label, len(rows),
+    text = ("%s against %s at the %s both ran: %s"
+            % (large.label, small.label, _points_phrase(len(rows)),
                "every difference is within 2 sem of zero: at these errors the size does not show."
                if not big else "%d of %d differences exceed 2 sem, the largest %.1f sem (%s at Γ = %.2f)."
                % (len(big), len(zs), max(big)[0], max(big)[1], max(big)[2])))

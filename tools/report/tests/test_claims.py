@@ -163,3 +163,18 @@ def test_a_decided_claim_has_no_number_alone_reading(run_of):
     c = claim(run_of("steady_in_range"), "msc_fn_excess")
     assert c.verdict == verdicts.REPRODUCED and c.alone is None
     assert c.as_json()["on_number_alone"] is None
+
+
+def test_several_points_that_cannot_carry_a_verdict_are_named_once_each():
+    from arches_report.evidence import left_out
+    steady = {"gamma": 3.0, "replicas": 4, "convergence": {"steady": True}}
+    drifting = [{"gamma": g, "replicas": 4,
+                 "convergence": {"steady": False, "rule": "ensemble-stationary",
+                                 "reason": "the replicas' phi changes by %.1f; psi6 too" % g}} for g in (2.19, 4.93)]
+    assert left_out([steady]) == ""
+    one = left_out([steady, drifting[0]])
+    assert one.startswith("point Γ = 2.19 not steady: the replicas' phi changes by 2.2")
+    both = left_out([drifting[0], steady, drifting[1]])
+    # The Γ of both, the first one's reason, and not the second one's words.
+    assert both.startswith("2 points cannot carry a verdict (Γ = 2.19, 4.93;")
+    assert "changes by 2.2" in both and "changes by 4.9" not in both

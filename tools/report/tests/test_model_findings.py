@@ -46,15 +46,25 @@ def test_findings_are_computed_from_the_data(tmp_path):
     assert "1.400 ±" in text                       # (1.4 + 1.4) / 2 of the weight at both Gamma
     assert "the same within 2 sem" in text
     _, text = model_findings.near_tie(small)
-    assert "0.32–0.32 of the grains" in text and "0.48–0.48" in text
-    assert "1.5–1.5 times as many" in text         # 0.48 / 0.32
+    assert "0.32 of the grains" in text and "0.48, " in text   # equal ends print once
+    assert "1.5 times as many" in text             # 0.48 / 0.32
     # The larger system: phi higher by 0.01 at 4.93, psi6 unchanged.
     large = _run(tmp_path, "n2048", [_point(4.93, 2048, [0.8, 0.85, 0.9], shift=0.01)])
     table, text = model_findings.sizes([small, large])
-    assert "at the 1 Γ points both ran" in text
+    assert "at the 1 Γ point both ran" in text
     assert table[1][0][1].startswith("0.0100 ±")
     _, single = model_findings.sizes([small])
     assert "Only one system size" in single
+
+
+def test_a_run_of_one_point_is_described_as_one(tmp_path):
+    one = _run(tmp_path, "n2048", [_point(2.19, 2048, [0.6, 0.7, 0.8])])
+    _, text = model_findings.wall_loads(one)
+    assert "1.400 ±" in text and "not available" not in text
+    _, text = model_findings.crystallization(one)
+    assert "its one Γ point" in text and "over the whole Γ range" not in text
+    _, text = model_findings.near_tie(one)
+    assert "0.32–0.32" not in text and "0.32 of the grains" in text
 
 
 def test_a_point_that_is_not_steady_is_marked(tmp_path):
@@ -72,7 +82,7 @@ def test_species_section_only_for_a_polydisperse_run(tmp_path):
              mixing_index=_summary([0.9, 1.0, 1.1]))
     table, text = model_findings.species(_run(tmp_path, "poly", [q]))
     assert table[1][0][4].startswith("0.300 ±")
-    assert "lies in 1.00–1.00" in text
+    assert "is 1.00." in text                  # one value prints once, not as 1.00–1.00
 
 
 def test_the_report_states_the_reduced_grid_of_the_larger_system(tmp_path):
