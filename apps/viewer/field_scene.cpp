@@ -137,11 +137,11 @@ bool FieldScene::grab(b2Vec2 point) {
     }
     if (found < 0) return false;
     const GrainState g = field_->grain(found);
-    // Its size and mass (a loaded frame may hold grains of several).
-    const double r = 0.5 * diameters_[static_cast<size_t>(found)];
-    const Configuration c = field_->configuration();
-    held_mass_ = c.masses.empty() ? field_->def().granular.grain_mass : c.masses[static_cast<size_t>(found)];
-    held_diameter_ = 2.0 * r;
+    // Its own size and mass (a loaded frame may hold grains of several), exact, so
+    // that the grain returned on release is the one taken.
+    held_diameter_ = field_->grain_diameter(found);
+    held_mass_ = field_->grain_mass(found);
+    const double r = 0.5 * held_diameter_;
     field_->remove_grain(found);
     b2BodyDef bd;
     bd.type = b2_dynamicBody;

@@ -106,15 +106,21 @@ WorldPoint parse_point(const std::string& option, const std::string& text) {
     return {x, z};
 }
 
-std::unique_ptr<LiveScene> scene_of_frame(const Ui& ui, const arches::box2d::GranularDef& law) {
-    const arches::Configuration& c = ui.saved->frames.at(static_cast<size_t>(ui.frame)).config;
-    if (!ui.field) return std::make_unique<DemoScene>(c, law);
-    arches::viewer::FieldDef def;  // the fast path: the frame's grains and contacts in a container of its width
-    def.start = std::make_shared<const arches::Configuration>(c);
+// The fast path's scene of the loaded frame ui.frame: its grains and contacts at
+// rest with their springs (GrainField::add_configuration) in a container of its
+// box's width, no presettling.
+arches::viewer::FieldDef field_def_of_frame(const Ui& ui, const arches::box2d::GranularDef& law) {
+    arches::viewer::FieldDef def;
+    def.start = std::make_shared<const arches::Configuration>(ui.saved->frames.at(static_cast<size_t>(ui.frame)).config);
     def.presettle_time = 0.0;
     def.law = law;
     def.sleep = ui.sleep;
-    return std::make_unique<FieldScene>(def);
+    return def;
+}
+
+std::unique_ptr<LiveScene> scene_of_frame(const Ui& ui, const arches::box2d::GranularDef& law) {
+    if (!ui.field) return std::make_unique<DemoScene>(ui.saved->frames.at(static_cast<size_t>(ui.frame)).config, law);
+    return std::make_unique<FieldScene>(field_def_of_frame(ui, law));
 }
 
 void readouts(const Ui& ui, const LiveScene& scene) {
@@ -285,15 +291,12 @@ void load_frames(const Options& opt, Ui& ui) {
 
 // The fast path's scene from the options: their field defaults where not given.
 std::unique_ptr<LiveScene> start_field(const Options& opt, const arches::box2d::GranularDef& law, Ui& ui) {
-    arches::viewer::FieldDef def;
     ui.field = true;
     ui.sleep.enabled = opt.sleep;
+    arches::viewer::FieldDef def;
     if (!opt.load.empty()) {
-        // A saved frame in a container of its box's width, at rest with its springs
-        // (GrainField::add_configuration); no presettling unless asked.
         load_frames(opt, ui);
-        def.start = std::make_shared<const arches::Configuration>(
-            ui.saved->frames.at(static_cast<size_t>(ui.frame)).config);
+        def = field_def_of_frame(ui, law);  // no presettling unless asked
     }
     def.grains = opt.grains_given ? opt.grains : kFieldGrains;
     def.box_width = opt.box_width_given ? opt.box_width : 0.0;

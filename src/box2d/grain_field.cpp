@@ -685,10 +685,27 @@ bool GrainField::overlaps_grain(double x, double z, double r) const {
     return false;
 }
 
+namespace {
+void check_grain_index(int32_t i, int32_t n) {
+    if (i < 0 || i >= n)
+        throw InvalidParameter("grain index", std::to_string(i), "0.." + std::to_string(n - 1) + " (a grain of the field)");
+}
+}  // namespace
+
 GrainState GrainField::grain(int32_t i) const {
     const Impl& s = *impl_;
-    if (i < 0 || i >= s.n()) throw InvalidParameter("grain index", std::to_string(i), "a grain index");
+    check_grain_index(i, s.n());
     return {s.dyn(i).x, s.dyn(i).z, s.theta_of(i), s.dyn(i).vx, s.dyn(i).vz, s.dyn(i).om};
+}
+
+double GrainField::grain_diameter(int32_t i) const {
+    check_grain_index(i, impl_->n());
+    return 2.0 * impl_->radius_of(i);
+}
+
+double GrainField::grain_mass(int32_t i) const {
+    check_grain_index(i, impl_->n());
+    return impl_->mass_of(i);
 }
 
 void GrainField::set_body_pulse(b2Body* body, const BoxPulse& pulse) {

@@ -655,6 +655,10 @@ TEST(GrainField, GrainsOfTheirOwnSizesRestAtTheirWeights) {
     ASSERT_EQ(c.diameters.size(), 2u);
     EXPECT_EQ(c.diameters[0], 2.0 * Rb);
     EXPECT_EQ(c.masses[1], ms);
+    // The per-grain accessors give the same numbers without a configuration.
+    EXPECT_EQ(f.grain_diameter(0), 2.0 * Rb);
+    EXPECT_EQ(f.grain_mass(1), ms);
+    EXPECT_THROW(f.grain_mass(2), arches::InvalidParameter);
     ASSERT_EQ(c.contacts.size(), 2u);  // the pair, then the box
     EXPECT_NEAR(c.contacts[0].normal_force, ms, 1e-9);
     EXPECT_NEAR(c.contacts[1].normal_force, mb + ms, 1e-9);

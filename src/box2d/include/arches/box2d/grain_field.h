@@ -219,6 +219,10 @@ public:
     bool overlaps_grain(double x, double z, double radius) const;
     /// Grain i in the conventions of arches/configuration.h (SI in a world of metres).
     GrainState grain(int32_t i) const;
+    /// Grain i's diameter [length] and mass [mass] (its own, for grains added with
+    /// other sizes; else the def's). Both throw InvalidParameter for a bad index.
+    double grain_diameter(int32_t i) const;
+    double grain_mass(int32_t i) const;
 
     /// Switches the live field to another law between steps (as GranularPile's:
     /// adopt_law of granular_def.h): contacts, histories, formation order and time
