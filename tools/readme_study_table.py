@@ -10,7 +10,9 @@
 One row per claim of the report (tools/report/arches_report/claims.py): the
 paper's statement, this study's number (shortened: the report has the full text
 with its between-replica sd and its reason), the verdict, and for a claim held
-back only by a non-steady point the rule's provisional reading of the number alone."""
+back only by a non-steady point the rule's provisional reading of the number
+alone. A report of two sizes gives a number and a verdict per size in one row
+(the provisional reading in parentheses after "not resolved")."""
 import json
 import re
 import sys
@@ -27,18 +29,43 @@ def short(number):
     return s.replace("|", "\\|")
 
 
+def _verdict(c):
+    """The verdict cell: bold when decided; a held-back claim's provisional reading after it."""
+    if c["verdict"] != "not resolved":
+        return "**%s**" % c["verdict"]
+    return "not resolved" + (" (alone: %s)" % c["on_number_alone"] if c.get("on_number_alone") else "")
+
+
 def table(report):
+    """One row per claim. With one size: its number, its verdict and the provisional
+    reading; with several: a number and a verdict per size (a claim a size lacks is
+    left blank there), the claims in the order of the first size that has them."""
     claims = report["claims"]
     sizes = sorted({c["grains"] for c in claims})
-    many = len(sizes) > 1
-    head = "| | the paper | %s | verdict | on the number alone (provisional) |" % (
-        "this study" if many else "this study, N = %d" % sizes[0])
-    rows = [head, "|---|---|---|---|---|"]
+    if len(sizes) == 1:
+        rows = ["| | the paper | this study, N = %d | verdict | on the number alone (provisional) |" % sizes[0],
+                "|---|---|---|---|---|"]
+        for c in claims:
+            verdict = "**%s**" % c["verdict"] if c["verdict"] != "not resolved" else "not resolved"
+            rows.append("| %s | %s | %s | %s | %s |" % (c["figure"], c["statement"].replace("|", "\\|"),
+                                                        short(c["number"]), verdict, c["on_number_alone"] or ""))
+        return "\n".join(rows) + "\n"
+    order, by = [], {}
     for c in claims:
-        where = (" (N = %d)" % c["grains"]) if many else ""
-        verdict = "**%s**" % c["verdict"] if c["verdict"] != "not resolved" else "not resolved"
-        rows.append("| %s%s | %s | %s | %s | %s |" % (c["figure"], where, c["statement"].replace("|", "\\|"),
-                                                    short(c["number"]), verdict, c["on_number_alone"] or ""))
+        k = c.get("key") or (c["figure"], c["statement"])
+        if k not in by:
+            order.append(k)
+            by[k] = {}
+        by[k][c["grains"]] = c
+    head = "| | the paper | " + " | ".join("N = %d | verdict" % n for n in sizes) + " |"
+    rows = [head, "|---|---|" + "---|---|" * len(sizes)]
+    for k in order:
+        first = next(iter(by[k].values()))
+        cells = []
+        for n in sizes:
+            c = by[k].get(n)
+            cells += [short(c["number"]), _verdict(c)] if c else ["", ""]
+        rows.append("| %s | %s | %s |" % (first["figure"], first["statement"].replace("|", "\\|"), " | ".join(cells)))
     return "\n".join(rows) + "\n"
 
 

@@ -35,6 +35,8 @@ def interior_fraction(run, points, unit):
     f = value(gm, "interior_fraction")
     if f is None:
         return Evidence(missing="gamma_min.interior_fraction is not in analysis.json (no bootstrap)")
+    if len(run.points) < 3:  # an interior minimum needs a point with a neighbour on each side
+        return Evidence(missing="needs φ at 3 Γ points or more (the run has %d)" % len(run.points))
     ev = Evidence(value=float(f))
     if gm.get("bootstrap") != "replicas":
         ev.blocker = ("the bootstrap is %r, not over replicas at every point: a point with M = 1 enters with "

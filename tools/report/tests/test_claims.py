@@ -178,3 +178,17 @@ def test_several_points_that_cannot_carry_a_verdict_are_named_once_each():
     # The Γ of both, the first one's reason, and not the second one's words.
     assert both.startswith("2 points cannot carry a verdict (Γ = 2.19, 4.93;")
     assert "changes by 2.2" in both and "changes by 4.9" not in both
+
+
+def test_an_interior_minimum_is_not_judged_on_fewer_than_three_points(tmp_path):
+    import json
+    from arches_report.run_data import RunData
+    a = json.load(open(os.path.join(os.path.dirname(__file__), "fixtures", "steady_in_range.json")))
+    a["points"] = a["points"][:2]
+    a["gamma_min"]["interior_fraction"] = 0.0   # what a bootstrap of two points must give
+    d = tmp_path / "two"
+    d.mkdir()
+    (d / "analysis.json").write_text(json.dumps(a))
+    c = claim(RunData(str(d)), "phi_minimum")
+    assert c.verdict == verdicts.NOT_RESOLVED
+    assert "needs φ at 3 Γ points or more (the run has 2)" in c.reason

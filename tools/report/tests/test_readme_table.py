@@ -37,3 +37,16 @@ def test_short_numbers_drop_the_bookkeeping_and_close_their_parentheses():
         "α = 1.62 [1.27, 2.21]"
     assert rst.short("largest |value| of 600 packings: 36.7 % (Γ = 8.50; mean there +17.2 %)") == \
         "largest \\|value\\| of 600 packings: 36.7 % (Γ = 8.50)"
+
+
+def test_two_sizes_share_a_row_per_claim():
+    def c(n, number, verdict, alone=""):
+        return {"grains": n, "key": "largest_arch", "figure": "Fig. 2c", "statement": "no arch of more than 10 grains",
+                "number": number, "verdict": verdict, "on_number_alone": alone}
+    text = rst.table({"claims": [c(512, "largest arch: 9 grains", "reproduced"),
+                                 c(2048, "largest arch: 12 grains", "not resolved", "not reproduced")]})
+    lines = text.splitlines()
+    assert lines[0] == "| | the paper | N = 512 | verdict | N = 2048 | verdict |"
+    assert len(lines) == 3   # the header, the rule and one row for the claim of both sizes
+    assert lines[2] == ("| Fig. 2c | no arch of more than 10 grains | largest arch: 9 grains | **reproduced** | "
+                        "largest arch: 12 grains | not resolved (alone: not reproduced) |")
