@@ -38,6 +38,9 @@ void validate(const GrainFieldDef& def) {
     if (!(def.sleep.wake_speed >= def.sleep.speed && std::isfinite(def.sleep.wake_speed)))
         throw InvalidParameter("grain_field.sleep.wake_speed", format_value(def.sleep.wake_speed),
                                ">= sleep.speed (" + format_value(def.sleep.speed) + ") [sqrt(|g| d)]");
+    if (!(def.sleep.wake_force > 0.0 && std::isfinite(def.sleep.wake_force)))
+        throw InvalidParameter("grain_field.sleep.wake_force", format_value(def.sleep.wake_force),
+                               "> 0 [the grain's weight m |g|]");
     if (def.substeps_per_body_step < 1)
         throw InvalidParameter("grain_field.substeps_per_body_step", std::to_string(def.substeps_per_body_step),
                                ">= 1");
@@ -66,6 +69,7 @@ struct FixtureContact {
     uint64_t key;
     int32_t grain, id, slot;  // slot: Impl::children index, this step
     double zeta, fn, ft;
+    double rest_fn;  // F_n at the last step its grain was awake [force] (sleeping's force rule)
     int64_t formed_step;
     uint64_t formed_order;
     uint8_t sliding;
@@ -179,12 +183,14 @@ struct GrainField::Impl final : KernelEvents {
                                        "a world with gravity: the sleep speeds are in sqrt(|g| d)");
             const double v = std::sqrt(g * d);
             wake_speed = def.sleep.wake_speed * v;
+            wake_force_per_mass = def.sleep.wake_force * g;
             kernel.enable_sleep(def.sleep.speed * v, def.sleep.time * std::sqrt(d / g), wake_speed);
         }
         sentinel.emplace(world);
     }
 
-    double wake_speed = 0.0;  // [length/time], with sleeping on
+    double wake_speed = 0.0;           // [length/time], with sleeping on
+    double wake_force_per_mass = 0.0;  // wake_force |g| [length/time^2]: times m_i, the force change that wakes
     bool sleeping() const { return def.sleep.enabled; }
 
     int32_t n() const { return kernel.size(); }
@@ -395,6 +401,7 @@ struct GrainField::Impl final : KernelEvents {
                 now.zeta = fixture_contacts[k].zeta;
                 now.formed_step = fixture_contacts[k].formed_step;
                 now.formed_order = fixture_contacts[k].formed_order;
+                now.rest_fn = fixture_contacts[k].rest_fn;
                 // A sleeping grain is at rest: an overlap that changes means a body that
                 // moved (also one set by SetTransform, which has no velocity).
                 if (sleeping() && std::abs(now.touch.overlap - fixture_contacts[k].touch.overlap) > wake_speed * dt)
@@ -430,6 +437,14 @@ struct GrainField::Impl final : KernelEvents {
         const ContactKinematics k =
             contact_kinematics(nf, c.touch.overlap, dyn(g).vx - bvx, dyn(g).vz - bvz, radius_of(g) * dyn(g).om);
         const ContactForces f = evaluate_contact(law, k, c.zeta, dt);
+        if (sleeping()) {
+            // A force that creeps while its grain sleeps (a body pressing slower than
+            // wake_speed) wakes it once the change passes wake_force of its weight.
+            if (!kernel.asleep(g))
+                c.rest_fn = f.normal;
+            else if (std::abs(f.normal - c.rest_fn) > wake_force_per_mass * mass_of(g))
+                kernel.request_wake(g);
+        }
         c.zeta = f.zeta;
         c.fn = f.normal;
         c.ft = f.tangential;

@@ -186,6 +186,53 @@ TEST(GrainSleep, ABoxOnASleepingPileIsCarriedAtRest) {
     EXPECT_NEAR(fz, box->GetMass() * 1.0, 1.0e-2 * box->GetMass());
 }
 
+// A piston lowered into a sleeping pile slower than wake_speed: nothing moves fast
+// enough for the speed rules, but each contact's normal force is watched from the
+// step its grain fell asleep, and a grain wakes once one has changed by more than
+// wake_force m g. So no sleeping grain's piston contact ever differs from its value
+// at sleep by more than wake_force m g plus one step's growth k_n v dt (measured
+// 0.249 of 0.257; without the rule the same push leaves one 3.4 m g off, and a
+// faster one drove the overlaps into the max_overlap guard).
+TEST(GrainSleep, ASlowPistonWakesTheGrainsItPressesByTheirForces) {
+    Pile pile(200, 20.0f, sleep_on(1.0e-3));
+    ASSERT_EQ((pile.until_asleep(60000), pile.field->asleep_count()), 200);
+    double top = 0.0;
+    for (int32_t i = 0; i < pile.n; ++i) top = std::max(top, pile.field->grain(i).z + 0.5);
+    const double v = 5.0e-4;  // [sqrt(gd)], half the sleep speed: below every speed rule
+    b2BodyDef bd;
+    bd.type = b2_kinematicBody;
+    bd.allowSleep = false;
+    bd.position.Set(10.0f, static_cast<float>(top + 1.0 + 0.05));
+    bd.linearVelocity.Set(0.0f, static_cast<float>(-v));
+    b2Body* piston = pile.world.CreateBody(&bd);
+    b2PolygonShape shape;
+    shape.SetAsBox(3.0f, 1.0f);
+    piston->CreateFixture(&shape, 1.0f);
+    const arches::box2d::GranularDef law = arches::box2d::game_preset();
+    const double wake_force = GrainSleepDef{}.wake_force, dt = law.time_step;
+    const double step_growth = law.contact_law.normal_stiffness * v * dt;  // m = g = 1
+    std::vector<double> at_sleep(static_cast<size_t>(pile.n), -1.0);  // F_n when first seen asleep
+    double worst = 0.0, pressed = 0.0;
+    const int64_t steps = static_cast<int64_t>(std::lround(200.0 / dt));  // 0.05 d of approach, 0.05 d of push
+    for (int64_t s = 0; s < steps; ++s) {
+        ASSERT_NO_THROW(pile.field->step(1)) << "at t = " << s * dt;
+        for (const arches::box2d::BodyContact& c : pile.field->body_contacts()) {
+            if (c.fixture->GetBody() != piston) continue;
+            pressed = std::max(pressed, c.normal_force);
+            double& f0 = at_sleep[static_cast<size_t>(c.grain)];
+            if (!pile.field->grain_asleep(c.grain)) {
+                f0 = -1.0;
+                continue;
+            }
+            if (f0 < 0.0) f0 = c.normal_force;
+            worst = std::max(worst, std::abs(c.normal_force - f0));
+        }
+    }
+    EXPECT_GT(pressed, 2.0 * wake_force);  // the piston did press beyond the rule's threshold
+    EXPECT_LE(worst, wake_force + 2.0 * step_growth);
+    EXPECT_GT(pile.field->wakes_total(), 0);
+}
+
 // Determinism with sleeping: twin fields through settling, falling asleep, a grain
 // dropped on them and waking again give the same bits and the same counts.
 TEST(GrainSleep, TwinRunsThroughSleepAndWakeKeepEveryBit) {
@@ -224,6 +271,9 @@ TEST(GrainSleep, BadDefinitionsAreRefusedByName) {
     s = sleep_on();
     s.speed = -1.0;
     EXPECT_TRUE(refused(s, "grain_field.sleep.speed"));
+    s = sleep_on();
+    s.wake_force = 0.0;
+    EXPECT_TRUE(refused(s, "grain_field.sleep.wake_force"));
     EXPECT_TRUE(refused(sleep_on(), "grain_field.sleep.enabled", 0.0f));  // no gravity
 }
 

@@ -115,6 +115,10 @@ struct GrainSleepDef {
     double speed = 0.01;       ///< a grain slower than this may fall asleep [sqrt(|g| d)], > 0
     double time = 10.0;        ///< ... once it has been so for this long [sqrt(d / |g|)], > 0
     double wake_speed = 0.02;  ///< a partner faster than this wakes it [sqrt(|g| d)], >= speed
+    /// A fixture contact whose normal force has changed by more than this since its
+    /// grain fell asleep wakes the grain [its own weight m |g|], > 0: a body pressing
+    /// slower than wake_speed (a slow piston) is seen before it squeezes the grains.
+    double wake_force = 0.25;
 };
 
 struct GrainFieldDef {
