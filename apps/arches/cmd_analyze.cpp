@@ -45,11 +45,13 @@ void add_analysis_options(CLI::App* cmd, PointAnalysisDef& def) {
     cmd->add_option_function<std::string>(
            "--convergence",
            [&def](const std::string& name) { def.convergence.rule = parse_convergence_rule(name, "--convergence"); },
-           "when a point is steady: ensemble-stationary (the replicas' mean change over the recorded taps "
-           "is insignificant by a t-test over replicas and below the mean's sem), replicas-agree (split-R-hat "
-           "below /convergence/max_rhat and no drift of the replica average) or each-replica-stationary "
-           "(every replica's own drift test); docs/outputs.md, Convergence")
-        ->check(CLI::IsMember({"ensemble-stationary", "replicas-agree", "each-replica-stationary"}))
+           "when a point is steady: ensemble-no-resolved-drift (the replicas' mean change over the recorded "
+           "taps is insignificant by a t-test over replicas, and not both resolved at 95 % and above the mean's "
+           "sem), ensemble-stationary (insignificant and its estimate below the mean's sem), replicas-agree "
+           "(split-R-hat below /convergence/max_rhat and no drift of the replica average) or "
+           "each-replica-stationary (every replica's own drift test); docs/outputs.md, Convergence")
+        ->check(CLI::IsMember(
+            {"ensemble-no-resolved-drift", "ensemble-stationary", "replicas-agree", "each-replica-stationary"}))
         ->default_str(convergence_rule_name(def.convergence.rule));
     cmd->add_option("--series-capacity", def.series_capacity,
                     "entries kept per tap series (even >= 2); beyond it neighbouring taps merge")

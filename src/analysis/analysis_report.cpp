@@ -122,8 +122,9 @@ nlohmann::json to_json(const PointResult& r) {
     nlohmann::json ensemble = nlohmann::json::object();
     for (const auto& [name, e] : r.convergence.ensemble_drift)
         ensemble[name] = {{"replicas", e.replicas}, {"change", num(e.change)}, {"change_sem", num(e.change_sem)},
-                          {"t", num(e.t)}, {"t_bound", num(e.t_bound)}, {"mean_sem", num(e.mean_sem)},
-                          {"steady", e.steady}};
+                          {"t", num(e.t)}, {"t_bound", num(e.t_bound)}, {"t_resolved", num(e.t_resolved)},
+                          {"mean_sem", num(e.mean_sem)}, {"steady", e.steady},
+                          {"no_resolved_drift", e.no_resolved_drift}};
     j["convergence"] = {{"rule", convergence_rule_name(r.def.convergence.rule)},
                         {"rhat", rhat},
                         {"max_rhat", r.def.convergence.max_rhat},

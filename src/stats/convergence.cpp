@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 
 #include "arches/errors.h"
 #include "arches/split_rhat.h"
@@ -15,6 +16,7 @@ namespace arches {
 namespace {
 
 const std::pair<ConvergenceRule, const char*> kRules[] = {
+    {ConvergenceRule::EnsembleNoResolvedDrift, "ensemble-no-resolved-drift"},
     {ConvergenceRule::EnsembleStationary, "ensemble-stationary"},
     {ConvergenceRule::ReplicasAgree, "replicas-agree"},
     {ConvergenceRule::EachReplicaStationary, "each-replica-stationary"}};
@@ -42,6 +44,17 @@ double sem_of(const std::vector<double>& v) {
     return std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
 }
 
+// student_t_quantile(p, dof), kept: it inverts a numerical integral (tens of ms),
+// and a study asks for the same few (p, replicas - 1) at every point and quantity.
+double t_quantile(double p, double dof) {
+    static std::mutex lock;
+    static std::map<std::pair<double, double>, double> known;
+    const std::lock_guard<std::mutex> hold(lock);
+    const auto [it, fresh] = known.try_emplace({p, dof}, 0.0);
+    if (fresh) it->second = student_t_quantile(p, dof);
+    return it->second;
+}
+
 // From each replica's own drift test (its slope and mean).
 ConvergenceReport::EnsembleDrift ensemble_drift(const std::vector<SteadyStateReport>& own, double max_sigma) {
     ConvergenceReport::EnsembleDrift e;
@@ -53,7 +66,7 @@ ConvergenceReport::EnsembleDrift ensemble_drift(const std::vector<SteadyStateRep
     }
     e.replicas = static_cast<int>(changes.size());
     if (e.replicas < 2) {
-        e.t_bound = std::numeric_limits<double>::infinity();
+        e.t_bound = e.t_resolved = std::numeric_limits<double>::infinity();
         e.change = changes.empty() ? 0.0 : changes.front();
         e.change_sem = e.mean_sem = std::numeric_limits<double>::infinity();
         return e;  // not steady: nothing to compare the change with
@@ -63,8 +76,11 @@ ConvergenceReport::EnsembleDrift ensemble_drift(const std::vector<SteadyStateRep
     e.mean_sem = sem_of(means);
     e.t = e.change == 0.0 ? 0.0 : e.change / e.change_sem;
     // The normal's two-sided probability at max_sigma, as a t bound with M - 1 dof.
-    e.t_bound = student_t_quantile(0.5 + 0.5 * std::erf(max_sigma / std::sqrt(2.0)), e.replicas - 1.0);
-    e.steady = std::fabs(e.t) < e.t_bound && std::fabs(e.change) <= e.mean_sem;
+    e.t_bound = t_quantile(0.5 + 0.5 * std::erf(max_sigma / std::sqrt(2.0)), e.replicas - 1.0);
+    e.t_resolved = t_quantile(0.975, e.replicas - 1.0);
+    const bool significant = !(std::fabs(e.t) < e.t_bound);
+    e.steady = !significant && std::fabs(e.change) <= e.mean_sem;
+    e.no_resolved_drift = !significant && !(std::fabs(e.t) >= e.t_resolved && std::fabs(e.change) > e.mean_sem);
     return e;
 }
 
@@ -88,7 +104,8 @@ ConvergenceRule parse_convergence_rule(const std::string& name, const std::strin
 void validate(const ConvergenceDef& def) {
     if (std::string(convergence_rule_name(def.rule)) == "unknown")
         throw InvalidParameter("convergence.rule", std::to_string(static_cast<int>(def.rule)),
-                               "ensemble-stationary, replicas-agree or each-replica-stationary");
+                               "ensemble-no-resolved-drift, ensemble-stationary, replicas-agree or "
+                               "each-replica-stationary");
     if (!(def.max_rhat > 1.0 && def.max_rhat <= 10.0))
         throw InvalidParameter("convergence.max_rhat", format_value(def.max_rhat), "1 < max_rhat <= 10");
     if (!(def.max_drift_sigma > 0.0 && std::isfinite(def.max_drift_sigma)))
@@ -101,7 +118,7 @@ ConvergenceReport assess_convergence(const std::map<std::string, std::vector<std
     if (phi_it == series.end())
         throw InvalidParameter("convergence series", "no \"phi\"", "the per-tap phi series of every replica");
     ConvergenceReport c;
-    std::string rhat_reason, drift_reason, ensemble_reason;
+    std::string rhat_reason, drift_reason, ensemble_reason, resolved_reason;
     for (const auto& [name, chains] : series) {
         const double r = split_rhat_or_nan(chains);
         c.rhat[name] = r;
@@ -121,13 +138,22 @@ ConvergenceReport assess_convergence(const std::map<std::string, std::vector<std
         }
         const ConvergenceReport::EnsembleDrift e = ensemble_drift(own, def.max_drift_sigma);
         c.ensemble_drift[name] = e;
-        if (e.replicas < 2)
-            append(ensemble_reason, name + ": " + std::to_string(e.replicas) +
-                                        " replicas with >= 3 taps, the ensemble drift needs 2");
-        else if (!e.steady)
-            append(ensemble_reason, "the replicas' " + name + " changes by " + number(e.change) +
-                                        " over the window (t = " + number(e.t) + ", bound " + number(e.t_bound) +
-                                        ", the mean's sem " + number(e.mean_sem) + ")");
+        const std::string drift_numbers = "the replicas' " + name + " changes by " + number(e.change) +
+                                          " over the window (t = " + number(e.t) + ", bound " + number(e.t_bound);
+        if (e.replicas < 2) {
+            const std::string few = name + ": " + std::to_string(e.replicas) +
+                                    " replicas with >= 3 taps, the ensemble drift needs 2";
+            append(ensemble_reason, few);
+            append(resolved_reason, few);
+        } else {
+            if (!e.steady) append(ensemble_reason, drift_numbers + ", the mean's sem " + number(e.mean_sem) + ")");
+            if (!e.no_resolved_drift)
+                append(resolved_reason, drift_numbers + (std::fabs(e.t) < e.t_bound
+                                                             ? ", resolved beyond t = " + number(e.t_resolved) +
+                                                                   " and above the mean's sem " + number(e.mean_sem)
+                                                             : std::string()) +
+                                            ")");
+        }
     }
     // The replica-averaged phi over the taps every replica has.
     const auto& phi = phi_it->second;
@@ -147,9 +173,12 @@ ConvergenceReport assess_convergence(const std::map<std::string, std::vector<std
     } else if (def.rule == ConvergenceRule::EachReplicaStationary) {
         c.reason = phi.empty() ? std::string("no replicas") : drift_reason;
         c.steady = !phi.empty() && drift_reason.empty();
-    } else {
+    } else if (def.rule == ConvergenceRule::EnsembleStationary) {
         c.reason = ensemble_reason;
         c.steady = ensemble_reason.empty();
+    } else {
+        c.reason = resolved_reason;
+        c.steady = resolved_reason.empty();
     }
     return c;
 }

@@ -153,9 +153,9 @@ TEST(AnalyzeCli, RecomputesFromSavedConfigurations) {
 
     // The convergence rule is an analysis option. One replica of frames that do not
     // change: neither R-hat nor an ensemble drift is defined, so the default
-    // (ensemble-stationary) cannot call the point steady, while its one chain does
+    // (ensemble-no-resolved-drift) cannot call the point steady, while its one chain does
     // not drift, so each-replica-stationary does.
-    EXPECT_EQ(j["parameters"]["convergence"]["rule"], "ensemble-stationary");
+    EXPECT_EQ(j["parameters"]["convergence"]["rule"], "ensemble-no-resolved-drift");
     EXPECT_FALSE(j["points"][0]["convergence"]["steady"].get<bool>());
     const CliResult own = run_cli({"analyze", dir.string(), "--quiet", "--slab-depth", "0", "--slab-width", "100",
                                    "--bootstrap", "0", "--convergence", "each-replica-stationary", "--out",

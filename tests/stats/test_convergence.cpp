@@ -10,6 +10,7 @@
 
 #include "arches/convergence.h"
 #include "arches/errors.h"
+#include "arches/normal_distribution.h"
 #include "arches/rng.h"
 
 using namespace arches;
@@ -142,15 +143,85 @@ TEST(Convergence, AnEnsembleStillCompactingIsNotSteadyAndTheRelevanceBoundCatche
     EXPECT_EQ(e.reason.rfind("the replicas' phi changes by 0.004", 0), 0u) << e.reason;
     EXPECT_GT(e.ensemble_drift.at("phi").t, e.ensemble_drift.at("phi").t_bound);
     // Two replicas: the t bound with 1 dof is 236, so the t-test alone would pass
-    // anything; the change above the mean's sem still fails the point.
+    // anything; ensemble-stationary's point estimate above the mean's sem still
+    // fails the point. ensemble-no-resolved-drift asks the drift to be resolved
+    // too, |t| >= t_{0.975, 1} = 12.7: the changes 4.9e-3 and 5.9e-3 give
+    // t ~ 11, so with two replicas it calls this point steady (its price for
+    // not failing stationary points: the calibration test below).
     Series two{{"phi", {chain(rng, 0.85, 1e-4, 50), chain(rng, 0.851, 1.2e-4, 50)}}};
-    const ConvergenceReport::EnsembleDrift d = assess_convergence(two, ConvergenceDef{}).ensemble_drift.at("phi");
+    const ConvergenceReport::EnsembleDrift d =
+        assess_convergence(two, rule(ConvergenceRule::EnsembleStationary)).ensemble_drift.at("phi");
     EXPECT_GT(d.t_bound, 200.0);
     EXPECT_LT(std::fabs(d.t), d.t_bound);
     EXPECT_GT(std::fabs(d.change), d.mean_sem);
     EXPECT_FALSE(d.steady);
+    EXPECT_NEAR(d.t_resolved, 12.706, 0.001);
+    EXPECT_LT(std::fabs(d.t), d.t_resolved);
+    EXPECT_TRUE(d.no_resolved_drift);
+    // Three replicas resolve it: t_{0.975, 2} = 4.30.
+    Series three = two;
+    three["phi"].push_back(chain(rng, 0.849, 1.1e-4, 50));
+    const ConvergenceReport r3 = assess_convergence(three, ConvergenceDef{});
+    EXPECT_FALSE(r3.steady);
+    EXPECT_NE(r3.reason.find("resolved beyond t = 4.303"), std::string::npos) << r3.reason;
     Series one{{"phi", {chain(rng, 0.85, 0.0, 50)}}};
     const ConvergenceReport single = assess_convergence(one, ConvergenceDef{});
     EXPECT_FALSE(single.steady);
     EXPECT_EQ(single.reason, "phi: 1 replicas with >= 3 taps, the ensemble drift needs 2");
+}
+
+namespace {
+
+// An AR(1) chain x_t = a x_{t-1} + e_t, e_t ~ N(0, 1), started in its stationary
+// law, plus `offset` and a linear ramp of `ramp` over the window.
+// tau_int = (1 + a) / (2 (1 - a)): 4.5 at a = 0.8, so sem of the mean over 50 taps =
+// sqrt(var 2 tau / n) with var = 1 / (1 - a^2) = 2.78: 0.71.
+std::vector<double> ar1(Rng& rng, double a, int taps, double offset, double ramp) {
+    std::vector<double> x;
+    double v = standard_normal_deviate(rng) / std::sqrt(1.0 - a * a);
+    for (int t = 0; t < taps; ++t) {
+        if (t > 0) v = a * v + standard_normal_deviate(rng);
+        x.push_back(offset + v + ramp * t / (taps - 1.0));
+    }
+    return x;
+}
+
+// The fraction of `points` synthetic points called steady by `r`: M replicas of
+// 50 taps, four independent quantities, each replica offset by spread x the
+// window mean's error (deposits that differ), each series ramped by drift x it.
+double steady_fraction(ConvergenceRule r, int replicas, double spread, double drift, int points, uint64_t seed) {
+    const double a = 0.8, noise = std::sqrt(1.0 / (1.0 - a * a) * (1.0 + a) / (1.0 - a) / 50.0);
+    Rng rng(seed);
+    int steady = 0;
+    for (int p = 0; p < points; ++p) {
+        Series s;
+        for (const char* q : {"phi", "coordination", "psi6", "in_arch_fraction"})
+            for (int k = 0; k < replicas; ++k)
+                s[q].push_back(ar1(rng, a, 50, spread * noise * standard_normal_deviate(rng), drift * noise));
+        steady += assess_convergence(s, rule(r)).steady ? 1 : 0;
+    }
+    return static_cast<double>(steady) / points;
+}
+
+}  // namespace
+
+// The ensemble rules' calibration on points whose answer is known. Stationary
+// chains that mix (no spread between deposits): the t-test at 3 sigma passes a
+// quantity with probability 99.73 %, and the resolved-and-relevant test fails it
+// only if |t| >= t_{0.975} (5 %, less the part above the t bound), so four
+// quantities pass together in about 0.95^4 = 81 % or more. ensemble-stationary's
+// point-estimate test |D| <= sem fails them: D's noise is sqrt(12) x the window
+// mean's, so a quantity passes in P(|t_3| < 1 / sqrt(12)) ~ 21 % and four in
+// ~0.2 %. With deposits 30 window errors apart both rules pass (98 %). A drift
+// of 10 window errors is caught by both. Bounds: 300 points, binomial sd
+// <= 0.029; each bound is >= 4 sd from the expected fraction.
+TEST(Convergence, TheEnsembleRulesAreCalibratedOnStationaryAndDriftingChains) {
+    const auto resolved = ConvergenceRule::EnsembleNoResolvedDrift, point = ConvergenceRule::EnsembleStationary;
+    EXPECT_GT(steady_fraction(resolved, 4, 0.0, 0.0, 300, 21), 0.70);  // measured 0.85 (python, 600 points)
+    EXPECT_LT(steady_fraction(point, 4, 0.0, 0.0, 300, 21), 0.05);     // measured 0.002
+    EXPECT_GT(steady_fraction(resolved, 6, 0.0, 0.0, 300, 22), 0.70);  // 0.84
+    EXPECT_GT(steady_fraction(resolved, 4, 30.0, 0.0, 300, 23), 0.90);  // 0.99
+    EXPECT_GT(steady_fraction(point, 4, 30.0, 0.0, 300, 23), 0.90);     // 0.98
+    EXPECT_LT(steady_fraction(resolved, 4, 0.0, 10.0, 300, 24), 0.05);  // 0.00
+    EXPECT_LT(steady_fraction(resolved, 6, 10.0, 10.0, 300, 25), 0.05); // 0.00
 }

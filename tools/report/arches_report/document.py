@@ -106,7 +106,17 @@ def convergence_header(run):
                  "with M − 1 = %d degrees of freedom (t = %.2f, i.e. ±%.2f sem). " % (
                      100 * CONFIDENCE, m - 1, t_factor(m - 1), t_factor(m - 1)))
     rule = run.parameter("convergence", "rule") or "replicas-agree"  # analysis.json before the rule was named
-    if rule == "ensemble-stationary":
+    if rule == "ensemble-no-resolved-drift":
+        text += ("A point is steady when, for φ, coordination, ψ6 and the in-arch fraction, the replicas' mean "
+                 "change over the recorded taps is not a resolved drift: it is insignificant by a t-test over the "
+                 "M replicas at the normal probability of %s σ, and not both resolved (its 95 %% interval excludes "
+                 "0) and larger than the sem of the point's mean (rule ensemble-no-resolved-drift, analysis.json "
+                 "parameters.convergence; calibrated on synthetic chains in docs/outputs.md, Convergence): "
+                 "**%d of %d points are steady**. The replicas need not agree: chains that crystallize settle into "
+                 "different packings and stay there, so R̂ (reported, not required) measures how far apart the "
+                 "deposits end, and the between-replica sem carries that spread into every error bar."
+                 % (_num(drift, "%g"), len(steady), len(run.points)))
+    elif rule == "ensemble-stationary":
         text += ("A point is steady when, for φ, coordination, ψ6 and the in-arch fraction, the replicas' mean "
                  "change over the recorded taps is insignificant (a t-test over the M replicas at the normal "
                  "probability of %s σ) and smaller than the sem of the point's mean (rule ensemble-stationary, "

@@ -177,7 +177,8 @@ def _worst_part(point):
     parts = [p for p in str(conv.get("reason") or "").split("; ") if p]
     if not parts:
         return "convergence.steady is false"
-    if conv.get("rule") in ("ensemble-stationary", "each-replica-stationary"):  # R-hat is not the rule
+    if conv.get("rule") in ("ensemble-no-resolved-drift", "ensemble-stationary",
+                            "each-replica-stationary"):  # R-hat is not the rule
         return parts[0] + (" (and %d more)" % (len(parts) - 1) if len(parts) > 1 else "")
     rhat = {k: v for k, v in (conv.get("rhat") or {}).items() if v is not None}
     limit = conv.get("max_rhat")

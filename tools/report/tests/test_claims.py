@@ -127,7 +127,9 @@ def test_every_spec_names_a_reader_and_a_rule():
 @pytest.mark.parametrize("rule,why", [
     ("each-replica-stationary", "replica 2: phi drifts by 4.1 sigma (slope 3.6 sigma)"),
     ("ensemble-stationary", "the replicas' phi changes by 0.006 over the window (t = 2.1, bound 9.2, "
-                            "the mean's sem 0.0044)")])
+                            "the mean's sem 0.0044)"),
+    ("ensemble-no-resolved-drift", "the replicas' phi changes by 0.006 over the window (t = 4.1, bound 9.2, "
+                                   "resolved beyond t = 3.182 and above the mean's sem 0.0044)")])
 def test_drift_rules_quote_the_drift_not_rhat(tmp_path, rule, why):
     """Under the drift rules a point fails on a drift, not on R-hat: the reason
     quotes the drift, even when an R-hat is above its bound."""
