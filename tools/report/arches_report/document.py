@@ -106,33 +106,29 @@ def convergence_header(run):
                  "with M − 1 = %d degrees of freedom (t = %.2f, i.e. ±%.2f sem). " % (
                      100 * CONFIDENCE, m - 1, t_factor(m - 1), t_factor(m - 1)))
     rule = run.parameter("convergence", "rule") or "replicas-agree"  # analysis.json before the rule was named
-    if rule == "ensemble-no-resolved-drift":
-        text += ("A point is steady when, for φ, coordination, ψ6 and the in-arch fraction, the replicas' mean "
-                 "change over the recorded taps is not a resolved drift: it is insignificant by a t-test over the "
-                 "M replicas at the normal probability of %s σ, and not both resolved (its 95 %% interval excludes "
-                 "0) and larger than the sem of the point's mean (rule ensemble-no-resolved-drift, analysis.json "
-                 "parameters.convergence; calibrated on synthetic chains in docs/outputs.md, Convergence): "
-                 "**%d of %d points are steady**. The replicas need not agree: chains that crystallize settle into "
-                 "different packings and stay there, so R̂ (reported, not required) measures how far apart the "
-                 "deposits end, and the between-replica sem carries that spread into every error bar."
-                 % (_num(drift, "%g"), len(steady), len(run.points)))
-    elif rule == "ensemble-stationary":
-        text += ("A point is steady when, for φ, coordination, ψ6 and the in-arch fraction, the replicas' mean "
-                 "change over the recorded taps is insignificant (a t-test over the M replicas at the normal "
-                 "probability of %s σ) and smaller than the sem of the point's mean (rule ensemble-stationary, "
-                 "analysis.json parameters.convergence): **%d of %d points are steady**. The replicas need not "
-                 "agree: chains that crystallize settle into different packings and stay there, so R̂ (reported, "
-                 "not required) measures how far apart the deposits end, and the between-replica sem carries "
-                 "that spread into every error bar."
-                 % (_num(drift, "%g"), len(steady), len(run.points)))
-    elif rule == "each-replica-stationary":
-        text += ("A point is steady when every replica's own series of φ, coordination, ψ6 and the in-arch "
-                 "fraction drifts by less than %s σ, between its first and last quarter and in its slope "
-                 "(rule each-replica-stationary, analysis.json parameters.convergence): **%d of %d points are "
-                 "steady**. The replicas need not agree: chains that crystallize settle into different packings "
-                 "and stay there, so R̂ (reported, not required) measures how far apart the deposits end, and the "
-                 "between-replica sem carries that spread into every error bar."
-                 % (_num(drift, "%g"), len(steady), len(run.points)))
+    # What the three drift rules ask, each in the words of its test; the rest of the sentence is shared.
+    drift_rules = {
+        "ensemble-no-resolved-drift":
+            ", for φ, coordination, ψ6 and the in-arch fraction, the replicas' mean change over the recorded taps "
+            "is not a resolved drift: it is insignificant by a t-test over the M replicas at the normal "
+            "probability of %s σ, and not both resolved (its 95 %% interval excludes 0) and larger than the sem "
+            "of the point's mean (rule ensemble-no-resolved-drift, analysis.json parameters.convergence; "
+            "calibrated on synthetic chains in docs/outputs.md, Convergence)",
+        "ensemble-stationary":
+            ", for φ, coordination, ψ6 and the in-arch fraction, the replicas' mean change over the recorded taps "
+            "is insignificant (a t-test over the M replicas at the normal probability of %s σ) and smaller than "
+            "the sem of the point's mean (rule ensemble-stationary, analysis.json parameters.convergence)",
+        "each-replica-stationary":
+            " every replica's own series of φ, coordination, ψ6 and the in-arch fraction drifts by less than %s σ, "
+            "between its first and last quarter and in its slope (rule each-replica-stationary, analysis.json "
+            "parameters.convergence)",
+    }
+    if rule in drift_rules:
+        text += ("A point is steady when" + drift_rules[rule] + ": **%d of %d points are steady**. The replicas "
+                 "need not agree: chains that crystallize settle into different packings and stay there, so R̂ "
+                 "(reported, not required) measures how far apart the deposits end, and the between-replica sem "
+                 "carries that spread into every error bar."
+                 ) % (_num(drift, "%g"), len(steady), len(run.points))
     else:
         text += ("A point is steady when the split-R̂ of φ, coordination, ψ6 and the in-arch fraction over its "
                  "replicas are all below %s and the replica-averaged φ drifts by less than %s σ "
