@@ -76,6 +76,12 @@ struct FixtureContact {
     detail::FixtureTouch touch;
 };
 
+// A bad grain index for the accessors (grain, grain_diameter, grain_mass, grain_asleep).
+void check_grain_index(int32_t i, int32_t n) {
+    if (i < 0 || i >= n)
+        throw InvalidParameter("grain index", std::to_string(i), "0.." + std::to_string(n - 1) + " (a grain of the field)");
+}
+
 uint64_t fixture_key(int32_t id, int32_t grain) {
     return (static_cast<uint64_t>(static_cast<uint32_t>(kFirstFixtureContact - id)) << 32) |
            static_cast<uint32_t>(grain);
@@ -700,13 +706,6 @@ bool GrainField::overlaps_grain(double x, double z, double r) const {
     return false;
 }
 
-namespace {
-void check_grain_index(int32_t i, int32_t n) {
-    if (i < 0 || i >= n)
-        throw InvalidParameter("grain index", std::to_string(i), "0.." + std::to_string(n - 1) + " (a grain of the field)");
-}
-}  // namespace
-
 GrainState GrainField::grain(int32_t i) const {
     const Impl& s = *impl_;
     check_grain_index(i, s.n());
@@ -892,7 +891,7 @@ void GrainField::body_reaction(const b2Body* body, double& fx, double& fz, doubl
 int64_t GrainField::broadphase_moves() const { return impl_->kernel.reinsertions(); }
 
 bool GrainField::grain_asleep(int32_t i) const {
-    if (i < 0 || i >= impl_->n()) throw InvalidParameter("grain index", std::to_string(i), "a grain index");
+    check_grain_index(i, impl_->n());
     return impl_->kernel.asleep(i);
 }
 int32_t GrainField::asleep_count() const { return impl_->kernel.asleep_count(); }

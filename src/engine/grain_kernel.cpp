@@ -106,6 +106,18 @@ struct GrainKernel::Impl {
         }
         return awake_list;
     }
+    // The grain passes' `only` list: the awake grains while some sleep, else none
+    // (every grain, the plain pass).
+    struct OnlyList {
+        const int32_t* grains = nullptr;
+        int32_t count = 0;
+        bool listed() const { return grains != nullptr; }
+    };
+    OnlyList only_awake() {
+        if (asleep_count == 0) return {};
+        const std::vector<int32_t>& w = awake_grains();
+        return {w.data(), static_cast<int32_t>(w.size())};
+    }
 
     // Grain i awake, at rest, with no force for its next half kick.
     void wake(int32_t i) {
@@ -297,23 +309,19 @@ void GrainKernel::kick_and_drift(double dt, double gx, double gz, bool pending_k
     auto left = [&s](int32_t i) { s.check_broadphase(i); };
     // While some grains sleep, the awake ones only (integrator.h's kOnly); with none
     // asleep the plain pass, the same arithmetic.
-    const std::vector<int32_t>* const W = s.asleep_count > 0 ? &s.awake_grains() : nullptr;
-    const int32_t* const only = W ? W->data() : nullptr;
-    const int32_t only_count = W ? static_cast<int32_t>(W->size()) : 0;
-    with_flags(pending_kick, s.poly, W != nullptr, [&](auto pending, auto poly, auto listed) {
+    const Impl::OnlyList only = s.only_awake();
+    with_flags(pending_kick, s.poly, only.listed(), [&](auto pending, auto poly, auto listed) {
         detail::kick_and_drift<decltype(pending)::value, decltype(poly)::value, decltype(listed)::value>(
-            s.grains, d, s.near_wall.data(), left, only, only_count);
+            s.grains, d, s.near_wall.data(), left, only.grains, only.count);
     });
 }
 
 void GrainKernel::finish_kick(double dt) {
     Impl& s = *impl_;
-    const std::vector<int32_t>* const W = s.asleep_count > 0 ? &s.awake_grains() : nullptr;
-    const int32_t* const only = W ? W->data() : nullptr;
-    const int32_t only_count = W ? static_cast<int32_t>(W->size()) : 0;
-    with_flags(s.poly, W != nullptr, [&](auto poly, auto listed) {
+    const Impl::OnlyList only = s.only_awake();
+    with_flags(s.poly, only.listed(), [&](auto poly, auto listed) {
         detail::finish_kick<decltype(poly)::value, decltype(listed)::value>(
-            s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia, only, only_count);
+            s.grains, dt, s.default_shape.inv_mass, s.default_shape.inv_inertia, only.grains, only.count);
     });
 }
 
@@ -423,11 +431,10 @@ void GrainKernel::update_sleep(double dt) {
     // The awake grains (all of them while none sleeps). A sleeping grain's force
     // (what its awake partners and the host's contacts added: its sleeping pairs were
     // skipped) is no one's: the kicks skip it, and wake() zeroes it.
-    const bool all = s.asleep_count == 0;
-    const std::vector<int32_t>* const W = all ? nullptr : &s.awake_grains();
-    const int32_t count = all ? s.n() : static_cast<int32_t>(W->size());
+    const Impl::OnlyList only = s.only_awake();  // taken before any grain falls asleep below
+    const int32_t count = only.listed() ? only.count : s.n();
     for (int32_t k = 0; k < count; ++k) {
-        const int32_t i = all ? k : (*W)[static_cast<size_t>(k)];
+        const int32_t i = only.listed() ? only.grains[k] : k;
         detail::GrainDyn& g = G[i];
         const double rim = SH[i].radius * g.om;
         if (g.vx * g.vx + g.vz * g.vz < v2max && rim * rim < v2max) {
