@@ -59,11 +59,12 @@ FieldScene::FieldScene(const FieldDef& def) {
     const double gap = kPitch - 1.0;
     const int32_t columns = 1 + static_cast<int32_t>(std::floor((width_ - 1.0 - 2.0 * gap - 0.5 * kPitch) / kPitch));
     const int32_t rows = (def.grains + columns - 1) / columns;
-    height_ = 0.5 + gap + (rows - 1) * kRow + kHeadroom;
-    if (def.start) {
+    if (def.start) {  // the walls kHeadroom above the loaded frame's highest centre
         double top = 0.0;
         for (const GrainState& g : def.start->grains) top = std::max(top, g.z - def.start->box_z);
         height_ = top + kHeadroom;
+    } else {
+        height_ = 0.5 + gap + (rows - 1) * kRow + kHeadroom;
     }
 
     // The container: a kinematic chain U, inside on the chain's right (one-sided

@@ -161,7 +161,7 @@ TEST(ViewerFieldScene, ALoadedFrameOfTwoSizesIsDrawnAndDraggedAtEachGrainsSize) 
     ASSERT_EQ(scene.field().grain_count(), 2);
     scene.field().fill_diameters(d.data());
     EXPECT_FLOAT_EQ(d[1], 1.4f);  // it went back as itself (at the end of the list)
-    EXPECT_DOUBLE_EQ(scene.field().configuration().masses.at(1), 1.96);
+    EXPECT_DOUBLE_EQ(scene.field().grain_mass(1), 1.96);
 }
 
 TEST(ViewerFieldScene, OptionsOutOfRangeNameTheOption) {

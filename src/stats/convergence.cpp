@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <mutex>
 
 #include "arches/errors.h"
 #include "arches/split_rhat.h"
@@ -44,17 +43,6 @@ double sem_of(const std::vector<double>& v) {
     return std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
 }
 
-// student_t_quantile(p, dof), kept: it inverts a numerical integral (tens of ms),
-// and a study asks for the same few (p, replicas - 1) at every point and quantity.
-double t_quantile(double p, double dof) {
-    static std::mutex lock;
-    static std::map<std::pair<double, double>, double> known;
-    const std::lock_guard<std::mutex> hold(lock);
-    const auto [it, fresh] = known.try_emplace({p, dof}, 0.0);
-    if (fresh) it->second = student_t_quantile(p, dof);
-    return it->second;
-}
-
 // From each replica's own drift test (its slope and mean).
 ConvergenceReport::EnsembleDrift ensemble_drift(const std::vector<SteadyStateReport>& own, double max_sigma) {
     ConvergenceReport::EnsembleDrift e;
@@ -76,8 +64,8 @@ ConvergenceReport::EnsembleDrift ensemble_drift(const std::vector<SteadyStateRep
     e.mean_sem = sem_of(means);
     e.t = e.change == 0.0 ? 0.0 : e.change / e.change_sem;
     // The normal's two-sided probability at max_sigma, as a t bound with M - 1 dof.
-    e.t_bound = t_quantile(0.5 + 0.5 * std::erf(max_sigma / std::sqrt(2.0)), e.replicas - 1.0);
-    e.t_resolved = t_quantile(0.975, e.replicas - 1.0);
+    e.t_bound = student_t_quantile(0.5 + 0.5 * std::erf(max_sigma / std::sqrt(2.0)), e.replicas - 1.0);
+    e.t_resolved = student_t_quantile(0.975, e.replicas - 1.0);
     const bool significant = !(std::fabs(e.t) < e.t_bound);
     e.steady = !significant && std::fabs(e.change) <= e.mean_sem;
     e.no_resolved_drift = !significant && !(std::fabs(e.t) >= e.t_resolved && std::fabs(e.change) > e.mean_sem);

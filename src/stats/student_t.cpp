@@ -2,6 +2,9 @@
 #include "arches/student_t.h"
 
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <utility>
 
 #include "arches/errors.h"
 
@@ -31,10 +34,9 @@ double student_t_cdf(double x, double dof) {
     return 0.5 + h / 3.0 * sum;
 }
 
-double student_t_quantile(double p, double dof) {
-    if (!(p > 0.0 && p < 1.0)) throw InvalidParameter("student_t p", format_value(p), "0 < p < 1");
-    if (!(dof >= 1.0)) throw InvalidParameter("student_t dof", format_value(dof), ">= 1");
-    if (p < 0.5) return -student_t_quantile(1.0 - p, dof);
+namespace {
+// Bisection on the CDF, for p >= 0.5: ~65 CDF integrals, tens of ms.
+double quantile_by_bisection(double p, double dof) {
     double lo = 0.0, hi = 1.0;
     while (student_t_cdf(hi, dof) < p) hi *= 2.0;
     for (int k = 0; k < 60; ++k) {
@@ -42,6 +44,21 @@ double student_t_quantile(double p, double dof) {
         (student_t_cdf(mid, dof) < p ? lo : hi) = mid;
     }
     return 0.5 * (lo + hi);
+}
+}  // namespace
+
+double student_t_quantile(double p, double dof) {
+    if (!(p > 0.0 && p < 1.0)) throw InvalidParameter("student_t p", format_value(p), "0 < p < 1");
+    if (!(dof >= 1.0)) throw InvalidParameter("student_t dof", format_value(dof), ">= 1");
+    if (p < 0.5) return -student_t_quantile(1.0 - p, dof);
+    // Kept: an analysis asks for the same few (p, M - 1) at every point and
+    // quantity, and each costs tens of ms (the value is a fixed function of both).
+    static std::mutex lock;
+    static std::map<std::pair<double, double>, double> known;
+    const std::lock_guard<std::mutex> hold(lock);
+    const auto [it, fresh] = known.try_emplace({p, dof}, 0.0);
+    if (fresh) it->second = quantile_by_bisection(p, dof);
+    return it->second;
 }
 
 }  // namespace arches

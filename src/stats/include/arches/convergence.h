@@ -19,7 +19,7 @@
 //     reported, not required. The replicas are independent, so s needs no
 //     autocorrelation time; that is what makes this rule hold on short windows.
 //     Calibration (tests/stats/test_convergence.cpp, synthetic AR(1) chains of
-//     50 taps, tau_int ~ 9, four quantities): stationary chains are called
+//     50 taps, tau_int = 4.5, four quantities): stationary chains are called
 //     steady in 82-99 % of points, and chains drifting by 10 window-mean
 //     errors in none.
 //   - ensemble-stationary: the same, but "relevant" on the point estimate

@@ -3,8 +3,9 @@
 //
 // The CDF is 1/2 plus the integral of the density from 0 to x, by Simpson's
 // rule on 4000 intervals in u = arctan(x): the substitution bounds the heavy
-// tails of few degrees of freedom. The quantile is bisection on the CDF. Both
-// agree with the tables (12.706, 4.303, 2.776 at 97.5 %, dof 1, 2, 4) to 1e-6,
+// tails of few degrees of freedom. The quantile is bisection on the CDF, kept per
+// (p, dof) once computed. Both agree with the tables (12.706, 4.303, 2.776 at
+// 97.5 %, dof 1, 2, 4) to 1e-6,
 // and with the report's Python twin (tools/report/arches_report/student_t.py),
 // which uses the same rule.
 #pragma once
