@@ -29,11 +29,15 @@ def short(number):
     return s.replace("|", "\\|")
 
 
+def _bold(c):
+    """The verdict, bold when decided."""
+    return "**%s**" % c["verdict"] if c["verdict"] != "not resolved" else "not resolved"
+
+
 def _verdict(c):
-    """The verdict cell: bold when decided; a held-back claim's provisional reading after it."""
-    if c["verdict"] != "not resolved":
-        return "**%s**" % c["verdict"]
-    return "not resolved" + (" (alone: %s)" % c["on_number_alone"] if c.get("on_number_alone") else "")
+    """The verdict cell of a size's column: a held-back claim's provisional reading after it."""
+    alone = c.get("on_number_alone") if c["verdict"] == "not resolved" else ""
+    return _bold(c) + (" (alone: %s)" % alone if alone else "")
 
 
 def table(report):
@@ -46,9 +50,8 @@ def table(report):
         rows = ["| | the paper | this study, N = %d | verdict | on the number alone (provisional) |" % sizes[0],
                 "|---|---|---|---|---|"]
         for c in claims:
-            verdict = "**%s**" % c["verdict"] if c["verdict"] != "not resolved" else "not resolved"
             rows.append("| %s | %s | %s | %s | %s |" % (c["figure"], c["statement"].replace("|", "\\|"),
-                                                        short(c["number"]), verdict, c["on_number_alone"] or ""))
+                                                        short(c["number"]), _bold(c), c["on_number_alone"] or ""))
         return "\n".join(rows) + "\n"
     order, by = [], {}
     for c in claims:
