@@ -4,6 +4,7 @@ arches_module(box2d SOURCES
   contact_geometry.cpp
   contact_registry.cpp
   emitter.cpp
+  fixture_coupling.cpp
   fixture_geometry.cpp
   game_loop.cpp
   grain_field.cpp

@@ -8,13 +8,12 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <unordered_map>
 
 #include "arches/contact_kinematics.h"
 #include "arches/contact_law.h"
 #include "arches/errors.h"
 #include "arches/grain_kernel.h"
-#include "fixture_geometry.h"
+#include "fixture_coupling.h"
 #include "frame_history.h"
 #include "grain_scalars.h"
 #include "world_sentinel.h"
@@ -48,107 +47,26 @@ void validate(const GrainFieldDef& def) {
 
 namespace {
 
-// A fixture child as one coupling step sees it.
-struct Child {
-    const b2Fixture* fixture;
-    int32_t child;
-    int32_t id;    // ContactEvent::j
-    int32_t body;  // slot in Impl::bodies
-    detail::ShapeChild shape;
-};
-
-// A body in one coupling step: its pose at the start, the impulse of the grains.
-struct BodySlot {
-    b2Body* body;
-    detail::BodyPose start;
-    double jx, jz, l;  // linear [force time] and angular [force length time] impulse about the centre
-};
-
-// A touching grain-fixture contact and its history, keyed by (fixture id, grain).
-struct FixtureContact {
-    uint64_t key;
-    int32_t grain, id, slot;  // slot: Impl::children index, this step
-    double zeta, fn, ft;
-    double rest_fn;  // F_n at the last step its grain was awake [force] (sleeping's force rule)
-    int64_t formed_step;
-    uint64_t formed_order;
-    uint8_t sliding;
-    detail::FixtureTouch touch;
-};
-
 // A bad grain index for the accessors (grain, grain_diameter, grain_mass, grain_asleep).
 void check_grain_index(int32_t i, int32_t n) {
     if (i < 0 || i >= n)
         throw InvalidParameter("grain index", std::to_string(i), "0.." + std::to_string(n - 1) + " (a grain of the field)");
 }
 
-uint64_t fixture_key(int32_t id, int32_t grain) {
-    return (static_cast<uint64_t>(static_cast<uint32_t>(kFirstFixtureContact - id)) << 32) |
-           static_cast<uint32_t>(grain);
-}
-
 }  // namespace
 
-struct GrainField::Impl final : KernelEvents {
+struct GrainField::Impl final : KernelEvents, detail::FixtureEvents {
     GrainFieldDef def;
     b2World* world;
     ContactLawDef law;
     double dt;
-    // The grains, structure of arrays [length, velocity, 1/time, force, ...].
     // The grains and their grain-grain contacts: the engine's machinery (grain store,
     // integrator, broadphase, candidate list, pair force loop with SIMD lanes), in
     // the world's units; its tree unit makes b2_aabbExtension the fat margin.
     GrainKernel kernel;
-    std::vector<FixtureContact> fixture_contacts, touching_now;
-    // Fixture -> its child 0's k, and the gather that last saw it. Box2D reuses a
-    // destroyed fixture's memory for the next one, so an entry lives only while its
-    // fixture is seen: one missing from a gather is retired, and a fixture at that
-    // address later is another fixture, with new ids (and so no contact history).
-    struct FixtureIds {
-        int32_t first;
-        int64_t seen;
-    };
-    std::unordered_map<const b2Fixture*, FixtureIds> first_child_id;
-    int32_t next_child_id = 0;
-    int64_t gathers = 0;
-    std::vector<Child> children;
-    std::vector<BodySlot> bodies;
-    std::vector<detail::BodyPose> poses;  // of the bodies, this grain step
+    // The grain-fixture contacts and the bodies' side of them (fixture_coupling.h).
+    detail::FixtureCoupling fixtures;
     std::vector<int32_t> near;
-    // The grains near each fixture child (by its slot in `children`) as of the last
-    // query: reused while the child, its bounds and the grains' fat boxes
-    // (GrainKernel::tree_version) are the same, e.g. a static ground under a pile
-    // that sleeps or settles.
-    struct NearGrains {
-        const b2Fixture* fixture = nullptr;
-        int32_t child = -1;
-        double lo_x = 0.0, lo_z = 0.0, hi_x = 0.0, hi_z = 0.0;
-        uint64_t version = 0;
-        std::vector<int32_t> grains;
-    };
-    std::vector<NearGrains> near_cache;
-    const std::vector<int32_t>& grains_near(size_t c, double lo_x, double lo_z, double hi_x, double hi_z) {
-        if (near_cache.size() < children.size()) near_cache.resize(children.size());
-        NearGrains& q = near_cache[c];
-        const Child& ch = children[c];
-        const uint64_t v = kernel.tree_version();
-        if (q.fixture != ch.fixture || q.child != ch.child || q.version != v || q.lo_x != lo_x || q.lo_z != lo_z ||
-            q.hi_x != hi_x || q.hi_z != hi_z) {
-            kernel.query(lo_x, lo_z, hi_x, hi_z, q.grains);
-            q.fixture = ch.fixture;
-            q.child = ch.child;
-            q.lo_x = lo_x;
-            q.lo_z = lo_z;
-            q.hi_x = hi_x;
-            q.hi_z = hi_z;
-            q.version = v;
-        }
-        return q.grains;
-    }
-    struct Reaction {
-        double fx, fz, tq;
-    };
-    std::unordered_map<const b2Body*, Reaction> reactions;
     ContactObserver* observer = nullptr;
     uint64_t next_order = 0;
     int64_t births = 0, deaths = 0;
@@ -176,6 +94,7 @@ struct GrainField::Impl final : KernelEvents {
 
     Impl(b2World* w, const GrainFieldDef& d)
         : def(d), world(w), law(d.granular.contact_law), dt(d.granular.time_step), kernel(d.fat_margin * d.granular.grain_diameter / b2_aabbExtension, d.granular.grain_diameter, d.granular.grain_mass),
+          fixtures(def, kernel, *this),
           clock(d.granular.time_step * d.substeps_per_body_step, d.granular.max_substeps_per_frame) {
         if (!world) throw InvalidParameter("world", "nullptr", "a b2World");
         validate(def);
@@ -187,17 +106,12 @@ struct GrainField::Impl final : KernelEvents {
             if (!(g > 0.0))
                 throw InvalidParameter("grain_field.sleep.enabled", "true in a world without gravity",
                                        "a world with gravity: the sleep speeds are in sqrt(|g| d)");
-            const double v = std::sqrt(g * d);
-            wake_speed = def.sleep.wake_speed * v;
-            wake_force_per_mass = def.sleep.wake_force * g;
+            const double v = std::sqrt(g * d), wake_speed = def.sleep.wake_speed * v;
+            fixtures.enable_sleep_rules(wake_speed, def.sleep.wake_force * g);
             kernel.enable_sleep(def.sleep.speed * v, def.sleep.time * std::sqrt(d / g), wake_speed);
         }
         sentinel.emplace(world);
     }
-
-    double wake_speed = 0.0;           // [length/time], with sleeping on
-    double wake_force_per_mass = 0.0;  // wake_force |g| [length/time^2]: times m_i, the force change that wakes
-    bool sleeping() const { return def.sleep.enabled; }
 
     int32_t n() const { return kernel.size(); }
     arches::detail::GrainDyn& dyn(int32_t i) { return kernel.dyn()[i]; }
@@ -221,124 +135,9 @@ struct GrainField::Impl final : KernelEvents {
         throw SimulationFault(os.str());
     }
 
-    // ---- the world's fixtures, once per coupling step ----
-
-    bool collides(const b2Fixture& f) const {
-        if (f.IsSensor()) return false;
-        const b2Filter& g = f.GetFilterData();
-        if (g.groupIndex == def.group_index && g.groupIndex != 0) return g.groupIndex > 0;
-        return (g.maskBits & def.category_bits) != 0 && (g.categoryBits & def.mask_bits) != 0;
-    }
-
-    void gather_fixtures() {
-        children.clear();
-        bodies.clear();
-        ++gathers;
-        for (b2Body* b = world->GetBodyList(); b; b = b->GetNext()) {
-            const int32_t slot = static_cast<int32_t>(bodies.size());
-            bool any = false;
-            for (const b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext()) {
-                if (!collides(*f)) continue;
-                auto it = first_child_id.find(f);
-                if (it == first_child_id.end()) {
-                    it = first_child_id.emplace(f, FixtureIds{next_child_id, 0}).first;
-                    next_child_id += f->GetShape()->GetChildCount();
-                }
-                it->second.seen = gathers;
-                for (int32_t c = 0; c < f->GetShape()->GetChildCount(); ++c) {
-                    detail::ShapeChild shape = detail::shape_child(*f->GetShape(), c);
-                    // The drawn outline: polygons and edges without Box2D's skin (a circle's is its radius).
-                    if (def.fixture_surface == FixtureSurface::Drawn && shape.kind != detail::ShapeChild::Kind::Circle)
-                        shape.skin = 0.0;
-                    children.push_back({f, c, kFirstFixtureContact - (it->second.first + c), slot, shape});
-                }
-                any = true;
-            }
-            if (!any) continue;
-            BodySlot s{b, {}, 0.0, 0.0, 0.0};
-            const b2Vec2 c = b->GetWorldCenter(), lc = b->GetLocalCenter(), v = b->GetLinearVelocity();
-            const double a = b->GetAngle();
-            s.start = {c.x, c.y, std::cos(a), std::sin(a), lc.x, lc.y, v.x, v.y, b->GetAngularVelocity()};
-            bodies.push_back(s);
-        }
-        // Retire the fixtures this gather did not see (destroyed, or filtered out):
-        // their contacts end in this step's merge, as they are not touching now.
-        for (auto it = first_child_id.begin(); it != first_child_id.end();)
-            it = it->second.seen == gathers ? std::next(it) : first_child_id.erase(it);
-    }
-
-    // The bodies' poses `tau` after the coupling step's start, into `poses`.
-    void pose_bodies(double tau) {
-        poses.resize(bodies.size());
-        for (size_t b = 0; b < bodies.size(); ++b) poses[b] = pose_at(bodies[b], tau, bodies[b].body->GetAngle());
-    }
-
-    // Whether grain g touches fixture child c (at `poses`); if so, fc is that contact
-    // without its history (key, grain, id, slot, geometry).
-    bool touching(size_t c, int32_t g, FixtureContact& fc) const {
-        const Child& ch = children[c];
-        detail::FixtureTouch t;
-        if (!detail::touch(ch.shape, poses[static_cast<size_t>(ch.body)], dyn(g).x, dyn(g).z, radius_of(g), t))
-            return false;
-        fc.key = fixture_key(ch.id, g);
-        fc.grain = g;
-        fc.id = ch.id;
-        fc.slot = static_cast<int32_t>(c);
-        fc.touch = t;
-        return true;
-    }
-
-    // add_configuration's grain-fixture contacts: kept where a fixture child of this
-    // world has the contact's id and touches the grain now (poses of this moment).
-    void restore_fixture_contacts(const std::vector<const ContactState*>& saved) {
-        gather_fixtures();
-        fixture_contacts.clear();
-        pose_bodies(0.0);
-        for (const ContactState* k : saved) {
-            for (size_t c = 0; c < children.size(); ++c) {
-                if (children[c].id != k->j) continue;
-                FixtureContact fc{};
-                if (!touching(c, k->i, fc)) break;
-                fc.zeta = k->zeta;
-                fc.fn = k->normal_force;
-                fc.ft = k->tangential_force;
-                fc.sliding = k->sliding ? 1 : 0;
-                fc.formed_step = k->formed_step;
-                fc.formed_order = k->formed_order;
-                fixture_contacts.push_back(fc);
-                break;
-            }
-        }
-        std::sort(fixture_contacts.begin(), fixture_contacts.end(),
-                  [](const FixtureContact& a, const FixtureContact& b) { return a.key < b.key; });
-    }
-
-    // forget_body: ends the contacts of `body`'s fixtures now and retires their ids.
+    // forget_body: the body's contacts end now, its ids are retired, its pulse released.
     void forget(const b2Body* body) {
-        std::vector<std::pair<int32_t, int32_t>> ranges;  // [lo, hi] of the contact ids
-        for (const b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) {
-            const auto it = first_child_id.find(f);
-            if (it == first_child_id.end()) continue;
-            const int32_t first = it->second.first, count = f->GetShape()->GetChildCount();
-            ranges.push_back({kFirstFixtureContact - (first + count - 1), kFirstFixtureContact - first});
-            first_child_id.erase(it);
-        }
-        auto forgotten = [&](const FixtureContact& c) {
-            for (const auto& r : ranges)
-                if (c.id >= r.first && c.id <= r.second) return true;
-            return false;
-        };
-        std::vector<FixtureContact> kept;
-        kept.reserve(fixture_contacts.size());
-        for (const FixtureContact& c : fixture_contacts) {
-            if (forgotten(c)) {
-                event(ContactEvent::Kind::End, c.formed_order, c.grain, c.id);
-                kernel.wake(c.grain);  // its support is gone
-            } else
-                kept.push_back(c);
-        }
-        fixture_contacts.swap(kept);
-        reactions.erase(body);
+        fixtures.forget(body);
         release_pulse(body);
     }
 
@@ -346,17 +145,6 @@ struct GrainField::Impl final : KernelEvents {
     void release_pulse(const b2Body* body) {
         driven.erase(std::remove_if(driven.begin(), driven.end(), [&](const DrivenBody& b) { return b.body == body; }),
                      driven.end());
-    }
-
-    // A body's pose `tau` [time] after the coupling step's start: velocity held.
-    static detail::BodyPose pose_at(const BodySlot& b, double tau, double angle0) {
-        detail::BodyPose p = b.start;
-        p.cx += p.vx * tau;
-        p.cz += p.vz * tau;
-        const double a = angle0 + p.w * tau;
-        p.cos = std::cos(a);
-        p.sin = std::sin(a);
-        return p;
     }
 
     // ---- one grain step ----
@@ -385,84 +173,15 @@ struct GrainField::Impl final : KernelEvents {
         fault(kind, overlap, i);
     }
 
-    // The grain-fixture contacts with the bodies at `tau` after the coupling step's start.
-    void fixture_forces(double tau) {
-        touching_now.clear();
-        pose_bodies(tau);
-        for (size_t c = 0; c < children.size(); ++c) {
-            double lo_x, lo_z, hi_x, hi_z;
-            detail::bounds(children[c].shape, poses[static_cast<size_t>(children[c].body)], lo_x, lo_z, hi_x, hi_z);
-            for (const int32_t g : grains_near(c, lo_x, lo_z, hi_x, hi_z)) {
-                FixtureContact fc{};
-                if (touching(c, g, fc)) touching_now.push_back(fc);
-            }
-        }
-        std::sort(touching_now.begin(), touching_now.end(),
-                  [](const FixtureContact& a, const FixtureContact& b) { return a.key < b.key; });
-        // Merge with the live contacts: continued ones keep their history, the others end or begin.
-        size_t k = 0;
-        for (FixtureContact& now : touching_now) {
-            for (; k < fixture_contacts.size() && fixture_contacts[k].key < now.key; ++k) end_fixture_contact(k);
-            if (k < fixture_contacts.size() && fixture_contacts[k].key == now.key) {
-                now.zeta = fixture_contacts[k].zeta;
-                now.formed_step = fixture_contacts[k].formed_step;
-                now.formed_order = fixture_contacts[k].formed_order;
-                now.rest_fn = fixture_contacts[k].rest_fn;
-                // A sleeping grain is at rest: an overlap that changes means a body that
-                // moved (also one set by SetTransform, which has no velocity).
-                if (sleeping() && std::abs(now.touch.overlap - fixture_contacts[k].touch.overlap) > wake_speed * dt)
-                    kernel.request_wake(now.grain);
-                ++k;
-            } else {
-                now.formed_step = steps;
-                now.formed_order = next_order++;
-                event(ContactEvent::Kind::Begin, now.formed_order, now.grain, now.id);
-                kernel.request_wake(now.grain);
-            }
-            apply_fixture_force(now, poses[static_cast<size_t>(children[static_cast<size_t>(now.slot)].body)]);
-        }
-        for (; k < fixture_contacts.size(); ++k) end_fixture_contact(k);
-        fixture_contacts.swap(touching_now);
-    }
+    // ---- the coupling's events (fixture_coupling.h), grain-fixture contacts ----
 
-    void end_fixture_contact(size_t k) {
-        const FixtureContact& c = fixture_contacts[k];
-        event(ContactEvent::Kind::End, c.formed_order, c.grain, c.id);
-        kernel.request_wake(c.grain);
+    uint64_t take_formation_order() override { return next_order++; }
+    int64_t current_step() const override { return steps; }
+    void fixture_event(ContactEvent::Kind kind, uint64_t order, int32_t grain, int32_t id) override {
+        event(kind, order, grain, id);
     }
-
-    void apply_fixture_force(FixtureContact& c, const detail::BodyPose& pose) {
-        const int32_t g = c.grain;
-        const ContactFrame nf{c.touch.nx, c.touch.nz};
-        if (!(c.touch.overlap <= def.granular.max_overlap)) fault("grain-fixture", c.touch.overlap, g);
-        const ContactPoint p = contact_point(dyn(g).x, dyn(g).z, radius_of(g), c.touch.overlap, nf.nx, nf.nz);
-        // The body's material point at the contact: v + w x (p - c).
-        const double rx = p.x - pose.cx, rz = p.z - pose.cz;
-        const double bvx = pose.vx - pose.w * rz, bvz = pose.vz + pose.w * rx;
-        if (sleeping() && bvx * bvx + bvz * bvz > wake_speed * wake_speed) kernel.request_wake(g);
-        const ContactKinematics k =
-            contact_kinematics(nf, c.touch.overlap, dyn(g).vx - bvx, dyn(g).vz - bvz, radius_of(g) * dyn(g).om);
-        const ContactForces f = evaluate_contact(law, k, c.zeta, dt);
-        if (sleeping()) {
-            // A force that creeps while its grain sleeps (a body pressing slower than
-            // wake_speed) wakes it once the change passes wake_force of its weight.
-            if (!kernel.asleep(g))
-                c.rest_fn = f.normal;
-            else if (std::abs(f.normal - c.rest_fn) > wake_force_per_mass * mass_of(g))
-                kernel.request_wake(g);
-        }
-        c.zeta = f.zeta;
-        c.fn = f.normal;
-        c.ft = f.tangential;
-        c.sliding = f.sliding;
-        const double Fx = nf.force_x(f.normal, f.tangential), Fz = nf.force_z(f.normal, f.tangential);
-        dyn(g).fx += Fx;
-        dyn(g).fz += Fz;
-        dyn(g).tq += radius_of(g) * f.tangential;
-        BodySlot& b = bodies[static_cast<size_t>(children[static_cast<size_t>(c.slot)].body)];
-        b.jx -= Fx * dt;
-        b.jz -= Fz * dt;
-        b.l -= (rx * Fz - rz * Fx) * dt;
+    [[noreturn]] void fixture_overlap_fault(double overlap, int32_t grain) override {
+        fault("grain-fixture", overlap, grain);
     }
 
     // One grain step (the engine's: kicks and drift, candidate list, pair loop),
@@ -472,7 +191,7 @@ struct GrainField::Impl final : KernelEvents {
         kernel.kick_and_drift(dt, gx, gz, kick_pending);
         kick_pending = true;
         kernel.pair_forces(law, dt, def.granular.max_overlap, store_forces, *this);
-        fixture_forces(tau);
+        fixtures.contact_forces(tau, law, dt);
         kernel.update_sleep(dt);  // the wake rules, then who falls asleep (nothing with sleeping off)
         ++steps;
     }
@@ -482,7 +201,7 @@ struct GrainField::Impl final : KernelEvents {
     struct Moved {
         uint64_t order;
         bool pair;
-        size_t at;  // index in the kernel's pairs or in fixture_contacts
+        size_t at;  // index in the kernel's pairs or in the coupling's contacts
     };
 
     // Grain i removed, the last grain taking its index (GrainField::remove_grain).
@@ -500,9 +219,9 @@ struct GrainField::Impl final : KernelEvents {
             else if (p.i == last || p.j == last)
                 moved.push_back({PF[k].formed_order, true, k});
         }
-        std::vector<FixtureContact> kept_fixtures;
-        for (size_t k = 0; k < fixture_contacts.size(); ++k) {
-            const FixtureContact& f = fixture_contacts[k];
+        std::vector<detail::FixtureContact>& F = fixtures.contacts();
+        for (size_t k = 0; k < F.size(); ++k) {
+            const detail::FixtureContact& f = F[k];
             if (f.grain == i)
                 ended.push_back({f.formed_order, {i, f.id}});
             else if (f.grain == last)
@@ -522,7 +241,7 @@ struct GrainField::Impl final : KernelEvents {
             if (m.pair)
                 event(ContactEvent::Kind::End, m.order, P[m.at].i, P[m.at].j);
             else
-                event(ContactEvent::Kind::End, m.order, last, fixture_contacts[m.at].id);
+                event(ContactEvent::Kind::End, m.order, last, F[m.at].id);
         }
         // ... then Begin under the new one with new numbers, springs kept (the kernel
         // renames the pairs in remove_swap; their formation data go with them).
@@ -534,23 +253,13 @@ struct GrainField::Impl final : KernelEvents {
                 const int32_t other = P[m.at].i == last ? P[m.at].j : P[m.at].i;
                 event(ContactEvent::Kind::Begin, order, std::min(other, i), std::max(other, i));
             } else {
-                FixtureContact& f = fixture_contacts[m.at];
+                detail::FixtureContact& f = F[m.at];
                 f.formed_step = steps;
                 f.formed_order = order;
                 event(ContactEvent::Kind::Begin, order, i, f.id);
             }
         }
-        for (const FixtureContact& f : fixture_contacts) {
-            if (f.grain == i) continue;
-            kept_fixtures.push_back(f);
-            if (f.grain == last) {
-                kept_fixtures.back().grain = i;
-                kept_fixtures.back().key = fixture_key(f.id, i);
-            }
-        }
-        std::sort(kept_fixtures.begin(), kept_fixtures.end(),
-                  [](const FixtureContact& a, const FixtureContact& b) { return a.key < b.key; });
-        fixture_contacts.swap(kept_fixtures);
+        fixtures.remove_grain(i, last);
         kernel.remove_swap(i);
         history.remove_swap(static_cast<size_t>(i), static_cast<size_t>(n()) + 1);
         for (const int32_t p : partners) kernel.wake(p);
@@ -577,18 +286,11 @@ struct GrainField::Impl final : KernelEvents {
             b.body->SetLinearVelocity(
                 b2Vec2(v.x, static_cast<float>((z_end - static_cast<double>(b.body->GetPosition().y)) / T_step)));
         }
-        gather_fixtures();
+        fixtures.gather(*world);
         const b2Vec2 g = world->GetGravity();
         for (int32_t k = 1; k <= K; ++k) grain_step(k * dt, g.x, g.y, last && k == K);
         const double T = K * dt;
-        reactions.clear();
-        for (const BodySlot& b : bodies) {
-            if (b.jx == 0.0 && b.jz == 0.0 && b.l == 0.0) continue;
-            reactions[b.body] = {b.jx / T, b.jz / T, b.l / T};
-            if (b.body->GetType() != b2_dynamicBody) continue;
-            b.body->ApplyForceToCenter(b2Vec2(static_cast<float>(b.jx / T), static_cast<float>(b.jz / T)), true);
-            b.body->ApplyTorque(static_cast<float>(b.l / T), true);
-        }
+        fixtures.apply_reactions(T);
         sentinel->before_step();
         world->Step(static_cast<float>(T), def.granular.velocity_iterations, def.granular.position_iterations);
         sentinel->after_step();
@@ -652,7 +354,7 @@ void GrainField::add_configuration(const Configuration& c, double dx, double dz)
     // The forces of the saved step on each grain (its weight is already there), for
     // its first half kick; the contacts' histories.
     std::vector<KernelContact> pairs;
-    std::vector<const ContactState*> fixtures;
+    std::vector<const ContactState*> saved_fixture_contacts;
     for (const ContactState& k : c.contacts) {
         const ContactFrame f{k.nx, k.nz};
         const double Fx = f.force_x(k.normal_force, k.tangential_force),
@@ -667,18 +369,18 @@ void GrainField::add_configuration(const Configuration& c, double dx, double dz)
             pairs.push_back({k.i, k.j, k.zeta, k.normal_force, k.tangential_force, k.sliding, k.formed_step,
                              k.formed_order});
         } else if (is_body_contact(k.j)) {
-            fixtures.push_back(&k);
+            saved_fixture_contacts.push_back(&k);
         }
     }
     s.kernel.restore_contacts(pairs);
-    s.restore_fixture_contacts(fixtures);
+    s.fixtures.restore(*s.world, saved_fixture_contacts);
     s.steps = c.step;
     s.law_step = c.step;
     s.law_time = c.time > 0.0 && std::isfinite(c.time) ? c.time : static_cast<double>(c.step) * s.dt;
     // Births of the restored contacts, in formation order.
     std::vector<std::pair<uint64_t, std::pair<int32_t, int32_t>>> born;
     for (const KernelContact& k : pairs) born.push_back({k.formed_order, {k.i, k.j}});
-    for (const FixtureContact& f : s.fixture_contacts) born.push_back({f.formed_order, {f.grain, f.id}});
+    for (const detail::FixtureContact& f : s.fixtures.contacts()) born.push_back({f.formed_order, {f.grain, f.id}});
     std::sort(born.begin(), born.end());
     for (const auto& b : born) {
         s.next_order = std::max(s.next_order, b.first + 1);
@@ -852,40 +554,15 @@ Configuration GrainField::configuration() const {
 }
 
 std::vector<BodyContact> GrainField::body_contacts() const {
-    const Impl& s = *impl_;
+    const detail::FixtureCoupling& f = impl_->fixtures;
     std::vector<BodyContact> out;
-    out.reserve(s.fixture_contacts.size());
-    for (const FixtureContact& f : s.fixture_contacts) {
-        BodyContact b;
-        b.grain = f.grain;
-        const Child& ch = s.children[static_cast<size_t>(f.slot)];
-        b.fixture = ch.fixture;
-        b.child = ch.child;
-        b.id = f.id;
-        b.nx = f.touch.nx;
-        b.nz = f.touch.nz;
-        b.overlap = f.touch.overlap;
-        const ContactPoint cp = contact_point(s.dyn(f.grain).x, s.dyn(f.grain).z, s.radius_of(f.grain), b.overlap, b.nx, b.nz);
-        b.px = cp.x;
-        b.pz = cp.z;
-        b.zeta = f.zeta;
-        b.normal_force = f.fn;
-        b.tangential_force = f.ft;
-        b.sliding = f.sliding != 0;
-        b.formed_step = f.formed_step;
-        b.formed_order = f.formed_order;
-        out.push_back(b);
-    }
+    out.reserve(f.contacts().size());
+    for (size_t k = 0; k < f.contacts().size(); ++k) out.push_back(f.body_contact(k));
     return out;
 }
 
 void GrainField::body_reaction(const b2Body* body, double& fx, double& fz, double& torque) const {
-    const auto it = impl_->reactions.find(body);
-    fx = fz = torque = 0.0;
-    if (it == impl_->reactions.end()) return;
-    fx = it->second.fx;
-    fz = it->second.fz;
-    torque = it->second.tq;
+    impl_->fixtures.reaction(body, fx, fz, torque);
 }
 
 int64_t GrainField::broadphase_moves() const { return impl_->kernel.reinsertions(); }
@@ -916,7 +593,7 @@ GranularStats GrainField::stats() const {
         const double dx = s.dyn(p.j).x - s.dyn(p.i).x, dz = s.dyn(p.j).z - s.dyn(p.i).z;
         st.max_overlap = std::max(st.max_overlap, s.radius_of(p.i) + s.radius_of(p.j) - std::sqrt(dx * dx + dz * dz));
     }
-    for (const FixtureContact& f : s.fixture_contacts) {
+    for (const detail::FixtureContact& f : s.fixtures.contacts()) {
         ++st.contacts;
         ++st.wall_contacts;
         if (f.sliding) ++st.sliding_contacts;
