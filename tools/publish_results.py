@@ -22,6 +22,14 @@ published report regenerates byte for byte.
       temporary directory and compares report.md, report.html, report.json and
       every figure file byte for byte.  Exit 1 with the first differing file.
 
+  publish_results.py --progress DEST RUN [RUN ...] [--name LABEL ...]
+      The small outputs of runs still going (a long study's shards between
+      sittings), for committing as they grow: the same files as a publication
+      (without requiring analysis.json), into DEST/LABEL, which is replaced
+      as a whole by each call; nothing else in DEST is touched, and no report
+      is rendered.  A chain that has not recorded yet has an empty
+      configurations.bin; it is never copied, nor is any checkpoint.
+
   publish_results.py --check-size DEST --max-mb 20
       Fails if DEST holds more than the given size in all.
 """
@@ -47,6 +55,14 @@ def fail(msg):
 def copy_run(run, dest):
     if not os.path.isfile(os.path.join(run, "analysis.json")):
         fail("%s: no analysis.json (run `arches analyze %s` first)" % (run, run))
+    copy_small_outputs(run, dest)
+
+
+# The files a reader needs: RUN_FILES and the run's CSVs, every point.json and
+# every replica's CHAIN_FILES.
+def copy_small_outputs(run, dest):
+    if not os.path.isfile(os.path.join(run, "summary.json")):
+        fail("%s: no summary.json (not a run directory)" % run)
     os.makedirs(dest)
     for name in sorted(os.listdir(run)):
         src = os.path.join(run, name)
@@ -75,12 +91,34 @@ def render(arches, dest, labels, out):
         fail("`%s` in %s failed (exit %d):\n%s" % (" ".join(cmd), dest, r.returncode, r.stdout))
 
 
-def publish(a):
+def run_labels(a):
     labels = a.name or [os.path.basename(os.path.normpath(r)) for r in a.runs]
     if len(labels) != len(a.runs):
         fail("%d --name labels for %d runs" % (len(labels), len(a.runs)))
     if len(set(labels)) != len(labels):
         fail("two runs would be published under the same label: %s" % ", ".join(labels))
+    for label in labels:
+        if label in ("", ".", "..") or os.sep in label:
+            fail("label %r: expected a plain directory name" % label)
+    return labels
+
+
+def progress(a):
+    labels = run_labels(a)
+    os.makedirs(a.progress, exist_ok=True)
+    for run, label in zip(a.runs, labels):
+        if not os.path.isfile(os.path.join(run, "summary.json")):
+            fail("%s: no summary.json (not a run directory)" % run)  # before anything is replaced
+    for run, label in zip(a.runs, labels):
+        dest = os.path.join(a.progress, label)
+        if os.path.isdir(dest):
+            shutil.rmtree(dest)
+        copy_small_outputs(run, dest)
+    print("publish_results: progress of %d runs in %s (%.1f MB)" % (len(labels), a.progress, size_mb(a.progress)))
+
+
+def publish(a):
+    labels = run_labels(a)
     if os.path.exists(a.out) and os.listdir(a.out):
         fail("%s: already holds files; publish into a new or empty directory" % a.out)
     os.makedirs(a.out, exist_ok=True)
@@ -131,6 +169,7 @@ def main():
     p.add_argument("--out")
     p.add_argument("--name", action="append")
     p.add_argument("--check", nargs="+")
+    p.add_argument("--progress", metavar="DEST")
     p.add_argument("--check-size")
     p.add_argument("--max-mb", type=float, default=20.0)
     a = p.parse_args()
@@ -142,6 +181,11 @@ def main():
             fail("%s holds %.1f MB, more than %.0f MB" % (a.check_size, mb, a.max_mb))
         print("publish_results: %s: %.1f MB (at most %.0f)" % (a.check_size, mb, a.max_mb))
         return
+    if a.progress:
+        if not a.runs:
+            p.error("--progress DEST needs the RUN directories")
+        progress(a)
+        return
     if not a.arches:
         fail("--arches BIN is required")
     if a.check:
@@ -149,7 +193,7 @@ def main():
     elif a.out and a.runs:
         publish(a)
     else:
-        p.error("give --out DEST RUN [RUN ...], --check DEST or --check-size DEST")
+        p.error("give --out DEST RUN [RUN ...], --progress DEST RUN [RUN ...], --check DEST or --check-size DEST")
 
 
 if __name__ == "__main__":
