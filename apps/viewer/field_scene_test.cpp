@@ -164,6 +164,32 @@ TEST(ViewerFieldScene, ALoadedFrameOfTwoSizesIsDrawnAndDraggedAtEachGrainsSize) 
     EXPECT_DOUBLE_EQ(scene.field().grain_mass(1), 1.96);
 }
 
+// A run's frame names the paper's floor and walls: loaded (--load), a grain resting in
+// the corner keeps its floor and wall contacts with their springs, now against the
+// container's edges in their place (GrainField::add_configuration).
+TEST(ViewerFieldScene, ALoadedFramesWallContactsKeepTheirSprings) {
+    auto frame = std::make_shared<arches::Configuration>();
+    frame->box_width = 10.0;
+    frame->box_z = 2.0;  // the floor put at z = 0
+    const double ov = 1e-4;
+    frame->grains = {{0.5 - ov, 2.5 - ov, 0.0, 0.0, 0.0, 0.0}};
+    // i, j, normal (grain -> wall), point, overlap, zeta, F_n, F_t, sliding, formed step and order
+    frame->contacts = {{0, arches::kFloor, 0.0, -1.0, 0.5 - ov, 2.0 - ov / 2, ov, 2e-3, 1.0, 0.2, false, 5, 0},
+                       {0, arches::kLeftWall, -1.0, 0.0, -ov / 2, 2.5 - ov, ov, -1e-3, 1.0, -0.1, false, 7, 1}};
+    FieldDef def;
+    def.start = frame;
+    def.presettle_time = 0.0;
+    const FieldScene scene(def);
+    const std::vector<arches::box2d::BodyContact> c = scene.field().body_contacts();
+    ASSERT_EQ(c.size(), 2u);
+    for (const arches::box2d::BodyContact& k : c) {
+        const bool floor = k.formed_order == 0;
+        EXPECT_EQ(k.zeta, floor ? 2e-3 : -1e-3);
+        EXPECT_NEAR(k.overlap, ov, 1e-6);  // float positions of the container's edges
+        EXPECT_NEAR(floor ? k.nz : k.nx, -1.0, 1e-9);
+    }
+}
+
 TEST(ViewerFieldScene, OptionsOutOfRangeNameTheOption) {
     FieldDef def = small_pile(0.0);
     def.grains = 0;

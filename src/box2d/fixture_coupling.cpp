@@ -26,6 +26,13 @@ BodyPose pose_at(const BodyPose& start, double tau, double angle0) {
 
 bool by_key(const FixtureContact& a, const FixtureContact& b) { return a.key < b.key; }
 
+// A saved contact with a wall of the paper's box goes on as the contact with the
+// fixture child that touches its grain now along a normal within about 2.6 degrees of
+// the saved one (cos = 0.999): the application's wall in the same place. An
+// application's box of edges or a chain matches to float rounding; a wall tilted
+// by more, or none there, leaves the contact to begin afresh.
+constexpr double kSameSurfaceCosine = 0.999;
+
 }  // namespace
 
 FixtureCoupling::FixtureCoupling(const GrainFieldDef& def, GrainKernel& kernel, FixtureEvents& events)
@@ -131,20 +138,45 @@ void FixtureCoupling::restore(b2World& world, const std::vector<const ContactSta
     gather(world);
     contacts_.clear();
     pose_bodies(0.0);
+    std::vector<uint64_t> taken;  // keys restored so far: one saved contact per (child, grain)
+    auto adopt = [&](const ContactState& k, FixtureContact fc) {
+        if (std::find(taken.begin(), taken.end(), fc.key) != taken.end()) return;
+        taken.push_back(fc.key);
+        fc.zeta = k.zeta;
+        fc.fn = k.normal_force;
+        fc.ft = k.tangential_force;
+        fc.sliding = k.sliding ? 1 : 0;
+        fc.formed_step = k.formed_step;
+        fc.formed_order = k.formed_order;
+        contacts_.push_back(fc);
+    };
     for (const ContactState* k : saved) {
-        for (size_t c = 0; c < children_.size(); ++c) {
-            if (children_[c].id != k->j) continue;
-            FixtureContact fc{};
-            if (!touching(c, k->i, fc)) break;
-            fc.zeta = k->zeta;
-            fc.fn = k->normal_force;
-            fc.ft = k->tangential_force;
-            fc.sliding = k->sliding ? 1 : 0;
-            fc.formed_step = k->formed_step;
-            fc.formed_order = k->formed_order;
-            contacts_.push_back(fc);
-            break;
+        if (is_body_contact(k->j)) {
+            // A fixture child of a world built in the same order has the saved id.
+            for (size_t c = 0; c < children_.size(); ++c) {
+                if (children_[c].id != k->j) continue;
+                FixtureContact fc{};
+                if (touching(c, k->i, fc)) adopt(*k, fc);
+                break;
+            }
+            continue;
         }
+        // A wall of the paper's box (a run's frame): the child that touches the grain now
+        // along the saved normal, i.e. the application's wall in the same place.
+        FixtureContact best{};
+        bool found = false;
+        double best_dot = kSameSurfaceCosine;
+        for (size_t c = 0; c < children_.size(); ++c) {
+            FixtureContact fc{};
+            if (!touching(c, k->i, fc)) continue;
+            const double dot = fc.touch.nx * k->nx + fc.touch.nz * k->nz;
+            if (dot >= best_dot) {
+                best_dot = dot;
+                best = fc;
+                found = true;
+            }
+        }
+        if (found) adopt(*k, best);
     }
     std::sort(contacts_.begin(), contacts_.end(), by_key);
 }

@@ -70,8 +70,11 @@ public:
     /// dynamic bodies before their b2World::Step.
     void apply_reactions(double T);
 
-    /// GrainField::add_configuration's grain-fixture contacts: kept where a fixture
-    /// child of `world` has the contact's id and touches the grain now.
+    /// GrainField::add_configuration's grain-fixture and grain-wall contacts, kept with
+    /// their history where a fixture child of `world` has the contact's id and touches
+    /// the grain now, and a wall of the paper's box (a run's frame: kFloor, kLeftWall,
+    /// kRightWall) where a child touches the grain now along the saved normal (within
+    /// 2.6 degrees). The others begin afresh in the next step.
     void restore(b2World& world, const std::vector<const ContactState*>& saved);
     /// GrainField::forget_body: ends the contacts of `body`'s fixtures now (their grains
     /// wake) and retires their ids.

@@ -368,8 +368,8 @@ void GrainField::add_configuration(const Configuration& c, double dx, double dz)
             s.dyn(k.j).tq += s.radius_of(k.j) * k.tangential_force;
             pairs.push_back({k.i, k.j, k.zeta, k.normal_force, k.tangential_force, k.sliding, k.formed_step,
                              k.formed_order});
-        } else if (is_body_contact(k.j)) {
-            saved_fixture_contacts.push_back(&k);
+        } else {
+            saved_fixture_contacts.push_back(&k);  // a fixture's (by id) or a wall of the paper's box
         }
     }
     s.kernel.restore_contacts(pairs);

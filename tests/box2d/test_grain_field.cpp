@@ -787,3 +787,64 @@ TEST(GrainField, ASavedPileLoadsWithItsSpringsAndGoesOnAsTheSavedOne) {
     EXPECT_THROW(c.add_configuration(bad), arches::InvalidParameter);
     EXPECT_EQ(c.grain_count(), 0);  // refused before any change
 }
+
+// A run's frame names the paper's walls (kFloor, kLeftWall, kRightWall), not fixtures:
+// loaded into a world whose container stands where the box's walls stood, each wall
+// contact goes on with its spring as the contact with the fixture child along its
+// normal. The frame is made from a settled field's configuration, its fixture ids
+// renamed to the walls they are, so the loaded field must follow the saved one as
+// closely as with fixture ids (the rounding of the rebuilt first kick). With the
+// walls' springs dropped instead (contacts of an id no fixture has), the grains at the
+// walls slip until their springs rebuild: the piles part by a good part of the
+// springs' elongation (more than a tenth of the largest |zeta|).
+TEST(GrainField, ARunsWallContactsGoOnAgainstTheFixturesInTheirPlace) {
+    b2World world_a(b2Vec2(0.0f, -1.0f)), world_b(b2Vec2(0.0f, -1.0f)), world_c(b2Vec2(0.0f, -1.0f));
+    for (b2World* w : {&world_a, &world_b, &world_c}) chain_container(*w, 8.0f, 20.0f);
+    GrainField a(&world_a, field_def(arches::box2d::game_preset()));
+    GrainField b(&world_b, field_def(arches::box2d::game_preset()));
+    GrainField c(&world_c, field_def(arches::box2d::game_preset()));
+    for (int k = 0; k < 60; ++k) a.add_grain({0.6 + (k % 6) * 1.1 + 0.05 * ((k / 6) % 2), 0.6 + (k / 6) * 1.1});
+    a.step(6000);
+    arches::Configuration frame = a.configuration(), dropped;
+    size_t walls = 0, with_spring = 0;
+    double max_spring = 0.0;  // the largest |zeta| of a wall contact [length]
+    for (arches::ContactState& k : frame.contacts) {
+        if (!arches::is_body_contact(k.j)) continue;
+        k.j = k.nz < -0.5 ? arches::kFloor : (k.nx < 0.0 ? arches::kLeftWall : arches::kRightWall);
+        ++walls;
+        if (k.zeta != 0.0) ++with_spring;
+        max_spring = std::max(max_spring, std::abs(k.zeta));
+    }
+    ASSERT_GT(walls, 10u);
+    ASSERT_GT(with_spring, 5u);  // walls that carry friction: what a fresh start would lose
+    dropped = frame;
+    for (arches::ContactState& k : dropped.contacts)
+        if (arches::is_wall(k.j)) k.j = arches::kFirstBodyContact - 999;  // no fixture has it
+    b.add_configuration(frame);
+    c.add_configuration(dropped);
+    const std::vector<arches::box2d::BodyContact> restored = b.body_contacts();
+    ASSERT_EQ(restored.size(), walls);
+    EXPECT_TRUE(c.body_contacts().empty());
+    for (const arches::box2d::BodyContact& r : restored) {
+        const auto same = std::find_if(frame.contacts.begin(), frame.contacts.end(), [&](const arches::ContactState& k) {
+            return arches::is_wall(k.j) && k.i == r.grain && k.formed_order == r.formed_order;
+        });
+        ASSERT_NE(same, frame.contacts.end());
+        EXPECT_EQ(r.zeta, same->zeta);
+        EXPECT_EQ(r.tangential_force, same->tangential_force);
+        EXPECT_GT(r.nx * same->nx + r.nz * same->nz, 0.999999);
+    }
+    a.step(2000);
+    b.step(2000);
+    c.step(2000);
+    double worst_b = 0.0, worst_c = 0.0;
+    for (int32_t i = 0; i < a.grain_count(); ++i) {
+        worst_b = std::max(worst_b, std::hypot(a.grain(i).x - b.grain(i).x, a.grain(i).z - b.grain(i).z));
+        worst_c = std::max(worst_c, std::hypot(a.grain(i).x - c.grain(i).x, a.grain(i).z - c.grain(i).z));
+    }
+    EXPECT_LT(worst_b, 1e-9);
+    EXPECT_GT(worst_c, 0.1 * max_spring);
+    std::printf("wall contacts %zu (%zu with a spring, largest |zeta| %.3g d): saved field vs loaded %.3g d, vs "
+                "loaded without the walls' springs %.3g d\n",
+                walls, with_spring, max_spring, worst_b, worst_c);
+}

@@ -204,8 +204,10 @@ public:
     /// forces and formation order, and so do its grain-fixture contacts (j a body id)
     /// whose fixture child has the same id here and touches the grain now: a world
     /// built in the same order as the one that saved it gives the same ids. The
-    /// paper box's wall contacts (j = -1, -2, -3) and the other body contacts begin
-    /// afresh in the first step. Each grain's first half kick takes its weight plus
+    /// paper box's wall contacts (j = -1, -2, -3) keep theirs too, as the contacts with
+    /// the fixture child that touches the grain now along the saved normal (within
+    /// 2.6 degrees): the application's wall in the box wall's place. The other
+    /// contacts begin afresh in the first step. Each grain's first half kick takes its weight plus
     /// the restored contacts' forces, so a saved pile at rest starts at rest. The
     /// restored contacts are reported as births now, in formation order (step
     /// config.step); step_count() goes on from config.step and time() from
