@@ -124,6 +124,7 @@ arches_test_binary(cli LABEL cli SOURCES
   cli/test_run_status.cpp
   cli/test_scenario_fuzz.cpp
   cli/test_shard_merge.cpp
+  cli/test_status_cli.cpp
   cli/test_validation.cpp)
 add_dependencies(arches_tests_cli arches_cli)
 

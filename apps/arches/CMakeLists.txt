@@ -7,6 +7,7 @@ add_executable(arches_cli
   cmd_model.cpp
   cmd_report.cpp
   cmd_run.cpp
+  cmd_status.cpp
   cmd_validate.cpp
   main.cpp)
 set_target_properties(arches_cli PROPERTIES OUTPUT_NAME arches)

@@ -29,6 +29,7 @@ void add_report_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_merge_command(CLI::App& app);
 void add_export_command(CLI::App& app);
+void add_status_command(CLI::App& app);
 /// Options of the arch/force/stress analysis (cmd_analyze.cpp), shared by run and analyze.
 void add_analysis_options(CLI::App* cmd, PointAnalysisDef& def);
 

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     arches::cli::add_analyze_command(app);
     arches::cli::add_merge_command(app);
     arches::cli::add_export_command(app);
+    arches::cli::add_status_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <thread>
@@ -94,6 +95,30 @@ RunDirectoryLock::RunDirectoryLock(const std::string& dir, const std::string& co
             (void)w;  // the PID only improves a loser's message
         }
     }
+}
+
+RunDirectoryLock::Writer RunDirectoryLock::current_writer(const std::string& dir) {
+    Writer w;
+    const int fd = ::open((dir + "/" + kFileName).c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return w;  // no lock file: nothing ever ran there
+    const std::string holder = holder_of(fd);
+    // Empty: released (or a writer in the microseconds before it records itself).
+    if (!holder.empty()) {
+        int r;
+        do {
+            r = ::flock(fd, LOCK_SH | LOCK_NB);
+        } while (r != 0 && errno == EINTR);
+        if (r == 0) {
+            ::flock(fd, LOCK_UN);  // free: the recorded PID is a killed writer's
+        } else if (errno == EWOULDBLOCK) {
+            const size_t space = holder.find(' ');
+            w.pid = std::strtol(holder.c_str(), nullptr, 10);
+            if (w.pid <= 0) w.pid = -1;  // held, but its record is not a PID
+            w.command = space == std::string::npos ? std::string() : holder.substr(space + 1);
+        }
+    }
+    ::close(fd);
+    return w;
 }
 
 RunDirectoryLock::~RunDirectoryLock() {

@@ -6,4 +6,5 @@ arches_module(run SOURCES
   run_directory_analysis.cpp
   run_extension.cpp
   run_merge.cpp
+  run_progress.cpp
   sweep.cpp)

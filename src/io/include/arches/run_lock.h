@@ -40,6 +40,18 @@ public:
     RunDirectoryLock(const std::string& dir, const std::string& command, Mode mode = Mode::Exclusive);
     ~RunDirectoryLock();
     RunDirectoryLock(const RunDirectoryLock&) = delete;
+
+    /// Who writes `dir` now, without waiting for it or blocking it: the PID and
+    /// command an exclusive holder recorded, if it still holds the lock (pid 0: no
+    /// writer; -1: a writer whose record is not a PID). A holder killed with SIGKILL leaves its PID in the file but not the
+    /// lock, so the recorded PID alone is not trusted (after a reboot another
+    /// process may have it): a recorded PID is confirmed by a non-blocking shared
+    /// flock, taken and dropped at once, which fails only while a writer holds it.
+    struct Writer {
+        long pid = 0;
+        std::string command;
+    };
+    static Writer current_writer(const std::string& dir);
     RunDirectoryLock& operator=(const RunDirectoryLock&) = delete;
 
 private:

@@ -1,0 +1,96 @@
+// `arches status` (arches/run_progress.h): a run is "running (PID p)" while its
+// process holds the directory, "stopped" once that process is killed, though
+// summary.json still says running, and "complete" once --resume finishes it;
+// the taps count the deposition and every settled tap; shards add up; --json
+// says the same for scripts; a directory that is not a run is one error line.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+using namespace arches_test;
+using nlohmann::json;
+
+namespace {
+
+json status_json(const std::vector<std::string>& dirs) {
+    std::vector<std::string> args = {"status", "--json"};
+    args.insert(args.end(), dirs.begin(), dirs.end());
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return json::parse(r.out);
+}
+
+}  // namespace
+
+TEST(StatusCommand, RunningThenStoppedByAKillThenComplete) {
+    const fs::path dir = fresh_dir("status_kill");
+    // 1 deposition + 0 discarded + 30 recorded taps: long enough to be caught running.
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 0, 30));
+    const fs::path run = dir / "run";
+    const pid_t pid = spawn_cli({"run", sc.string(), "--out", run.string(), "--quiet"}, dir / "o1", dir / "e1");
+    ChildGuard guard(pid);
+    ASSERT_TRUE(wait_until([&] { return settled_rows(run / "point_000" / "replica_000" / "taps.csv") >= 2; }));
+    const CliResult live = run_cli({"status", run.string()});
+    EXPECT_EQ(live.exit_code, 0) << live.err;
+    EXPECT_NE(live.out.find(run.string() + ": running (PID " + std::to_string(pid) + ")"), std::string::npos)
+        << live.out;
+    ASSERT_EQ(::kill(pid, SIGKILL), 0);
+    const CliResult killed = wait_cli(pid, dir / "o1", dir / "e1");
+    guard.release();
+    ASSERT_EQ(killed.killed_by, SIGKILL) << "the run finished before it was killed";
+    ASSERT_EQ(json::parse(read_bytes(run / "summary.json"))["status"], "running");  // what the kill left
+
+    const json stopped = status_json({run.string()});
+    ASSERT_EQ(stopped.size(), 1u);
+    EXPECT_EQ(stopped[0]["state"], "stopped");
+    EXPECT_EQ(stopped[0]["writer_pid"], 0);
+    EXPECT_EQ(stopped[0]["taps_planned"], 31);
+    // What taps.csv holds (summary.json lags until the next checkpoint), short of the end.
+    EXPECT_EQ(stopped[0]["taps_settled"].get<int>(), settled_rows(run / "point_000" / "replica_000" / "taps.csv"));
+    EXPECT_GE(stopped[0]["taps_settled"].get<int>(), 2);
+    EXPECT_LT(stopped[0]["taps_settled"].get<int>(), 31);
+    const CliResult text = run_cli({"status", run.string()});
+    EXPECT_NE(text.out.find("stopped, resume it with `arches run SCENARIO --out " + run.string() + " --resume`"),
+              std::string::npos)
+        << text.out;
+
+    ASSERT_EQ(run_cli({"run", sc.string(), "--out", run.string(), "--resume", "--quiet"}).exit_code, 0);
+    const json done = status_json({run.string()});
+    EXPECT_EQ(done[0]["state"], "complete");
+    EXPECT_EQ(done[0]["taps_settled"], 31);
+    EXPECT_GT(done[0]["cpu_seconds"].get<double>(), 0.0);
+    const CliResult final_text = run_cli({"status", run.string()});
+    EXPECT_NE(final_text.out.find(": complete: 31 of 31 taps settled (100 %)"), std::string::npos) << final_text.out;
+    EXPECT_NE(final_text.out.find("  Gamma = 4: 1 done\n"), std::string::npos) << final_text.out;
+    fs::remove_all(dir);
+}
+
+TEST(StatusCommand, ShardsAddUp) {
+    const fs::path dir = fresh_dir("status_shards");
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[3.0, 5.0]", 1, 2));
+    const fs::path a = dir / "shard_0", b = dir / "shard_1";
+    ASSERT_EQ(run_cli({"run", sc.string(), "--out", a.string(), "--shard", "0/2", "--quiet", "--no-analysis"}).exit_code, 0);
+    const CliResult missing = run_cli({"status", a.string(), b.string() + "_missing"});  // not a run
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+    EXPECT_NE(missing.err.find(b.string() + "_missing/summary.json: cannot be read"), std::string::npos) << missing.err;
+
+    ASSERT_EQ(run_cli({"run", sc.string(), "--out", b.string(), "--shard", "1/2", "--quiet", "--no-analysis"}).exit_code, 0);
+    const json both = status_json({a.string(), b.string()});
+    ASSERT_EQ(both.size(), 2u);
+    for (const json& s : both) {
+        EXPECT_EQ(s["state"], "complete");
+        ASSERT_EQ(s["chains"].size(), 1u);  // each shard counts its own chain, not the other's
+        EXPECT_EQ(s["taps_settled"], 4);    // deposition + 1 discarded + 2 recorded
+    }
+    EXPECT_EQ(both[0]["shard"], "0/2");
+    EXPECT_EQ(both[0]["chains"][0]["gamma"], 3.0);
+    EXPECT_EQ(both[1]["chains"][0]["gamma"], 5.0);
+    const CliResult text = run_cli({"status", a.string(), b.string()});
+    EXPECT_NE(text.out.find("all 2: 0 running, 0 to resume: 8 of 8 taps (100 %)"), std::string::npos) << text.out;
+    fs::remove_all(dir);
+}
