@@ -72,22 +72,29 @@ SPECS = [
          ("depth_difference",), FRACTION,
          "smaller in every bin, beyond the 95 % interval in at least half; contradicted by one bin "
          "larger beyond it"),
+    # Figs. 4 and 6 plot the means against Γ, and the text says what holds over the sweep
+    # ("the general trends are quite similar. It is clear that MSC [...] have, in average,
+    # larger (roughly 50 %) normal and tangential forces"; "In-arch grains support, in
+    # average, [...] about 20 % higher"): read at every steady point, each within the range.
     Spec("msc_fn_excess", "Fig. 4a", "MSC mean F_n ≈ 50 % larger than non-MSC",
-         "⟨F_n⟩_MSC / ⟨F_n⟩_non-MSC − 1", "slab_means.msc_fn, .non_msc_fn", GAMMA_MIN, (0.35, 0.65),
-         "interval", ("relative", "msc_fn", "non_msc_fn", "non_msc_fn"), PERCENT, "“roughly 50 %”"),
+         "⟨F_n⟩_MSC / ⟨F_n⟩_non-MSC − 1, at each point", "slab_means.msc_fn, .non_msc_fn", EVERY, (0.35, 0.65),
+         "every_interval", ("relative_every", "msc_fn", "non_msc_fn", "non_msc_fn"), PERCENT,
+         "“roughly 50 %”, over the Γ of Fig. 4"),
     Spec("msc_ft_excess", "Fig. 4b", "MSC mean F_t ≈ 50 % larger than non-MSC",
-         "⟨|F_t|⟩_MSC / ⟨|F_t|⟩_non-MSC − 1", "slab_means.msc_ft, .non_msc_ft", GAMMA_MIN, (0.35, 0.65),
-         "interval", ("relative", "msc_ft", "non_msc_ft", "non_msc_ft"), PERCENT, "“roughly 50 %”"),
+         "⟨|F_t|⟩_MSC / ⟨|F_t|⟩_non-MSC − 1, at each point", "slab_means.msc_ft, .non_msc_ft", EVERY, (0.35, 0.65),
+         "every_interval", ("relative_every", "msc_ft", "non_msc_ft", "non_msc_ft"), PERCENT,
+         "“roughly 50 %”, over the Γ of Fig. 4"),
     Spec("trace_excess", "Fig. 6a", "in-arch Tr σ ≈ 20 % larger than out-of-arch",
-         "⟨Tr σ⟩_in / ⟨Tr σ⟩_out − 1", "slab_means.in_arch_trace, .out_arch_trace", GAMMA_MIN, (0.10, 0.30),
-         "interval", ("relative", "in_arch_trace", "out_arch_trace", "out_arch_trace"), PERCENT,
-         "“about 20 %”"),
+         "⟨Tr σ⟩_in / ⟨Tr σ⟩_out − 1, at each point", "slab_means.in_arch_trace, .out_arch_trace", EVERY,
+         (0.10, 0.30), "every_interval", ("relative_every", "in_arch_trace", "out_arch_trace", "out_arch_trace"),
+         PERCENT, "“about 20 %”, over the Γ of Fig. 6"),
     Spec("dev_similar", "Fig. 6b", "in-arch and out-of-arch Dev σ similar",
-         "(⟨Dev σ⟩_in − ⟨Dev σ⟩_out) / ⟨Tr σ⟩_out",
+         "(⟨Dev σ⟩_in − ⟨Dev σ⟩_out) / ⟨Tr σ⟩_out, at each point",
          "slab_means.in_arch_dev, .out_arch_dev, .out_arch_trace",
-         GAMMA_MIN, (-0.10, 0.10), "interval", ("relative", "in_arch_dev", "out_arch_dev", "out_arch_trace"),
-         PERCENT, "within ±10 % of the trace, half the trace's own difference; Dev can be near 0, so "
-         "a ratio of deviators means nothing"),
+         EVERY, (-0.10, 0.10), "every_interval",
+         ("relative_every", "in_arch_dev", "out_arch_dev", "out_arch_trace"),
+         PERCENT, "within ±10 % of the trace, half the trace's own difference, over the Γ of Fig. 6; Dev can "
+         "be near 0, so a ratio of deviators means nothing"),
     Spec("trace_pdf_peak", "Fig. 7a", "in-arch Tr σ PDF has a clear maximum around the mean",
          "peak / dip of the 3-bin running sum of the in-arch Tr σ counts (peak in [0.5, 1.5] ⟨Tr σ⟩, dip "
          "between 0.1 ⟨Tr σ⟩ and the peak)", "fig7_stress_pdfs.csv (count)", GAMMA_MIN, (1.25, None),

@@ -60,13 +60,20 @@ def evaluate_spec(run, spec):
     why_not = left_out(points)
     reasons = [why_not] if why_not else []
     note = ""
+    read = lambda pts: READERS[spec.reader[0]](run, pts, spec.unit, *spec.reader[1:])  # noqa: E731
     if spec.at == EVERY:
-        # Judged on the usable points; with none, the number over all is shown, undecided.
+        # Judged on the usable points; with none (or none that has the number), the
+        # number over all is shown, undecided, with the reasons of the points left out.
         usable = [p for p in points if not unusable(p)]
-        if usable and reasons:
-            note = "judged on %d of %d points, left out: %s" % (len(usable), len(points), why_not)
-        points, reasons = (usable, []) if usable else (points, reasons)
-    ev = READERS[spec.reader[0]](run, points, spec.unit, *spec.reader[1:])
+        ev = read(usable) if usable else None
+        if ev is not None and not ev.missing:
+            if reasons:
+                note = "judged on %d of %d points, left out: %s" % (len(usable), len(points), why_not)
+            reasons = []
+        else:
+            ev = read(points)
+    else:
+        ev = read(points)
     if ev is None:
         return None
     verdict, reason, cause = verdicts.judge(spec, ev, reasons)

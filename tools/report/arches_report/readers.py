@@ -146,6 +146,26 @@ def relative(run, points, unit, a, b, c):
     return ev
 
 
+def relative_every(run, points, unit, a, b, c):
+    """(a - b) / c at each point, for a claim the paper makes over the whole sweep
+    (a figure against Γ): every point's number, judged one by one (verdicts.every_interval)."""
+    items = []
+    for p in points:
+        ev = relative(run, [p], unit, a, b, c)
+        if not ev.missing:
+            items.append(("at " + at(p), ev))
+    if not items:
+        return Evidence(missing="%s, %s not in analysis.json" % (a, b))
+    (lo_label, lo), (hi_label, hi) = min(items, key=lambda it: it[1].value), max(items, key=lambda it: it[1].value)
+    ev = Evidence(value=lo.value, sem=lo.sem, sem_between=lo.sem_between, sd_between=lo.sd_between, dof=lo.dof,
+                  interval=lo.interval, interval_how=lo.interval_how)
+    ev.extra["items"] = items
+    ev.text = ("%s %s" % (core_text(lo, unit), lo_label) if len(items) == 1 else
+               "from %s %s to %s %s (%d points)" % (core_text(lo, unit), lo_label, core_text(hi, unit), hi_label,
+                                                    len(items)))
+    return ev
+
+
 def relative_between(run, points, unit, name):
     """name(lowest) / name(reference) - 1: two points, independent depositions."""
     low, ref = points
@@ -203,6 +223,7 @@ READERS = {
     "largest_arch": largest_arch,
     "packing_max": packing_max,
     "relative": relative,
+    "relative_every": relative_every,
     "relative_between": relative_between,
     "alpha": alpha,
     "summaries": summaries,

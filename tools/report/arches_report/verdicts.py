@@ -17,6 +17,7 @@ Then (docs/reproduction.md, "How the report judges the paper's claims"):
   bootstrap_fraction  a share of bootstrap replicates >= the range's lower end:
                       reproduced; <= 1 - it: not reproduced.
   line, every_bin_below, interior_maximum: the curve shapes (see each)."""
+import math
 from .evidence import CONFIDENCE, fin, list_reasons, t_factor
 
 REPRODUCED, NOT_REPRODUCED, NOT_RESOLVED = "reproduced", "not reproduced", "not resolved"
@@ -140,7 +141,13 @@ def every_interval(ev, spec):
         hits = [r for v, r in results if v == verdict]
         if hits:
             return verdict, list_reasons(hits, at_most=2, noun="case")
-    return REPRODUCED, "at all %d: the 95 %% intervals lie %s" % (len(results), spec.unit.range(*spec.range))
+    # All inside: name the case nearest an edge of the range, the one the verdict hangs on.
+    lo, hi = spec.range
+    margin = lambda item: min(item.interval[0] - lo if lo is not None else math.inf,  # noqa: E731
+                              hi - item.interval[1] if hi is not None else math.inf)
+    k = min(range(len(results)), key=lambda i: margin(ev.extra["items"][i][1]))
+    text = "at all %d: the 95 %% intervals lie %s" % (len(results), spec.unit.range(*spec.range))
+    return REPRODUCED, text + ("; nearest an edge, %s" % results[k][1] if len(results) > 1 else ": " + results[k][1])
 
 
 def bootstrap_fraction(ev, spec):

@@ -36,7 +36,8 @@ def test_clearly_outside_is_not_reproduced(run_of):
 
 
 def test_non_steady_point_is_not_resolved_naming_rhat(run_of):
-    c = claim(run_of("not_steady"), "msc_fn_excess")   # read at Gamma_min = 4.93, which is not steady
+    # Read at every steady point, but only Gamma = 4.93, which is not steady, has the forces.
+    c = claim(run_of("not_steady"), "msc_fn_excess")
     assert c.verdict == verdicts.NOT_RESOLVED
     assert "Γ = 4.93 not steady" in c.reason
     assert "R-hat of phi 1.31 >= 1.05" in c.reason
@@ -152,7 +153,8 @@ def test_drift_rules_quote_the_drift_not_rhat(tmp_path, rule, why):
 
 
 def test_a_claim_held_back_by_a_point_carries_the_rule_on_its_number_alone(run_of):
-    # Gamma_min = 4.93 is not steady, so no verdict; the number (+50.0 %, M = 4) reads as inside [35, 65] %.
+    # The only point with the forces, Gamma = 4.93, is not steady, so no verdict; the number
+    # (+50.0 %, M = 4) reads as inside [35, 65] %.
     c = claim(run_of("not_steady"), "msc_fn_excess")
     assert c.verdict == verdicts.NOT_RESOLVED and c.cause == verdicts.POINTS
     alone, why = c.alone
@@ -194,3 +196,34 @@ def test_an_interior_minimum_is_not_judged_on_fewer_than_three_points(tmp_path):
     c = claim(RunData(str(d)), "phi_minimum")
     assert c.verdict == verdicts.NOT_RESOLVED
     assert "needs φ at 3 Γ points or more (the run has 2)" in c.reason
+
+
+def _with_forces(tmp_path, name, msc_by_gamma):
+    """steady_in_range with the slab's MSC/non-MSC normal forces at each point (non-MSC 1.0,
+    MSC as given; replica means spread by ±0.01 around it, M = 4)."""
+    import json
+    from arches_report.run_data import RunData
+    a = json.load(open(os.path.join(os.path.dirname(__file__), "fixtures", "steady_in_range.json")))
+    ref = a["points"][1]["slab_means"]
+    for p in a["points"]:
+        m = msc_by_gamma[p["gamma"]]
+        msc = dict(ref["msc_fn"], mean=m, replica_means=[m - 0.005, m + 0.015, m - 0.015, m + 0.005])
+        p["slab_means"] = {"msc_fn": msc, "non_msc_fn": ref["non_msc_fn"]}
+    d = tmp_path / name
+    d.mkdir()
+    (d / "analysis.json").write_text(json.dumps(a))
+    return RunData(str(d))
+
+
+def test_a_claim_over_the_sweep_is_judged_at_every_steady_point(tmp_path):
+    # Fig. 4 plots the means against Gamma: "roughly 50 %" must hold at each point.
+    run = _with_forces(tmp_path, "all_in", {2.19: 1.45, 4.93: 1.505, 15.39: 1.60})
+    c = claim(run, "msc_fn_excess")
+    assert c.verdict == verdicts.REPRODUCED
+    assert c.number.startswith("from +45.0 %") and "to +60.0 %" in c.number and "(3 points)" in c.number
+    assert "at all 3" in c.reason and "nearest an edge, at Γ = 15.39" in c.reason   # 65 - 60 < 45 - 35
+    # One point at +20 %: the claim fails there, however well the others agree.
+    run = _with_forces(tmp_path, "one_out", {2.19: 1.45, 4.93: 1.505, 15.39: 1.20})
+    c = claim(run, "msc_fn_excess")
+    assert c.verdict == verdicts.NOT_REPRODUCED
+    assert "at Γ = 15.39" in c.reason and "outside the range [35, 65] %" in c.reason
