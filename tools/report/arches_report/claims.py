@@ -17,6 +17,7 @@ LOWEST = "lowest Γ"                   # the paper's 2.19: this run's lowest Γ
 LOWEST_VS_GAMMA_MIN = "lowest Γ vs Γ_min"
 SWEEP = "all points together"         # a shape of the curve over Γ: every point must be usable
 EVERY = "every steady point"          # "always", "in all packings": the usable points, others left out
+FIG3 = "the Γ of Fig. 3"              # lowest, Γ_min and highest, as Fig. 3 shows them: the usable ones
 
 # key: a short name (tests, report.json); figure, statement: the paper's; quantity: what the number is;
 # reads: where in analysis.json (or the CSVs next to it); at: where it is read (above); range: (lo, hi),
@@ -64,8 +65,9 @@ SPECS = [
          "whole pile — the slab's value is in the bounds table"),
     Spec("depth_linear", "Fig. 3a", "⟨F_n⟩ increases roughly linearly with depth",
          "R² of a straight line through the 1 d bins of ⟨F_n⟩(depth), top and bottom 2 d left out",
-         "fig3a_fn_vs_depth.csv (fn_mean, fn_sem)", GAMMA_MIN, (0.95, None), "line", ("depth_line",), FRACTION,
-         "R² ≥ 0.95 with a positive slope; curved only if R² < 0.9 and the residuals exceed 2 bin errors"),
+         "fig3a_fn_vs_depth.csv (fn_mean, fn_sem)", FIG3, (0.95, None), "every_line", ("each", "depth_line"),
+         FRACTION, "R² ≥ 0.95 with a positive slope at each Γ Fig. 3a shows (lowest, Γ_min, highest); curved only "
+         "if R² < 0.9 and the residuals exceed 2 bin errors"),
     Spec("depth_lowest_smaller", "Fig. 3a", "for the lowest Γ, ⟨F_n⟩ is smaller at all depths",
          "⟨F_n⟩(depth) at the lowest Γ minus at Γ_min, per 1 d bin (top and bottom 2 d left out)",
          "fig3a_fn_vs_depth.csv (fn_mean, fn_sem)", LOWEST_VS_GAMMA_MIN, (None, 0), "every_bin_below",

@@ -3,10 +3,31 @@ leaves out the ones that cannot carry a verdict, reads the number and judges it.
 import math
 
 from . import derived, readers, verdicts
-from .claims import BOUND_SPECS, EVERY, GAMMA_MIN, LOWEST, LOWEST_VS_GAMMA_MIN, PAPER_BOUNDS, SPECS
+from .claims import BOUND_SPECS, EVERY, FIG3, GAMMA_MIN, LOWEST, LOWEST_VS_GAMMA_MIN, PAPER_BOUNDS, SPECS
 from .evidence import Evidence, left_out, unusable
 
 READERS = {**readers.READERS, **derived.READERS}
+
+
+def each(run, points, unit, inner, *args):
+    """READERS[inner] at each point alone, for a claim that must hold at every one of
+    them (verdicts.every_*): the items, and the smallest value as the number."""
+    items = []
+    for p in points:
+        ev = READERS[inner](run, [p], unit, *args)
+        if ev is not None and not ev.missing:
+            items.append(("at " + readers.at(p), ev))
+    if not items:
+        return Evidence(missing="no point has the number (%s)" % inner)
+    low = min(items, key=lambda it: it[1].value)[1]
+    ev = Evidence(value=low.value, sem=low.sem, sem_between=low.sem_between, sd_between=low.sd_between,
+                  dof=low.dof, interval=low.interval, interval_how=low.interval_how, extra=dict(low.extra))
+    ev.extra["items"] = items
+    ev.text = "; ".join(item.text for _, item in sorted(items, key=lambda it: it[1].value))  # the smallest first
+    return ev
+
+
+READERS["each"] = each
 
 
 class Claim:
@@ -49,6 +70,9 @@ def points_for(run, at):
         if low is None or ref is None or low is ref:
             return None, "needs a point below Γ_min"
         return [low, ref], ""
+    if at == FIG3:
+        shown = [p for p in (low, ref, run.points[-1] if run.points else None) if p is not None]
+        return ([p for k, p in enumerate(shown) if p not in shown[:k]], "") if shown else (None, "no points")
     return (list(run.points), "") if run.points else (None, "no points")
 
 
@@ -61,7 +85,7 @@ def evaluate_spec(run, spec):
     reasons = [why_not] if why_not else []
     note = ""
     read = lambda pts: READERS[spec.reader[0]](run, pts, spec.unit, *spec.reader[1:])  # noqa: E731
-    if spec.at == EVERY:
+    if spec.at in (EVERY, FIG3):
         # Judged on the usable points; with none (or none that has the number), the
         # number over all is shown, undecided, with the reasons of the points left out.
         usable = [p for p in points if not unusable(p)]

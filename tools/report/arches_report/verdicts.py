@@ -12,8 +12,10 @@ Then (docs/reproduction.md, "How the report judges the paper's claims"):
   max_below/at_most   "in all packings": the largest per-packing value below the
                       bound: reproduced; at or above: not reproduced; the noise
                       floor at or above the bound: not resolved.
-  every_interval      "always": the interval rule at every point and population;
-                      one outside: not reproduced; all inside: reproduced.
+  every_interval      "always", or a claim over the Γ a figure plots: the interval
+                      rule at every point (and population); one outside: not
+                      reproduced; all inside: reproduced.
+  every_line          the line rule at each Γ a figure shows, the same way.
   bootstrap_fraction  a share of bootstrap replicates >= the range's lower end:
                       reproduced; <= 1 - it: not reproduced.
   line, every_bin_below, interior_maximum: the curve shapes (see each)."""
@@ -129,18 +131,27 @@ def max_at_most(ev, spec):
     return _max_rule(ev, spec, strict=False)
 
 
-def every_interval(ev, spec):
+def _at_every(ev, spec, rule):
+    """rule at each of ev.extra["items"]: not reproduced if it is so anywhere, else not
+    resolved if it is so anywhere, else reproduced; with the results, case by case."""
     results = []
     for label, item in ev.extra["items"]:
         if item.blocker:
             results.append((NOT_RESOLVED, "%s: %s" % (label, item.blocker)))
         else:
-            v, r = interval_rule(item, spec)
+            v, r = rule(item, spec)
             results.append((v, "%s: %s" % (label, r)))
     for verdict in (NOT_REPRODUCED, NOT_RESOLVED):
         hits = [r for v, r in results if v == verdict]
         if hits:
-            return verdict, list_reasons(hits, at_most=2, noun="case")
+            return verdict, list_reasons(hits, at_most=2, noun="case"), results
+    return REPRODUCED, "", results
+
+
+def every_interval(ev, spec):
+    verdict, reason, results = _at_every(ev, spec, interval_rule)
+    if verdict != REPRODUCED:
+        return verdict, reason
     # All inside: name the case nearest an edge of the range, the one the verdict hangs on.
     lo, hi = spec.range
     margin = lambda item: min(item.interval[0] - lo if lo is not None else math.inf,  # noqa: E731
@@ -148,6 +159,11 @@ def every_interval(ev, spec):
     k = min(range(len(results)), key=lambda i: margin(ev.extra["items"][i][1]))
     text = "at all %d: the 95 %% intervals lie %s" % (len(results), spec.unit.range(*spec.range))
     return REPRODUCED, text + ("; nearest an edge, %s" % results[k][1] if len(results) > 1 else ": " + results[k][1])
+
+
+def every_line(ev, spec):
+    verdict, reason, results = _at_every(ev, spec, line)
+    return verdict, reason if verdict != REPRODUCED else "; ".join(r for _, r in results)
 
 
 def bootstrap_fraction(ev, spec):
@@ -178,9 +194,15 @@ def line(ev, spec):
     if r2 < LINE_CURVED_R2 and fin(x["rms"]) and x["rms"] > LINE_CURVED_RESIDUALS:
         return NOT_REPRODUCED, "R² = %.3f < %g with residuals of %.2g bin errors (rms) > %g: curved" % (
             r2, LINE_CURVED_R2, x["rms"], LINE_CURVED_RESIDUALS)
-    return NOT_RESOLVED, ("R² = %.3f < %g, but the residuals are %.2g bin errors (rms), within the noise"
-                          % (r2, spec.range[0], x["rms"]) if r2 < spec.range[0] else
-                          "the slope's 95 %% interval [%.3g, %.3g] mg/d includes 0" % (slope_lo, slope_hi))
+    if r2 >= spec.range[0]:
+        return NOT_RESOLVED, "the slope's 95 %% interval [%.3g, %.3g] mg/d includes 0" % (slope_lo, slope_hi)
+    if fin(x["rms"]) and x["rms"] > LINE_CURVED_RESIDUALS:
+        # Residuals beyond the noise, but R² between the two thresholds: bent, not clearly curved.
+        return NOT_RESOLVED, ("R² = %.3f, between %g and %g, with residuals of %.2g bin errors (rms) > %g: bent "
+                              "beyond the noise, but not below R² = %g" % (r2, LINE_CURVED_R2, spec.range[0], x["rms"],
+                                                                           LINE_CURVED_RESIDUALS, LINE_CURVED_R2))
+    return NOT_RESOLVED, "R² = %.3f < %g, but the residuals are %.2g bin errors (rms), within the noise" % (
+        r2, spec.range[0], x["rms"])
 
 
 def every_bin_below(ev, spec):
@@ -226,6 +248,7 @@ RULES = {
     "every_interval": every_interval,
     "bootstrap_fraction": bootstrap_fraction,
     "line": line,
+    "every_line": every_line,
     "every_bin_below": every_bin_below,
     "interior_maximum": interior_maximum,
 }

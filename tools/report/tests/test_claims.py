@@ -227,3 +227,48 @@ def test_a_claim_over_the_sweep_is_judged_at_every_steady_point(tmp_path):
     c = claim(run, "msc_fn_excess")
     assert c.verdict == verdicts.NOT_REPRODUCED
     assert "at Γ = 15.39" in c.reason and "outside the range [35, 65] %" in c.reason
+
+
+def _with_profiles(tmp_path, name, shape_by_gamma):
+    """steady_in_range with fig3a_fn_vs_depth.csv: 20 bins of 1 d at each point, <F_n> =
+    depth (linear) or 10 - |depth - 10| (a tent: curved), bin errors 0.05 mg."""
+    import shutil
+    from arches_report.run_data import RunData
+    d = tmp_path / name
+    d.mkdir()
+    shutil.copy(os.path.join(os.path.dirname(__file__), "fixtures", "steady_in_range.json"), d / "analysis.json")
+    rows = ["gamma,depth,fn_mean,fn_sem,contacts"]
+    for gamma, shape in shape_by_gamma.items():
+        for k in range(20):
+            z = k + 0.5
+            fn = z if shape == "line" else 10.0 - abs(z - 10.0)
+            rows.append("%g,%g,%.6f,0.05,100" % (gamma, z, fn))
+    (d / "fig3a_fn_vs_depth.csv").write_text("\n".join(rows) + "\n")
+    return RunData(str(d))
+
+
+def test_the_depth_profile_is_judged_at_each_gamma_of_fig_3(tmp_path):
+    # Fig. 3a shows the lowest Gamma, Gamma_min and the highest: linear at all three.
+    c = claim(_with_profiles(tmp_path, "lines", {2.19: "line", 4.93: "line", 15.39: "line"}), "depth_linear")
+    assert c.verdict == verdicts.REPRODUCED
+    for g in ("2.19", "4.93", "15.39"):
+        assert "at Γ = %s: R² = 1.000" % g in c.reason
+    # Curved at the highest Gamma alone (R² < 0.9, residuals far beyond the bin errors): not reproduced there.
+    c = claim(_with_profiles(tmp_path, "tent", {2.19: "line", 4.93: "line", 15.39: "tent"}), "depth_linear")
+    assert c.verdict == verdicts.NOT_REPRODUCED
+    assert "at Γ = 15.39: R² = " in c.reason and "curved" in c.reason
+
+
+def test_a_bent_profile_between_the_thresholds_is_not_called_noise(run_of):
+    # R² 0.92 (between 0.9 and 0.95) with residuals of 19 bin errors: not resolved, and the reason
+    # must say the bend is beyond the noise, not "within the noise".
+    from arches_report.claims import SPECS
+    from arches_report.evidence import Evidence
+    spec = next(s for s in SPECS if s.key == "depth_linear")
+    ev = Evidence(value=0.92, extra={"slope": 0.76, "slope_se": 0.03, "fit_dof": 70, "rms": 19.0})
+    verdict, reason = verdicts.line(ev, spec)
+    assert verdict == verdicts.NOT_RESOLVED
+    assert "bent beyond the noise" in reason and "within the noise" not in reason
+    ev.extra["rms"] = 1.2
+    verdict, reason = verdicts.line(ev, spec)
+    assert verdict == verdicts.NOT_RESOLVED and "within the noise" in reason
