@@ -119,6 +119,7 @@ arches_test_binary(cli LABEL cli SOURCES
   cli/test_interrupt.cpp
   cli/test_report.cpp
   cli/test_resume.cpp
+  cli/test_physics_fingerprint.cpp
   cli/test_run_cli.cpp
   cli/test_run_lock.cpp
   cli/test_run_status.cpp

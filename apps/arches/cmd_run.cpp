@@ -37,7 +37,7 @@ void add_run_command(CLI::App& app) {
     struct Args {
         std::string scenario, out;
         int jobs = 0;
-        bool resume = false, extend = false, quiet = false;
+        bool resume = false, extend = false, quiet = false, allow_other_physics = false;
         std::vector<std::string> sets;
         std::string shard = "0/1";  // i/n: only the units u with u % n == i (docs/scale_out.md)
         bool no_analysis = false;   // analysis: arches, forces, stresses (cmd_analyze.cpp)
@@ -52,6 +52,9 @@ void add_run_command(CLI::App& app) {
     cmd->add_flag("--extend", a->extend,
                   "with --resume: the scenario may raise protocol.taps_record; every chain continues to the new "
                   "count, as if planned so (docs/outputs.md, \"Extending a run\")");
+    cmd->add_flag("--allow-other-physics", a->allow_other_physics,
+                  "with --resume: go on although this build's physics fingerprint differs from the one the run "
+                  "recorded (its chains would join two arithmetics; docs/outputs.md, summary.json)");
     cmd->add_option("--set", a->sets, "override a scenario key: --set protocol.taps_record=20 (repeatable)");
     cmd->add_flag("--quiet,-q", a->quiet, "no progress on stderr");
     cmd->add_flag("--no-analysis", a->no_analysis, "do not write analysis.json and the figure CSVs");
@@ -72,6 +75,7 @@ void add_run_command(CLI::App& app) {
         opt.jobs = a->jobs > 0 ? a->jobs : std::max(1u, std::thread::hardware_concurrency());
         opt.resume = a->resume;
         opt.extend = a->extend;
+        opt.allow_other_physics = a->allow_other_physics;
         opt.quiet = a->quiet;
         opt.interrupt = &g_signal;
         // The analysis is fed every recorded configuration as the run goes (one

@@ -19,6 +19,7 @@
 #include "arches/checkpoint.h"
 #include "arches/errors.h"
 #include "arches/point_result.h"
+#include "arches/physics_fingerprint.h"
 #include "arches/run_extension.h"
 #include "arches/run_lock.h"
 #include "arches/run_outputs.h"
@@ -112,6 +113,7 @@ public:
                            " cannot be split " + std::to_string(opt_.shard.count) + " ways");
         prepare_directory();
         RunDirectoryLock lock(dir_.string(), "arches run");
+        check_physics();  // before check_resumable, which records an extension
         check_resumable();
         start_ = Clock::now();
         // The units of work: chains, or with start = "previous" whole replica sequences.
@@ -268,6 +270,35 @@ private:
             check_resumed_shard();
         }
         earlier_hashes_ = earlier_scenario_hashes(dir_.string());
+    }
+
+    // This build's arithmetic on the scenario against the one that began the run
+    // (arches/physics_fingerprint.h): a resume must not join two in one chain. A run
+    // begun before fingerprints were recorded is checked from this sitting on; a
+    // complete run resumed without --extend simulates nothing and keeps its own.
+    void check_physics() {
+        fingerprint_ = fingerprint_text(physics_fingerprint(sc_));
+        std::ifstream in(dir_ / "summary.json", std::ios::binary);
+        if (!in) return;  // a new run, or one killed before its first summary
+        const json s = json::parse(in, nullptr, false);
+        if (!s.is_object()) return;
+        earlier_fingerprints_ = s.value("earlier_physics_fingerprints", json::array());
+        const auto it = s.find("physics_fingerprint");
+        if (it == s.end() || !it->is_string() || it->get<std::string>() == fingerprint_) return;
+        const std::string was = it->get<std::string>();
+        if (s.value("status", std::string()) == "complete" && !opt_.extend) {
+            fingerprint_ = was;  // nothing is simulated: the run stays the work of the build that made it
+            return;
+        }
+        if (!opt_.allow_other_physics)
+            throw RunError(dir_.string() + ": summary.json's physics_fingerprint is " + was + ", but this build's is " +
+                           fingerprint_ + ": this build computes the scenario's chains with other numbers than the "
+                           "build that began the run, so a resumed chain would join the two. Resume it with that "
+                           "build, or pass --allow-other-physics to go on with this one (recorded in summary.json)");
+        earlier_fingerprints_.push_back(was);
+        if (!opt_.quiet)
+            std::fprintf(stderr, "arches: %s: physics fingerprint %s replaces %s (--allow-other-physics)\n",
+                         dir_.string().c_str(), fingerprint_.c_str(), was.c_str());
     }
 
     // A shard's directory holds only its own chains: resuming it as another shard
@@ -550,6 +581,7 @@ private:
                   {"version", ARCHES_VERSION},
                   {"scenario", sc_.name},
                   {"scenario_hash", sc_.hash()},
+                  {"physics_fingerprint", fingerprint_},
                   {"resolved_scenario", kResolvedName},
                   {"status", status},
                   {"start", sc_.start == StartMode::Fresh ? "fresh" : "previous"},
@@ -559,6 +591,7 @@ private:
                   {"session_wall_seconds", std::chrono::duration<double>(Clock::now() - start_).count()},
                   {"cpu_seconds", cpu_known ? json(cpu_total) : json(nullptr)},
                   {"points", pts}};
+        if (!earlier_fingerprints_.empty()) s["earlier_physics_fingerprints"] = earlier_fingerprints_;
         if (!failure_.empty()) s["message"] = failure_;
         if (status == "interrupted") s["message"] = interruption_message();
         write_file_atomically((dir_ / "summary.json").string(), s.dump(2) + "\n");
@@ -577,6 +610,8 @@ private:
     Clock::time_point last_summary_ = Clock::now();
     std::map<size_t, int64_t> session_particle_steps_;
     std::set<std::string> earlier_hashes_;  // the scenarios of the run before its extensions
+    std::string fingerprint_;               // this build's physics fingerprint, as summary.json writes it
+    json earlier_fingerprints_ = json::array();  // those --allow-other-physics replaced, oldest first
     int64_t done_at_start_ = -1;
     double last_settle_ = 0.0;
 };

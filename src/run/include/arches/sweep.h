@@ -29,6 +29,9 @@ struct RunOptions {
     /// With resume: the scenario may raise /protocol/taps_record, and every chain
     /// continues to the new count (arches/run_extension.h).
     bool extend = false;
+    /// With resume: continue a run whose recorded physics fingerprint
+    /// (arches/physics_fingerprint.h) differs from this build's; the new one is recorded.
+    bool allow_other_physics = false;
     bool quiet = false;       ///< no progress on stderr
     double progress_interval = 2.0;  ///< seconds between progress lines [s]
     /// Run only the units u with u % shard.count == shard.index (arches/shard.h):

@@ -1,0 +1,38 @@
+// What this build's arithmetic gives on a scenario, as one number, so that a run
+// is resumed only by a build that computes what the build that began it did.
+//
+// "A resumed run equals an uninterrupted one" holds for the same arithmetic. A
+// rebuild after the engine, the contact law, the deposition or the protocol changed
+// its bits would continue each chain with other numbers than those it began with,
+// and nothing in the outputs would show it. So `arches run` records this
+// fingerprint in summary.json ("physics_fingerprint") and `--resume` computes it
+// again and refuses a run whose recorded one differs (`--allow-other-physics`
+// overrides; the new value is then recorded). A build that changed nothing the
+// chains compute (docs, the report, the CLI, the analysis, which a run recomputes
+// at its end) resumes as before.
+//
+// The fingerprint is the state hash (Pile::state_hash) of a small pile run with the
+// scenario's own model: its contact law, time step, box width, size distribution,
+// equilibrium rules and point 0's Gamma. 64 grains of its first chain's dilute
+// deposition fall for 20 000 steps (free flight, first contacts, the equilibrium
+// checks), then a tap begins from that pile and runs 20 000 steps (the box's pulse
+// and the pile it throws); both hashes are mixed. About 2.6e6 particle-steps:
+// tens of milliseconds. What it cannot see: code paths a 64-grain pile in 40 000
+// steps never takes (a settled pile's long-time behaviour, the periodic re-sort of
+// large piles, a tap's settling end), so it is a guard, not a proof.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace arches {
+
+struct Scenario;
+
+/// The fingerprint of this build's arithmetic on `scenario` (see above).
+uint64_t physics_fingerprint(const Scenario& scenario);
+
+/// As summary.json writes it: 16 lowercase hex digits.
+std::string fingerprint_text(uint64_t fingerprint);
+
+}  // namespace arches

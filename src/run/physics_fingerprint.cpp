@@ -1,0 +1,65 @@
+// This build's arithmetic on a scenario, as one number (see arches/physics_fingerprint.h).
+#include "arches/physics_fingerprint.h"
+
+#include <cstdio>
+#include <initializer_list>
+
+#include "arches/chain.h"
+#include "arches/errors.h"
+#include "arches/scenario.h"
+#include "arches/tapping.h"
+
+namespace arches {
+namespace {
+
+constexpr int32_t kGrains = 64;
+constexpr int64_t kSteps = 20000;  // per phase: the deposition's fall, then a tap
+
+// Runs `runner` until its pile has taken `steps` more steps (a settled tap ends an
+// advance early; the next one goes on), and returns the pile's state hash. A model
+// that blows up (a SimulationFault: too soft a contact, too long a time step) is a
+// model too: the hash is then the pile's where it stopped, and the run itself will
+// report the fault with its tap and step.
+uint64_t run_steps(PointRunner& runner, int64_t steps, bool& faulted) {
+    const int64_t end = runner.pile().step_count() + steps;
+    try {
+        while (!runner.done() && runner.pile().step_count() < end) runner.advance(end - runner.pile().step_count());
+    } catch (const SimulationFault&) {
+        faulted = true;
+        return ~runner.pile().state_hash();
+    }
+    return runner.pile().state_hash();
+}
+
+}  // namespace
+
+uint64_t physics_fingerprint(const Scenario& scenario) {
+    PointDef def = scenario.chain_def({0, 0});
+    def.start_configuration = nullptr;  // the model, not the external start's grains
+    def.deposition.grain_count = kGrains;
+    def.taps_discard = 0;
+    def.taps_record = 1;
+    PointRunner fall(def);
+    fall.start_fresh();
+    bool faulted = false;
+    const uint64_t a = run_steps(fall, kSteps, faulted);
+    uint64_t b = a;  // a pile that blew up is not tapped
+    if (!faulted) {
+        PointRunner tap(def);
+        tap.start_from(fall.pile().save_state());
+        b = run_steps(tap, kSteps, faulted);
+    }
+    // FNV-1a 64 over the two hashes' bytes, a's first.
+    uint64_t h = 0xcbf29ce484222325ULL;
+    for (const uint64_t w : {a, b})
+        for (int k = 0; k < 8; ++k) h = (h ^ ((w >> (8 * k)) & 0xffu)) * 0x100000001b3ULL;
+    return h;
+}
+
+std::string fingerprint_text(uint64_t fingerprint) {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fingerprint));
+    return buf;
+}
+
+}  // namespace arches
