@@ -23,12 +23,21 @@ std::string percent(int64_t part, int64_t whole) {
     return buf;
 }
 
+// Whether this build may resume it (arches/physics_fingerprint.h).
+std::string resume_build(const RunProgress& p) {
+    if (p.build_fingerprint.empty()) return "";
+    if (p.recorded_fingerprint.empty()) return " (it recorded no physics fingerprint: use the build that began it)";
+    if (p.recorded_fingerprint == p.build_fingerprint) return " (this build computes its chains the same way)";
+    return " with the build that began it: this build's physics fingerprint " + p.build_fingerprint + " is not its " +
+           p.recorded_fingerprint;
+}
+
 std::string state_text(const RunProgress& p) {
     if (p.state == "running")
         return p.writer_pid > 0 ? "running (PID " + std::to_string(p.writer_pid) + ")" : "running";
-    if (p.state == "stopped") return "stopped, resume it with `arches run SCENARIO --out " + p.directory + " --resume" +
-                                     (p.shard.empty() ? std::string() : " --shard " + p.shard) + "`";
-    if (p.state == "interrupted") return "interrupted, resume it with --resume";
+    if (p.state == "stopped" || p.state == "interrupted")
+        return p.state + ", resume it with `arches run SCENARIO --out " + p.directory + " --resume" +
+               (p.shard.empty() ? std::string() : " --shard " + p.shard) + "`" + resume_build(p);
     if (p.state == "failed") return "failed: " + p.message;
     return p.state;
 }
@@ -66,7 +75,8 @@ nlohmann::json to_json(const RunProgress& p) {
         chains.push_back({{"gamma", c.gamma}, {"replica", c.replica}, {"status", c.status}, {"taps_settled", c.settled},
                           {"taps_planned", c.planned}, {"capped_taps", c.capped}, {"cpu_seconds", c.cpu_seconds}});
     return {{"directory", p.directory}, {"state", p.state}, {"writer_pid", p.writer_pid}, {"shard", p.shard},
-            {"message", p.message}, {"taps_settled", p.settled()}, {"taps_planned", p.planned()},
+            {"message", p.message}, {"physics_fingerprint", p.recorded_fingerprint},
+            {"build_fingerprint", p.build_fingerprint}, {"taps_settled", p.settled()}, {"taps_planned", p.planned()},
             {"capped_taps", p.capped()}, {"cpu_seconds", p.cpu_seconds()}, {"chains", chains}};
 }
 

@@ -9,7 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arches/physics_fingerprint.h"
 #include "arches/run_lock.h"
+#include "arches/scenario.h"
 
 namespace arches {
 namespace fs = std::filesystem;
@@ -72,7 +74,7 @@ double RunProgress::cpu_per_tap() const {
     return taps > 0 ? cpu_seconds() / static_cast<double>(taps) : 0.0;  // untimed chains add 0 CPU s
 }
 
-RunProgress read_run_progress(const std::string& dir) {
+RunProgress read_run_progress(const std::string& dir, bool fingerprint) {
     const json summary = run_file(dir, "summary.json", "the run's summary (docs/outputs.md)");
     const json resolved = run_file(dir, "scenario.resolved.json", "the run's resolved scenario");
     const json protocol = resolved.value("protocol", json::object());
@@ -103,6 +105,15 @@ RunProgress read_run_progress(const std::string& dir) {
         }
     }
     const std::string status = summary.value("status", std::string());
+    p.recorded_fingerprint = summary.value("physics_fingerprint", std::string());
+    if (fingerprint && status != "complete") {
+        try {
+            p.build_fingerprint =
+                fingerprint_text(physics_fingerprint(parse_scenario(resolved, (fs::path(dir) / "scenario.resolved.json").string())));
+        } catch (const std::exception&) {
+            // e.g. an external start file moved away: the resume would say so itself
+        }
+    }
     const RunDirectoryLock::Writer w = RunDirectoryLock::current_writer(dir);
     if (w.pid != 0) {
         p.state = "running";  // whatever summary.json says: it is rewritten as the run goes

@@ -54,9 +54,22 @@ TEST(StatusCommand, RunningThenStoppedByAKillThenComplete) {
     EXPECT_GE(stopped[0]["taps_settled"].get<int>(), 2);
     EXPECT_LT(stopped[0]["taps_settled"].get<int>(), 31);
     const CliResult text = run_cli({"status", run.string()});
-    EXPECT_NE(text.out.find("stopped, resume it with `arches run SCENARIO --out " + run.string() + " --resume`"),
+    EXPECT_NE(text.out.find("stopped, resume it with `arches run SCENARIO --out " + run.string() + " --resume` "
+                            "(this build computes its chains the same way)"),
               std::string::npos)
         << text.out;
+    // Had another build begun it, this one could not resume it (arches/physics_fingerprint.h).
+    const std::string summary_text = read_bytes(run / "summary.json");
+    json other = json::parse(summary_text);
+    const std::string mine = other["physics_fingerprint"];
+    other["physics_fingerprint"] = "0123456789abcdef";
+    write_file(run / "summary.json", other.dump(2) + "\n");
+    const CliResult foreign = run_cli({"status", run.string()});
+    EXPECT_NE(foreign.out.find("--resume` with the build that began it: this build's physics fingerprint " + mine +
+                               " is not its 0123456789abcdef"),
+              std::string::npos)
+        << foreign.out;
+    write_file(run / "summary.json", summary_text);
 
     ASSERT_EQ(run_cli({"run", sc.string(), "--out", run.string(), "--resume", "--quiet"}).exit_code, 0);
     const json done = status_json({run.string()});

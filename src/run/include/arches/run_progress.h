@@ -36,6 +36,10 @@ struct RunProgress {
     std::string message;        ///< summary.json's message of a failed or interrupted run
     long writer_pid = 0;        ///< the running process (state running), else 0
     std::string shard;          ///< "i/n", or empty for a whole run (summary.json's "0/1")
+    /// summary.json's physics_fingerprint ("" if the run has none), and this build's on
+    /// the run's resolved scenario ("" if it could not be computed): where they differ,
+    /// `--resume` with this build is refused (arches/physics_fingerprint.h).
+    std::string recorded_fingerprint, build_fingerprint;
     std::vector<ChainProgress> chains;  ///< this directory's chains, in point then replica order
 
     int64_t settled() const;
@@ -51,6 +55,8 @@ struct RunProgress {
 
 /// Reads `dir`. Throws std::runtime_error naming the file and what is wrong if `dir`
 /// is not a run directory (no summary.json or scenario.resolved.json, or not JSON).
-RunProgress read_run_progress(const std::string& dir);
+/// With `fingerprint`, also computes this build's physics fingerprint of a run that
+/// is not complete (tens of ms).
+RunProgress read_run_progress(const std::string& dir, bool fingerprint = true);
 
 }  // namespace arches
