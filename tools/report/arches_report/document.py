@@ -127,7 +127,9 @@ def convergence_header(run):
         text += ("A point is steady when" + drift_rules[rule] + ": **%d of %d points are steady**. The replicas "
                  "need not agree: chains that crystallize settle into different packings and stay there, so R̂ "
                  "(reported, not required) measures how far apart the deposits end, and the between-replica sem "
-                 "carries that spread into every error bar."
+                 "carries that spread into every error bar. The table's Δφ is the replicas' mean change of φ over "
+                 "the window with its sem: at a steady point it is not resolved with M replicas, which is not "
+                 "the same as absent (with M = 4 a drift of three window errors is missed three times in four)."
                  ) % (_num(drift, "%g"), len(steady), len(run.points))
     else:
         text += ("A point is steady when the split-R̂ of φ, coordination, ψ6 and the in-arch fraction over its "
@@ -159,14 +161,26 @@ def _worst_rhat(run):
     return best
 
 
+def _phi_drift(point):
+    """The replicas' mean change of φ over the window, ± its sem and its t (the ensemble
+    rules' test, analysis.json convergence.ensemble_drift.phi): a steady point's drift
+    is unresolved, not necessarily absent, and this column shows how far from it."""
+    e = value(point, "convergence", "ensemble_drift", "phi") or {}
+    d, s, t = e.get("change"), e.get("change_sem"), e.get("t")
+    if not all(isinstance(x, (int, float)) and math.isfinite(x) for x in (d, s, t)):
+        return ""
+    return "%+.2g ± %.2g (t = %.1f)" % (d, s, t)
+
+
 def convergence_table(run):
-    head = ["Γ", "M", "taps"] + ["R̂ %s" % n for n in RHAT_NAMES] + ["steady", "why not"]
+    head = (["Γ", "M", "taps"] + ["R̂ %s" % n for n in RHAT_NAMES]
+            + ["Δφ over the window (t)", "steady", "why not"])
     rows = []
     for p in run.points:
         rhat = value(p, "convergence", "rhat") or {}
         steady = value(p, "convergence", "steady")
         rows.append(["%.2f" % p["gamma"], str(p.get("replicas", 1)), str(p.get("taps", 0))]
-                    + [_num(rhat.get(n)) for n in RHAT_NAMES]
+                    + [_num(rhat.get(n)) for n in RHAT_NAMES] + [_phi_drift(p)]
                     + ["yes" if steady else "no", value(p, "convergence", "reason", default="") or
                        ("" if steady else "no convergence report")])
     return head, rows
