@@ -35,6 +35,8 @@ std::string resume_build(const RunProgress& p) {
 std::string state_text(const RunProgress& p) {
     if (p.state == "running")
         return p.writer_pid > 0 ? "running (PID " + std::to_string(p.writer_pid) + ")" : "running";
+    if ((p.state == "stopped" || p.state == "interrupted") && p.shard.rfind("mpi ", 0) == 0)
+        return p.state + " (" + p.shard + "), resume the sweep with `arches_mpi ... --resume`" + resume_build(p);
     if (p.state == "stopped" || p.state == "interrupted")
         return p.state + ", resume it with `arches run SCENARIO --out " + p.directory + " --resume" +
                (p.shard.empty() ? std::string() : " --shard " + p.shard) + "`" + resume_build(p);
@@ -42,7 +44,7 @@ std::string state_text(const RunProgress& p) {
     return p.state;
 }
 
-// "Gamma = 2.19: 1 done, 1 running (118 of 201 taps), 2 pending" for each point.
+// "Gamma = 2.19: 1 done, replica 1 at 118 of 201 taps, 2 pending" for each point.
 void print_points(const RunProgress& p) {
     for (size_t k = 0; k < p.chains.size();) {
         const double gamma = p.chains[k].gamma;
