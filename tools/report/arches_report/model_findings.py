@@ -5,6 +5,7 @@ number is typed in here; every one carries its between-replica sem).
 - crystallization under taps: phi against psi6 over every replica;
 - locked-in stress: the wall loads at rest, against the weight N m g;
 - the arches' sensitivity to the near-tie margin of the supports;
+- the drift of phi left at the steady points, each unresolved, taken together;
 - N = 512 against N = 2048 at the Gamma points both sizes ran.
 
 Units: phi, psi6 and fractions are dimensionless; loads are in units of the
@@ -14,7 +15,8 @@ import math
 
 import numpy as np
 
-from .run_data import mean_sem, value
+from .run_data import PAPER_GAMMA_MIN, mean_sem, value
+from .student_t import normal_quantile, t_cdf
 
 DAGGER = "†"
 
@@ -207,6 +209,47 @@ def sizes(runs):
     return table, text
 
 
+def _stouffer(zs):
+    return sum(zs) / math.sqrt(len(zs)) if zs else math.nan
+
+
+def steady_drift(run):
+    """Table and text: phi's change over the window at each steady point (the ensemble
+    rules' D ± sem and t, analysis.json convergence.ensemble_drift.phi), each t made a
+    normal z with its M - 1 degrees of freedom, and the z combined (Stouffer) over all
+    steady points and over those below the paper's Gamma_min (the weak taps)."""
+    rows, all_z, weak_z = [], [], []
+    g_min = PAPER_GAMMA_MIN.get(run.grains, math.inf)
+    for p in run.points:
+        e = value(p, "convergence", "ensemble_drift", "phi") or {}
+        d, s, t, m = e.get("change"), e.get("change_sem"), e.get("t"), e.get("replicas")
+        if value(p, "convergence", "steady") is not True or not all(
+                isinstance(x, (int, float)) and math.isfinite(x) for x in (d, s, t)) or not m or m < 2:
+            continue
+        z = normal_quantile(min(max(t_cdf(t, m - 1), 1e-15), 1 - 1e-15))
+        all_z.append(z)
+        if p["gamma"] < g_min:
+            weak_z.append(z)
+        rows.append(["%.2f" % p["gamma"], "%+.2g ± %.2g" % (d, s), "%.2f" % t, "%.2f" % z])
+    table = (["Γ", "Δφ over the window", "t (M − 1 dof)", "z"], rows)
+    if not rows:
+        return None, ""
+    up = sum(1 for z in all_z if z > 0)
+    text = ("%s: φ's change over the analysed window at the %s that are steady, each not a resolved drift (what "
+            "steady means under the ensemble rules). It is upward at %d of them. Made normal (each t through its "
+            "Student-t CDF with M − 1 degrees of freedom) and combined, Z = Σz/√n = %.1f over all of them"
+            % (run.label, _points_phrase(len(rows)), up, _stouffer(all_z)))
+    if weak_z:
+        zw = _stouffer(weak_z)
+        text += (" and %.1f over the %d below the paper's Γ_min (%.2f), the weak taps. " % (zw, len(weak_z), g_min)
+                 + ("Together those are a resolved drift (|Z| ≥ 3): φ there still moves, so its value is a bound "
+                    "of the steady one, not the steady one." if abs(zw) >= 3 else
+                    "Together those are consistent with no drift (|Z| < 3)."))
+    else:
+        text += "."
+    return table, text
+
+
 def section(runs):
     """The section's blocks."""
     b = [("p", "Written from the data (analysis.json); loads in units of the pile's weight N m g; "
@@ -216,6 +259,12 @@ def section(runs):
         b.append(("h3", title))
         for run in runs:
             table, text = finding(run)
+            b.append(("p", text))
+            b.append(("table", table))
+    b.append(("h3", "Drift left at the steady points"))
+    for run in runs:
+        table, text = steady_drift(run)
+        if table:
             b.append(("p", text))
             b.append(("table", table))
     for run in runs:

@@ -28,6 +28,15 @@ def _cdf_above_half(x, dof):
     return 0.5 + h / 3 * (f[0] + f[-1] + 4 * f[1:-1:2].sum() + 2 * f[2:-1:2].sum())
 
 
+def t_cdf(x, dof):
+    """P(T <= x) with `dof` degrees of freedom (the normal CDF for dof = inf)."""
+    if dof is None or not math.isfinite(dof):
+        return 0.5 * math.erfc(-x / math.sqrt(2))
+    if dof < 1:
+        raise ValueError("t_cdf: dof = %r < 1" % dof)
+    return float(_cdf_above_half(x, dof)) if x >= 0 else 1.0 - float(_cdf_above_half(-x, dof))
+
+
 def t_quantile(p, dof):
     """x with P(T <= x) = p for 0.5 <= p < 1; the normal quantile for dof = inf."""
     if not 0.5 <= p < 1:

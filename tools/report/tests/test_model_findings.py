@@ -106,3 +106,26 @@ def test_species_pdf_figure_only_for_a_polydisperse_run(tmp_path):
     (tmp_path / "p" / "fn_pdfs_by_species.csv").write_text("\n".join(rows) + "\n")
     files = population_figures.draw_species_pdfs([RunData(str(tmp_path / "p"))], str(tmp_path), ["png"])
     assert files == ["fn_pdfs_by_species.png"]
+
+
+def test_the_drift_left_at_steady_points_is_combined_from_each_points_t(run_of):
+    """Each steady point's t over M - 1 dof becomes a normal z; Stouffer's Z sums them."""
+    import math
+    from arches_report.model_findings import steady_drift
+    from arches_report.student_t import normal_quantile, t_cdf
+    run = run_of("steady_in_range")
+    ts = [2.0, 1.0, -0.5]
+    for p, t in zip(run.points, ts):
+        p.setdefault("convergence", {})["steady"] = True
+        p["convergence"]["ensemble_drift"] = {"phi": {"change": 0.001 * t, "change_sem": 0.001, "t": t,
+                                                      "replicas": 4}}
+    table, text = steady_drift(run)
+    zs = [normal_quantile(t_cdf(t, 3)) for t in ts]
+    assert abs(zs[0] - 1.478) < 0.005             # t = 2 with 3 dof: one-sided p = 0.0697 (tables), z = 1.478
+    assert "upward at 2 of them" in text
+    assert "Z = Σz/√n = %.1f over all of them" % (sum(zs) / math.sqrt(3)) in text
+    assert len(table[1]) == 3
+    # A point that is not steady is not in it.
+    run.points[0]["convergence"]["steady"] = False
+    table, text = steady_drift(run)
+    assert len(table[1]) == 2
