@@ -1,4 +1,4 @@
-"""The report's section "What the model says that the paper does not": four
+"""The report's section "What the model says that the paper does not": its
 findings, each a table and a paragraph written from analysis.json alone (no
 number is typed in here; every one carries its between-replica sem).
 
