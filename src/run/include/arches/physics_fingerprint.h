@@ -17,9 +17,10 @@
 // deposition fall for 20 000 steps (free flight, first contacts, the equilibrium
 // checks), then a tap begins from that pile and runs 20 000 steps (the box's pulse
 // and the pile it throws); both hashes are mixed. About 2.6e6 particle-steps:
-// tens of milliseconds. What it cannot see: code paths a 64-grain pile in 40 000
-// steps never takes (a settled pile's long-time behaviour, the periodic re-sort of
-// large piles, a tap's settling end), so it is a guard, not a proof.
+// tens of milliseconds (it includes four of the engine's spatial re-sorts, one per
+// 10 000 steps). What it cannot see: code paths a 64-grain pile in 40 000 steps
+// never takes (the end of a settle and the recorded tap, what only a large or a
+// long-settled pile does), so it is a guard, not a proof.
 #pragma once
 
 #include <cstdint>
