@@ -132,7 +132,7 @@ void add_status_command(CLI::App& app) {
         const int64_t left = planned - settled;
         if (left > 0 && timed_taps > 0) {
             const double per_tap = timed_cpu / static_cast<double>(timed_taps);
-            const int cores = a->cores > 0 ? a->cores : std::max(1u, std::thread::hardware_concurrency());
+            const int cores = a->cores > 0 ? a->cores : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
             const double cpu_h = per_tap * static_cast<double>(left) / 3600.0;
             // The shards run one chain each: fewer unfinished directories than cores leave cores idle.
             int unfinished = 0;
