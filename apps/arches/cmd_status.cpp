@@ -113,7 +113,14 @@ void add_status_command(CLI::App& app) {
                         p.shard.empty() ? "" : (", shard " + p.shard).c_str(), static_cast<long long>(p.settled()),
                         static_cast<long long>(p.planned()), percent(p.settled(), p.planned()).c_str());
             if (p.capped() > 0) std::printf(", %lld capped", static_cast<long long>(p.capped()));
-            if (p.cpu_seconds() > 0.0) std::printf(", %.2f CPU-h", p.cpu_seconds() / 3600.0);
+            if (p.cpu_seconds() > 0.0) {
+                std::printf(", %.2f CPU-h", p.cpu_seconds() / 3600.0);
+                // Chains begun by builds that did not count CPU time (checkpoint format 3) add none.
+                int64_t counted = 0;  // the taps summary.json counts (its CPU times are as of then)
+                for (const ChainProgress& c : p.chains) counted += c.timed;
+                if (p.timed_taps() < counted)
+                    std::printf(" (over the %lld taps that recorded it)", static_cast<long long>(p.timed_taps()));
+            }
             if (p.cpu_per_tap() > 0.0) std::printf(", %.1f CPU s a tap", p.cpu_per_tap());
             std::printf("\n");
             print_points(p);

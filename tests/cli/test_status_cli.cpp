@@ -1,7 +1,8 @@
 // `arches status` (arches/run_progress.h): a run is "running (PID p)" while its
 // process holds the directory, "stopped" once that process is killed, though
 // summary.json still says running, and "complete" once --resume finishes it;
-// the taps count the deposition and every settled tap; shards add up; --json
+// the taps count the deposition and every settled tap; shards add up; CPU time is
+// counted over the chains that recorded it; --json
 // says the same for scripts; a directory that is not a run is one error line.
 #include <gtest/gtest.h>
 
@@ -105,5 +106,28 @@ TEST(StatusCommand, ShardsAddUp) {
     EXPECT_EQ(both[1]["chains"][0]["gamma"], 5.0);
     const CliResult text = run_cli({"status", a.string(), b.string()});
     EXPECT_NE(text.out.find("all 2: 0 running, 0 to resume: 8 of 8 taps (100 %)"), std::string::npos) << text.out;
+    fs::remove_all(dir);
+}
+
+// A chain begun by a build that did not count CPU time (summary.json cpu_seconds null)
+// adds none: the CPU-h says over how many taps it was counted, and CPU s a tap uses those.
+TEST(StatusCommand, CpuTimeIsCountedOverTheChainsThatRecordedIt) {
+    const fs::path dir = fresh_dir("status_cpu");
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 1, 2, "", 2));
+    const fs::path run = dir / "run";
+    ASSERT_EQ(run_cli({"run", sc.string(), "--out", run.string(), "--quiet", "--no-analysis"}).exit_code, 0);
+    json s = json::parse(read_bytes(run / "summary.json"));
+    json& reps = s["points"][0]["replicas"];
+    ASSERT_EQ(reps.size(), 2u);
+    const double cpu0 = reps[0]["cpu_seconds"];
+    reps[1]["cpu_seconds"] = nullptr;
+    write_file(run / "summary.json", s.dump(2) + "\n");
+    const json j = status_json({run.string()});
+    EXPECT_DOUBLE_EQ(j[0]["cpu_seconds"].get<double>(), cpu0);
+    const CliResult text = run_cli({"status", run.string()});
+    EXPECT_NE(text.out.find("CPU-h (over the 4 taps that recorded it)"), std::string::npos) << text.out;
+    char per_tap[64];
+    std::snprintf(per_tap, sizeof per_tap, ", %.1f CPU s a tap", cpu0 / 4.0);
+    EXPECT_NE(text.out.find(per_tap), std::string::npos) << text.out;
     fs::remove_all(dir);
 }
