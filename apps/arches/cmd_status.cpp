@@ -53,7 +53,10 @@ void print_points(const RunProgress& p) {
         for (; k < p.chains.size() && p.chains[k].gamma == gamma; ++k) {
             const ChainProgress& c = p.chains[k];
             if (c.status == "done") ++done;
-            else if (c.status == "pending") ++pending;
+            else if (c.status == "pending" && c.settled == 0) ++pending;
+            else if (c.status == "pending")  // begun, then waiting: an extended run's chains until their turn
+                running += (running.empty() ? "" : ", ") + std::string("replica ") + std::to_string(c.replica) +
+                           " waiting at " + std::to_string(c.settled) + " of " + std::to_string(c.planned) + " taps";
             else if (c.status == "failed") ++failed;
             else
                 running += (running.empty() ? "" : ", ") + std::string("replica ") + std::to_string(c.replica) +

@@ -129,5 +129,11 @@ TEST(StatusCommand, CpuTimeIsCountedOverTheChainsThatRecordedIt) {
     char per_tap[64];
     std::snprintf(per_tap, sizeof per_tap, ", %.1f CPU s a tap", cpu0 / 4.0);
     EXPECT_NE(text.out.find(per_tap), std::string::npos) << text.out;
+    // A begun chain waiting for its turn (an extension's) is not "pending" from scratch.
+    reps[1]["status"] = "pending";
+    write_file(run / "summary.json", s.dump(2) + "\n");
+    const CliResult waiting = run_cli({"status", run.string()});
+    EXPECT_NE(waiting.out.find("  Gamma = 4: 1 done, replica 1 waiting at 4 of 4 taps\n"), std::string::npos)
+        << waiting.out;
     fs::remove_all(dir);
 }
