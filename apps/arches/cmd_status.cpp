@@ -34,7 +34,12 @@ std::string resume_build(const RunProgress& p) {
 
 std::string state_text(const RunProgress& p) {
     if (p.state == "running")
-        return p.writer_pid > 0 ? "running (PID " + std::to_string(p.writer_pid) + ")" : "running";
+        return p.writer_pid > 0 ? "running (PID " + std::to_string(p.writer_pid) +
+                                      (p.writer_command.empty() || p.writer_command == "arches run"
+                                           ? std::string()
+                                           : ", " + p.writer_command) +
+                                      ")"
+                                : "running";
     if ((p.state == "stopped" || p.state == "interrupted") && p.shard.rfind("mpi ", 0) == 0)
         return p.state + " (" + p.shard + "), resume the sweep with `arches_mpi ... --resume`" + resume_build(p);
     if (p.state == "stopped" || p.state == "interrupted")

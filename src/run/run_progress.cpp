@@ -118,6 +118,7 @@ RunProgress read_run_progress(const std::string& dir, bool fingerprint) {
     if (w.pid != 0) {
         p.state = "running";  // whatever summary.json says: it is rewritten as the run goes
         p.writer_pid = w.pid;
+        p.writer_command = w.command;
     } else if (status == "running") {
         p.state = "stopped";
     } else if (status == "complete" || status == "interrupted" || status == "failed") {

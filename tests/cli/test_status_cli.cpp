@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arches/run_lock.h"
 #include "cli_runner.h"
 
 using namespace arches_test;
@@ -135,5 +136,23 @@ TEST(StatusCommand, CpuTimeIsCountedOverTheChainsThatRecordedIt) {
     const CliResult waiting = run_cli({"status", run.string()});
     EXPECT_NE(waiting.out.find("  Gamma = 4: 1 done, replica 1 waiting at 4 of 4 taps\n"), std::string::npos)
         << waiting.out;
+    fs::remove_all(dir);
+}
+
+// Whoever holds the directory is named: a run by its PID, another writer (arches
+// analyze rewriting the analysis) by its PID and command. Here this process holds it.
+TEST(StatusCommand, AWriterOtherThanARunIsNamed) {
+    const fs::path dir = fresh_dir("status_writer");
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 0, 2));
+    const fs::path run = dir / "run";
+    ASSERT_EQ(run_cli({"run", sc.string(), "--out", run.string(), "--quiet", "--no-analysis"}).exit_code, 0);
+    {
+        arches::RunDirectoryLock lock(run.string(), "arches analyze");
+        const CliResult r = run_cli({"status", run.string()});
+        EXPECT_NE(r.out.find(run.string() + ": running (PID " + std::to_string(::getpid()) + ", arches analyze)"),
+                  std::string::npos)
+            << r.out;
+    }
+    EXPECT_NE(run_cli({"status", run.string()}).out.find(run.string() + ": complete"), std::string::npos);
     fs::remove_all(dir);
 }

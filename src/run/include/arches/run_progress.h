@@ -35,6 +35,7 @@ struct RunProgress {
     std::string state;
     std::string message;        ///< summary.json's message of a failed or interrupted run
     long writer_pid = 0;        ///< the running process (state running), else 0
+    std::string writer_command; ///< what it recorded it is ("arches run", "arches analyze")
     std::string shard;          ///< "i/n", or empty for a whole run (summary.json's "0/1")
     /// summary.json's physics_fingerprint ("" if the run has none), and this build's on
     /// the run's resolved scenario ("" if it could not be computed): where they differ,
