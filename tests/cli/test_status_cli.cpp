@@ -1,8 +1,8 @@
 // `arches status` (arches/run_progress.h): a run is "running (PID p)" while its
 // process holds the directory, "stopped" once that process is killed, though
-// summary.json still says running, and "complete" once --resume finishes it;
-// the taps count the deposition and every settled tap; shards add up; CPU time is
-// counted over the chains that recorded it; --json
+// summary.json still says running, and "complete" once --resume finishes it; another
+// writer is named with its command; the taps count the deposition and every settled
+// tap; shards add up; CPU time is counted over the chains that recorded it; --json
 // says the same for scripts; a directory that is not a run is one error line.
 #include <gtest/gtest.h>
 
