@@ -12,17 +12,9 @@ READERS = {**readers.READERS, **derived.READERS}
 def each(run, points, unit, inner, *args):
     """READERS[inner] at each point alone, for a claim that must hold at every one of
     them (verdicts.every_*): the items, and the smallest value as the number."""
-    items = []
-    for p in points:
-        ev = READERS[inner](run, [p], unit, *args)
-        if ev is not None and not ev.missing:
-            items.append(("at " + readers.at(p), ev))
-    if not items:
+    items, ev = readers.per_point(run, points, unit, READERS[inner], *args)
+    if ev is None:
         return Evidence(missing="no point has the number (%s)" % inner)
-    low = min(items, key=lambda it: it[1].value)[1]
-    ev = Evidence(value=low.value, sem=low.sem, sem_between=low.sem_between, sd_between=low.sd_between,
-                  dof=low.dof, interval=low.interval, interval_how=low.interval_how, extra=dict(low.extra))
-    ev.extra["items"] = items
     ev.text = "; ".join(item.text for _, item in sorted(items, key=lambda it: it[1].value))  # the smallest first
     return ev
 

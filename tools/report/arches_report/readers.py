@@ -146,20 +146,32 @@ def relative(run, points, unit, a, b, c):
     return ev
 
 
+def per_point(run, points, unit, reader, *args):
+    """reader(run, [p], unit, *args) at each point alone: the ("at Γ = x", Evidence) items
+    that have a number, and an Evidence that is the smallest item's with the items in
+    extra["items"] (None if no point has one). For claims that must hold at every point
+    (verdicts.every_*); the caller writes the text."""
+    items = []
+    for p in points:
+        ev = reader(run, [p], unit, *args)
+        if ev is not None and not ev.missing:
+            items.append(("at " + at(p), ev))
+    if not items:
+        return items, None
+    low = min(items, key=lambda it: it[1].value)[1]
+    ev = Evidence(value=low.value, sem=low.sem, sem_between=low.sem_between, sd_between=low.sd_between,
+                  dof=low.dof, interval=low.interval, interval_how=low.interval_how, extra=dict(low.extra))
+    ev.extra["items"] = items
+    return items, ev
+
+
 def relative_every(run, points, unit, a, b, c):
     """(a - b) / c at each point, for a claim the paper makes over the whole sweep
     (a figure against Γ): every point's number, judged one by one (verdicts.every_interval)."""
-    items = []
-    for p in points:
-        ev = relative(run, [p], unit, a, b, c)
-        if not ev.missing:
-            items.append(("at " + at(p), ev))
-    if not items:
+    items, ev = per_point(run, points, unit, relative, a, b, c)
+    if ev is None:
         return Evidence(missing="%s, %s not in analysis.json" % (a, b))
     (lo_label, lo), (hi_label, hi) = min(items, key=lambda it: it[1].value), max(items, key=lambda it: it[1].value)
-    ev = Evidence(value=lo.value, sem=lo.sem, sem_between=lo.sem_between, sd_between=lo.sd_between, dof=lo.dof,
-                  interval=lo.interval, interval_how=lo.interval_how)
-    ev.extra["items"] = items
     ev.text = ("%s %s" % (core_text(lo, unit), lo_label) if len(items) == 1 else
                "from %s %s to %s %s (%d points)" % (core_text(lo, unit), lo_label, core_text(hi, unit), hi_label,
                                                     len(items)))
