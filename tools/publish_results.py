@@ -27,8 +27,15 @@ published report regenerates byte for byte.
       sittings), for committing as they grow: the same files as a publication
       (without requiring analysis.json), into DEST/LABEL, which is replaced
       as a whole by each call; nothing else in DEST is touched, and no report
-      is rendered.  A chain that has not recorded yet has an empty
-      configurations.bin; it is never copied, nor is any checkpoint.
+      is rendered.  With them go the checkpoints that let the run go on on
+      another machine from the copy alone (`cp -r DEST/LABEL RUN` then
+      `arches run SCENARIO --out RUN --resume`): every chain's
+      checkpoint.discarded.bin (the chain at the end of its discarded taps,
+      from which its recorded taps run again to the same bytes) and the
+      checkpoint.bin of every chain not yet done (used when it has recorded
+      nothing, since then it needs no configurations.bin).  Never
+      configurations.bin or dumps (docs/outputs.md, "checkpoint.bin and exact
+      resume").
 
   publish_results.py --check-size DEST --max-mb 20
       Fails if DEST holds more than the given size in all.
@@ -60,7 +67,7 @@ def copy_run(run, dest):
 
 # The files a reader needs: RUN_FILES and the run's CSVs, every point.json and
 # every replica's CHAIN_FILES.
-def copy_small_outputs(run, dest):
+def copy_small_outputs(run, dest, checkpoints=False):
     if not os.path.isfile(os.path.join(run, "summary.json")):
         fail("%s: no summary.json (not a run directory)" % run)
     os.makedirs(dest)
@@ -79,9 +86,39 @@ def copy_small_outputs(run, dest):
                     continue
                 rdst = os.path.join(pdir, rep)
                 os.makedirs(rdst)
+                # The checkpoints first: a chain going on appends to taps.csv after
+                # it writes a checkpoint, so the taps.csv copied after it is at
+                # least as long as the checkpoint counts (a resume cuts it back).
+                if checkpoints:
+                    for f in resume_checkpoints(rsrc):
+                        shutil.copy2(os.path.join(rsrc, f), rdst)
                 for f in CHAIN_FILES:
                     if os.path.isfile(os.path.join(rsrc, f)):
                         shutil.copy2(os.path.join(rsrc, f), rdst)
+
+
+# The checkpoints of a chain that resume it without its large files.
+def resume_checkpoints(chain):
+    names = []
+    if not os.path.isfile(os.path.join(chain, "chain.json")) and os.path.isfile(os.path.join(chain, "checkpoint.bin")):
+        names.append("checkpoint.bin")
+    if os.path.isfile(os.path.join(chain, "checkpoint.discarded.bin")):
+        names.append("checkpoint.discarded.bin")
+    elif recorded_any(os.path.join(chain, "taps.csv")):
+        print("publish_results: warning: %s has recorded taps but no checkpoint.discarded.bin (a build before it "
+              "was written): from this copy it would run again from its deposition" % chain, file=sys.stderr)
+    return names
+
+
+def recorded_any(taps_csv):
+    if not os.path.isfile(taps_csv):
+        return False
+    with open(taps_csv) as f:
+        header = f.readline().strip().split(",")
+        if "recorded" not in header:
+            return False
+        col = header.index("recorded")
+        return any(len(row) > col and row[col] == "1" for row in (line.strip().split(",") for line in f))
 
 
 def render(arches, dest, labels, out):
@@ -113,7 +150,7 @@ def progress(a):
         dest = os.path.join(a.progress, label)
         if os.path.isdir(dest):
             shutil.rmtree(dest)
-        copy_small_outputs(run, dest)
+        copy_small_outputs(run, dest, checkpoints=True)
     print("publish_results: progress of %d runs in %s (%.1f MB)" % (len(labels), a.progress, size_mb(a.progress)))
 
 

@@ -32,6 +32,8 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 constexpr const char* kResolvedName = "scenario.resolved.json";
+// A chain's checkpoint at the end of its discarded taps (resume_checkpoint).
+constexpr const char* kDiscardedCheckpointName = "checkpoint.discarded.bin";
 // summary.json shows the chains' progress (taps settled) at least this often while they run [s].
 constexpr double kSummaryInterval = 10.0;
 
@@ -347,6 +349,73 @@ private:
         stop_ = true;
     }
 
+    // The checkpoint chain `id` resumes from: checkpoint.bin when the outputs it
+    // continues (taps.csv, configurations.bin, the dump) hold at least the bytes it
+    // counts; otherwise the chain's checkpoint at the end of its discarded taps
+    // (checkpoint.discarded.bin), from which its recorded taps run again to the same
+    // bytes. That is how a run directory copied without its large files (the
+    // progress published between sittings, tools/publish_results.py --progress)
+    // goes on on another machine. The chain's results (chain.json, point.json) are
+    // then removed, as they are written again when it finishes.
+    PointCheckpoint resume_checkpoint(const ChainId& id, const fs::path& cdir) {
+        const fs::path ck_path = cdir / "checkpoint.bin";
+        const fs::path discarded_path = cdir / kDiscardedCheckpointName;
+        auto read = [&](const fs::path& path) {
+            PointCheckpoint ck;
+            try {
+                ck = read_checkpoint(path.string());
+            } catch (const std::exception& e) {
+                throw UnusableCheckpoint(std::string(e.what()) + "; the chain cannot be resumed from it (delete " +
+                                         cdir.string() + " to run this chain again from its start)");
+            }
+            const bool earlier = earlier_hashes_.count(ck.scenario_hash) > 0;  // written before an extension
+            if ((ck.scenario_hash != sc_.hash() && !earlier) || ck.point != static_cast<int32_t>(id.point) ||
+                ck.replica != id.replica)
+                throw RunError(path.string() + ": belongs to another scenario or chain");
+            return ck;
+        };
+        std::string gap = "it has no checkpoint.bin";
+        if (fs::exists(ck_path)) {
+            const PointCheckpoint ck = read(ck_path);
+            gap = missing_output(cdir, ck);
+            if (gap.empty()) return ck;
+        }
+        if (!fs::exists(discarded_path))
+            throw RunError(cdir.string() + ": " + gap + ", and no " + kDiscardedCheckpointName +
+                           " to run its recorded taps again from (delete the directory to run this chain again from "
+                           "its start)");
+        const PointCheckpoint ck = read(discarded_path);
+        const std::string still = missing_output(cdir, ck);
+        if (!still.empty()) throw RunError(cdir.string() + ": " + still);
+        if (!opt_.quiet)
+            std::fprintf(stderr, "arches: %s: %s; its recorded taps run again from %s (the end of tap %d)\n",
+                         chain_label(id, gamma(id)).c_str(), gap.c_str(), kDiscardedCheckpointName,
+                         ck.records.empty() ? 0 : ck.records.back().tap);
+        std::error_code ec;
+        fs::remove(cdir / "chain.json", ec);
+        fs::remove(dir_ / point_directory_name(id.point) / "point.json", ec);
+        return ck;
+    }
+
+    // What of the outputs checkpoint `ck` continues is missing or short in `cdir`
+    // ("" when nothing is).
+    std::string missing_output(const fs::path& cdir, const PointCheckpoint& ck) const {
+        auto short_of = [&](const char* name, uint64_t bytes) -> std::string {
+            const fs::path p = cdir / name;
+            std::error_code ec;
+            const bool there = fs::exists(p, ec);
+            const uint64_t have = there ? fs::file_size(p, ec) : 0;
+            if (bytes == 0 || (there && have >= bytes)) return "";
+            return there ? p.string() + " is shorter (" + std::to_string(have) + " bytes) than its checkpoint says (" +
+                               std::to_string(bytes) + ")"
+                         : p.string() + " is missing (its checkpoint continues " + std::to_string(bytes) + " bytes of it)";
+        };
+        std::string gap = short_of("taps.csv", ck.taps_csv_bytes);
+        if (gap.empty() && sc_.output.configurations) gap = short_of("configurations.bin", ck.configurations_bytes);
+        if (gap.empty() && sc_.output.dump == "lammps") gap = short_of("dump.lammpstrj", ck.dump_bytes);
+        return gap;
+    }
+
     void run_chain(const ChainId& id) {
         // A chain runs on this one thread from here to its last save, so the thread's
         // CPU clock is the chain's cost, whatever else the machine runs (the deposition included).
@@ -362,17 +431,9 @@ private:
         ck.scenario_hash = sc_.hash();
         ck.point = static_cast<int32_t>(id.point);
         ck.replica = id.replica;
-        if (fs::exists(ck_path)) {
-            try {
-                ck = read_checkpoint(ck_path.string());
-            } catch (const std::exception& e) {
-                throw UnusableCheckpoint(std::string(e.what()) + "; the chain cannot be resumed from it (delete " +
-                                         cdir.string() + " to run this chain again from its start)");
-            }
-            const bool earlier = earlier_hashes_.count(ck.scenario_hash) > 0;  // written before an extension
-            if ((ck.scenario_hash != sc_.hash() && !earlier) || ck.point != static_cast<int32_t>(id.point) ||
-                ck.replica != id.replica)
-                throw RunError(ck_path.string() + ": belongs to another scenario or chain");
+        const fs::path discarded_path = cdir / kDiscardedCheckpointName;
+        if (fs::exists(ck_path) || fs::exists(discarded_path)) {
+            ck = resume_checkpoint(id, cdir);
             ck.scenario_hash = sc_.hash();
             runner.resume(ck.pile, ck.position);
             if (!opt_.quiet && !runner.done())
@@ -457,6 +518,10 @@ private:
                     if (observer) observer->on_recorded_tap(id, r.tap, c);
                 }
                 save();
+                // The chain at the end of its discarded taps, kept for good: every output
+                // but taps.csv is still empty here, so this file and taps.csv alone resume
+                // the chain where its large files are gone (resume_checkpoint).
+                if (!r.recorded && r.tap == def.taps_discard) write_checkpoint(discarded_path.string(), ck);
                 std::lock_guard<std::mutex> lock(mutex_);
                 ChainStatus& st = status(id);
                 st.taps_done = static_cast<int32_t>(ck.records.size());

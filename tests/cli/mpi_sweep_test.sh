@@ -21,7 +21,7 @@ if [ "$(id -u)" -eq 0 ]; then flags+=(--allow-run-as-root); fi
 mpi_run() { "$MPIEXEC" "${flags[@]}" -n 2 "$MPI_APP" run "$@"; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
 # diff -r also reports a file present on one side only.
-same_tree() { diff -r -x summary.json -x checkpoint.bin -x .arches.lock "$1" "$2" > /dev/null; }
+same_tree() { diff -r -x summary.json -x checkpoint.bin -x checkpoint.discarded.bin -x .arches.lock "$1" "$2" > /dev/null; }
 checksums() { (cd "$1" && find . -type f ! -name .arches.lock | sort | xargs md5sum); }
 
 # The 3-point, 2-replica scenario of tests/cli/test_shard_merge.cpp (40 grains, 2 recorded taps).
@@ -36,13 +36,13 @@ mpi_run tiny.json --out merged --quiet || fail "arches_mpi run exited with $?"
 
 # 1. Byte for byte equal to the single-process run, and not vacuously: the 3
 # point directories with their taps, frames and dump, and the analysis.
-same_tree whole merged || { diff -rq -x summary.json -x checkpoint.bin -x .arches.lock whole merged >&2; fail "merged != whole"; }
+same_tree whole merged || { diff -rq -x summary.json -x checkpoint.bin -x checkpoint.discarded.bin -x .arches.lock whole merged >&2; fail "merged != whole"; }
 for f in analysis.json fig2_phi_arches.csv scenario.resolved.json point_000/replica_000/taps.csv \
          point_001/replica_001/configurations.bin point_002/replica_000/dump.lammpstrj point_002/point.json \
          point_002/replica_001/chain.json; do
   [ -s "merged/$f" ] || fail "merged/$f missing or empty"
 done
-n_files=$(find whole -type f ! -name summary.json ! -name checkpoint.bin ! -name .arches.lock | wc -l)
+n_files=$(find whole -type f ! -name summary.json ! -name checkpoint.bin ! -name checkpoint.discarded.bin ! -name .arches.lock | wc -l)
 [ "$n_files" -ge 35 ] || fail "only $n_files files compared"
 
 # 2. Chain counts: 3 points done in the merged summary with the whole run's
@@ -130,7 +130,7 @@ kill -INT "$mpirun_pid"
 wait "$mpirun_pid" && fail "the interrupted run exited 0"
 [ ! -e cut ] || fail "the run finished before it was interrupted; the resume check would be vacuous"
 mpi_run tiny.json --out cut --resume --quiet "${longer[@]}" || fail "--resume after the interruption exited with $?"
-same_tree whole4 cut || { diff -rq -x summary.json -x checkpoint.bin -x .arches.lock whole4 cut >&2; fail "resumed != whole"; }
+same_tree whole4 cut || { diff -rq -x summary.json -x checkpoint.bin -x checkpoint.discarded.bin -x .arches.lock whole4 cut >&2; fail "resumed != whole"; }
 
 cd / && rm -rf "$WORK"
 echo "mpi_sweep_test: all checks passed"

@@ -64,8 +64,8 @@ protected:
     static void expect_resume_completes_exactly(const fs::path& out) {
         const CliResult r = run_cli(run_args(out, true));
         ASSERT_EQ(r.exit_code, 0) << r.err;
-        EXPECT_EQ(changed_files(tree(*dir_ / "ref", {"summary.json", "checkpoint.bin"}),
-                                tree(out, {"summary.json", "checkpoint.bin"})),
+        EXPECT_EQ(changed_files(tree(*dir_ / "ref", kTimedFiles),
+                                tree(out, kTimedFiles)),
                   std::vector<std::string>{});
         EXPECT_EQ(json::parse(read_bytes(out / "summary.json"))["status"], "complete");
     }

@@ -20,7 +20,8 @@ std::string two_point_scenario(const std::string& start = "") {
       "output": {"dump": "lammps"}})";
 }
 
-const std::vector<std::string> kTimings = {"summary.json", "checkpoint.bin", "extensions.json"};
+// Timings, and the scenario hashes of the checkpoints written before an extension.
+const std::vector<std::string> kTimings = {"summary.json", "checkpoint.bin", "checkpoint.discarded.bin", "extensions.json"};
 
 CliResult run(const fs::path& sc, const fs::path& out, std::vector<std::string> extra) {
     std::vector<std::string> args = {"run", sc.string(), "--out", out.string(), "--quiet", "--jobs", "2"};

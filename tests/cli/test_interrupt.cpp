@@ -55,7 +55,7 @@ bool Interrupt::ref_ok_ = false;
 // uninterrupted run's.
 void interrupt_and_resume(const fs::path& dir, int sig) {
     const fs::path sc = dir / "tiny.json";
-    const auto expected = tree(dir / "ref", {"summary.json", "checkpoint.bin"});
+    const auto expected = tree(dir / "ref", kTimedFiles);
     const fs::path out = dir / (sig == SIGINT ? "int" : "term");
     const fs::path chains[2] = {out / "point_000" / "replica_000", out / "point_000" / "replica_001"};
     const pid_t pid = spawn_cli({"run", sc.string(), "--out", out.string(), "--quiet", "--jobs", "2", "--bootstrap", "0"},
@@ -98,7 +98,7 @@ void interrupt_and_resume(const fs::path& dir, int sig) {
     const CliResult again = run_cli({"run", sc.string(), "--out", out.string(), "--resume", "--jobs", "2", "--bootstrap", "0"});
     ASSERT_EQ(again.exit_code, 0) << again.err;
     EXPECT_EQ(occurrences(again.err, "resuming at tap"), 2) << again.err;
-    EXPECT_EQ(changed_files(expected, tree(out, {"summary.json", "checkpoint.bin"})), std::vector<std::string>{});
+    EXPECT_EQ(changed_files(expected, tree(out, kTimedFiles)), std::vector<std::string>{});
     EXPECT_EQ(json::parse(read_bytes(out / "summary.json"))["status"], "complete");
 }
 

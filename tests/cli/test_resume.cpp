@@ -71,8 +71,8 @@ TEST(Resume, KilledRunResumesToByteIdenticalOutputs) {
     const size_t open = r.err.rfind('(', at);
     EXPECT_GT(std::stoll(r.err.substr(open + 1, at - open - 1)), 0) << r.err;
 
-    const auto ref = tree(dir / "ref", {"summary.json", "checkpoint.bin"});
-    const auto got = tree(out, {"summary.json", "checkpoint.bin"});
+    const auto ref = tree(dir / "ref", kTimedFiles);
+    const auto got = tree(out, kTimedFiles);
     EXPECT_EQ(ref.size(), got.size());
     for (const auto& [name, bytes] : ref) EXPECT_TRUE(got.count(name) && got.at(name) == bytes) << name << " differs";
     const nlohmann::json summary = nlohmann::json::parse(read_bytes(out / "summary.json"));
@@ -90,4 +90,66 @@ TEST(Resume, KilledRunResumesToByteIdenticalOutputs) {
     }
     EXPECT_DOUBLE_EQ(summary["cpu_seconds"].get<double>(), cpu_total);
     fs::remove_all(dir);
+}
+
+// A run directory copied without its large files (what tools/publish_results.py
+// --progress keeps between sittings: the small outputs and the checkpoints) goes on
+// on another machine to the bytes of an uninterrupted run. A chain whose
+// configurations.bin is gone runs its recorded taps again from the checkpoint it
+// kept at the end of its discarded taps (checkpoint.discarded.bin), whether its
+// checkpoint.bin came along (replica 0) or not (replica 1).
+TEST(Resume, ARunCopiedWithoutItsLargeFilesGoesOnToTheSameBytes) {
+    const fs::path dir = fresh_dir("resume_small_copy");
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 2, 3, "", 2));
+    const fs::path ref = dir / "ref";
+    ASSERT_EQ(run_cli({"run", sc.string(), "--out", ref.string(), "--quiet", "--jobs", "1"}).exit_code, 0);
+    for (const char* chain : {"replica_000", "replica_001"}) {
+        const fs::path kept = ref / "point_000" / chain / "checkpoint.discarded.bin";
+        ASSERT_TRUE(fs::exists(kept)) << kept;
+        // Written once, at the end of the second (last discarded) tap: the deposition
+        // and two taps are behind it, and nothing recorded.
+        EXPECT_LT(fs::file_size(kept), fs::file_size(ref / "point_000" / chain / "checkpoint.bin"));
+    }
+
+    const fs::path copy = dir / "copy";
+    for (const char* name : {"summary.json", "scenario.resolved.json"}) {
+        fs::create_directories(copy);
+        fs::copy_file(ref / name, copy / name);
+    }
+    for (const char* chain : {"replica_000", "replica_001"}) {
+        fs::create_directories(copy / "point_000" / chain);
+        for (const char* name : {"taps.csv", "chain.json", "checkpoint.discarded.bin"})
+            fs::copy_file(ref / "point_000" / chain / name, copy / "point_000" / chain / name);
+    }
+    fs::copy_file(ref / "point_000" / "replica_000" / "checkpoint.bin",
+                  copy / "point_000" / "replica_000" / "checkpoint.bin");
+    const auto small = tree(copy, {});
+
+    // Without the kept checkpoint a chain cannot go on: the error names the chain's
+    // directory and what is missing, and nothing in the copy changes.
+    const fs::path bare = dir / "bare";
+    fs::copy(copy, bare, fs::copy_options::recursive);
+    fs::remove(bare / "point_000" / "replica_000" / "checkpoint.discarded.bin");
+    const CliResult no = run_cli({"run", sc.string(), "--out", bare.string(), "--resume", "--jobs", "1", "--quiet"});
+    EXPECT_NE(no.exit_code, 0);
+    EXPECT_NE(no.err.find((bare / "point_000" / "replica_000").string() + ": " +
+                          (bare / "point_000" / "replica_000" / "configurations.bin").string() +
+                          " is missing (its checkpoint continues"),
+              std::string::npos)
+        << no.err;
+    EXPECT_NE(no.err.find("and no checkpoint.discarded.bin to run its recorded taps again from"), std::string::npos)
+        << no.err;
+    EXPECT_FALSE(fs::exists(bare / "point_000" / "replica_000" / "configurations.bin"));
+
+    const CliResult r = run_cli({"run", sc.string(), "--out", copy.string(), "--resume", "--jobs", "1"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("configurations.bin is missing (its checkpoint continues"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("it has no checkpoint.bin; its recorded taps run again from checkpoint.discarded.bin (the end of tap 2)"),
+              std::string::npos)
+        << r.err;
+    const auto want = tree(ref, kTimedFiles);
+    const auto got = tree(copy, kTimedFiles);
+    EXPECT_EQ(changed_files(want, got), std::vector<std::string>{});
+    EXPECT_GT(want.size(), small.size());  // the configurations, dumps and analysis came back
+    EXPECT_EQ(nlohmann::json::parse(read_bytes(copy / "summary.json"))["status"], "complete");
 }

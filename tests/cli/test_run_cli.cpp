@@ -26,8 +26,8 @@ TEST(RunCli, SweepWritesEveryOutputAndJobsDoNotChangeResults) {
     // Fresh-deposition chains are independent: every output byte is the same for
     // any number of workers (summary.json differs only in jobs and timings).
     // checkpoint.bin holds wall-clock timings; everything else is compared.
-    const auto t1 = tree(dir / "j1", {"summary.json", "checkpoint.bin"});
-    const auto t2 = tree(dir / "j2", {"summary.json", "checkpoint.bin"});
+    const auto t1 = tree(dir / "j1", kTimedFiles);
+    const auto t2 = tree(dir / "j2", kTimedFiles);
     EXPECT_EQ(t1.size(), t2.size());
     for (const auto& [name, bytes] : t1) EXPECT_TRUE(t2.count(name) && t2.at(name) == bytes) << name;
 
@@ -85,7 +85,7 @@ TEST(RunCli, SweepWritesEveryOutputAndJobsDoNotChangeResults) {
     // Resuming a complete run changes nothing.
     const CliResult again = run_cli({"run", sc.string(), "--out", (dir / "j1").string(), "--resume", "--quiet"});
     EXPECT_EQ(again.exit_code, 0) << again.err;
-    EXPECT_EQ(tree(dir / "j1", {"summary.json", "checkpoint.bin"}), t1);
+    EXPECT_EQ(tree(dir / "j1", kTimedFiles), t1);
     fs::remove_all(dir);
 }
 

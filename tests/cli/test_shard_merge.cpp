@@ -16,7 +16,6 @@ bool one_line_error(const CliResult& r) { return count_lines(r.err) == 1 && r.er
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // The wall-clock files, as in the resume test; every other byte must match.
-const std::vector<std::string> kTimed = {"summary.json", "checkpoint.bin"};
 
 }  // namespace
 
@@ -63,8 +62,8 @@ TEST(ShardMerge, TwoShardsMergeToTheWholeRunByteForByte) {
     // Each point's result depends only on its own seed and Gamma, and the
     // analysis is recomputed from the same configurations, so every byte except
     // the timings is the same as the single-process run.
-    const auto ref = tree(dir / "whole", kTimed);
-    const auto got = tree(dir / "merged", kTimed);
+    const auto ref = tree(dir / "whole", kTimedFiles);
+    const auto got = tree(dir / "merged", kTimedFiles);
     EXPECT_EQ(ref.size(), got.size());
     EXPECT_TRUE(ref.count("analysis.json"));
     for (const auto& [name, bytes] : ref) EXPECT_TRUE(got.count(name) && got.at(name) == bytes) << name << " differs";
@@ -86,7 +85,7 @@ TEST(ShardMerge, TwoShardsMergeToTheWholeRunByteForByte) {
     // A merged directory is a whole run: resuming it changes nothing.
     const CliResult again = run_cli({"run", sc.string(), "--out", (dir / "merged").string(), "--resume", "--quiet"});
     EXPECT_EQ(again.exit_code, 0) << again.err;
-    EXPECT_EQ(tree(dir / "merged", kTimed), ref);
+    EXPECT_EQ(tree(dir / "merged", kTimedFiles), ref);
 
     // A missing chain: named, and OUT is not created (shard 0/2 lacks replica 1 of point 0 first).
     CliResult r = run_cli({"merge", "--out", (dir / "m1").string(), (dir / "shard0").string(), "--quiet"});
@@ -117,7 +116,7 @@ TEST(ShardMerge, TwoShardsMergeToTheWholeRunByteForByte) {
     r = run_cli({"merge", "--out", (dir / "merged").string(), (dir / "shard0").string(), (dir / "shard1").string()});
     EXPECT_NE(r.exit_code, 0);
     EXPECT_TRUE(has(r.err, "not empty")) << r.err;
-    EXPECT_EQ(tree(dir / "merged", kTimed), ref);
+    EXPECT_EQ(tree(dir / "merged", kTimedFiles), ref);
     // Not a run directory at all.
     r = run_cli({"merge", "--out", (dir / "m4").string(), (dir / "shard0").string(), dir.string()});
     EXPECT_NE(r.exit_code, 0);

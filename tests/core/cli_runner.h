@@ -141,6 +141,10 @@ inline int settled_rows(const fs::path& taps_csv) {
     return lines > 0 ? lines - 1 : 0;
 }
 
+/// The files of a run directory that hold timings (wall and CPU seconds), so that a
+/// resumed, sharded or interrupted run differs from an uninterrupted one only in them.
+inline const std::vector<std::string> kTimedFiles = {"summary.json", "checkpoint.bin", "checkpoint.discarded.bin"};
+
 /// Every regular file under `dir` (relative path -> bytes), except `skip` names and
 /// the run directory's lock file (arches/run_lock.h: empty once released, but a
 /// merged directory has none).

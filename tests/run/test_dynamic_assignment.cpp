@@ -19,7 +19,6 @@ using nlohmann::json;
 
 namespace {
 
-const std::vector<std::string> kTimed = {"summary.json", "checkpoint.bin"};
 
 arches::RunOptions options(const fs::path& out) {
     arches::RunOptions opt;
@@ -63,11 +62,11 @@ TEST(DynamicAssignment, TwoDirectoriesFedByOneCounterMergeToTheWholeRun) {
     EXPECT_EQ(done, 6);
     arches::merge_runs({(dir / "rank_0").string(), (dir / "rank_1").string()}, (dir / "merged").string());
     // A chain depends only on its Gamma and seed: same bytes, whichever thread ran it.
-    const auto ref = tree(dir / "whole", kTimed);
-    EXPECT_EQ(ref.size(), tree(dir / "merged", kTimed).size());
+    const auto ref = tree(dir / "whole", kTimedFiles);
+    EXPECT_EQ(ref.size(), tree(dir / "merged", kTimedFiles).size());
     // scenario.resolved.json + 3 points x (point.json + 2 replicas x (taps, frames, dump, chain.json))
     EXPECT_GE(ref.size(), 1u + 3u * (1u + 2u * 4u));
-    EXPECT_EQ(tree(dir / "merged", kTimed), ref);
+    EXPECT_EQ(tree(dir / "merged", kTimedFiles), ref);
 
     // Resuming a directory under another label (here as a --shard) is refused.
     arches::RunOptions wrong = options(dir / "rank_0");
