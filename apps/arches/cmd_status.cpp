@@ -83,7 +83,8 @@ nlohmann::json to_json(const RunProgress& p) {
     nlohmann::json chains = nlohmann::json::array();
     for (const ChainProgress& c : p.chains)
         chains.push_back({{"gamma", c.gamma}, {"replica", c.replica}, {"status", c.status}, {"taps_settled", c.settled},
-                          {"taps_planned", c.planned}, {"capped_taps", c.capped}, {"cpu_seconds", c.cpu_seconds}});
+                          {"taps_planned", c.planned}, {"capped_taps", c.capped}, {"cpu_seconds", c.cpu_seconds},
+                          {"movable", c.movable}});
     return {{"directory", p.directory}, {"state", p.state}, {"writer_pid", p.writer_pid}, {"shard", p.shard},
             {"message", p.message}, {"physics_fingerprint", p.recorded_fingerprint},
             {"build_fingerprint", p.build_fingerprint}, {"taps_settled", p.settled()}, {"taps_planned", p.planned()},
@@ -132,6 +133,12 @@ void add_status_command(CLI::App& app) {
             if (p.cpu_per_tap() > 0.0) std::printf(", %.1f CPU s a tap", p.cpu_per_tap());
             std::printf("\n");
             print_points(p);
+            int64_t fixed = 0;  // chains whose small outputs cannot resume them elsewhere
+            for (const ChainProgress& c : p.chains) fixed += c.movable ? 0 : 1;
+            if (fixed > 0)
+                std::printf("  %lld chain%s recorded taps without keeping checkpoint.discarded.bin (a build before "
+                            "62008ab): copied without configurations.bin, %s again from the deposition\n",
+                            static_cast<long long>(fixed), fixed == 1 ? "" : "s", fixed == 1 ? "it runs" : "they run");
             settled += p.settled();
             planned += p.planned();
             cpu += p.cpu_seconds();

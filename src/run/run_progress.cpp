@@ -78,7 +78,8 @@ RunProgress read_run_progress(const std::string& dir, bool fingerprint) {
     const json summary = run_file(dir, "summary.json", "the run's summary (docs/outputs.md)");
     const json resolved = run_file(dir, "scenario.resolved.json", "the run's resolved scenario");
     const json protocol = resolved.value("protocol", json::object());
-    const int64_t planned = 1 + integer_at(protocol, "taps_discard") + integer_at(protocol, "taps_record");
+    const int64_t unrecorded = 1 + integer_at(protocol, "taps_discard");  // the deposition and the discarded taps
+    const int64_t planned = unrecorded + integer_at(protocol, "taps_record");
 
     RunProgress p;
     p.directory = dir;
@@ -95,8 +96,10 @@ RunProgress read_run_progress(const std::string& dir, bool fingerprint) {
             c.replica = static_cast<int32_t>(integer_at(r, "replica"));
             c.status = status;
             c.settled = c.timed = integer_at(r, "taps_settled");
-            if (status != "done" && r.contains("directory") && r["directory"].is_string())
-                c.settled = std::max(c.settled, rows_written(fs::path(dir) / r["directory"].get<std::string>() / "taps.csv"));
+            const bool named = r.contains("directory") && r["directory"].is_string();
+            const fs::path cdir = named ? fs::path(dir) / r["directory"].get<std::string>() : fs::path();
+            if (status != "done" && named) c.settled = std::max(c.settled, rows_written(cdir / "taps.csv"));
+            c.movable = c.settled <= unrecorded || (named && fs::exists(cdir / "checkpoint.discarded.bin"));
             c.planned = planned;
             c.capped = integer_at(r, "capped_taps");
             const auto cpu = r.find("cpu_seconds");

@@ -139,6 +139,26 @@ TEST(StatusCommand, CpuTimeIsCountedOverTheChainsThatRecordedIt) {
     fs::remove_all(dir);
 }
 
+// A chain that has recorded taps can go on elsewhere from its small outputs only if it
+// kept checkpoint.discarded.bin: status names the ones that did not (an older build's).
+TEST(StatusCommand, NamesTheChainsItsSmallOutputsCannotResume) {
+    const fs::path dir = fresh_dir("status_movable");
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 1, 2, "", 2));
+    const fs::path run = dir / "run";
+    ASSERT_EQ(run_cli({"run", sc.string(), "--out", run.string(), "--quiet", "--no-analysis"}).exit_code, 0);
+    json j = status_json({run.string()});
+    for (const json& c : j[0]["chains"]) EXPECT_TRUE(c["movable"].get<bool>());
+    EXPECT_EQ(run_cli({"status", run.string()}).out.find("without keeping"), std::string::npos);
+    fs::remove(run / "point_000" / "replica_001" / "checkpoint.discarded.bin");
+    j = status_json({run.string()});
+    EXPECT_TRUE(j[0]["chains"][0]["movable"].get<bool>());
+    EXPECT_FALSE(j[0]["chains"][1]["movable"].get<bool>());
+    const CliResult text = run_cli({"status", run.string()});
+    EXPECT_NE(text.out.find("  1 chain recorded taps without keeping checkpoint.discarded.bin"), std::string::npos)
+        << text.out;
+    fs::remove_all(dir);
+}
+
 // Whoever holds the directory is named: a run by its PID, another writer (arches
 // analyze rewriting the analysis) by its PID and command. Here this process holds it.
 TEST(StatusCommand, AWriterOtherThanARunIsNamed) {

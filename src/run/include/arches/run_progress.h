@@ -25,6 +25,11 @@ struct ChainProgress {
     int64_t capped = 0;         ///< taps that hit equilibrium.max_settle_time [taps]
     double cpu_seconds = 0.0;   ///< the CPU clock of the thread that ran it [s]; 0 if not recorded
     int64_t timed = 0;          ///< the settled taps summary.json counted with cpu_seconds [taps]
+    /// Its small outputs alone resume it on another machine (docs/outputs.md, "A run
+    /// that goes on on another machine"): it has recorded nothing yet, or it kept
+    /// checkpoint.discarded.bin. Otherwise, copied without configurations.bin, it would
+    /// run again from its deposition.
+    bool movable = true;
 };
 
 struct RunProgress {
