@@ -6,7 +6,7 @@ published report regenerates byte for byte.
       Copies, for every RUN, what a reader needs and what `arches report` reads
       into DEST/LABEL (default label: the run directory's base name):
         analysis.json, the figure CSVs, summary.json, scenario.resolved.json,
-        every point_k/point.json (the pooled point) and every
+        extensions.json (a run that was extended), every point_k/point.json (the pooled point) and every
         point_k/replica_r/{taps.csv, chain.json} (the per-tap table of every
         replica and its summary).
       Never configurations.bin, checkpoints or dumps: they are the large files
@@ -48,7 +48,7 @@ import subprocess
 import sys
 import tempfile
 
-RUN_FILES = ("analysis.json", "summary.json", "scenario.resolved.json")
+RUN_FILES = ("analysis.json", "summary.json", "scenario.resolved.json", "extensions.json")
 CHAIN_FILES = ("taps.csv", "chain.json")
 REPORT_FILES = ("report.md", "report.html", "report.json")
 INPUTS = "report_inputs.txt"

@@ -343,6 +343,9 @@ private:
         std::string where;
         if (checkpoint_good && fs::exists(ck, ec))
             where = "; its last good checkpoint is kept in " + ck.string() + " (resume with --resume)";
+        else if (checkpoint_good && fs::exists(dir_ / chain_directory_name(id) / kDiscardedCheckpointName, ec))
+            where = "; its checkpoint at the end of its discarded taps is kept in " +
+                    (dir_ / chain_directory_name(id) / kDiscardedCheckpointName).string();
         else if (checkpoint_good)
             where = "; it had written no checkpoint yet";
         if (failure_.empty()) failure_ = st.message + where;
@@ -369,9 +372,14 @@ private:
                                          cdir.string() + " to run this chain again from its start)");
             }
             const bool earlier = earlier_hashes_.count(ck.scenario_hash) > 0;  // written before an extension
-            if ((ck.scenario_hash != sc_.hash() && !earlier) || ck.point != static_cast<int32_t>(id.point) ||
-                ck.replica != id.replica)
-                throw RunError(path.string() + ": belongs to another scenario or chain");
+            if (ck.point != static_cast<int32_t>(id.point) || ck.replica != id.replica)
+                throw RunError(path.string() + ": belongs to another chain");
+            if (ck.scenario_hash != sc_.hash() && !earlier)
+                throw RunError(path.string() + ": belongs to another scenario (written for scenario hash " +
+                               ck.scenario_hash + ", this run's is " + sc_.hash() +
+                               (fs::exists(dir_ / "extensions.json") ? ", and extensions.json names no such earlier one)"
+                                                                      : "; a checkpoint written before an extension is "
+                                                                        "this run's only with the run's extensions.json)"));
             return ck;
         };
         std::string gap = "it has no checkpoint.bin";

@@ -153,3 +153,41 @@ TEST(Resume, ARunCopiedWithoutItsLargeFilesGoesOnToTheSameBytes) {
     EXPECT_GT(want.size(), small.size());  // the configurations, dumps and analysis came back
     EXPECT_EQ(nlohmann::json::parse(read_bytes(copy / "summary.json"))["status"], "complete");
 }
+
+// The same for a run that was extended (`--resume --extend`), as a long study's are:
+// with extensions.json in the copy, the checkpoints written before the extension
+// (another scenario hash) are this run's, and the copy goes on to the run planned
+// that long.
+TEST(Resume, AnExtendedRunCopiedWithoutItsLargeFilesGoesOnToTheRunPlannedThatLong) {
+    const fs::path dir = fresh_dir("resume_small_copy_extended");
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 1, 2));
+    const fs::path longer = write_file(dir / "longer.json", tiny_scenario("[4.0]", 1, 3));
+    const fs::path planned = dir / "planned", run = dir / "run", copy = dir / "copy";
+    ASSERT_EQ(run_cli({"run", longer.string(), "--out", planned.string(), "--quiet"}).exit_code, 0);
+    ASSERT_EQ(run_cli({"run", sc.string(), "--out", run.string(), "--quiet"}).exit_code, 0);
+    ASSERT_EQ(run_cli({"run", sc.string(), "--out", run.string(), "--quiet", "--resume", "--extend", "--set",
+                       "protocol.taps_record=3"})
+                  .exit_code,
+              0);
+    const fs::path chain = fs::path("point_000") / "replica_000";
+    fs::create_directories(copy / chain);
+    for (const char* name : {"summary.json", "scenario.resolved.json"}) fs::copy_file(run / name, copy / name);
+    for (const char* name : {"taps.csv", "chain.json", "checkpoint.discarded.bin"})
+        fs::copy_file(run / chain / name, copy / chain / name);
+    // Without extensions.json the checkpoint is another scenario's, and is refused.
+    const CliResult refused = run_cli({"run", longer.string(), "--out", copy.string(), "--resume", "--quiet"});
+    EXPECT_NE(refused.exit_code, 0);
+    EXPECT_NE(refused.err.find("checkpoint.discarded.bin: belongs to another scenario (written for scenario hash "),
+              std::string::npos)
+        << refused.err;
+    EXPECT_NE(refused.err.find("only with the run's extensions.json"), std::string::npos) << refused.err;
+    fs::copy_file(run / "extensions.json", copy / "extensions.json");
+    const CliResult r = run_cli({"run", longer.string(), "--out", copy.string(), "--resume", "--jobs", "1"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("its recorded taps run again from checkpoint.discarded.bin (the end of tap 1)"),
+              std::string::npos)
+        << r.err;
+    const std::vector<std::string> skip = {"summary.json", "checkpoint.bin", "checkpoint.discarded.bin",
+                                           "extensions.json"};
+    EXPECT_EQ(changed_files(tree(planned, skip), tree(copy, skip)), std::vector<std::string>{});
+}
