@@ -53,7 +53,7 @@ void add_run_command(CLI::App& app) {
                   "with --resume: the scenario may raise protocol.taps_record; every chain continues to the new "
                   "count, as if planned so (docs/outputs.md, \"Extending a run\")");
     cmd->add_flag("--allow-other-physics", a->allow_other_physics,
-                  "with --resume: go on although this build's physics fingerprint differs from the one the run "
+                  "with --resume: go on although this build's physics (or this machine's box motion) fingerprint differs from the one the run "
                   "recorded (its chains would join two arithmetics; docs/outputs.md, summary.json)");
     cmd->add_option("--set", a->sets, "override a scenario key: --set protocol.taps_record=20 (repeatable)");
     cmd->add_flag("--quiet,-q", a->quiet, "no progress on stderr");

@@ -27,9 +27,13 @@ std::string percent(int64_t part, int64_t whole) {
 std::string resume_build(const RunProgress& p) {
     if (p.build_fingerprint.empty()) return "";
     if (p.recorded_fingerprint.empty()) return " (it recorded no physics fingerprint: use the build that began it)";
-    if (p.recorded_fingerprint == p.build_fingerprint) return " (this build computes its chains the same way)";
-    return " with the build that began it: this build's physics fingerprint " + p.build_fingerprint + " is not its " +
-           p.recorded_fingerprint;
+    if (p.recorded_fingerprint != p.build_fingerprint)
+        return " with the build that began it: this build's physics fingerprint " + p.build_fingerprint +
+               " is not its " + p.recorded_fingerprint;
+    if (!p.recorded_box_motion.empty() && p.recorded_box_motion != p.build_box_motion)
+        return " on a machine like the one that began it: this machine's box_motion_fingerprint " + p.build_box_motion +
+               " is not its " + p.recorded_box_motion + " (its maths library moves the box by other numbers)";
+    return " (this build computes its chains the same way)";
 }
 
 std::string state_text(const RunProgress& p) {
@@ -87,7 +91,8 @@ nlohmann::json to_json(const RunProgress& p) {
                           {"movable", c.movable}});
     return {{"directory", p.directory}, {"state", p.state}, {"writer_pid", p.writer_pid}, {"shard", p.shard},
             {"message", p.message}, {"physics_fingerprint", p.recorded_fingerprint},
-            {"build_fingerprint", p.build_fingerprint}, {"taps_settled", p.settled()}, {"taps_planned", p.planned()},
+            {"build_fingerprint", p.build_fingerprint}, {"box_motion_fingerprint", p.recorded_box_motion},
+            {"build_box_motion_fingerprint", p.build_box_motion}, {"taps_settled", p.settled()}, {"taps_planned", p.planned()},
             {"capped_taps", p.capped()}, {"cpu_seconds", p.cpu_seconds()}, {"chains", chains}};
 }
 

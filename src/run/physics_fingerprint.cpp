@@ -2,8 +2,10 @@
 #include "arches/physics_fingerprint.h"
 
 #include <cstdio>
+#include <cstring>
 #include <initializer_list>
 
+#include "arches/box_motion.h"
 #include "arches/chain.h"
 #include "arches/errors.h"
 #include "arches/scenario.h"
@@ -53,6 +55,27 @@ uint64_t physics_fingerprint(const Scenario& scenario) {
     uint64_t h = 0xcbf29ce484222325ULL;
     for (const uint64_t w : {a, b})
         for (int k = 0; k < 8; ++k) h = (h ^ ((w >> (8 * k)) & 0xffu)) * 0x100000001b3ULL;
+    return h;
+}
+
+uint64_t box_motion_fingerprint() {
+    uint64_t h = 0xcbf29ce484222325ULL;
+    auto mix = [&h](double v) {
+        uint64_t w = 0;
+        std::memcpy(&w, &v, sizeof w);
+        for (int k = 0; k < 8; ++k) h = (h ^ ((w >> (8 * k)) & 0xffu)) * 0x100000001b3ULL;
+    };
+    constexpr double kStep = 1e-4;  // the paper's time step [sqrt(d/g)]
+    for (int k = 0; k < 40; ++k) {
+        // Pulses begun at unrelated times, so their phases w (t - t0) are unrelated too.
+        const BoxPulse pulse = BoxPulse::tap(2.0 + 0.35 * k, 0.5 + 37.123456789 * k);
+        const int64_t steps = static_cast<int64_t>(pulse.duration() / kStep);
+        for (int64_t n = 0; n <= steps; ++n) {
+            const BoxKinematics b = pulse.at(pulse.start_time + static_cast<double>(n) * kStep);
+            mix(b.z);
+            mix(b.vz);
+        }
+    }
     return h;
 }
 

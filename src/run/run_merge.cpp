@@ -199,12 +199,15 @@ void merge_runs(const std::vector<std::string>& inputs, const std::string& out_n
         summary["merged_from"] = from;
         summary["session_wall_seconds"] = wall;  // sum over the inputs' sessions [s]
         summary["cpu_seconds"] = cpu_known ? json(cpu) : json(nullptr);  // sum over the chains [s]
-        // One build's arithmetic for all, or each input's (arches/physics_fingerprint.h).
-        json prints = json::array();
-        for (const ShardDir& d : shards) prints.push_back(d.summary.value("physics_fingerprint", json(nullptr)));
-        if (std::any_of(prints.begin(), prints.end(), [&](const json& p) { return p != prints.front(); })) {
-            summary.erase("physics_fingerprint");
-            summary["physics_fingerprints"] = prints;  // in the order of merged_from
+        // One build's arithmetic (and one machine's box motion) for all, or each input's
+        // (arches/physics_fingerprint.h).
+        for (const char* key : {"physics_fingerprint", "box_motion_fingerprint"}) {
+            json prints = json::array();
+            for (const ShardDir& d : shards) prints.push_back(d.summary.value(key, json(nullptr)));
+            if (std::any_of(prints.begin(), prints.end(), [&](const json& p) { return p != prints.front(); })) {
+                summary.erase(key);
+                summary[std::string(key) + "s"] = prints;  // in the order of merged_from
+            }
         }
         summary.erase("message");
         write_file_atomically((stage / "summary.json").string(), summary.dump(2) + "\n");

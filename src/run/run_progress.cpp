@@ -109,7 +109,9 @@ RunProgress read_run_progress(const std::string& dir, bool fingerprint) {
     }
     const std::string status = summary.value("status", std::string());
     p.recorded_fingerprint = summary.value("physics_fingerprint", std::string());
+    p.recorded_box_motion = summary.value("box_motion_fingerprint", std::string());
     if (fingerprint && status != "complete") {
+        p.build_box_motion = fingerprint_text(box_motion_fingerprint());
         try {
             p.build_fingerprint =
                 fingerprint_text(physics_fingerprint(parse_scenario(resolved, (fs::path(dir) / "scenario.resolved.json").string())));

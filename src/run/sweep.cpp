@@ -280,27 +280,42 @@ private:
     // complete run resumed without --extend simulates nothing and keeps its own.
     void check_physics() {
         fingerprint_ = fingerprint_text(physics_fingerprint(sc_));
+        box_motion_ = fingerprint_text(box_motion_fingerprint());
         std::ifstream in(dir_ / "summary.json", std::ios::binary);
         if (!in) return;  // a new run, or one killed before its first summary
         const json s = json::parse(in, nullptr, false);
         if (!s.is_object()) return;
         earlier_fingerprints_ = s.value("earlier_physics_fingerprints", json::array());
-        const auto it = s.find("physics_fingerprint");
-        if (it == s.end() || !it->is_string() || it->get<std::string>() == fingerprint_) return;
+        earlier_box_motions_ = s.value("earlier_box_motion_fingerprints", json::array());
+        check_fingerprint(s, "physics_fingerprint", fingerprint_, earlier_fingerprints_,
+                          "this build computes the scenario's chains with other numbers than the build that began "
+                          "the run");
+        check_fingerprint(s, "box_motion_fingerprint", box_motion_, earlier_box_motions_,
+                          "this machine's maths library computes the box's motion in a tap with other numbers than "
+                          "the machine that began the run (glibc picks sin and cos by the CPU: "
+                          "arches/physics_fingerprint.h)");
+    }
+
+    // One recorded fingerprint `key` against this build's and machine's `mine`: equal,
+    // or not recorded (a run begun before it was: checked from this sitting on), is
+    // fine; a complete run resumed without --extend simulates nothing and keeps its
+    // own; otherwise refused unless --allow-other-physics, which records the replaced one.
+    void check_fingerprint(const json& s, const char* key, std::string& mine, json& earlier, const char* why) {
+        const auto it = s.find(key);
+        if (it == s.end() || !it->is_string() || it->get<std::string>() == mine) return;
         const std::string was = it->get<std::string>();
         if (s.value("status", std::string()) == "complete" && !opt_.extend) {
-            fingerprint_ = was;  // nothing is simulated: the run stays the work of the build that made it
+            mine = was;  // nothing is simulated: the run stays the work of the build that made it
             return;
         }
         if (!opt_.allow_other_physics)
-            throw RunError(dir_.string() + ": summary.json's physics_fingerprint is " + was + ", but this build's is " +
-                           fingerprint_ + ": this build computes the scenario's chains with other numbers than the "
-                           "build that began the run, so a resumed chain would join the two. Resume it with that "
-                           "build, or pass --allow-other-physics to go on with this one (recorded in summary.json)");
-        earlier_fingerprints_.push_back(was);
+            throw RunError(dir_.string() + ": summary.json's " + key + " is " + was + ", but this build's is " + mine +
+                           ": " + why + ", so a resumed chain would join the two. Resume it with that build (on such "
+                           "a machine), or pass --allow-other-physics to go on with this one (recorded in summary.json)");
+        earlier.push_back(was);
         if (!opt_.quiet)
-            std::fprintf(stderr, "arches: %s: physics fingerprint %s replaces %s (--allow-other-physics)\n",
-                         dir_.string().c_str(), fingerprint_.c_str(), was.c_str());
+            std::fprintf(stderr, "arches: %s: %s %s replaces %s (--allow-other-physics)\n", dir_.string().c_str(), key,
+                         mine.c_str(), was.c_str());
     }
 
     // A shard's directory holds only its own chains: resuming it as another shard
@@ -655,6 +670,7 @@ private:
                   {"scenario", sc_.name},
                   {"scenario_hash", sc_.hash()},
                   {"physics_fingerprint", fingerprint_},
+                  {"box_motion_fingerprint", box_motion_},
                   {"resolved_scenario", kResolvedName},
                   {"status", status},
                   {"start", sc_.start == StartMode::Fresh ? "fresh" : "previous"},
@@ -665,6 +681,7 @@ private:
                   {"cpu_seconds", cpu_known ? json(cpu_total) : json(nullptr)},
                   {"points", pts}};
         if (!earlier_fingerprints_.empty()) s["earlier_physics_fingerprints"] = earlier_fingerprints_;
+        if (!earlier_box_motions_.empty()) s["earlier_box_motion_fingerprints"] = earlier_box_motions_;
         if (!failure_.empty()) s["message"] = failure_;
         if (status == "interrupted") s["message"] = interruption_message();
         write_file_atomically((dir_ / "summary.json").string(), s.dump(2) + "\n");
@@ -685,6 +702,8 @@ private:
     std::set<std::string> earlier_hashes_;  // the scenarios of the run before its extensions
     std::string fingerprint_;               // this build's physics fingerprint, as summary.json writes it
     json earlier_fingerprints_ = json::array();  // those --allow-other-physics replaced, oldest first
+    std::string box_motion_;                // this machine's box_motion_fingerprint (arches/physics_fingerprint.h)
+    json earlier_box_motions_ = json::array();   // likewise
     int64_t done_at_start_ = -1;
     double last_settle_ = 0.0;
 };

@@ -96,3 +96,46 @@ TEST(PhysicsFingerprint, ShardsOfDifferentBuildsMergeWithEachOnesFingerprint) {
     EXPECT_EQ(m["physics_fingerprints"], json::array({mine, "0123456789abcdef"}));
     fs::remove_all(dir);
 }
+
+// summary.json's box_motion_fingerprint sees the machine's sin and cos, which glibc
+// picks by the CPU: with FMA masked from glibc (GLIBC_TUNABLES) the box moves by other
+// numbers while the engine's own arithmetic, and so the physics fingerprint, stays.
+// A run begun on one kind of machine is then refused on the other, in one line that
+// names the cause, and goes on with --allow-other-physics, which records the replaced one.
+TEST(PhysicsFingerprint, AMachineWhoseMathsLibraryMovesTheBoxOtherwiseIsRefused) {
+    const fs::path dir = fresh_dir("fingerprint_box_motion");
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 0, 2));
+    const fs::path r = dir / "run";
+    ASSERT_EQ(run(sc, r).exit_code, 0);
+    const json begun = summary_of(r);
+    const std::string mine = begun["box_motion_fingerprint"];
+    EXPECT_TRUE(std::regex_match(mine, std::regex("[0-9a-f]{16}"))) << mine;
+
+    ASSERT_EQ(::setenv("GLIBC_TUNABLES", "glibc.cpu.hwcaps=-FMA", 1), 0);
+    ASSERT_EQ(run(sc, dir / "masked").exit_code, 0);
+    const json masked = summary_of(dir / "masked");
+    EXPECT_EQ(masked["physics_fingerprint"], begun["physics_fingerprint"]);  // the engine's own arithmetic
+    if (masked["box_motion_fingerprint"] == mine) {
+        ::unsetenv("GLIBC_TUNABLES");
+        GTEST_SKIP() << "this machine's glibc uses no FMA variant of sin and cos: nothing to mask";
+    }
+    const auto before = tree(r, {});
+    const CliResult refused = run(sc, r, {"--resume", "--extend", "--set", "protocol.taps_record=3"});
+    EXPECT_EQ(refused.exit_code, 1);
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+    EXPECT_NE(refused.err.find("box_motion_fingerprint is " + mine + ", but this build's is " +
+                               masked["box_motion_fingerprint"].get<std::string>() +
+                               ": this machine's maths library computes the box's motion"),
+              std::string::npos)
+        << refused.err;
+    EXPECT_EQ(changed_files(before, tree(r, {})), std::vector<std::string>{});
+    const CliResult allowed =
+        run(sc, r, {"--resume", "--extend", "--set", "protocol.taps_record=3", "--allow-other-physics"});
+    ::unsetenv("GLIBC_TUNABLES");
+    EXPECT_EQ(allowed.exit_code, 0) << allowed.err;
+    const json s = summary_of(r);
+    EXPECT_EQ(s["box_motion_fingerprint"], masked["box_motion_fingerprint"]);
+    EXPECT_EQ(s["earlier_box_motion_fingerprints"], json::array({mine}));
+    EXPECT_FALSE(s.contains("earlier_physics_fingerprints"));
+    fs::remove_all(dir);
+}

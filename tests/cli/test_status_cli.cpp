@@ -156,6 +156,19 @@ TEST(StatusCommand, NamesTheChainsItsSmallOutputsCannotResume) {
     const CliResult text = run_cli({"status", run.string()});
     EXPECT_NE(text.out.find("  1 chain recorded taps without keeping checkpoint.discarded.bin"), std::string::npos)
         << text.out;
+
+    // A stopped run begun on a machine whose maths library moves the box otherwise
+    // (arches/physics_fingerprint.h) is to be resumed on one like it.
+    json s = json::parse(read_bytes(run / "summary.json"));
+    s["status"] = "running";
+    s["box_motion_fingerprint"] = "0123456789abcdef";
+    write_file(run / "summary.json", s.dump(2) + "\n");
+    const CliResult other = run_cli({"status", run.string()});
+    EXPECT_NE(other.out.find("--resume` on a machine like the one that began it: this machine's "
+                             "box_motion_fingerprint "),
+              std::string::npos)
+        << other.out;
+    EXPECT_NE(other.out.find(" is not its 0123456789abcdef"), std::string::npos) << other.out;
     fs::remove_all(dir);
 }
 

@@ -33,6 +33,22 @@ struct Scenario;
 /// The fingerprint of this build's arithmetic on `scenario` (see above).
 uint64_t physics_fingerprint(const Scenario& scenario);
 
+/// What this machine's maths library gives for the box's half-sine motion
+/// (BoxPulse::at, through std::sin and std::cos), as one number: summary.json's
+/// "box_motion_fingerprint", checked on --resume like the physics fingerprint.
+///
+/// Why a second number: the engine is built without -march=native and with
+/// -ffp-contract=off, so its own arithmetic is the same on every x86-64 machine, but
+/// glibc picks its sin and cos by the CPU (a variant built with FMA where the CPU
+/// has FMA and AVX2). Measured on this project's machine (glibc 2.36): with FMA
+/// masked (GLIBC_TUNABLES=glibc.cpu.hwcaps=-FMA), 176 of the 127 360 phases of 40
+/// taps round differently, and a tapped pile's chain differs from its first tap on.
+/// The physics fingerprint's dilute 64 grains hardly touch the box while it moves,
+/// so they do not see this; these 40 pulses at the paper's frequency, every 1e-4,
+/// do (a variant that differs as FMA's does goes unseen with probability e^-176).
+/// About 2 ms.
+uint64_t box_motion_fingerprint();
+
 /// As summary.json writes it: 16 lowercase hex digits.
 std::string fingerprint_text(uint64_t fingerprint);
 

@@ -46,6 +46,8 @@ struct RunProgress {
     /// the run's resolved scenario ("" if it could not be computed): where they differ,
     /// `--resume` with this build is refused (arches/physics_fingerprint.h).
     std::string recorded_fingerprint, build_fingerprint;
+    /// Likewise summary.json's box_motion_fingerprint and this machine's ("" if none).
+    std::string recorded_box_motion, build_box_motion;
     std::vector<ChainProgress> chains;  ///< this directory's chains, in point then replica order
 
     int64_t settled() const;
