@@ -2,27 +2,16 @@
 #include "arches/run_directory_analysis.h"
 
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "arches/configuration_frames.h"
+#include "arches/json_file.h"
 #include "arches/run_analysis.h"
 
 namespace arches {
 namespace fs = std::filesystem;
-namespace {
-
-nlohmann::json read_json(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in) throw std::runtime_error(p.string() + ": cannot open");
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded()) throw std::runtime_error(p.string() + ": malformed JSON");
-    return j;
-}
-
-}  // namespace
 
 std::vector<PointResult> analyze_run_directory(
     const std::string& dir, const PointAnalysisDef& def_in,
@@ -30,7 +19,7 @@ std::vector<PointResult> analyze_run_directory(
     if (!fs::is_directory(dir)) throw std::runtime_error("run directory " + dir + " does not exist");
     const fs::path resolved = fs::path(dir) / "scenario.resolved.json";
     if (!fs::exists(resolved)) throw std::runtime_error(dir + ": not an arches run directory (no scenario.resolved.json)");
-    const nlohmann::json sc = read_json(resolved);
+    const nlohmann::json sc = read_json_object(resolved.string(), "the run's resolved scenario");
     std::vector<double> gammas;
     for (const auto& g : sc.at("protocol").at("gamma")) gammas.push_back(g.get<double>());
     const int32_t replicas = sc.at("protocol").value("replicas", 1);
@@ -66,7 +55,7 @@ std::vector<PointResult> analyze_run_directory(
                 chain.add(f.config, f.tap);
             });
             if (finished) {
-                const int64_t expected = read_json(cdir / "chain.json").value("taps_recorded", int64_t{-1});
+                const int64_t expected = read_json_object((cdir / "chain.json").string(), "the chain's result (docs/outputs.md)").value("taps_recorded", int64_t{-1});
                 if (frames != expected)
                     throw std::runtime_error(frames_path.string() + ": holds " + std::to_string(frames) +
                                              " configurations, but its chain.json records " + std::to_string(expected) +

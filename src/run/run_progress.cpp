@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arches/json_file.h"
 #include "arches/physics_fingerprint.h"
 #include "arches/run_lock.h"
 #include "arches/scenario.h"
@@ -21,13 +22,8 @@ namespace {
 
 // A file of the run directory that must be a JSON object; `what` says which file it is.
 json run_file(const fs::path& dir, const char* name, const char* what) {
-    const fs::path p = dir / name;
-    std::ifstream in(p, std::ios::binary);
-    if (!in) throw std::runtime_error(p.string() + ": cannot be read; expected " + what + " (is " + dir.string() +
-                                      " a run directory of `arches run`?)");
-    json j = json::parse(in, nullptr, false);
-    if (!j.is_object()) throw std::runtime_error(p.string() + ": not a JSON object; expected " + what);
-    return j;
+    return read_json_object((dir / name).string(), std::string(what) + " (is " + dir.string() +
+                                                       " a run directory of `arches run`?)");
 }
 
 // Rows of a chain's taps.csv after its header: the settles it has written, the
