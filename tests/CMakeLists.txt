@@ -171,6 +171,12 @@ set_tests_properties(report_python_tests PROPERTIES LABELS "unit;slow;report;pyt
 # The reports published under docs/results/ regenerate byte for byte (uses ARCHES_REPORT_PYTHON).
 include(${CMAKE_SOURCE_DIR}/cmake/committed_results.cmake)
 # The paired equilibrium study on a 64-grain pile, one tap: it runs and writes its tables.
+# tools/interim_analysis.sh: a study's finished chains analysed before the study is done.
+add_test(NAME interim_analysis_tool
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/interim_analysis_test.sh $<TARGET_FILE:arches_cli>
+    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/interim_analysis_test)
+set_tests_properties(interim_analysis_tool PROPERTIES TIMEOUT 120 LABELS "cli")
+
 add_test(NAME equilibrium_paired_smoke COMMAND arches_equilibrium_paired --grains 64 --box-width 6 --gamma 3
   --taps 1 --seed 7 --only default,rolling,loose --out ${CMAKE_BINARY_DIR}/equilibrium_paired_smoke)
 set_tests_properties(equilibrium_paired_smoke PROPERTIES TIMEOUT 300 LABELS "cli")

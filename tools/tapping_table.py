@@ -54,7 +54,9 @@ def drifts(chain_dir):
 
 def drift_text(values):
     v = [x for x in values if x is not None]
-    return "%+.4f ± %.4f" % (st.mean(v), st.stdev(v) / len(v) ** 0.5) if len(v) > 1 else "n/a"
+    if len(v) == 1:
+        return "%+.4f (one chain)" % v[0]
+    return "%+.4f ± %.4f" % (st.mean(v), st.stdev(v) / len(v) ** 0.5) if v else "n/a"
 
 
 def value_text(p, key, digits):

@@ -56,7 +56,7 @@ def test_rows_of_shards_in_gamma_order_with_the_chains_own_drifts(tmp_path):
     assert cells[5] == "+0.0010 ± 0.0010"
     assert cells[8:10] == ["0.630 ± 0.010", "0.520 ± 0.010"]
     assert cells[-2] == "yes"
-    assert [c.strip() for c in rows[0].split("|")][4] == "n/a"  # one chain: no sem
+    assert [c.strip() for c in rows[0].split("|")][4] == "+0.0040 (one chain)"  # no sem
 
 
 def test_a_gamma_in_two_analyses_is_an_error(tmp_path):
