@@ -33,6 +33,13 @@ uint64_t run_steps(PointRunner& runner, int64_t steps, bool& faulted) {
     return runner.pile().state_hash();
 }
 
+// One step of FNV-1a 64 over the 8 bytes of `w`, least significant first (the
+// same on any byte order).
+constexpr uint64_t kFnvOffset = 0xcbf29ce484222325ULL;
+void mix_word(uint64_t& h, uint64_t w) {
+    for (int k = 0; k < 8; ++k) h = (h ^ ((w >> (8 * k)) & 0xffu)) * 0x100000001b3ULL;
+}
+
 }  // namespace
 
 uint64_t physics_fingerprint(const Scenario& scenario) {
@@ -52,18 +59,17 @@ uint64_t physics_fingerprint(const Scenario& scenario) {
         b = run_steps(tap, kSteps, faulted);
     }
     // FNV-1a 64 over the two hashes' bytes, a's first.
-    uint64_t h = 0xcbf29ce484222325ULL;
-    for (const uint64_t w : {a, b})
-        for (int k = 0; k < 8; ++k) h = (h ^ ((w >> (8 * k)) & 0xffu)) * 0x100000001b3ULL;
+    uint64_t h = kFnvOffset;
+    for (const uint64_t w : {a, b}) mix_word(h, w);
     return h;
 }
 
 uint64_t box_motion_fingerprint() {
-    uint64_t h = 0xcbf29ce484222325ULL;
+    uint64_t h = kFnvOffset;
     auto mix = [&h](double v) {
         uint64_t w = 0;
         std::memcpy(&w, &v, sizeof w);
-        for (int k = 0; k < 8; ++k) h = (h ^ ((w >> (8 * k)) & 0xffu)) * 0x100000001b3ULL;
+        mix_word(h, w);
     };
     constexpr double kStep = 1e-4;  // the paper's time step [sqrt(d/g)]
     for (int k = 0; k < 40; ++k) {

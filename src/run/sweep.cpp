@@ -354,13 +354,13 @@ private:
         st.status = "failed";
         st.message = chain_label(id, gamma(id)) + ": " + what;
         const fs::path ck = dir_ / chain_directory_name(id) / "checkpoint.bin";
+        const fs::path discarded = dir_ / chain_directory_name(id) / kDiscardedCheckpointName;
         std::error_code ec;
         std::string where;
         if (checkpoint_good && fs::exists(ck, ec))
             where = "; its last good checkpoint is kept in " + ck.string() + " (resume with --resume)";
-        else if (checkpoint_good && fs::exists(dir_ / chain_directory_name(id) / kDiscardedCheckpointName, ec))
-            where = "; its checkpoint at the end of its discarded taps is kept in " +
-                    (dir_ / chain_directory_name(id) / kDiscardedCheckpointName).string();
+        else if (checkpoint_good && fs::exists(discarded, ec))
+            where = "; its checkpoint at the end of its discarded taps is kept in " + discarded.string();
         else if (checkpoint_good)
             where = "; it had written no checkpoint yet";
         if (failure_.empty()) failure_ = st.message + where;

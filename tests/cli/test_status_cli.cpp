@@ -26,6 +26,15 @@ json status_json(const std::vector<std::string>& dirs) {
     return json::parse(r.out);
 }
 
+// A finished run of one point and two replicas (a discarded tap, two recorded) in
+// `dir`/run, without its analysis: what the tests below edit to make their cases.
+fs::path two_replica_run(const fs::path& dir) {
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 1, 2, "", 2));
+    const fs::path run = dir / "run";
+    EXPECT_EQ(run_cli({"run", sc.string(), "--out", run.string(), "--quiet", "--no-analysis"}).exit_code, 0);
+    return run;
+}
+
 }  // namespace
 
 TEST(StatusCommand, RunningThenStoppedByAKillThenComplete) {
@@ -114,9 +123,8 @@ TEST(StatusCommand, ShardsAddUp) {
 // adds none: the CPU-h says over how many taps it was counted, and CPU s a tap uses those.
 TEST(StatusCommand, CpuTimeIsCountedOverTheChainsThatRecordedIt) {
     const fs::path dir = fresh_dir("status_cpu");
-    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 1, 2, "", 2));
-    const fs::path run = dir / "run";
-    ASSERT_EQ(run_cli({"run", sc.string(), "--out", run.string(), "--quiet", "--no-analysis"}).exit_code, 0);
+    const fs::path run = two_replica_run(dir);
+    ASSERT_FALSE(::testing::Test::HasFailure());
     json s = json::parse(read_bytes(run / "summary.json"));
     json& reps = s["points"][0]["replicas"];
     ASSERT_EQ(reps.size(), 2u);
@@ -143,9 +151,8 @@ TEST(StatusCommand, CpuTimeIsCountedOverTheChainsThatRecordedIt) {
 // kept checkpoint.discarded.bin: status names the ones that did not (an older build's).
 TEST(StatusCommand, NamesTheChainsItsSmallOutputsCannotResume) {
     const fs::path dir = fresh_dir("status_movable");
-    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 1, 2, "", 2));
-    const fs::path run = dir / "run";
-    ASSERT_EQ(run_cli({"run", sc.string(), "--out", run.string(), "--quiet", "--no-analysis"}).exit_code, 0);
+    const fs::path run = two_replica_run(dir);
+    ASSERT_FALSE(::testing::Test::HasFailure());
     json j = status_json({run.string()});
     for (const json& c : j[0]["chains"]) EXPECT_TRUE(c["movable"].get<bool>());
     EXPECT_EQ(run_cli({"status", run.string()}).out.find("without keeping"), std::string::npos);
