@@ -383,8 +383,15 @@ private:
             try {
                 ck = read_checkpoint(path.string());
             } catch (const std::exception& e) {
-                throw UnusableCheckpoint(std::string(e.what()) + "; the chain cannot be resumed from it (delete " +
-                                         cdir.string() + " to run this chain again from its start)");
+                // A damaged checkpoint.bin beside a good milestone: say how to go on from the
+                // milestone rather than from the start, but leave the choice (and the file) to the user.
+                const bool milestone = path == ck_path && fs::exists(discarded_path);
+                throw UnusableCheckpoint(
+                    std::string(e.what()) + "; the chain cannot be resumed from it (" +
+                    (milestone ? "delete " + path.string() + " to run its recorded taps again from " +
+                                     discarded_path.string() + ", or "
+                               : std::string("")) +
+                    "delete " + cdir.string() + " to run this chain again from its start)");
             }
             const bool earlier = earlier_hashes_.count(ck.scenario_hash) > 0;  // written before an extension
             if (ck.point != static_cast<int32_t>(id.point) || ck.replica != id.replica)

@@ -141,6 +141,28 @@ TEST(Resume, ARunCopiedWithoutItsLargeFilesGoesOnToTheSameBytes) {
         << no.err;
     EXPECT_FALSE(fs::exists(bare / "point_000" / "replica_000" / "configurations.bin"));
 
+    // A damaged checkpoint.bin beside the kept one is not passed over in silence (the
+    // damage may be the machine's): the error says both ways on, and deleting it, as the
+    // error says, goes on from the kept checkpoint to the same bytes.
+    const fs::path damaged = dir / "damaged";
+    fs::copy(copy, damaged, fs::copy_options::recursive);
+    const fs::path damaged_ck = damaged / "point_000" / "replica_000" / "checkpoint.bin";
+    std::string bytes = read_bytes(damaged_ck);
+    bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x40);
+    write_file(damaged_ck, bytes);
+    const CliResult hurt = run_cli({"run", sc.string(), "--out", damaged.string(), "--resume", "--jobs", "1", "--quiet"});
+    EXPECT_EQ(hurt.exit_code, 1);
+    EXPECT_NE(hurt.err.find("; the chain cannot be resumed from it (delete " + damaged_ck.string() +
+                            " to run its recorded taps again from " +
+                            (damaged / "point_000" / "replica_000" / "checkpoint.discarded.bin").string() + ", or delete " +
+                            (damaged / "point_000" / "replica_000").string() + " to run this chain again from its start)"),
+              std::string::npos)
+        << hurt.err;
+    EXPECT_TRUE(fs::exists(damaged_ck));
+    fs::remove(damaged_ck);
+    ASSERT_EQ(run_cli({"run", sc.string(), "--out", damaged.string(), "--resume", "--jobs", "1", "--quiet"}).exit_code, 0);
+    EXPECT_EQ(changed_files(tree(ref, kTimedFiles), tree(damaged, kTimedFiles)), std::vector<std::string>{});
+
     const CliResult r = run_cli({"run", sc.string(), "--out", copy.string(), "--resume", "--jobs", "1"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.err.find("configurations.bin is missing (its checkpoint continues"), std::string::npos) << r.err;
