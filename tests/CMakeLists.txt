@@ -72,6 +72,7 @@ arches_test_binary(model LABEL unit SOURCES
   model/test_contact_law.cpp
   model/test_fabric.cpp
   model/test_packing_fraction.cpp
+  model/test_portable_trigonometry.cpp
   model/test_stress.cpp
   model/test_wall_loads.cpp)
 arches_test_binary(engine LABEL unit SOURCES

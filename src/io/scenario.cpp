@@ -84,6 +84,10 @@ Scenario parse_scenario(const json& raw, const std::string& source) {
     const json::json_pointer kind_key("/system/size_distribution/kind");
     const bool monodisperse = resolved[kind_key].get<std::string>() == "monodisperse";
     if (monodisperse) resolved["system"].erase("size_distribution");
+    // Likewise the default trigonometry (std::sin and std::cos): a scenario that does not
+    // choose the portable one keeps the hash it had before the key existed.
+    const bool libm = resolved[json::json_pointer("/protocol/trigonometry")].get<std::string>() == "libm";
+    if (libm) resolved["protocol"].erase("trigonometry");
     Scenario sc;
     sc.source = source;
     sc.resolved = resolved;
@@ -113,6 +117,7 @@ Scenario parse_scenario(const json& raw, const std::string& source) {
     if (!monodisperse) read_size_distribution(resolved, source, d);
     for (const json& g : resolved["protocol"]["gamma"]) sc.gammas.push_back(g.get<double>());
     d.frequency = num("/protocol/frequency");
+    d.trigonometry = libm ? BoxTrigonometry::libm : BoxTrigonometry::portable;
     d.taps_discard = static_cast<int32_t>(intg("/protocol/taps_discard"));
     d.taps_record = static_cast<int32_t>(intg("/protocol/taps_record"));
     sc.replicas = static_cast<int32_t>(intg("/protocol/replicas"));

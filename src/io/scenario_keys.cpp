@@ -190,6 +190,11 @@ const std::vector<Spec>& specs() {
         }
         t.push_back(number("/protocol/frequency", d.frequency, "sqrt(g/d)", 0.0, true, 100.0, false,
                            "nu, the tap is one half sine of duration 1/(2 nu)"));
+        t.push_back(choice("/protocol/trigonometry", "libm", {"libm", "portable"},
+                           "how the tap's sin and cos are evaluated: \"libm\" (std::sin, std::cos: the published "
+                           "studies' bits, which glibc makes depend on the CPU) or \"portable\" (+ - * alone: the "
+                           "same bits on every machine); with \"libm\" the resolved scenario has no "
+                           "/protocol/trigonometry"));
         t.push_back(integer("/protocol/taps_discard", d.taps_discard, 0, 1e7, "taps before sampling (paper: 500)"));
         t.push_back(integer("/protocol/taps_record", d.taps_record, 1, 1e7, "sampled taps (paper: 500)"));
         t.push_back(integer("/protocol/replicas", 1, 1, 10000,

@@ -9,5 +9,6 @@ arches_module(model SOURCES
   law_table.cpp
   packing_fraction.cpp
   pile_depth.cpp
+  portable_trigonometry.cpp
   stress.cpp
   wall_loads.cpp)

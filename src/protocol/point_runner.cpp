@@ -112,7 +112,7 @@ void PointRunner::begin_tap(int32_t tap) {
     position_.births_at_start = s.births_total;
     position_.deaths_at_start = s.deaths_total;
     const double dt = def_.pile.time_step;
-    const BoxPulse pulse = BoxPulse::tap(def_.gamma, pile_->time(), def_.frequency);
+    const BoxPulse pulse = BoxPulse::tap(def_.gamma, pile_->time(), def_.frequency, 1.0, def_.trigonometry);
     pile_->set_box_pulse(pulse);
     // Checks begin once the box is back at rest: ceil(pulse duration / dt) steps.
     const int64_t pulse_steps = static_cast<int64_t>(std::ceil(pulse.duration() / dt));

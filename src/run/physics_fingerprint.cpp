@@ -64,7 +64,7 @@ uint64_t physics_fingerprint(const Scenario& scenario) {
     return h;
 }
 
-uint64_t box_motion_fingerprint() {
+uint64_t box_motion_fingerprint(BoxTrigonometry trigonometry) {
     uint64_t h = kFnvOffset;
     auto mix = [&h](double v) {
         uint64_t w = 0;
@@ -74,7 +74,7 @@ uint64_t box_motion_fingerprint() {
     constexpr double kStep = 1e-4;  // the paper's time step [sqrt(d/g)]
     for (int k = 0; k < 40; ++k) {
         // Pulses begun at unrelated times, so their phases w (t - t0) are unrelated too.
-        const BoxPulse pulse = BoxPulse::tap(2.0 + 0.35 * k, 0.5 + 37.123456789 * k);
+        const BoxPulse pulse = BoxPulse::tap(2.0 + 0.35 * k, 0.5 + 37.123456789 * k, M_PI / 2.0, 1.0, trigonometry);
         const int64_t steps = static_cast<int64_t>(pulse.duration() / kStep);
         for (int64_t n = 0; n <= steps; ++n) {
             const BoxKinematics b = pulse.at(pulse.start_time + static_cast<double>(n) * kStep);

@@ -107,7 +107,10 @@ RunProgress read_run_progress(const std::string& dir, bool fingerprint) {
     p.recorded_fingerprint = summary.value("physics_fingerprint", std::string());
     p.recorded_box_motion = summary.value("box_motion_fingerprint", std::string());
     if (fingerprint && status != "complete") {
-        p.build_box_motion = fingerprint_text(box_motion_fingerprint());
+        const bool portable = resolved.contains("protocol") && resolved["protocol"].is_object() &&
+                              resolved["protocol"].value("trigonometry", std::string("libm")) == "portable";
+        p.build_box_motion = fingerprint_text(
+            box_motion_fingerprint(portable ? BoxTrigonometry::portable : BoxTrigonometry::libm));
         try {
             p.build_fingerprint =
                 fingerprint_text(physics_fingerprint(parse_scenario(resolved, (fs::path(dir) / "scenario.resolved.json").string())));

@@ -280,7 +280,7 @@ private:
     // complete run resumed without --extend simulates nothing and keeps its own.
     void check_physics() {
         fingerprint_ = fingerprint_text(physics_fingerprint(sc_));
-        box_motion_ = fingerprint_text(box_motion_fingerprint());
+        box_motion_ = fingerprint_text(box_motion_fingerprint(sc_.point.trigonometry));
         std::ifstream in(dir_ / "summary.json", std::ios::binary);
         if (!in) return;  // a new run, or one killed before its first summary
         const json s = json::parse(in, nullptr, false);
@@ -293,7 +293,8 @@ private:
         check_fingerprint(s, "box_motion_fingerprint", box_motion_, earlier_box_motions_,
                           "this machine's maths library computes the box's motion in a tap with other numbers than "
                           "the machine that began the run (glibc picks sin and cos by the CPU: "
-                          "arches/physics_fingerprint.h)");
+                          "arches/physics_fingerprint.h; a run begun with /protocol/trigonometry = \"portable\" "
+                          "does not depend on it)");
     }
 
     // One recorded fingerprint `key` against this build's and machine's `mine`: equal,

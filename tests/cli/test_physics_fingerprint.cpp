@@ -139,3 +139,37 @@ TEST(PhysicsFingerprint, AMachineWhoseMathsLibraryMovesTheBoxOtherwiseIsRefused)
     EXPECT_FALSE(s.contains("earlier_physics_fingerprints"));
     fs::remove_all(dir);
 }
+
+// With /protocol/trigonometry = "portable" the box moves by + - * alone
+// (arches/portable_trigonometry.h): its box_motion_fingerprint is the pinned number on
+// every machine, and with FMA masked from glibc, which moves a libm run's box by other
+// numbers (the test above), the tapped chains have the same bytes and a run begun
+// unmasked is resumed and extended masked without --allow-other-physics.
+TEST(PhysicsFingerprint, APortableRunMovesTheBoxAlikeWhateverTheMathsLibrary) {
+    const fs::path dir = fresh_dir("fingerprint_portable");
+    const fs::path sc = write_file(dir / "tiny.json", tiny_scenario("[4.0]", 0, 2));
+    const std::vector<std::string> portable = {"--set", "protocol.trigonometry=portable"};
+    const fs::path r = dir / "run";
+    ASSERT_EQ(run(sc, r, portable).exit_code, 0);
+    const json begun = summary_of(r);
+    EXPECT_EQ(begun["box_motion_fingerprint"], "80cae8c94bc7af4d");
+    EXPECT_EQ(json::parse(read_bytes(r / "scenario.resolved.json"))["protocol"]["trigonometry"], "portable");
+    ASSERT_EQ(run(sc, dir / "libm").exit_code, 0);
+    EXPECT_NE(summary_of(dir / "libm")["box_motion_fingerprint"], begun["box_motion_fingerprint"]);
+
+    ASSERT_EQ(::setenv("GLIBC_TUNABLES", "glibc.cpu.hwcaps=-FMA", 1), 0);
+    const CliResult masked = run(sc, dir / "masked", portable);
+    const CliResult extended = run(sc, r, {"--set", "protocol.trigonometry=portable", "--resume", "--extend", "--set",
+                                           "protocol.taps_record=3"});
+    ::unsetenv("GLIBC_TUNABLES");
+    ASSERT_EQ(masked.exit_code, 0) << masked.err;
+    EXPECT_EQ(summary_of(dir / "masked")["box_motion_fingerprint"], begun["box_motion_fingerprint"]);
+    for (const char* name : {"taps.csv", "configurations.bin", "dump.lammpstrj"})
+        EXPECT_EQ(read_bytes(dir / "masked" / "point_000" / "replica_000" / name),
+                  read_bytes(r / "point_000" / "replica_000" / name).substr(0, read_bytes(dir / "masked" / "point_000" /
+                                                                                           "replica_000" / name).size()))
+            << name;
+    EXPECT_EQ(extended.exit_code, 0) << extended.err;
+    EXPECT_FALSE(summary_of(r).contains("earlier_box_motion_fingerprints"));
+    fs::remove_all(dir);
+}

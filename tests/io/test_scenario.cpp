@@ -38,12 +38,14 @@ TEST(Scenario, EmptyObjectGivesThePapersDefaults) {
     EXPECT_DOUBLE_EQ(sc.point.frequency, M_PI / 2);
     ASSERT_EQ(sc.gammas.size(), 1u);
     // Every key of the table is present in the resolved scenario, but the size
-    // distribution's: a monodisperse scenario resolves without them (its hash is that
-    // of a scenario before the key existed).
+    // distribution's and the trigonometry: a monodisperse scenario with libm's sin and
+    // cos resolves without them (its hash is that of a scenario before the keys existed).
     for (const ScenarioKey& k : scenario_keys()) {
-        const bool sizes = k.pointer.rfind("/system/size_distribution/", 0) == 0;
-        EXPECT_EQ(sc.resolved.contains(json::json_pointer(k.pointer)), !sizes) << k.pointer;
+        const bool left_out =
+            k.pointer.rfind("/system/size_distribution/", 0) == 0 || k.pointer == "/protocol/trigonometry";
+        EXPECT_EQ(sc.resolved.contains(json::json_pointer(k.pointer)), !left_out) << k.pointer;
     }
+    EXPECT_EQ(sc.point.trigonometry, BoxTrigonometry::libm);
     EXPECT_EQ(sc.point.deposition.sizes.kind, SizeDistributionKind::Monodisperse);
     // Point k deposits with seed + k.
     EXPECT_EQ(sc.point_def(0).deposition.seed, 1u);
@@ -160,6 +162,27 @@ TEST(Scenario, SizeDistributionIsResolvedOnlyWhenPolydisperse) {
         "d.json");
     EXPECT_EQ(constant.point.deposition.sizes.kind, SizeDistributionKind::Uniform);
     EXPECT_EQ(constant.point.deposition.mass_rule, MassRule::Constant);
+}
+
+// /protocol/trigonometry: "libm" (the default, or written out) leaves the resolved
+// scenario and its hash as they were, so every run begun before the key resumes;
+// "portable" is resolved and reaches the tap's pulse; anything else is refused with
+// the key, the value and the choices.
+TEST(Scenario, TrigonometryIsResolvedOnlyWhenPortable) {
+    const Scenario plain = parse_scenario(json::object(), "a.json");
+    const Scenario written = parse_scenario(json::parse(R"({"protocol": {"trigonometry": "libm"}})"), "b.json");
+    EXPECT_EQ(plain.hash(), written.hash());
+    EXPECT_FALSE(written.resolved["protocol"].contains("trigonometry"));
+    const Scenario portable = parse_scenario(json::parse(R"({"protocol": {"trigonometry": "portable"}})"), "c.json");
+    EXPECT_NE(portable.hash(), plain.hash());
+    EXPECT_EQ(portable.resolved["/protocol/trigonometry"_json_pointer], "portable");
+    EXPECT_EQ(portable.point_def(0).trigonometry, BoxTrigonometry::portable);
+    // The resolved scenario parses to itself (a resumed run reads it back).
+    EXPECT_EQ(parse_scenario(portable.resolved, "c.resolved.json").hash(), portable.hash());
+    std::string msg;
+    EXPECT_EQ(error_pointer(json::parse(R"({"protocol": {"trigonometry": "fast"}})"), &msg), "/protocol/trigonometry");
+    EXPECT_NE(msg.find("test.json: /protocol/trigonometry: \"fast\""), std::string::npos) << msg;
+    EXPECT_NE(msg.find("\"libm\", \"portable\""), std::string::npos) << msg;
 }
 
 // Bad size distributions: one line naming the key, the value and the allowed range.

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "arches/bond_order.h"
+#include "arches/box_motion.h"
 #include "arches/chain.h"
 #include "arches/equilibrium.h"
 #include "arches/packing_fraction.h"
@@ -32,6 +33,9 @@ struct PointDef {
     BondOrderDef bond_order;           ///< psi6 of the grains in the phi slab (per-tap table)
     double gamma = 5.0;                ///< tap intensity Gamma = A (2 pi nu)^2 / g [-]
     double frequency = M_PI / 2.0;     ///< nu [sqrt(g/d)]
+    /// How the tap's sin and cos are evaluated (arches/box_motion.h): libm, the
+    /// published studies' bits, or portable, the same bits on every machine.
+    BoxTrigonometry trigonometry = BoxTrigonometry::libm;
     int32_t taps_discard = 500;        ///< taps before the steady state is sampled [-]
     int32_t taps_record = 500;         ///< sampled taps [-]
 };

@@ -26,6 +26,8 @@
 #include <cstdint>
 #include <string>
 
+#include "arches/box_motion.h"
+
 namespace arches {
 
 struct Scenario;
@@ -46,8 +48,10 @@ uint64_t physics_fingerprint(const Scenario& scenario);
 /// The physics fingerprint's dilute 64 grains hardly touch the box while it moves,
 /// so they do not see this; these 40 pulses at the paper's frequency, every 1e-4,
 /// do (a variant that differs as FMA's does goes unseen with probability e^-176).
-/// About 2 ms.
-uint64_t box_motion_fingerprint();
+/// About 2 ms. With `trigonometry` = portable (the scenario's /protocol/trigonometry)
+/// the pulses use portable_sincos, and the number is the same on every machine:
+/// 80cae8c94bc7af4d (pinned by tests/cli/test_physics_fingerprint.cpp).
+uint64_t box_motion_fingerprint(BoxTrigonometry trigonometry);
 
 /// As summary.json writes it: 16 lowercase hex digits.
 std::string fingerprint_text(uint64_t fingerprint);
