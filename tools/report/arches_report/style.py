@@ -28,6 +28,7 @@ FIGURE_SIZES = {
     "fig7_stress_pdfs": (11.0, 4.5),
     "fig1_snapshots_psi6": (12.0, 7.5),
     "phi_psi6": (9.0, 5.5),
+    "size_mix": (15.0, 4.8),
     "wall_loads": (13.0, 4.5),
 }
 # Figures with one row of panels per run: their height is FIGURE_SIZES' times the runs.

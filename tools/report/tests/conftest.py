@@ -8,6 +8,7 @@ import pytest
 
 sys.dont_write_bytecode = True  # keep the source tree clean
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+import report_env  # noqa: E402,F401  (numpy's kernels pinned before numpy loads, as in the scripts)
 
 FIXTURES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "fixtures")
 
