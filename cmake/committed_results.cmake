@@ -16,3 +16,14 @@ foreach(_inputs IN LISTS _arches_published)
   set_tests_properties(committed_report_${_name} committed_report_${_name}_size PROPERTIES
     LABELS "report;cli" TIMEOUT 600 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endforeach()
+
+# docs/img/size_mix.png (docs/model.md section 1a, the README) from the published
+# monodisperse and bidisperse analyses it is drawn from.
+add_test(NAME committed_size_mix_figure
+  COMMAND ${ARCHES_REPORT_PYTHON} tools/report/size_mix_figure.py
+    --mono docs/results/paper/n512 docs/results/paper/n2048
+    --mix docs/results/bidisperse_n512 docs/results/bidisperse_n2048/n2048
+    --check docs/img/size_mix.png
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(committed_size_mix_figure PROPERTIES
+  LABELS "report;cli" TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

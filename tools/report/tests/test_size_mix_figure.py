@@ -45,3 +45,18 @@ def test_a_run_without_an_analysis_is_named(tmp_path):
                         "--out", str(tmp_path / "o")], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     assert r.returncode == 1
     assert "empty: no analysis.json (run `arches analyze` on it)" in r.stdout
+
+
+def test_check_passes_on_its_own_rendering_and_fails_on_another(tmp_path):
+    mono = _run(str(tmp_path), "mono", 512, [(2.19, 0.85, 0.79, 0.40), (4.93, 0.858, 0.83, 0.36)])
+    mix = _run(str(tmp_path), "mix", 512, [(2.19, 0.815, 0.456, 0.572), (4.93, 0.8175, 0.458, 0.574)])
+    args = [sys.executable, TOOL, "--mono", mono, "--mix", mix]
+    assert subprocess.run(args + ["--out", str(tmp_path)], stdout=subprocess.PIPE).returncode == 0
+    good = subprocess.run(args + ["--check", str(tmp_path / "size_mix.png")], stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True)
+    assert good.returncode == 0, good.stdout
+    other = _run(str(tmp_path), "other", 512, [(2.19, 0.816, 0.456, 0.572), (4.93, 0.8175, 0.458, 0.574)])
+    bad = subprocess.run([sys.executable, TOOL, "--mono", mono, "--mix", other, "--check",
+                          str(tmp_path / "size_mix.png")], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    assert bad.returncode == 1
+    assert "differs from the figure its inputs give now" in bad.stdout
