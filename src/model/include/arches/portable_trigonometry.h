@@ -14,7 +14,8 @@
 // more than 1 ulp (tests/model/test_portable_trigonometry.cpp checks them against
 // glibc). Up to |x| = 2^19 pi/2 (8.2e5) the reduction by pi/2 is exact to 1e-30;
 // larger arguments keep the same bits on every machine but lose accuracy. The box's
-// phase is in [0, pi]. Cost: about 80 floating-point operations, twice a step.
+// phase is in [0, pi]. Cost: one call a step while the box moves, 142 instructions
+// (glibc's sincos: 122; callgrind, docs/model.md section 5).
 #pragma once
 
 namespace arches {
